@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+project(gopla VERSION 0.1.0 DESCRIPTION "Language-guided, physically plausible object placement" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GOPLA_BUILD_TESTS "Build the test suite" ON)
+option(GOPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GOPLA_BUILD_APPS "Build the gopla command and the bundled plugins" ON)
+option(GOPLA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(GOPLA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(GOPLA_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/gopla/plugins)
+set(GOPLA_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/gopla/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+if(GOPLA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+include(cmake/GoplaPlugin.cmake)
+
+add_subdirectory(core)
+if(GOPLA_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(plugins)
+  add_subdirectory(apps)
+endif()
+
+if(GOPLA_BUILD_TESTS OR GOPLA_FUZZ)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installed CMake package: find_package(gopla) + gopla_add_plugin out of tree.
+include(CMakePackageConfigHelpers)
+install(EXPORT goplaTargets NAMESPACE gopla:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gopla)
+configure_package_config_file(cmake/goplaConfig.cmake.in ${PROJECT_BINARY_DIR}/goplaConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gopla)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/goplaConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/goplaConfig.cmake ${PROJECT_BINARY_DIR}/goplaConfigVersion.cmake
+  cmake/GoplaPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gopla)

@@ -1,0 +1,27 @@
+add_library(gopla_kernel SHARED
+  src/error.cpp
+  src/param.cpp
+  src/payload.cpp
+  src/descriptor.cpp
+  src/stage.cpp
+  src/registry.cpp
+  src/plugin_loader.cpp
+  src/pipeline_parser.cpp
+  src/resolve.cpp
+  src/pipeline.cpp
+  src/schema.cpp)
+add_library(gopla::kernel ALIAS gopla_kernel)
+set_target_properties(gopla_kernel PROPERTIES EXPORT_NAME kernel OUTPUT_NAME gopla_kernel
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(gopla_kernel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Boost.DLL on std::filesystem: no Boost.Filesystem library to link.
+target_compile_definitions(gopla_kernel PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(gopla_kernel
+  PUBLIC nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
+
+install(TARGETS gopla_kernel EXPORT goplaTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,54 @@
+// What a plugin says about itself: kind, name, version, parameters, ports.
+// Descriptors are data: the validator, `gopla plugins` and `gopla schema` read them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gopla/kernel/param.hpp"
+
+namespace gopla {
+
+// The reserved kind of cost terms: they are not stages of the graph but are
+// owned by a stage whose descriptor says `accepts_costs`.
+inline constexpr const char* kCostKind = "cost";
+
+// One named, typed input or output of a stage. `type` is a payload type name.
+struct PortSpec {
+  std::string name;
+  std::string type;
+  bool required = true;  // inputs only: may the stage run without it?
+  std::string doc;
+};
+
+struct PluginDescriptor {
+  std::string name;     // unique within its kind; the `plugin:` of pipeline YAML
+  std::string kind;     // "detector", "translator", "mapper", "planner", "cost", ...
+  std::string version;  // semantic version of the plugin
+  std::string doc;      // one line
+  std::vector<ParamSpec> params;
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+  bool accepts_costs = false;  // may carry `costs:` in YAML (planners)
+
+  PluginDescriptor& param(ParamSpec spec) {
+    params.push_back(std::move(spec));
+    return *this;
+  }
+  PluginDescriptor& input(PortSpec port) {
+    inputs.push_back(std::move(port));
+    return *this;
+  }
+  PluginDescriptor& output(PortSpec port) {
+    outputs.push_back(std::move(port));
+    return *this;
+  }
+  // Makes a declared input optional (e.g. a mapper that needs no plans).
+  PluginDescriptor& optional_input(const std::string& port_name);
+
+  [[nodiscard]] const ParamSpec* find_param(const std::string& param_name) const;
+  [[nodiscard]] const PortSpec* find_input(const std::string& port_name) const;
+  [[nodiscard]] const PortSpec* find_output(const std::string& port_name) const;
+};
+
+}  // namespace gopla

@@ -1,0 +1,87 @@
+// A pipeline as written: the YAML graph parsed, with the file position of
+// every field kept so that validation can point at the right line. Values are
+// still untyped here; the validator types them against the descriptors.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gopla/kernel/error.hpp"
+
+namespace gopla {
+
+// A YAML value, detached from the YAML library.
+struct RawValue {
+  enum class Form : std::uint8_t { Null, Scalar, Sequence, Map };
+  Form form = Form::Null;
+  std::string scalar;
+  bool quoted = false;  // "5" stays a string; 5 may be an int
+  std::vector<RawValue> items;
+  std::vector<std::pair<std::string, RawValue>> entries;
+  SourceLocation where;
+  std::filesystem::path base_dir;  // relative paths in this value resolve against it
+
+  [[nodiscard]] std::string describe() const;  // "a map", "the scalar 'abc'", ...
+};
+
+struct RawParam {
+  std::string name;
+  SourceLocation key_at;
+  RawValue value;
+};
+
+struct CostSpec {
+  std::string id;  // defaults to plugin
+  std::string plugin;
+  SourceLocation where, plugin_at;
+  std::optional<RawValue> weight, enabled;
+  std::vector<RawParam> params;
+  bool remove = false;
+};
+
+// `inputs:` entry: PORT from PRODUCER[.PORT]; port empty in the list form.
+struct InputSpec {
+  std::string port;
+  std::string producer;
+  std::string producer_port;
+  SourceLocation where;
+};
+
+struct StageSpec {
+  std::string id, kind, plugin;
+  SourceLocation where, id_at, kind_at, plugin_at;
+  std::vector<RawParam> params;
+  bool has_inputs = false;
+  std::vector<InputSpec> inputs;
+  bool has_costs = false;
+  std::vector<CostSpec> costs;
+  bool remove = false;
+};
+
+struct PipelineSpec {
+  std::filesystem::path file;
+  int version = 0;
+  std::string name, description;
+  std::vector<StageSpec> stages;
+};
+
+// A command-line override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, or
+// STAGE.costs.COST.{weight,enabled,plugin,PARAM}=VALUE. VALUE is YAML.
+struct Override {
+  std::string text;
+  int index = 1;  // 1-based position among the overrides, for error locations
+};
+
+// Reads a pipeline file (following `extends:`) or string, applies overrides.
+// Syntax and structure errors go into `diagnostics`; parsing goes on past
+// them so that all are reported at once. Semantic checks are the validator's.
+PipelineSpec parse_pipeline_file(const std::filesystem::path& file, Diagnostics& diagnostics);
+PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& name,
+                                   const std::filesystem::path& base_dir, Diagnostics& diagnostics);
+void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
+                     Diagnostics& diagnostics);
+
+}  // namespace gopla

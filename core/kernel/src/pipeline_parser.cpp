@@ -1,0 +1,560 @@
+// YAML → PipelineSpec, including `extends:` merging and --set overrides.
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "gopla/kernel/pipeline_spec.hpp"
+
+namespace gopla {
+
+namespace fs = std::filesystem;
+
+std::string RawValue::describe() const {
+  switch (form) {
+    case Form::Null: return "nothing";
+    case Form::Scalar: return "'" + scalar + "'";
+    case Form::Sequence: return "a list";
+    case Form::Map: return "a map";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+class Parser {
+ public:
+  Parser(Diagnostics& diagnostics, std::string file, fs::path base_dir)
+      : diag_(diagnostics), file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  SourceLocation at(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.line < 0) return {file_, 0, 0};
+    return {file_, mark.line + 1, mark.column + 1};
+  }
+
+  void error(const YAML::Node& node, std::string message) { diag_.error(at(node), std::move(message)); }
+
+  RawValue raw(const YAML::Node& node) const {
+    RawValue v;
+    v.where = at(node);
+    v.base_dir = base_dir_;
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar:
+        v.form = RawValue::Form::Scalar;
+        v.scalar = node.Scalar();
+        v.quoted = node.Tag() == "!";
+        break;
+      case YAML::NodeType::Sequence:
+        v.form = RawValue::Form::Sequence;
+        for (const auto& item : node) v.items.push_back(raw(item));
+        break;
+      case YAML::NodeType::Map:
+        v.form = RawValue::Form::Map;
+        for (const auto& kv : node) v.entries.emplace_back(kv.first.Scalar(), raw(kv.second));
+        break;
+      default: v.form = RawValue::Form::Null; break;
+    }
+    return v;
+  }
+
+  // A scalar string field; reports and returns false when it is not one.
+  bool scalar(const YAML::Node& node, const std::string& field, std::string& out) {
+    if (!node.IsScalar() || node.Scalar().empty()) {
+      error(node, "'" + field + "' must be a non-empty string");
+      return false;
+    }
+    out = node.Scalar();
+    return true;
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& field, bool& out) {
+    if (node.IsScalar()) {
+      std::string s = node.Scalar();
+      std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+      if (s == "true" || s == "false") {
+        out = s == "true";
+        return true;
+      }
+    }
+    error(node, "'" + field + "' must be true or false");
+    return false;
+  }
+
+  std::vector<RawParam> params(const YAML::Node& node) {
+    std::vector<RawParam> out;
+    if (node.IsNull()) return out;
+    if (!node.IsMap()) {
+      error(node, "'params' must be a map of parameter names to values");
+      return out;
+    }
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) {
+        error(kv.first, "parameter '" + key + "' is set twice");
+        continue;
+      }
+      out.push_back({key, at(kv.first), raw(kv.second)});
+    }
+    return out;
+  }
+
+  template <typename Fn>
+  void for_each_key(const YAML::Node& map, const std::set<std::string>& allowed,
+                    const std::string& what, Fn&& fn) {
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) {
+        error(kv.first, "'" + key + "' appears twice in " + what);
+        continue;
+      }
+      if (allowed.count(key) == 0) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error(kv.first, "unknown field '" + key + "' in " + what + " (expected one of: " + list + ")");
+        continue;
+      }
+      fn(key, kv.first, kv.second);
+    }
+  }
+
+  CostSpec cost(const YAML::Node& node) {
+    CostSpec c;
+    c.where = at(node);
+    if (!node.IsMap()) {
+      error(node, "a cost term must be a map like { plugin: NAME, weight: W }");
+      return c;
+    }
+    for_each_key(node, {"id", "plugin", "weight", "enabled", "params", "remove"}, "a cost term",
+                 [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+                   if (key == "id") scalar(v, key, c.id);
+                   if (key == "plugin") {
+                     scalar(v, key, c.plugin);
+                     c.plugin_at = at(v);
+                   }
+                   if (key == "weight") c.weight = raw(v);
+                   if (key == "enabled") c.enabled = raw(v);
+                   if (key == "params") c.params = params(v);
+                   if (key == "remove") boolean(v, key, c.remove);
+                   (void)k;
+                 });
+    if (c.id.empty()) c.id = c.plugin;
+    if (c.id.empty()) error(node, "a cost term needs 'plugin' (or, to remove one, 'id')");
+    return c;
+  }
+
+  void inputs(const YAML::Node& node, StageSpec& s) {
+    s.has_inputs = true;
+    auto split = [](const std::string& text, InputSpec& in) {
+      const auto dot = text.find('.');
+      in.producer = text.substr(0, dot);
+      if (dot != std::string::npos) in.producer_port = text.substr(dot + 1);
+    };
+    if (node.IsMap()) {
+      for (const auto& kv : node) {
+        InputSpec in;
+        in.port = kv.first.Scalar();
+        in.where = at(kv.second);
+        if (!kv.second.IsScalar()) {
+          error(kv.second, "input '" + in.port + "' must name a producer: STAGE or STAGE.PORT");
+          continue;
+        }
+        split(kv.second.Scalar(), in);
+        s.inputs.push_back(in);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) {
+        InputSpec in;
+        in.where = at(item);
+        if (!item.IsScalar()) {
+          error(item, "each entry of 'inputs' must be a stage id");
+          continue;
+        }
+        split(item.Scalar(), in);
+        s.inputs.push_back(in);
+      }
+    } else {
+      error(node, "'inputs' must be a map (PORT: STAGE[.PORT]) or a list of stage ids");
+    }
+  }
+
+  StageSpec stage(const YAML::Node& node) {
+    StageSpec s;
+    s.where = at(node);
+    if (!node.IsMap()) {
+      error(node, "a stage must be a map with id, kind, plugin and optional params");
+      return s;
+    }
+    for_each_key(node, {"id", "kind", "plugin", "params", "inputs", "costs", "remove"}, "a stage",
+                 [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
+                   if (key == "id") {
+                     scalar(v, key, s.id);
+                     s.id_at = at(v);
+                   } else if (key == "kind") {
+                     scalar(v, key, s.kind);
+                     s.kind_at = at(v);
+                   } else if (key == "plugin") {
+                     scalar(v, key, s.plugin);
+                     s.plugin_at = at(v);
+                   } else if (key == "params") {
+                     s.params = params(v);
+                   } else if (key == "inputs") {
+                     inputs(v, s);
+                   } else if (key == "costs") {
+                     s.has_costs = true;
+                     if (!v.IsSequence()) {
+                       error(v, "'costs' must be a list of cost terms");
+                     } else {
+                       for (const auto& c : v) s.costs.push_back(cost(c));
+                     }
+                   } else if (key == "remove") {
+                     boolean(v, key, s.remove);
+                   }
+                 });
+    if (s.id.empty()) error(node, "a stage needs an 'id'");
+    if (s.id_at.file.empty()) s.id_at = s.where;
+    if (s.kind_at.file.empty()) s.kind_at = s.where;
+    if (s.plugin_at.file.empty()) s.plugin_at = s.where;
+    return s;
+  }
+
+ private:
+  Diagnostics& diag_;
+  std::string file_;
+  fs::path base_dir_;
+};
+
+void merge_costs(StageSpec& base, const StageSpec& over, Diagnostics& diag) {
+  for (const CostSpec& c : over.costs) {
+    auto it = std::find_if(base.costs.begin(), base.costs.end(),
+                           [&](const CostSpec& b) { return b.id == c.id; });
+    if (it == base.costs.end()) {
+      if (c.remove) {
+        diag.error(c.where, "cannot remove cost term '" + c.id + "': stage '" + base.id +
+                                "' of the extended pipeline has no such cost term");
+      } else {
+        base.costs.push_back(c);
+      }
+      continue;
+    }
+    if (c.remove) {
+      base.costs.erase(it);
+      continue;
+    }
+    if (!c.plugin.empty() && c.plugin != it->plugin) {
+      it->plugin = c.plugin;
+      it->plugin_at = c.plugin_at;
+      it->params.clear();
+    }
+    if (c.weight) it->weight = c.weight;
+    if (c.enabled) it->enabled = c.enabled;
+    for (const RawParam& p : c.params) {
+      auto pit = std::find_if(it->params.begin(), it->params.end(),
+                              [&](const RawParam& b) { return b.name == p.name; });
+      if (pit == it->params.end()) {
+        it->params.push_back(p);
+      } else {
+        *pit = p;
+      }
+    }
+  }
+}
+
+void merge_stage(StageSpec& base, const StageSpec& over, Diagnostics& diag) {
+  if (!over.kind.empty()) {
+    base.kind = over.kind;
+    base.kind_at = over.kind_at;
+  }
+  if (!over.plugin.empty() && over.plugin != base.plugin) {
+    // Another plugin: the old plugin's parameters and costs mean nothing to it.
+    base.plugin = over.plugin;
+    base.plugin_at = over.plugin_at;
+    base.params.clear();
+    if (!over.has_costs) base.costs.clear();
+  }
+  for (const RawParam& p : over.params) {
+    auto it = std::find_if(base.params.begin(), base.params.end(),
+                           [&](const RawParam& b) { return b.name == p.name; });
+    if (it == base.params.end()) {
+      base.params.push_back(p);
+    } else {
+      *it = p;
+    }
+  }
+  if (over.has_inputs) {
+    base.has_inputs = true;
+    base.inputs = over.inputs;
+  }
+  if (over.has_costs) {
+    base.has_costs = true;
+    merge_costs(base, over, diag);
+  }
+}
+
+PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const fs::path& base_dir,
+                        Diagnostics& diag, std::vector<fs::path>& chain);
+
+PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referenced_from,
+                             Diagnostics& diag, std::vector<fs::path>& chain) {
+  PipelineSpec spec;
+  spec.file = file;
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    if (referenced_from.known()) {
+      diag.error(referenced_from, "extended pipeline '" + name + "' not found");
+    } else {
+      diag.error({name, 0, 0}, "pipeline file not found");
+    }
+    return spec;
+  }
+  const fs::path canonical = fs::weakly_canonical(file, ec);
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+    diag.error(referenced_from, "'extends' forms a cycle through " + name);
+    return spec;
+  }
+  YAML::Node root;
+  try {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    diag.error({name, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+    if (referenced_from.known()) diag.error(referenced_from, "extended pipeline '" + name + "' is invalid");
+    return spec;
+  }
+  chain.push_back(canonical);
+  const std::size_t errors_before = diag.error_count();
+  spec = parse_node(root, name, file.parent_path(), diag, chain);
+  chain.pop_back();
+  spec.file = file;
+  if (referenced_from.known() && diag.error_count() > errors_before) {
+    diag.error(referenced_from, "extended pipeline '" + name + "' is invalid (errors above)");
+  }
+  return spec;
+}
+
+PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const fs::path& base_dir,
+                        Diagnostics& diag, std::vector<fs::path>& chain) {
+  PipelineSpec spec;
+  Parser p(diag, file, base_dir);
+  if (!root.IsMap()) {
+    diag.error(p.at(root).known() ? p.at(root) : SourceLocation{file, 1, 1},
+               "a pipeline must be a YAML map with 'gopla', 'name' and 'stages'");
+    return spec;
+  }
+  bool has_version = false;
+  YAML::Node extends, stages;
+  p.for_each_key(root, {"gopla", "name", "description", "extends", "stages"}, "a pipeline",
+                 [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
+                   if (key == "gopla") {
+                     has_version = true;
+                     int version = 0;
+                     if (!v.IsScalar() || !YAML::convert<int>::decode(v, version)) {
+                       p.error(v, "'gopla' must be the integer format version " +
+                                      std::to_string(kFormatVersion));
+                     } else if (version != kFormatVersion) {
+                       p.error(v, "unsupported format version " + std::to_string(version) +
+                                      "; this gopla reads version " + std::to_string(kFormatVersion));
+                     }
+                     spec.version = version;
+                   } else if (key == "name") {
+                     p.scalar(v, key, spec.name);
+                   } else if (key == "description") {
+                     p.scalar(v, key, spec.description);
+                   } else if (key == "extends") {
+                     extends = v;
+                   } else if (key == "stages") {
+                     stages = v;
+                   }
+                 });
+  if (!has_version) {
+    diag.error({file, 1, 1}, "missing 'gopla: " + std::to_string(kFormatVersion) +
+                                 "' (the pipeline format version) at the top of the file");
+  }
+
+  std::vector<StageSpec> own;
+  if (stages && !stages.IsNull()) {
+    if (!stages.IsSequence()) {
+      p.error(stages, "'stages' must be a list of stages");
+    } else {
+      for (const auto& s : stages) own.push_back(p.stage(s));
+    }
+  }
+
+  if (!extends) {
+    for (const StageSpec& s : own) {
+      if (s.remove) diag.error(s.where, "'remove' is only meaningful in a pipeline that 'extends' another");
+    }
+    spec.stages = std::move(own);
+    if (!stages) diag.error({file, 1, 1}, "a pipeline needs a 'stages' list");
+    return spec;
+  }
+
+  std::string base_name;
+  if (!p.scalar(extends, "extends", base_name)) return spec;
+  PipelineSpec base = parse_file_impl(base_dir / base_name, p.at(extends), diag, chain);
+  spec.stages = std::move(base.stages);
+  if (spec.name.empty()) spec.name = base.name;
+  if (spec.description.empty()) spec.description = base.description;
+  for (const StageSpec& s : own) {
+    auto it = std::find_if(spec.stages.begin(), spec.stages.end(),
+                           [&](const StageSpec& b) { return b.id == s.id; });
+    if (it == spec.stages.end()) {
+      if (s.remove) {
+        diag.error(s.id_at, "cannot remove stage '" + s.id + "': '" + base_name + "' has no such stage");
+      } else {
+        spec.stages.push_back(s);
+      }
+    } else if (s.remove) {
+      spec.stages.erase(it);
+    } else {
+      merge_stage(*it, s, diag);
+    }
+  }
+  return spec;
+}
+
+}  // namespace
+
+PipelineSpec parse_pipeline_file(const fs::path& file, Diagnostics& diagnostics) {
+  std::vector<fs::path> chain;
+  return parse_file_impl(file, {}, diagnostics, chain);
+}
+
+PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& name,
+                                   const fs::path& base_dir, Diagnostics& diagnostics) {
+  PipelineSpec spec;
+  spec.file = name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    diagnostics.error({name, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+    return spec;
+  }
+  std::vector<fs::path> chain;
+  spec = parse_node(root, name, base_dir, diagnostics, chain);
+  spec.file = name;
+  return spec;
+}
+
+void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
+                     Diagnostics& diagnostics) {
+  for (const Override& o : overrides) {
+    const auto eq = o.text.find('=');
+    SourceLocation where{"--set", o.index, 1};
+    if (eq == std::string::npos || eq == 0) {
+      diagnostics.error(where, "'" + o.text + "' is not STAGE.PARAM=VALUE");
+      continue;
+    }
+    std::vector<std::string> path;
+    {
+      std::string key = o.text.substr(0, eq);
+      std::size_t start = 0;
+      while (true) {
+        const auto dot = key.find('.', start);
+        path.push_back(key.substr(start, dot - start));
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+      }
+    }
+    const bool cost_path = path.size() == 4 && path[1] == "costs";
+    if (!(path.size() == 2 || cost_path) ||
+        std::any_of(path.begin(), path.end(), [](const std::string& s) { return s.empty(); })) {
+      diagnostics.error(where, "'" + o.text.substr(0, eq) +
+                                   "' is not STAGE.PARAM, STAGE.plugin or STAGE.costs.COST.FIELD");
+      continue;
+    }
+    const std::string value_text = o.text.substr(eq + 1);
+    RawValue value;
+    value.where = {"--set", o.index, static_cast<int>(eq) + 2};
+    value.base_dir = fs::current_path();
+    try {
+      YAML::Node node = YAML::Load(value_text);
+      Parser p(diagnostics, "--set", value.base_dir);
+      value = p.raw(node);
+      value.where = {"--set", o.index, static_cast<int>(eq) + 2};
+      if (value_text.empty()) {
+        value.form = RawValue::Form::Scalar;
+        value.scalar.clear();
+      }
+    } catch (const YAML::Exception& e) {
+      diagnostics.error(value.where, "invalid value '" + value_text + "': " + e.msg);
+      continue;
+    }
+
+    auto stage = std::find_if(spec.stages.begin(), spec.stages.end(),
+                              [&](const StageSpec& s) { return s.id == path[0]; });
+    if (stage == spec.stages.end()) {
+      std::string ids;
+      for (const auto& s : spec.stages) ids += (ids.empty() ? "" : ", ") + s.id;
+      diagnostics.error(where, "no stage '" + path[0] + "' (stages: " + ids + ")");
+      continue;
+    }
+    auto set_param = [&](std::vector<RawParam>& params, const std::string& name) {
+      auto it = std::find_if(params.begin(), params.end(),
+                             [&](const RawParam& r) { return r.name == name; });
+      RawParam param{name, where, value};
+      if (it == params.end()) {
+        params.push_back(param);
+      } else {
+        *it = param;
+      }
+    };
+    auto plugin_name = [&](std::string& target, SourceLocation& target_at) -> bool {
+      if (value.form != RawValue::Form::Scalar || value.scalar.empty()) {
+        diagnostics.error(value.where, "a plugin name must be a non-empty string");
+        return false;
+      }
+      const bool changed = target != value.scalar;
+      target = value.scalar;
+      target_at = value.where;
+      return changed;
+    };
+    if (!cost_path) {
+      if (path[1] == "plugin") {
+        if (plugin_name(stage->plugin, stage->plugin_at)) stage->params.clear();
+      } else {
+        set_param(stage->params, path[1]);
+      }
+      continue;
+    }
+    auto cost = std::find_if(stage->costs.begin(), stage->costs.end(),
+                             [&](const CostSpec& c) { return c.id == path[2]; });
+    if (cost == stage->costs.end()) {
+      if (path[3] != "plugin") {
+        std::string ids;
+        for (const auto& c : stage->costs) ids += (ids.empty() ? "" : ", ") + c.id;
+        diagnostics.error(where, "stage '" + stage->id + "' has no cost term '" + path[2] +
+                                     "' (cost terms: " + (ids.empty() ? "none" : ids) +
+                                     "); add one with " + path[0] + ".costs." + path[2] + ".plugin=NAME");
+        continue;
+      }
+      CostSpec added;
+      added.id = path[2];
+      added.where = where;
+      stage->costs.push_back(added);
+      stage->has_costs = true;
+      cost = std::prev(stage->costs.end());
+    }
+    if (path[3] == "plugin") {
+      if (plugin_name(cost->plugin, cost->plugin_at)) cost->params.clear();
+    } else if (path[3] == "weight") {
+      cost->weight = value;
+    } else if (path[3] == "enabled") {
+      cost->enabled = value;
+    } else {
+      set_param(cost->params, path[3]);
+    }
+  }
+}
+
+}  // namespace gopla

@@ -1,0 +1,193 @@
+#include "gopla/kernel/schema.hpp"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+namespace gopla {
+
+using nlohmann::json;
+
+namespace {
+
+json value_json(const Value& v) {
+  struct Visitor {
+    json operator()(bool b) const { return b; }
+    json operator()(std::int64_t i) const { return i; }
+    json operator()(double d) const { return d; }
+    json operator()(const std::string& s) const { return s; }
+    json operator()(const ValueList& list) const {
+      json arr = json::array();
+      for (const auto& item : list) arr.push_back(value_json(item));
+      return arr;
+    }
+  };
+  return std::visit(Visitor{}, v.data);
+}
+
+json port_json(const PortSpec& p) {
+  return {{"name", p.name}, {"type", p.type}, {"required", p.required}, {"doc", p.doc}};
+}
+
+// Schema of one scalar of the given type (a list's element, or the parameter).
+json scalar_schema(ParamType type, const ParamSpec& spec) {
+  json s;
+  switch (type) {
+    case ParamType::Bool: s["type"] = "boolean"; break;
+    case ParamType::Int: s["type"] = "integer"; break;
+    case ParamType::Double: s["type"] = "number"; break;
+    case ParamType::String:
+    case ParamType::Path: s["type"] = "string"; break;
+    case ParamType::Enum: s["enum"] = spec.choices; break;
+    case ParamType::List: break;
+  }
+  if (type == ParamType::Int || type == ParamType::Double) {
+    if (spec.min) s["minimum"] = *spec.min;
+    if (spec.max) s["maximum"] = *spec.max;
+  }
+  return s;
+}
+
+json param_schema(const ParamSpec& spec) {
+  json s;
+  if (spec.type == ParamType::List) {
+    s["type"] = "array";
+    s["items"] = scalar_schema(spec.element, spec);
+  } else {
+    s = scalar_schema(spec.type, spec);
+  }
+  s["description"] = spec.doc;
+  if (spec.default_value) s["default"] = value_json(*spec.default_value);
+  return s;
+}
+
+json params_schema(const PluginDescriptor& d) {
+  json props = json::object();
+  json required = json::array();
+  for (const auto& p : d.params) {
+    props[p.name] = param_schema(p);
+    if (p.required) required.push_back(p.name);
+  }
+  json s = {{"type", "object"}, {"additionalProperties", false}, {"properties", props}};
+  if (!required.empty()) s["required"] = required;
+  return s;
+}
+
+std::vector<const RegisteredPlugin*> sorted(const Registry& registry) {
+  std::vector<const RegisteredPlugin*> all;
+  for (const auto& p : registry.all()) all.push_back(&p);
+  std::sort(all.begin(), all.end(), [](const auto* a, const auto* b) {
+    return std::tie(a->descriptor.kind, a->descriptor.name) < std::tie(b->descriptor.kind, b->descriptor.name);
+  });
+  return all;
+}
+
+}  // namespace
+
+json describe_plugin(const RegisteredPlugin& plugin) {
+  const auto& d = plugin.descriptor;
+  json params = json::array();
+  for (const auto& p : d.params) {
+    json j = {{"name", p.name},          {"type", to_string(p.type)}, {"doc", p.doc},
+              {"required", p.required}, {"type_text", p.type_text()}};
+    if (p.type == ParamType::List) j["element"] = to_string(p.element);
+    if (p.default_value) j["default"] = value_json(*p.default_value);
+    if (p.min) j["min"] = *p.min;
+    if (p.max) j["max"] = *p.max;
+    if (!p.choices.empty()) j["choices"] = p.choices;
+    params.push_back(j);
+  }
+  json inputs = json::array();
+  for (const auto& p : d.inputs) inputs.push_back(port_json(p));
+  json outputs = json::array();
+  for (const auto& p : d.outputs) outputs.push_back(port_json(p));
+  return {{"name", d.name},       {"kind", d.kind},           {"version", d.version},
+          {"doc", d.doc},         {"library", plugin.library}, {"params", params},
+          {"inputs", inputs},     {"outputs", outputs},        {"accepts_costs", d.accepts_costs}};
+}
+
+json describe_plugins(const Registry& registry) {
+  json out = json::array();
+  for (const auto* p : sorted(registry)) out.push_back(describe_plugin(*p));
+  return out;
+}
+
+json pipeline_schema(const Registry& registry) {
+  json defs = json::object();
+  json stage_rules = json::array();
+  json cost_rules = json::array();
+  std::vector<std::string> stage_kinds;
+  std::vector<std::string> stage_plugins;
+  std::vector<std::string> cost_plugins;
+  for (const auto* p : sorted(registry)) {
+    const auto& d = p->descriptor;
+    const std::string def = "params." + d.kind + "." + d.name;
+    defs[def] = params_schema(d);
+    const json ref = {{"$ref", "#/definitions/" + def}};
+    if (d.kind == kCostKind) {
+      cost_plugins.push_back(d.name);
+      cost_rules.push_back({{"if", {{"properties", {{"plugin", {{"const", d.name}}}}}, {"required", {"plugin"}}}},
+                            {"then", {{"properties", {{"params", ref}}}}}});
+      continue;
+    }
+    if (std::find(stage_kinds.begin(), stage_kinds.end(), d.kind) == stage_kinds.end()) {
+      stage_kinds.push_back(d.kind);
+    }
+    if (std::find(stage_plugins.begin(), stage_plugins.end(), d.name) == stage_plugins.end()) {
+      stage_plugins.push_back(d.name);
+    }
+    stage_rules.push_back(
+        {{"if", {{"properties", {{"kind", {{"const", d.kind}}}, {"plugin", {{"const", d.name}}}}},
+                 {"required", {"kind", "plugin"}}}},
+         {"then", {{"properties", {{"params", ref}}}}}});
+  }
+  const json id = {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]+$"}};
+  defs["cost"] = {
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"properties",
+       {{"id", id},
+        {"plugin", {{"enum", cost_plugins}}},
+        {"weight", {{"type", "number"}, {"minimum", 0}}},
+        {"enabled", {{"type", "boolean"}}},
+        {"params", {{"type", "object"}}},
+        {"remove", {{"type", "boolean"}}}}},
+      {"allOf", cost_rules}};
+  defs["stage"] = {
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"required", {"id"}},
+      {"properties",
+       {{"id", id},
+        {"kind", {{"enum", stage_kinds}}},
+        {"plugin", {{"enum", stage_plugins}}},
+        {"params", {{"type", "object"}}},
+        {"inputs",
+         {{"oneOf",
+           {{{"type", "object"}, {"additionalProperties", {{"type", "string"}}}},
+            {{"type", "array"}, {"items", {{"type", "string"}}}}}}}},
+        {"costs", {{"type", "array"}, {"items", {{"$ref", "#/definitions/cost"}}}}},
+        {"remove", {{"type", "boolean"}}}}},
+      {"allOf", stage_rules}};
+  defs["complete_stage"] = {{"required", {"id", "kind", "plugin"}}};
+  return {
+      {"$schema", "http://json-schema.org/draft-07/schema#"},
+      {"title", "gopla pipeline"},
+      {"description", "A gopla pipeline graph (generated by `gopla schema` from the plugin descriptors)."},
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"required", {"gopla"}},
+      {"properties",
+       {{"gopla", {{"const", 1}, {"description", "format major version"}}},
+        {"name", {{"type", "string"}}},
+        {"description", {{"type", "string"}}},
+        {"extends", {{"type", "string"}, {"description", "base pipeline, relative to this file"}}},
+        {"stages", {{"type", "array"}, {"items", {{"$ref", "#/definitions/stage"}}}}}}},
+      // Without `extends`, every stage must name its kind and plugin.
+      {"if", {{"not", {{"required", {"extends"}}}}}},
+      {"then", {{"required", {"gopla", "stages"}},
+                {"properties", {{"stages", {{"items", {{"$ref", "#/definitions/complete_stage"}}}}}}}}},
+      {"definitions", defs}};
+}
+
+}  // namespace gopla

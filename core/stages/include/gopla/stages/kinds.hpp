@@ -1,0 +1,12 @@
+// The stage kinds of the placement hierarchy and the payload types on their ports.
+#pragma once
+
+namespace gopla::kinds {
+
+inline constexpr const char* kDetector = "detector";
+inline constexpr const char* kTranslator = "translator";
+inline constexpr const char* kMapper = "mapper";
+inline constexpr const char* kPlanner = "planner";
+inline constexpr const char* kCost = "cost";
+
+}  // namespace gopla::kinds

@@ -1,0 +1,44 @@
+// Anchor proposals of a detector.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
+
+#include "gopla/kernel/payload.hpp"
+
+namespace gopla {
+
+struct Box2D {
+  int x = 0, y = 0, width = 0, height = 0;  // pixels
+};
+
+struct Detection {
+  int id = 0;              // instance id, unique in the scene
+  std::string class_name;  // category ("mug")
+  std::string colour;      // dominant colour name, if known
+  double score = 1.0;
+  Box2D box;               // image box (empty if the scene has no image)
+  // Footprint in the support frame: centre (z = height of the centre above the
+  // plane), extent along x, y, z, and yaw of the footprint's x axis.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double yaw = 0;
+};
+
+struct Detections {
+  std::vector<Detection> items;
+  // Extent of the support surface in its own frame (x, y), when known.
+  Eigen::Vector2d support_min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d support_max = Eigen::Vector2d::Zero();
+
+  [[nodiscard]] const Detection* find(int id) const;
+};
+
+void gopla_payload_to_json(const Detections& detections, nlohmann::json& out);
+
+GOPLA_PAYLOAD_TYPE(Detections, "gopla.Detections");
+
+}  // namespace gopla

@@ -1,0 +1,45 @@
+// The planner's answer: ranked candidate poses with their cost breakdown.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "gopla/kernel/payload.hpp"
+#include "gopla/types/pose.hpp"
+
+namespace gopla {
+
+struct Candidate {
+  Pose2 pose;
+  double cost = 0;  // weighted total
+  std::vector<std::pair<std::string, double>> breakdown;  // cost id -> weighted cost
+};
+
+// Statistics of one cost term over a run.
+struct CostTermStats {
+  std::string id, plugin;
+  double weight = 1;
+  bool enabled = true;
+  long evaluations = 0;  // calls
+  long poses = 0;        // poses evaluated
+  double milliseconds = 0;
+  double min = 0, max = 0, mean = 0;  // weighted cost per pose
+};
+
+struct Placement {
+  std::vector<Candidate> candidates;  // best first
+  bool feasible = false;              // a candidate satisfies the hard constraints
+  std::string note;                   // why not, when infeasible
+  std::vector<CostTermStats> cost_stats;
+
+  [[nodiscard]] const Candidate* best() const { return candidates.empty() ? nullptr : &candidates.front(); }
+};
+
+void gopla_payload_to_json(const Placement& placement, nlohmann::json& out);
+
+GOPLA_PAYLOAD_TYPE(Placement, "gopla.Placement");
+
+}  // namespace gopla

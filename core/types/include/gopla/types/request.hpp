@@ -1,0 +1,28 @@
+// A placement request: what the caller asks the pipeline to do.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "gopla/kernel/payload.hpp"
+
+namespace gopla {
+
+struct Request {
+  std::string instruction;          // free-form English
+  std::filesystem::path scene;      // scene directory, PCD file or scene YAML
+  std::string object;               // mesh file or category name of the object to place
+  std::map<std::string, std::string> options;  // free-form extras for plugins
+};
+
+// Reads a request YAML file (instruction, scene, object, options); relative
+// paths are taken relative to the file. Throws InputError naming file and line.
+[[nodiscard]] Request read_request(const std::filesystem::path& file);
+
+void gopla_payload_to_json(const Request& request, nlohmann::json& out);
+
+GOPLA_PAYLOAD_TYPE(Request, "gopla.Request");
+}  // namespace gopla

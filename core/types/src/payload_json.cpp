@@ -1,0 +1,83 @@
+// JSON renderings of the payload types, used for results and reports.
+#include <nlohmann/json.hpp>
+
+#include "gopla/types/affordance.hpp"
+#include "gopla/types/detections.hpp"
+#include "gopla/types/placement.hpp"
+#include "gopla/types/plans.hpp"
+
+namespace gopla {
+
+namespace {
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+}  // namespace
+
+const Detection* Detections::find(int id) const {
+  for (const auto& d : items) {
+    if (d.id == id) return &d;
+  }
+  return nullptr;
+}
+
+void gopla_payload_to_json(const Detections& detections, nlohmann::json& out) {
+  out = nlohmann::json::object();
+  auto items = nlohmann::json::array();
+  for (const auto& d : detections.items) {
+    items.push_back({{"id", d.id},
+                     {"class", d.class_name},
+                     {"colour", d.colour},
+                     {"score", d.score},
+                     {"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
+                     {"center", vec(d.center)},
+                     {"size", vec(d.size)},
+                     {"yaw", d.yaw}});
+  }
+  out["objects"] = items;
+  out["support_min"] = {detections.support_min.x(), detections.support_min.y()};
+  out["support_max"] = {detections.support_max.x(), detections.support_max.y()};
+}
+
+void gopla_payload_to_json(const Plans& plans, nlohmann::json& out) {
+  out = nlohmann::json::object();
+  auto items = nlohmann::json::array();
+  for (const auto& p : plans.items) {
+    items.push_back({{"anchor", p.anchor_id}, {"anchor_class", p.anchor_class}, {"relation", to_string(p.relation)}});
+  }
+  out["plans"] = items;
+  out["translator"] = plans.translator;
+  if (!plans.rationale.empty()) out["rationale"] = plans.rationale;
+}
+
+void gopla_payload_to_json(const AffordanceField& field, nlohmann::json& out) {
+  // Summary only: the full map goes to PCD/PLY files, not into the result JSON.
+  out = {{"points", field.size()}, {"maps", field.per_plan.size()}};
+  if (field.composed.size() > 0) {
+    Eigen::Index best = 0;
+    out["max"] = field.composed.maxCoeff(&best);
+    out["argmax"] = {field.points(0, best), field.points(1, best), field.points(2, best)};
+    out["mean"] = field.composed.mean();
+  }
+}
+
+void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
+  out = nlohmann::json::object();
+  out["feasible"] = placement.feasible;
+  if (!placement.note.empty()) out["note"] = placement.note;
+  auto candidates = nlohmann::json::array();
+  for (const auto& c : placement.candidates) {
+    nlohmann::json breakdown = nlohmann::json::object();
+    for (const auto& [id, value] : c.breakdown) breakdown[id] = value;
+    candidates.push_back({{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"cost", c.cost}, {"costs", breakdown}});
+  }
+  out["candidates"] = candidates;
+  if (const auto* best = placement.best()) out["pose"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
+  auto stats = nlohmann::json::array();
+  for (const auto& s : placement.cost_stats) {
+    stats.push_back({{"id", s.id}, {"plugin", s.plugin}, {"weight", s.weight}, {"enabled", s.enabled},
+                     {"evaluations", s.evaluations}, {"poses", s.poses}, {"ms", s.milliseconds},
+                     {"min", s.min}, {"max", s.max}, {"mean", s.mean}});
+  }
+  out["cost_terms"] = stats;
+}
+
+}  // namespace gopla

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package gopla needs. Idempotent: packages already present
+# are not touched, and `apt-get update` runs only when something is missing.
+set -euo pipefail
+
+# Kernel, command line, tests, fuzzing and sanitizer builds.
+packages=(
+  build-essential cmake pkg-config git
+  libyaml-cpp-dev libboost-dev libspdlog-dev libfmt-dev libcli11-dev
+  nlohmann-json3-dev libvalijson-dev libeigen3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang clang-format clang-tidy libclang-rt-14-dev
+  # Learned stages need OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
+  libopenblas0-pthread
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

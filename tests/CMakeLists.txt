@@ -1,0 +1,21 @@
+# Test layout:
+#   plugins/  real plugin libraries for the tests, good ones and broken ones
+#   kernel/   unit tests of the kernel (loader, YAML, validation, executor)
+#   fuzz/     libFuzzer target for the YAML loader + validator (GOPLA_FUZZ)
+#   cli/      tests of the gopla command, pipelines/, schemas/, the install
+#   bench/    Google Benchmark programs (built, not run, by ctest)
+if(GOPLA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(plugins)
+  add_subdirectory(kernel)
+  if(GOPLA_BUILD_APPS)
+    add_subdirectory(cli)
+  endif()
+  if(GOPLA_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
+endif()
+if(GOPLA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
