@@ -1,1 +1,10 @@
-
+add_executable(gopla
+  gopla/main.cpp
+  gopla/common.cpp
+  gopla/cmd_plugins.cpp
+  gopla/cmd_schema.cpp
+  gopla/cmd_validate.cpp
+  gopla/cmd_run.cpp)
+target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gopla PRIVATE gopla::stages CLI11::CLI11 spdlog::spdlog)
+install(TARGETS gopla EXPORT goplaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

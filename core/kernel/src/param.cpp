@@ -78,12 +78,16 @@ std::string ParamSpec::type_text() const {
   } else {
     out << to_string(type);
   }
+  const bool integral = type == ParamType::Int || (type == ParamType::List && element == ParamType::Int);
+  auto bound = [&](double v) {
+    return integral ? std::to_string(static_cast<long long>(std::llround(v))) : Value(v).str();
+  };
   if (min && max) {
-    out << " in [" << Value(*min).str() << ", " << Value(*max).str() << ']';
+    out << " in [" << bound(*min) << ", " << bound(*max) << ']';
   } else if (min) {
-    out << " >= " << Value(*min).str();
+    out << " >= " << bound(*min);
   } else if (max) {
-    out << " <= " << Value(*max).str();
+    out << " <= " << bound(*max);
   }
   return out.str();
 }

@@ -351,6 +351,8 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
     return spec;
   }
   bool has_version = false;
+  bool has_extends = false;
+  bool has_stages = false;
   YAML::Node extends, stages;
   p.for_each_key(root, {"gopla", "name", "description", "extends", "stages"}, "a pipeline",
                  [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
@@ -370,8 +372,10 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
                    } else if (key == "description") {
                      p.scalar(v, key, spec.description);
                    } else if (key == "extends") {
+                     has_extends = true;
                      extends = v;
                    } else if (key == "stages") {
+                     has_stages = true;
                      stages = v;
                    }
                  });
@@ -381,7 +385,7 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   }
 
   std::vector<StageSpec> own;
-  if (stages && !stages.IsNull()) {
+  if (has_stages && !stages.IsNull()) {
     if (!stages.IsSequence()) {
       p.error(stages, "'stages' must be a list of stages");
     } else {
@@ -389,18 +393,22 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
     }
   }
 
-  if (!extends) {
+  if (!has_extends) {
     for (const StageSpec& s : own) {
       if (s.remove) diag.error(s.where, "'remove' is only meaningful in a pipeline that 'extends' another");
     }
     spec.stages = std::move(own);
-    if (!stages) diag.error({file, 1, 1}, "a pipeline needs a 'stages' list");
+    if (!has_stages) diag.error({file, 1, 1}, "a pipeline needs a 'stages' list");
     return spec;
   }
 
   std::string base_name;
   if (!p.scalar(extends, "extends", base_name)) return spec;
+  const std::size_t errors_before = diag.error_count();
   PipelineSpec base = parse_file_impl(base_dir / base_name, p.at(extends), diag, chain);
+  // A broken base says nothing reliable about the stages: merging into it would
+  // only add errors that are consequences of the first ones.
+  if (diag.error_count() > errors_before) return spec;
   spec.stages = std::move(base.stages);
   if (spec.name.empty()) spec.name = base.name;
   if (spec.description.empty()) spec.description = base.description;

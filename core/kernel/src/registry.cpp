@@ -84,7 +84,7 @@ std::shared_ptr<PluginObject> Registry::create(const RegisteredPlugin& plugin,
 }
 
 void Registrar::add(PluginDescriptor descriptor, PluginFactory factory) {
-  registry_.add(RegisteredPlugin{std::move(descriptor), std::move(factory), library_, handle_});
+  registry_.add(RegisteredPlugin{handle_, std::move(descriptor), std::move(factory), library_});
   ++added_;
 }
 

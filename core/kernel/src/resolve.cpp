@@ -298,7 +298,8 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
   std::vector<ResolvedStage> stages;
   std::vector<const StageSpec*> specs;
   std::map<std::string, std::size_t> index_of;
-  const auto known_kinds = registry.kinds();
+  std::vector<std::string> known_kinds = registry.kinds();
+  known_kinds.erase(std::remove(known_kinds.begin(), known_kinds.end(), std::string(kCostKind)), known_kinds.end());
   for (const StageSpec& s : spec.stages) {
     if (s.id.empty()) continue;  // already reported by the parser
     const std::string owner = "stage '" + s.id + "'";

@@ -16,10 +16,12 @@ namespace gopla {
 using PluginFactory = std::function<std::unique_ptr<PluginObject>(const StageConfig&)>;
 
 struct RegisteredPlugin {
+  // Declared first so that it is destroyed last: the factory's code (and the
+  // descriptor's defaults) live in the library this handle keeps loaded.
+  std::shared_ptr<const void> library_handle;
   PluginDescriptor descriptor;
   PluginFactory factory;
-  std::string library;                  // file it came from; "(built in)" for in-process
-  std::shared_ptr<const void> library_handle;  // keeps the library loaded
+  std::string library;  // file it came from; "(built in)" for in-process plugins
 };
 
 class Registry {
@@ -31,11 +33,11 @@ class Registry {
   // T(const StageConfig&) constructs it.
   template <typename T>
   void add_type(std::string library = "(built in)") {
-    add(RegisteredPlugin{T::describe(),
+    add(RegisteredPlugin{nullptr, T::describe(),
                          [](const StageConfig& config) -> std::unique_ptr<PluginObject> {
                            return std::make_unique<T>(config);
                          },
-                         std::move(library), nullptr});
+                         std::move(library)});
   }
 
   [[nodiscard]] const RegisteredPlugin* find(const std::string& kind, const std::string& name) const;

@@ -1,0 +1,42 @@
+// Shared state and helpers of the `gopla` subcommands.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gopla/kernel/pipeline.hpp"
+#include "gopla/kernel/registry.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace gopla::app {
+
+// Exit statuses of the command (contract).
+inline constexpr int kOk = 0;
+inline constexpr int kRuntimeFailure = 1;
+inline constexpr int kBadInput = 2;
+
+struct GlobalOptions {
+  std::vector<std::string> plugin_paths;  // --plugin-path
+  bool verbose = false;
+  bool quiet = false;
+};
+
+// Loads the registry from the search path; warnings go to stderr unless quiet.
+void load_plugins(Registry& registry, const GlobalOptions& options);
+
+// `--set` strings as kernel overrides, numbered from 1.
+std::vector<Override> overrides_from(const std::vector<std::string>& sets);
+
+// A subcommand: registers its options on `app` and returns the function that runs it.
+using Command = std::function<int()>;
+Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
+Command add_schema_command(CLI::App& app, const GlobalOptions& options);
+Command add_validate_command(CLI::App& app, const GlobalOptions& options);
+Command add_run_command(CLI::App& app, const GlobalOptions& options);
+
+}  // namespace gopla::app

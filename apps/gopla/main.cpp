@@ -1,0 +1,59 @@
+// gopla: the command line. One binary, one subcommand per job.
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "app.hpp"
+#include "gopla/kernel/error.hpp"
+
+#ifndef GOPLA_VERSION
+#define GOPLA_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace gopla::app;
+  CLI::App app{"gopla: place an object where a person wants it and where it physically fits"};
+  app.set_version_flag("--version", std::string("gopla ") + GOPLA_VERSION);
+  app.require_subcommand(1);
+  GlobalOptions options;
+  app.add_option("--plugin-path", options.plugin_paths,
+                 "extra plugin folder or library (after the built-in folder and GOPLA_PLUGIN_PATH)")
+      ->type_name("PATH");
+  app.add_flag("-v,--verbose", options.verbose, "log more");
+  app.add_flag("-q,--quiet", options.quiet, "print only errors");
+
+  std::map<const CLI::App*, Command> commands;
+  auto add = [&](Command (*adder)(CLI::App&, const GlobalOptions&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    Command run = adder(app, options);
+    commands[app.get_subcommands({})[before]] = std::move(run);
+  };
+  add(&add_plugins_command);
+  add(&add_schema_command);
+  add(&add_validate_command);
+  add(&add_run_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kBadInput;
+  }
+  spdlog::set_level(options.verbose ? spdlog::level::debug : options.quiet ? spdlog::level::err : spdlog::level::info);
+  spdlog::set_pattern("gopla: %^%l%$: %v");
+
+  try {
+    for (const auto* sub : app.get_subcommands()) return commands.at(sub)();
+  } catch (const gopla::ValidationError& e) {
+    std::cerr << e.diagnostics().str();
+    return kBadInput;
+  } catch (const gopla::InputError& e) {
+    std::cerr << "gopla: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "gopla: error: " << e.what() << '\n';
+    return kRuntimeFailure;
+  }
+  return kOk;
+}

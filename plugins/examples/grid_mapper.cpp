@@ -1,0 +1,67 @@
+// Example mapper: affordance on a grid over the support surface.
+//
+//   - { id: map, kind: mapper, plugin: grid_field, params: { spacing: 0.02 } }
+#include <algorithm>
+#include <cmath>
+
+#include "example_plugins.hpp"
+#include "tabletop.hpp"
+
+namespace gopla::examples {
+
+GridFieldMapper::GridFieldMapper(const StageConfig& config)
+    : spacing_(config.params.get<double>("spacing")),
+      gap_(config.params.get<double>("gap")),
+      radius_(config.params.get<double>("radius")) {}
+
+PluginDescriptor GridFieldMapper::describe() {
+  return describe_kind("grid_field", "1.0.0", "affordance on a grid, peaked beside the anchor (example)")
+      .param(ParamSpec::real("spacing").def(0.02).range(0.005, 0.5).describe("grid spacing (m)"))
+      .param(ParamSpec::real("gap").def(0.08).range(0.0, 1.0).describe("free distance kept from the anchor (m)"))
+      .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe("R of the label 1 - min(d^0.95, R)/R (m)"));
+}
+
+AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
+  const Detections& det = in.detections;
+  const Eigen::Vector2d lo = det.support_min;
+  const Eigen::Vector2d hi = det.support_max;
+  if (!((hi - lo).array() > spacing_).all()) throw InputError("the scene has no support surface to map");
+  const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / spacing_)) + 1;
+  const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / spacing_)) + 1;
+  AffordanceField field;
+  field.points.resize(3, static_cast<Eigen::Index>(nx) * ny);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      field.points.col(static_cast<Eigen::Index>(j) * nx + i) << lo.x() + i * spacing_, lo.y() + j * spacing_, 0.0;
+    }
+  }
+  const double radius_mm = radius_ * 1000.0;
+  const Eigen::Vector3d object = object_size(in.request);
+  for (const Plan& plan : in.plans->items) {
+    ctx.check();
+    const Detection* anchor = det.find(plan.anchor_id);
+    if (anchor == nullptr) throw InputError("plan anchor " + std::to_string(plan.anchor_id) + " is not detected");
+    Eigen::Vector2d target = anchor->center.head<2>();
+    if (auto angle = relation_angle(plan.relation)) {
+      const Eigen::Vector2d dir(std::cos(*angle), std::sin(*angle));
+      // Distance from the anchor's centre to its boundary along dir, plus the object's half size.
+      const Eigen::Vector2d half = anchor->size.head<2>() / 2;
+      const double reach = std::min(std::abs(dir.x()) > 1e-9 ? half.x() / std::abs(dir.x()) : 1e9,
+                                    std::abs(dir.y()) > 1e-9 ? half.y() / std::abs(dir.y()) : 1e9);
+      const double object_reach = (object.head<2>() / 2).norm();
+      target += dir * (reach + gap_ + object_reach);
+    }
+    Eigen::VectorXd values(field.size());
+    for (Eigen::Index k = 0; k < field.size(); ++k) {
+      const double d_mm = (field.points.col(k).head<2>() - target).norm() * 1000.0;
+      values(k) = 1.0 - std::min(std::pow(d_mm, 0.95), radius_mm) / radius_mm;
+    }
+    field.per_plan.push_back(std::move(values));
+  }
+  field.composed = Eigen::VectorXd::Zero(field.size());
+  for (const auto& m : field.per_plan) field.composed += m;
+  if (!field.per_plan.empty()) field.composed /= static_cast<double>(field.per_plan.size());
+  return field;
+}
+
+}  // namespace gopla::examples

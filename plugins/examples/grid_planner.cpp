@@ -1,0 +1,66 @@
+// Example planner: ranks the best affordance points at a few yaws by the cost terms.
+//
+//   - id: plan
+//     kind: planner
+//     plugin: grid_search
+//     params: { hypotheses: 80 }
+//     costs:
+//       - { plugin: affordance, weight: 500 }
+//       - { plugin: footprint_overlap, weight: 1000 }
+#include <algorithm>
+#include <numbers>
+#include <numeric>
+
+#include "example_plugins.hpp"
+
+namespace gopla::examples {
+
+GridSearchPlanner::GridSearchPlanner(const StageConfig& config)
+    : Planner(config),
+      hypotheses_(config.params.get<int>("hypotheses")),
+      yaws_(config.params.get<int>("yaws")),
+      keep_(config.params.get<int>("keep")) {}
+
+PluginDescriptor GridSearchPlanner::describe() {
+  return describe_kind("grid_search", "1.0.0", "cost terms evaluated on the best affordance points (example)")
+      .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("grid points taken, best first"))
+      .param(ParamSpec::integer("yaws").def(4).range(1, 72).describe("yaw angles tried per point, over 180 degrees"))
+      .param(ParamSpec::integer("keep").def(5).range(1, 1000).describe("candidates reported"));
+}
+
+Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) {
+  if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("no affordance map to plan on");
+  const AffordanceField& field = *in.affordance;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(field.size()));
+  std::iota(order.begin(), order.end(), 0);
+  const auto take = std::min<std::size_t>(order.size(), static_cast<std::size_t>(hypotheses_));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(take), order.end(),
+                    [&](Eigen::Index a, Eigen::Index b) { return field.composed(a) > field.composed(b); });
+
+  PoseBatch batch;
+  batch.poses.resize(static_cast<Eigen::Index>(take) * yaws_, 3);
+  for (std::size_t k = 0; k < take; ++k) {
+    for (int y = 0; y < yaws_; ++y) {
+      const Eigen::Index row = static_cast<Eigen::Index>(k) * yaws_ + y;
+      batch.poses(row, 0) = field.points(0, order[k]);
+      batch.poses(row, 1) = field.points(1, order[k]);
+      batch.poses(row, 2) = std::numbers::pi * y / yaws_;
+    }
+  }
+  ctx.check();
+  Eigen::ArrayXd total;
+  costs.evaluate(batch, total);
+  std::vector<Eigen::Index> ranked(static_cast<std::size_t>(batch.size()));
+  std::iota(ranked.begin(), ranked.end(), 0);
+  std::stable_sort(ranked.begin(), ranked.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+
+  Placement placement;
+  for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < keep_; ++k) {
+    placement.candidates.push_back({batch.at(ranked[k]), total(ranked[k]), costs.breakdown(ranked[k])});
+  }
+  placement.feasible = !placement.candidates.empty() && std::isfinite(placement.candidates.front().cost);
+  if (!placement.feasible) placement.note = "no finite-cost candidate";
+  return placement;
+}
+
+}  // namespace gopla::examples

@@ -1,0 +1,79 @@
+// Example translator: one relation phrase + one anchor class named in the instruction.
+//
+//   - { id: translate, kind: translator, plugin: keyword }
+#include <algorithm>
+#include <cctype>
+#include <vector>
+
+#include "example_plugins.hpp"
+
+namespace gopla::examples {
+
+namespace {
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// Longest phrases first so that "behind and to the left" wins over "left".
+const std::vector<std::pair<std::string, Relation>>& phrases() {
+  static const std::vector<std::pair<std::string, Relation>> table{
+      {"behind and to the left", Relation::LeftBehind}, {"behind and to the right", Relation::RightBehind},
+      {"in front and to the left", Relation::LeftFront}, {"in front and to the right", Relation::RightFront},
+      {"left front", Relation::LeftFront},   {"right front", Relation::RightFront},
+      {"left behind", Relation::LeftBehind}, {"right behind", Relation::RightBehind},
+      {"on top of", Relation::On},           {"in front of", Relation::Front},
+      {"behind", Relation::Behind},          {"left", Relation::Left},
+      {"right", Relation::Right},            {"front", Relation::Front},
+      {" on ", Relation::On}};
+  return table;
+}
+}  // namespace
+
+KeywordTranslator::KeywordTranslator(const StageConfig& config)
+    : fallback_to_nearest_(config.params.get<bool>("any_anchor")) {}
+
+PluginDescriptor KeywordTranslator::describe() {
+  return describe_kind("keyword", "1.0.0", "one relation phrase and one anchor class from the instruction (example)")
+      .param(ParamSpec::boolean("any_anchor").def(false).describe(
+          "if no object is named, anchor to the first detection instead of failing"));
+}
+
+Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
+  const std::string text = " " + lower(in.request.instruction) + " ";
+  Plans plans;
+  plans.translator = "keyword";
+  std::optional<Relation> relation;
+  for (const auto& [phrase, r] : phrases()) {
+    if (text.find(phrase) != std::string::npos) {
+      relation = r;
+      plans.rationale = "phrase '" + phrase + "'";
+      break;
+    }
+  }
+  if (!relation) {
+    throw InputError("instruction '" + in.request.instruction +
+                     "' names no relation (left, right, in front of, behind, on, or a diagonal)");
+  }
+  const Detection* anchor = nullptr;
+  std::size_t earliest = std::string::npos;
+  for (const auto& d : in.detections.items) {
+    const auto at = text.find(lower(d.class_name));
+    if (at != std::string::npos && at < earliest) {
+      earliest = at;
+      anchor = &d;
+    }
+  }
+  if (anchor == nullptr && fallback_to_nearest_ && !in.detections.items.empty()) anchor = &in.detections.items.front();
+  if (anchor == nullptr) {
+    std::string names;
+    for (const auto& d : in.detections.items) names += (names.empty() ? "" : ", ") + d.class_name;
+    throw InputError("instruction '" + in.request.instruction + "' names none of the objects in the scene (" +
+                     (names.empty() ? "none" : names) + ")");
+  }
+  plans.items.push_back({anchor->id, anchor->class_name, *relation});
+  plans.rationale += ", anchor '" + anchor->class_name + "'";
+  return plans;
+}
+
+}  // namespace gopla::examples

@@ -1,0 +1,14 @@
+// The entry point of the example plugin library.
+#include "gopla/kernel/plugin.hpp"
+
+#include "example_plugins.hpp"
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  using namespace gopla::examples;
+  registrar.add<TabletopDetector>();
+  registrar.add<KeywordTranslator>();
+  registrar.add<GridFieldMapper>();
+  registrar.add<GridSearchPlanner>();
+  registrar.add<AffordanceCost>();
+  registrar.add<FootprintOverlapCost>();
+}
