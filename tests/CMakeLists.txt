@@ -2,7 +2,8 @@
 #   plugins/  real plugin libraries for the tests, good ones and broken ones
 #   kernel/   unit tests of the kernel (loader, YAML, validation, executor)
 #   fuzz/     libFuzzer target for the YAML loader + validator (GOPLA_FUZZ)
-#   cli/      tests of the gopla command, pipelines/, schemas/, the install
+#   cli/      tests of the gopla command, pipelines/, schemas/
+#   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
 if(GOPLA_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -11,6 +12,7 @@ if(GOPLA_BUILD_TESTS)
   add_subdirectory(kernel)
   if(GOPLA_BUILD_APPS)
     add_subdirectory(cli)
+    add_subdirectory(install)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
     add_subdirectory(bench)

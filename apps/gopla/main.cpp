@@ -3,6 +3,7 @@
 #include <map>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "app.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app{"gopla: place an object where a person wants it and where it physically fits"};
   app.set_version_flag("--version", std::string("gopla ") + GOPLA_VERSION);
   app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
   GlobalOptions options;
   app.add_option("--plugin-path", options.plugin_paths,
                  "extra plugin folder or library (after the built-in folder and GOPLA_PLUGIN_PATH)")
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kOk : kBadInput;
   }
+  // Logs go to stderr: stdout carries the results (JSON, listings).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("gopla"));
   spdlog::set_level(options.verbose ? spdlog::level::debug : options.quiet ? spdlog::level::err : spdlog::level::info);
   spdlog::set_pattern("gopla: %^%l%$: %v");
 

@@ -1,0 +1,52 @@
+# gopla — the two commands that matter on a fresh machine:
+#   make demo   place a mug on the bundled desk scene with the offline example pipeline
+#   make test   install what is missing, build, run every test (incl. sanitizer + fuzz)
+BUILD      ?= build
+SAN_BUILD  ?= build-san
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_ARGS ?=
+GOPLA       = $(BUILD)/bin/gopla
+
+.PHONY: all deps build test test-main test-san demo schema format tidy bench clean
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+build:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+	cmake --build $(BUILD) -j$(JOBS)
+
+# Everything through ctest: the Release build, then the kernel and loader tests
+# and the YAML fuzzer again under ASan + UBSan (clang, a small second build).
+test: deps build test-main test-san
+
+test-main:
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+test-san:
+	CXX=clang++ cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGOPLA_SANITIZE=ON \
+	  -DGOPLA_FUZZ=ON -DGOPLA_BUILD_APPS=OFF -DGOPLA_BUILD_BENCHMARKS=OFF
+	cmake --build $(SAN_BUILD) -j$(JOBS)
+	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS)
+
+demo: deps build
+	$(GOPLA) run pipelines/demo.yaml --request data/demo/request.yaml --out $(BUILD)/demo-result.json
+	@echo "result JSON: $(BUILD)/demo-result.json"
+
+# Regenerates the checked-in JSON Schema from the bundled plugins' descriptors.
+schema: build
+	env -u GOPLA_PLUGIN_PATH $(GOPLA) schema --out schemas/pipeline.schema.json
+
+bench: build
+	$(BUILD)/bin/gopla-bench-kernel
+
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+tidy: build
+	git ls-files 'core/*.cpp' 'apps/*.cpp' 'plugins/*.cpp' | xargs clang-tidy -p $(BUILD) --quiet
+
+clean:
+	rm -rf $(BUILD) $(SAN_BUILD)

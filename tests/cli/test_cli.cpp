@@ -1,0 +1,276 @@
+// The gopla command end to end: exit codes, messages, JSON, the checked-in
+// pipelines and the schema generated from the plugin descriptors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validator.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `gopla ARGS` from the source tree with no GOPLA_PLUGIN_PATH.
+Outcome gopla(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / ("gopla-cli-" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = "cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args +
+                          " 2>'" + err.string() + "'";
+  Outcome o;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) o.out.append(buf.data(), n);
+  const int raw = ::pclose(pipe);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
+  o.err = read_file(err);
+  fs::remove(err);
+  return o;
+}
+
+// YAML → JSON with YAML 1.2 core scalars (valijson's yaml-cpp adapter does not
+// compile with uniqueItems in this Debian version, so validate through JSON).
+nlohmann::json to_json(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      auto j = nlohmann::json::object();
+      for (const auto& kv : node) j[kv.first.Scalar()] = to_json(kv.second);
+      return j;
+    }
+    case YAML::NodeType::Sequence: {
+      auto j = nlohmann::json::array();
+      for (const auto& item : node) j.push_back(to_json(item));
+      return j;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      if (node.Tag() == "!") return s;  // quoted
+      if (s == "true" || s == "false") return s == "true";
+      if (std::regex_match(s, std::regex("[-+]?[0-9]+"))) return std::stoll(s);
+      if (std::regex_match(s, std::regex("[-+]?([0-9]*\\.[0-9]+|[0-9]+\\.?)([eE][-+]?[0-9]+)?"))) return std::stod(s);
+      return s;
+    }
+    default: return nullptr;
+  }
+}
+
+std::vector<fs::path> pipeline_files() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(GOPLA_SOURCE_DIR) / "pipelines")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+fs::path temp_file(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("gopla-cli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  auto v = gopla("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("gopla 0."), std::string::npos) << v.out;
+  auto h = gopla("run --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--request"), std::string::npos);
+}
+
+TEST(Cli, UnknownSubcommandIsBadInput) {
+  auto o = gopla("frobnicate");
+  EXPECT_EQ(o.status, 2) << o.err;
+}
+
+TEST(Cli, PluginsJsonListsEveryField) {
+  auto o = gopla("plugins --json");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const auto list = nlohmann::json::parse(o.out);
+  ASSERT_TRUE(list.is_array());
+  ASSERT_FALSE(list.empty());
+  bool has_grid_search = false;
+  for (const auto& p : list) {
+    for (const char* field : {"name", "kind", "version", "library", "params"}) {
+      EXPECT_TRUE(p.contains(field)) << field << " missing in " << p.dump();
+    }
+    if (p["name"] == "grid_search") {
+      has_grid_search = true;
+      EXPECT_EQ(p["kind"], "planner");
+      EXPECT_TRUE(p["accepts_costs"].get<bool>());
+      EXPECT_FALSE(p["params"].empty());
+    }
+  }
+  EXPECT_TRUE(has_grid_search);
+  auto costs = gopla("plugins --json --kind cost");
+  ASSERT_EQ(costs.status, 0);
+  for (const auto& p : nlohmann::json::parse(costs.out)) EXPECT_EQ(p["kind"], "cost");
+}
+
+TEST(Cli, CheckedInSchemaIsCurrent) {
+  auto o = gopla("schema");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const auto generated = nlohmann::json::parse(o.out);
+  const auto checked_in = nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
+  EXPECT_EQ(generated, checked_in) << "schemas/pipeline.schema.json is stale: run `make schema` and commit it";
+}
+
+TEST(Cli, EveryPipelineValidates) {
+  const auto files = pipeline_files();
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    auto o = gopla("validate '" + f.string() + "'");
+    EXPECT_EQ(o.status, 0) << f << "\n" << o.err;
+  }
+}
+
+TEST(Cli, EveryPipelineMatchesTheJsonSchema) {
+  const auto schema_json = nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
+  valijson::Schema schema;
+  valijson::SchemaParser parser;
+  valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
+  parser.populateSchema(schema_adapter, schema);
+  for (const auto& f : pipeline_files()) {
+    const nlohmann::json doc = to_json(YAML::LoadFile(f.string()));
+    valijson::Validator validator;
+    valijson::ValidationResults results;
+    valijson::adapters::NlohmannJsonAdapter target(doc);
+    std::string why;
+    if (!validator.validate(schema, target, &results)) {
+      valijson::ValidationResults::Error e;
+      while (results.popError(e)) why += e.description + "\n";
+    }
+    EXPECT_TRUE(why.empty()) << f << ":\n" << why;
+  }
+  // And the schema is not vacuous: an unknown parameter is rejected.
+  const nlohmann::json bad = to_json(YAML::Load(
+      "gopla: 1\nstages:\n  - { id: d, kind: detector, plugin: tabletop_yaml, params: { nope: 1 } }\n"));
+  valijson::Validator validator;
+  valijson::adapters::NlohmannJsonAdapter target(bad);
+  EXPECT_FALSE(validator.validate(schema, target, nullptr));
+}
+
+TEST(Cli, ValidateReportsEveryMistakeWithItsLine) {
+  const auto file = temp_file("broken.yaml",
+                              "gopla: 1\n"
+                              "name: broken\n"
+                              "stages:\n"
+                              "  - id: detect\n"
+                              "    kind: detector\n"
+                              "    plugin: tabletop_yml\n"
+                              "  - id: translate\n"
+                              "    kind: translator\n"
+                              "    plugin: keyword\n"
+                              "    params: { any_anchor: maybe }\n"
+                              "  - id: plan\n"
+                              "    kind: planner\n"
+                              "    plugin: grid_search\n"
+                              "    params: { hypotheses: 0, colour: red }\n");
+  auto o = gopla("validate '" + file.string() + "'");
+  EXPECT_EQ(o.status, 2);
+  const std::string f = file.string();
+  EXPECT_NE(o.err.find(f + ":6:13: error: stage 'detect': unknown detector plugin 'tabletop_yml'; did you mean "
+                           "'tabletop_yaml'?"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find(f + ":10:27: error: stage 'translate': parameter 'any_anchor' must be bool"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find(f + ":14:27: error: stage 'plan': parameter 'hypotheses' = 0 is out of range"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find(f + ":14:30: error: stage 'plan': plugin 'grid_search' has no parameter 'colour'"),
+            std::string::npos)
+      << o.err;
+}
+
+TEST(Cli, DemoPlacesTheMugRightOfTheKeyboardWithoutOverlap) {
+  auto o = gopla("run pipelines/demo.yaml --request data/demo/request.yaml");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const auto result = nlohmann::json::parse(o.out);
+  const auto& placement = result["outputs"]["plan.placement"]["value"];
+  ASSERT_TRUE(placement["feasible"].get<bool>());
+  const double x = placement["pose"]["x"];
+  const double y = placement["pose"]["y"];
+  // Keyboard centre (0, -0.05): the direction must lie within ±45° of +x.
+  const double angle = std::atan2(y + 0.05, x);
+  EXPECT_LT(std::abs(angle), M_PI / 4) << "x=" << x << " y=" << y;
+  EXPECT_EQ(placement["candidates"][0]["costs"]["footprint_overlap"].get<double>(), 0.0);
+  EXPECT_EQ(result["timings"].size(), 4U);
+  EXPECT_NE(o.err.find("placement: x="), std::string::npos);
+}
+
+TEST(Cli, SetOverridesChangeTheOutcome) {
+  auto base = gopla("run pipelines/demo.yaml --request data/demo/request.yaml -q");
+  auto ablated = gopla(
+      "run pipelines/demo.yaml --request data/demo/request.yaml -q --set plan.costs.footprint_overlap.enabled=false");
+  ASSERT_EQ(base.status, 0);
+  ASSERT_EQ(ablated.status, 0) << ablated.err;
+  const auto a = nlohmann::json::parse(base.out)["outputs"]["plan.placement"]["value"]["pose"];
+  const auto b = nlohmann::json::parse(ablated.out)["outputs"]["plan.placement"]["value"]["pose"];
+  EXPECT_NE(a, b) << "without the overlap cost the mug should move onto the affordance peak";
+}
+
+TEST(Cli, BadOverrideIsLocated) {
+  auto o = gopla("validate pipelines/demo.yaml --set plan.hypotheses=lots --set nosuch.x=1");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("--set:1:17: error: stage 'plan': parameter 'hypotheses' must be int"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("--set:2:1: error: no stage 'nosuch'"), std::string::npos) << o.err;
+}
+
+TEST(Cli, MissingRequestFileIsBadInput) {
+  auto o = gopla("run pipelines/demo.yaml --request does/not/exist.yaml");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("does/not/exist.yaml: request file not found"), std::string::npos) << o.err;
+}
+
+TEST(Cli, StageFailureNamesStageAndPlugin) {
+  const auto request = temp_file("request.yaml", "instruction: left of the mug\nscene: missing-scene.yaml\nobject: mug\n");
+  auto o = gopla("run pipelines/demo.yaml --request '" + request.string() + "'");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("stage 'detect' (detector tabletop_yaml): "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("missing-scene.yaml: scene file not found"), std::string::npos) << o.err;
+}
+
+TEST(Cli, ExplicitNonPluginLibraryIsRefused) {
+  auto o = gopla("--plugin-path '" GOPLA_NOT_A_PLUGIN "' plugins");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("not a gopla plugin: it does not export gopla_plugin_abi_v1"), std::string::npos) << o.err;
+}
+
+TEST(Cli, MissingPluginFolderInEnvironmentIsOnlyAWarning) {
+  auto o = gopla("plugins");  // sanity: works without the variable
+  ASSERT_EQ(o.status, 0);
+  const std::string cmd = "GOPLA_PLUGIN_PATH=/nonexistent-gopla-dir '" GOPLA_BIN "' plugins 2>&1 >/dev/null";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  std::string err;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) err.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(::pclose(pipe)), 0);
+  EXPECT_NE(err.find("/nonexistent-gopla-dir does not exist"), std::string::npos) << err;
+}
