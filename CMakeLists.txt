@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(gopla VERSION 0.1.0 DESCRIPTION "Language-guided, physically plausible object placement" LANGUAGES CXX)
+project(gopla VERSION 0.1.0 DESCRIPTION "Language-guided, physically plausible object placement" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +12,7 @@ endif()
 option(GOPLA_BUILD_TESTS "Build the test suite" ON)
 option(GOPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GOPLA_BUILD_APPS "Build the gopla command and the bundled plugins" ON)
+option(GOPLA_BUILD_GEOMETRY "Build the geometry layer (PCL, OpenCV, FCL, Embree, assimp, WordNet)" ON)
 option(GOPLA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GOPLA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 

@@ -3,3 +3,6 @@
 add_subdirectory(kernel)
 add_subdirectory(types)
 add_subdirectory(stages)
+if(GOPLA_BUILD_GEOMETRY)
+  add_subdirectory(geometry)
+endif()

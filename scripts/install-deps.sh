@@ -10,6 +10,10 @@ packages=(
   nlohmann-json3-dev libvalijson-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format clang-tidy libclang-rt-14-dev
+  # Geometry layer: scenes and clouds, images, collision, ray casting, meshes,
+  # category similarity. libopenmpi-dev: Debian's VTK (pulled in by PCL) needs MPI::MPI_C.
+  libpcl-dev libopenmpi-dev libopencv-dev libfcl-dev libembree-dev libassimp-dev
+  wordnet-base wordnet-dev
   # Learned stages need OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
   libopenblas0-pthread
 )

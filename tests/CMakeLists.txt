@@ -2,6 +2,7 @@
 #   plugins/  real plugin libraries for the tests, good ones and broken ones
 #   kernel/   unit tests of the kernel (loader, YAML, validation, executor)
 #   fuzz/     libFuzzer target for the YAML loader + validator (GOPLA_FUZZ)
+#   geometry/ the geometry layer: analytic answers and the real data in ../shared/data
 #   cli/      tests of the gopla command, pipelines/, schemas/
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
@@ -10,6 +11,9 @@ if(GOPLA_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(plugins)
   add_subdirectory(kernel)
+  if(GOPLA_BUILD_GEOMETRY)
+    add_subdirectory(geometry)
+  endif()
   if(GOPLA_BUILD_APPS)
     add_subdirectory(cli)
     add_subdirectory(install)

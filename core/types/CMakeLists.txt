@@ -3,7 +3,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(gopla_types SHARED
   src/relation.cpp
   src/request.cpp
-  src/payload_json.cpp)
+  src/payload_json.cpp
+  src/point_cloud.cpp
+  src/mesh.cpp)
 add_library(gopla::types ALIAS gopla_types)
 set_target_properties(gopla_types PROPERTIES EXPORT_NAME types
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -5,3 +5,15 @@ target_link_libraries(gopla-bench-kernel PRIVATE gopla::kernel benchmark::benchm
 # Smoke run only (does it work at all?); figures come from `make bench`.
 add_test(NAME bench_kernel_smoke COMMAND gopla-bench-kernel --benchmark_min_time=0.01)
 set_tests_properties(bench_kernel_smoke PROPERTIES LABELS bench)
+
+# Geometry benchmarks: one file per area (bench_geometry_*.cpp), one program.
+if(GOPLA_BUILD_GEOMETRY)
+  file(GLOB GOPLA_BENCH_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_geometry_*.cpp)
+  if(GOPLA_BENCH_GEOMETRY_SOURCES)
+    add_executable(gopla-bench-geometry ${GOPLA_BENCH_GEOMETRY_SOURCES})
+    target_link_libraries(gopla-bench-geometry PRIVATE gopla::geometry benchmark::benchmark_main)
+    target_compile_definitions(gopla-bench-geometry PRIVATE GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
+    add_test(NAME bench_geometry_smoke COMMAND gopla-bench-geometry --benchmark_min_time=0.01)
+    set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench)
+  endif()
+endif()

@@ -44,7 +44,7 @@ stages:
     kind: detector
    plugin: boxes
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:6:4", "invalid YAML"));
+  EXPECT_TRUE(OnlyError(d, "p.yaml:5:4", "invalid YAML: end of sequence not found"));
 }
 
 TEST_F(Validation, NotAMap) {
@@ -168,8 +168,7 @@ stages:
     plugin: boxes
 )"));
   EXPECT_TRUE(OnlyError(d, "p.yaml:3:5",
-                        "stage 'detect': missing 'kind' (one of: cost, detector, mapper, planner, "
-                        "translator)"));
+                        "stage 'detect': missing 'kind' (one of: detector, mapper, planner, translator)"));
 }
 
 TEST_F(Validation, UnknownKind) {
@@ -337,7 +336,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "parameter 'count' must be int in [0, 100] (expected an integer, got '2.5')"},
         TypeCase{"int_word", "count: ten", "8:14", "(expected an integer, got 'ten')"},
         TypeCase{"int_quoted", "count: '5'", "8:14", "(expected an integer, got '5')"},
-        TypeCase{"int_empty", "count:", "8:13", "(expected an integer, got nothing)"},
+        TypeCase{"int_empty", "count:", "8:7", "(expected an integer, got nothing)"},
         TypeCase{"double_word", "ratio: abc", "8:14",
                  "parameter 'ratio' must be double in [0.0, 1.0] (expected a number, got 'abc')"},
         TypeCase{"double_nan", "ratio: .nan", "8:14", "(expected a number, got '.nan')"},
@@ -363,11 +362,42 @@ INSTANTIATE_TEST_SUITE_P(
         TypeCase{"double_below_range", "ratio: -0.1", "8:14",
                  "parameter 'ratio' = -0.1 is out of range: must be double in [0.0, 1.0]"},
         TypeCase{"double_infinite", "ratio: .inf", "8:14", "parameter 'ratio' = inf is out of range"},
-        TypeCase{"at_least", "seed: -1", "8:13",
-                 "parameter 'seed' = -1 is out of range: must be int >= 0"},
         TypeCase{"list_element_range", "weights: [1, 11]", "8:20",
                  "element 11.0 of 'weights' is out of range: must be list of double in [0.0, 10.0]"}),
     [](const testing::TestParamInfo<TypeCase>& info) { return std::string(info.param.name); });
+
+TEST_F(Validation, BelowAtLeast) {
+  const auto d = validate(yaml(R"(
+gopla: 1
+stages:
+  - id: t
+    kind: detector
+    plugin: typed
+    params: { seed: -1 }
+)"));
+  EXPECT_TRUE(OnlyError(d, "p.yaml:6:21", "parameter 'seed' = -1 is out of range: must be int >= 0"));
+}
+
+// A key without a value has no position of its own: the error points at the key.
+TEST_F(Validation, MissingValueIsReportedAtItsKey) {
+  const auto d = validate(yaml(R"(
+gopla: 1
+stages:
+  - id: detect
+    kind: detector
+    plugin: boxes
+    params:
+      count:
+      fail: never
+  - id: other
+    kind: detector
+    plugin:
+    params: { count: 1 }
+)"));
+  EXPECT_TRUE(HasError(d, "p.yaml:7:7", "parameter 'count' must be int in [0, 100] (expected an "
+                                        "integer, got nothing)"));
+  EXPECT_TRUE(HasError(d, "p.yaml:11:5", "'plugin' must be a non-empty string"));
+}
 
 TEST_F(Validation, DuplicateStageId) {
   const auto d = validate(yaml(R"(
@@ -574,7 +604,7 @@ TEST_F(Validation, CostNotAMap) {
 
 TEST_F(Validation, UnknownCostField) {
   const auto d = validate(planner_with_cost("- { plugin: yaw, wieght: 1 }"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:10:22", "unknown field 'wieght' in a cost term"));
+  EXPECT_TRUE(OnlyError(d, "p.yaml:10:24", "unknown field 'wieght' in a cost term"));
 }
 
 TEST_F(Validation, NegativeWeight) {
@@ -691,10 +721,10 @@ stages:
     FAIL() << "load_string accepted an invalid pipeline";
   } catch (const gopla::ValidationError& e) {
     EXPECT_EQ(e.diagnostics().error_count(), 2u);
-    EXPECT_TRUE(HasError(e.diagnostics(), "p.yaml:3:41", "unknown detector plugin 'boxs'"));
+    EXPECT_TRUE(HasError(e.diagnostics(), "p.yaml:3:43", "unknown detector plugin 'boxs'"));
     EXPECT_TRUE(HasError(e.diagnostics(), "p.yaml:4:66", "parameter 'count' = -1 is out of range"));
     const std::string what = e.what();
-    EXPECT_NE(what.find("p.yaml:3:41: error: stage 'detect': unknown detector plugin"),
+    EXPECT_NE(what.find("p.yaml:3:43: error: stage 'detect': unknown detector plugin"),
               std::string::npos)
         << what;
   }

@@ -37,6 +37,12 @@ class Parser {
     return {file_, mark.line + 1, mark.column + 1};
   }
 
+  // A key written without a value (`plugin:`) gives a null node whose mark is
+  // that of the next token, possibly lines below: report such a value at its key.
+  SourceLocation value_at(const YAML::Node& key, const YAML::Node& value) const {
+    return value.IsNull() ? at(key) : at(value);
+  }
+
   void error(const YAML::Node& node, std::string message) { diag_.error(at(node), std::move(message)); }
 
   RawValue raw(const YAML::Node& node) const {
@@ -62,17 +68,25 @@ class Parser {
     return v;
   }
 
-  // A scalar string field; reports and returns false when it is not one.
-  bool scalar(const YAML::Node& node, const std::string& field, std::string& out) {
+  // The value of `key: value`, located as value_at() says.
+  RawValue raw(const YAML::Node& key, const YAML::Node& value) const {
+    RawValue v = raw(value);
+    v.where = value_at(key, value);
+    return v;
+  }
+
+  // A scalar string field; reports at `where` and returns false when it is not one.
+  bool scalar(const YAML::Node& node, const std::string& field, std::string& out,
+              const SourceLocation& where) {
     if (!node.IsScalar() || node.Scalar().empty()) {
-      error(node, "'" + field + "' must be a non-empty string");
+      diag_.error(where, "'" + field + "' must be a non-empty string");
       return false;
     }
     out = node.Scalar();
     return true;
   }
 
-  bool boolean(const YAML::Node& node, const std::string& field, bool& out) {
+  bool boolean(const YAML::Node& node, const std::string& field, bool& out, const SourceLocation& where) {
     if (node.IsScalar()) {
       std::string s = node.Scalar();
       std::transform(s.begin(), s.end(), s.begin(), ::tolower);
@@ -81,7 +95,7 @@ class Parser {
         return true;
       }
     }
-    error(node, "'" + field + "' must be true or false");
+    diag_.error(where, "'" + field + "' must be true or false");
     return false;
   }
 
@@ -99,7 +113,7 @@ class Parser {
         error(kv.first, "parameter '" + key + "' is set twice");
         continue;
       }
-      out.push_back({key, at(kv.first), raw(kv.second)});
+      out.push_back({key, at(kv.first), raw(kv.first, kv.second)});
     }
     return out;
   }
@@ -133,16 +147,16 @@ class Parser {
     }
     for_each_key(node, {"id", "plugin", "weight", "enabled", "params", "remove"}, "a cost term",
                  [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
-                   if (key == "id") scalar(v, key, c.id);
+                   const SourceLocation where = value_at(k, v);
+                   if (key == "id") scalar(v, key, c.id, where);
                    if (key == "plugin") {
-                     scalar(v, key, c.plugin);
-                     c.plugin_at = at(v);
+                     scalar(v, key, c.plugin, where);
+                     c.plugin_at = where;
                    }
-                   if (key == "weight") c.weight = raw(v);
-                   if (key == "enabled") c.enabled = raw(v);
+                   if (key == "weight") c.weight = raw(k, v);
+                   if (key == "enabled") c.enabled = raw(k, v);
                    if (key == "params") c.params = params(v);
-                   if (key == "remove") boolean(v, key, c.remove);
-                   (void)k;
+                   if (key == "remove") boolean(v, key, c.remove, where);
                  });
     if (c.id.empty()) c.id = c.plugin;
     if (c.id.empty()) error(node, "a cost term needs 'plugin' (or, to remove one, 'id')");
@@ -160,7 +174,7 @@ class Parser {
       for (const auto& kv : node) {
         InputSpec in;
         in.port = kv.first.Scalar();
-        in.where = at(kv.second);
+        in.where = value_at(kv.first, kv.second);
         if (!kv.second.IsScalar()) {
           error(kv.second, "input '" + in.port + "' must name a producer: STAGE or STAGE.PORT");
           continue;
@@ -192,16 +206,17 @@ class Parser {
       return s;
     }
     for_each_key(node, {"id", "kind", "plugin", "params", "inputs", "costs", "remove"}, "a stage",
-                 [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
+                 [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+                   const SourceLocation where = value_at(k, v);
                    if (key == "id") {
-                     scalar(v, key, s.id);
-                     s.id_at = at(v);
+                     scalar(v, key, s.id, where);
+                     s.id_at = where;
                    } else if (key == "kind") {
-                     scalar(v, key, s.kind);
-                     s.kind_at = at(v);
+                     scalar(v, key, s.kind, where);
+                     s.kind_at = where;
                    } else if (key == "plugin") {
-                     scalar(v, key, s.plugin);
-                     s.plugin_at = at(v);
+                     scalar(v, key, s.plugin, where);
+                     s.plugin_at = where;
                    } else if (key == "params") {
                      s.params = params(v);
                    } else if (key == "inputs") {
@@ -214,7 +229,7 @@ class Parser {
                        for (const auto& c : v) s.costs.push_back(cost(c));
                      }
                    } else if (key == "remove") {
-                     boolean(v, key, s.remove);
+                     boolean(v, key, s.remove, where);
                    }
                  });
     if (s.id.empty()) error(node, "a stage needs an 'id'");
@@ -354,13 +369,14 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   bool has_extends = false;
   bool has_stages = false;
   YAML::Node extends, stages;
+  SourceLocation extends_at;
   p.for_each_key(root, {"gopla", "name", "description", "extends", "stages"}, "a pipeline",
-                 [&](const std::string& key, const YAML::Node& /*k*/, const YAML::Node& v) {
+                 [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
                    if (key == "gopla") {
                      has_version = true;
                      int version = 0;
                      if (!v.IsScalar() || !YAML::convert<int>::decode(v, version)) {
-                       p.error(v, "'gopla' must be the integer format version " +
+                       diag.error(p.value_at(k, v), "'gopla' must be the integer format version " +
                                       std::to_string(kFormatVersion));
                      } else if (version != kFormatVersion) {
                        p.error(v, "unsupported format version " + std::to_string(version) +
@@ -368,12 +384,13 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
                      }
                      spec.version = version;
                    } else if (key == "name") {
-                     p.scalar(v, key, spec.name);
+                     p.scalar(v, key, spec.name, p.value_at(k, v));
                    } else if (key == "description") {
-                     p.scalar(v, key, spec.description);
+                     p.scalar(v, key, spec.description, p.value_at(k, v));
                    } else if (key == "extends") {
                      has_extends = true;
                      extends = v;
+                     extends_at = p.value_at(k, v);
                    } else if (key == "stages") {
                      has_stages = true;
                      stages = v;
@@ -403,9 +420,9 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   }
 
   std::string base_name;
-  if (!p.scalar(extends, "extends", base_name)) return spec;
+  if (!p.scalar(extends, "extends", base_name, extends_at)) return spec;
   const std::size_t errors_before = diag.error_count();
-  PipelineSpec base = parse_file_impl(base_dir / base_name, p.at(extends), diag, chain);
+  PipelineSpec base = parse_file_impl(base_dir / base_name, extends_at, diag, chain);
   // A broken base says nothing reliable about the stages: merging into it would
   // only add errors that are consequences of the first ones.
   if (diag.error_count() > errors_before) return spec;
@@ -428,6 +445,14 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
     }
   }
   return spec;
+}
+
+// Positions inside an override's VALUE are relative to VALUE (line 1); make
+// them point into the override itself: --set:INDEX:COLUMN.
+void relocate_override(RawValue& value, int index, int offset) {
+  value.where = {"--set", index, std::max(value.where.column, 1) + offset};
+  for (RawValue& item : value.items) relocate_override(item, index, offset);
+  for (auto& entry : value.entries) relocate_override(entry.second, index, offset);
 }
 
 }  // namespace
@@ -489,7 +514,7 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
       YAML::Node node = YAML::Load(value_text);
       Parser p(diagnostics, "--set", value.base_dir);
       value = p.raw(node);
-      value.where = {"--set", o.index, static_cast<int>(eq) + 2};
+      relocate_override(value, o.index, static_cast<int>(eq) + 1);
       if (value_text.empty()) {
         value.form = RawValue::Form::Scalar;
         value.scalar.clear();

@@ -415,6 +415,16 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
       }
     }
 
+    // The outputs of a stage whose plugin is unknown are unknown too: an input
+    // that may have come from such a stage was reported already, not again here.
+    const bool unknown_producer =
+        listed.empty() ? std::any_of(stages.begin(), stages.begin() + static_cast<std::ptrdiff_t>(i),
+                                     [](const ResolvedStage& st) { return st.plugin == nullptr; })
+                       : std::any_of(listed.begin(), listed.end(), [&](const InputSpec* l) {
+                           const auto it = index_of.find(l->producer);
+                           return l->producer != kRequestProducer &&
+                                  (it == index_of.end() || stages[it->second].plugin == nullptr);
+                         });
     for (const PortSpec& in : desc.inputs) {
       Wire w;
       w.port = in.name;
@@ -476,7 +486,7 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
         }
         if (!w.connected) find_source(in, w);
       }
-      if (!w.connected && in.required && named.count(in.name) == 0) {
+      if (!w.connected && in.required && named.count(in.name) == 0 && !unknown_producer) {
         diagnostics.error(s.where, owner + ": input '" + in.name + "' (" + in.type +
                                        ") has no producer: no earlier stage outputs " + in.type +
                                        " and the request does not carry it");

@@ -5,6 +5,7 @@
 #include "gopla/types/detections.hpp"
 #include "gopla/types/placement.hpp"
 #include "gopla/types/plans.hpp"
+#include "gopla/types/scene.hpp"
 
 namespace gopla {
 
@@ -56,6 +57,18 @@ void gopla_payload_to_json(const AffordanceField& field, nlohmann::json& out) {
     out["max"] = field.composed.maxCoeff(&best);
     out["argmax"] = {field.points(0, best), field.points(1, best), field.points(2, best)};
     out["mean"] = field.composed.mean();
+  }
+}
+
+void gopla_payload_to_json(const Scene& scene, nlohmann::json& out) {
+  out = {{"source", scene.source},
+         {"width", scene.frame.camera.width},
+         {"height", scene.frame.camera.height},
+         {"points", scene.cloud.size()},
+         {"support_instance", scene.support_instance}};
+  if (scene.support.valid()) {
+    const auto& n = scene.support.normal;
+    out["support_plane"] = {n.x(), n.y(), n.z(), scene.support.offset};
   }
 }
 

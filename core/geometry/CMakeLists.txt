@@ -1,0 +1,34 @@
+# The geometry layer: scenes, clouds, planes, footprints, TSDF, collision,
+# meshes, rendering, categories. Heavy libraries (PCL, OpenCV, FCL, Embree,
+# assimp, WordNet) are PRIVATE: the public headers use only Eigen and gopla types.
+# One source file per concern; new files in src/ are picked up automatically.
+
+# Debian 12's PCL pulls VTK targets that reference MPI::MPI_C: find MPI first
+# (FindMPI needs the C language enabled, hence LANGUAGES C CXX at the top).
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters sample_consensus segmentation features surface)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(fcl REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+
+file(GLOB GOPLA_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(gopla_geometry SHARED ${GOPLA_GEOMETRY_SOURCES})
+add_library(gopla::geometry ALIAS gopla_geometry)
+set_target_properties(gopla_geometry PROPERTIES EXPORT_NAME geometry
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(gopla_geometry PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(gopla_geometry SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${WORDNET_INCLUDE_DIR})
+target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
+  GOPLA_WORDNET_DICT="/usr/share/wordnet")
+target_link_libraries(gopla_geometry
+  PUBLIC gopla::types
+  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs fcl embree assimp::assimp
+          ${WORDNET_LIBRARY} yaml-cpp)
+
+install(TARGETS gopla_geometry EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,172 @@
+// Two third-party gopla plugins in one library, built out of tree against an
+// installed gopla (see CMakeLists.txt next to this file):
+//
+//   translator `handedness`: "I am left-handed, help me place the pen" ->
+//       place the object on the person's hand side of an anchor object.
+//
+//         - id: translate
+//           kind: translator
+//           plugin: handedness
+//           params: { anchor: keyboard, diagonal: true }
+//
+//   cost `edge_clearance`: penalises poses closer than `margin` to the edge of
+//       the support surface (and, more steeply, poses off it).
+//
+//         costs:
+//           - { plugin: edge_clearance, weight: 200, params: { margin: 0.05 } }
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+#include "gopla/kernel/plugin.hpp"        // GOPLA_PLUGIN_LIBRARY
+#include "gopla/stages/cost_term.hpp"     // gopla::CostTerm
+#include "gopla/stages/translator.hpp"    // gopla::Translator
+
+namespace handedness {
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool mentions_any(const std::string& text, const std::vector<std::string>& words) {
+  return std::any_of(words.begin(), words.end(),
+                     [&](const std::string& w) { return text.find(lower(w)) != std::string::npos; });
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- translator
+
+class HandednessTranslator final : public gopla::Translator {
+ public:
+  // Parameters arrive validated and typed, defaults filled in: read them once here.
+  explicit HandednessTranslator(const gopla::StageConfig& config)
+      : anchor_(config.params.get<std::string>("anchor")),
+        hand_(config.params.get<std::string>("hand")),
+        diagonal_(config.params.get<bool>("diagonal")),
+        left_words_(config.params.get<std::vector<std::string>>("left_words")),
+        right_words_(config.params.get<std::vector<std::string>>("right_words")) {}
+
+  // The descriptor: kind, name, version, one-line doc, parameters. Ports come
+  // from Translator::describe_kind (in: request, detections; out: plans).
+  static gopla::PluginDescriptor describe() {
+    using gopla::ParamSpec;
+    using gopla::ParamType;
+    using gopla::ValueList;
+    return describe_kind("handedness", "1.0.0", "the person's hand side of an anchor object (out-of-tree example)")
+        .param(ParamSpec::string("anchor").mandatory().describe("class of the anchor object, e.g. keyboard"))
+        .param(ParamSpec::enumeration("hand", {"auto", "left", "right"})
+                   .def("auto")
+                   .describe("auto: read it from the instruction"))
+        .param(ParamSpec::boolean("diagonal").def(false).describe(
+            "use left-front / right-front (nearer the person) instead of left / right"))
+        .param(ParamSpec::list("left_words", ParamType::String)
+                   .def(ValueList{"left-handed", "left handed", "lefty", "left hand"})
+                   .describe("phrases that mean the left hand"))
+        .param(ParamSpec::list("right_words", ParamType::String)
+                   .def(ValueList{"right-handed", "right handed", "righty", "right hand"})
+                   .describe("phrases that mean the right hand"));
+  }
+
+  gopla::Plans translate(const gopla::TranslatorInputs& in, gopla::RunContext& /*ctx*/) override {
+    std::string hand = hand_;
+    if (hand == "auto") {
+      const std::string text = lower(in.request.instruction);
+      const bool left = mentions_any(text, left_words_);
+      const bool right = mentions_any(text, right_words_);
+      if (left == right) {
+        // Bad input, not a bug: InputError makes `gopla run` exit with status 2.
+        throw gopla::InputError("instruction '" + in.request.instruction + "' says " +
+                                (left ? "both hands" : "no hand") + "; set the parameter hand: left|right");
+      }
+      hand = left ? "left" : "right";
+    }
+
+    const gopla::Detection* anchor = nullptr;
+    for (const auto& d : in.detections.items) {
+      if (lower(d.class_name) == lower(anchor_)) {
+        anchor = &d;
+        break;
+      }
+    }
+    if (anchor == nullptr) {
+      std::string classes;
+      for (const auto& d : in.detections.items) classes += (classes.empty() ? "" : ", ") + d.class_name;
+      throw gopla::InputError("no '" + anchor_ + "' in the scene (objects: " + (classes.empty() ? "none" : classes) +
+                              ")");
+    }
+
+    using gopla::Relation;
+    const Relation relation = hand == "left" ? (diagonal_ ? Relation::LeftFront : Relation::Left)
+                                             : (diagonal_ ? Relation::RightFront : Relation::Right);
+    gopla::Plans plans;
+    plans.translator = "handedness";
+    plans.rationale = hand + "-handed: " + std::string(gopla::to_string(relation)) + " of the " + anchor->class_name;
+    plans.items.push_back({anchor->id, anchor->class_name, relation});
+    return plans;
+  }
+
+ private:
+  std::string anchor_, hand_;
+  bool diagonal_;
+  std::vector<std::string> left_words_, right_words_;
+};
+
+// ----------------------------------------------------------------- cost term
+
+class EdgeClearanceCost final : public gopla::CostTerm {
+ public:
+  explicit EdgeClearanceCost(const gopla::StageConfig& config) : margin_(config.params.get<double>("margin")) {}
+
+  static gopla::PluginDescriptor describe() {
+    return describe_kind("edge_clearance", "1.0.0", "keeps poses away from the support's edge (out-of-tree example)")
+        .param(gopla::ParamSpec::real("margin").def(0.05).range(0.001, 0.5).describe(
+            "distance from the edge (m) below which the cost rises from 0 to 1"));
+  }
+
+  // Once per planning call, before any evaluate(): keep what evaluate() needs.
+  void prepare(const gopla::PlannerInputs& in, gopla::RunContext& /*ctx*/) override {
+    lo_ = in.detections.support_min;
+    hi_ = in.detections.support_max;
+    if (!((hi_ - lo_).array() > 0).all()) {
+      throw gopla::InputError("edge_clearance: the detector reported no support surface extent");
+    }
+  }
+
+  // Unweighted cost per pose (CostSet applies `weight` and skips the term when
+  // `enabled: false`); gradient d cost / d(x, y, yaw) when asked for.
+  void evaluate(const gopla::PoseBatch& poses, gopla::CostOutput& out) override {
+    for (Eigen::Index i = 0; i < poses.size(); ++i) {
+      const double x = poses.poses(i, 0);
+      const double y = poses.poses(i, 1);
+      // Signed distance to each of the four edges, positive inside.
+      const double d[4] = {x - lo_.x(), hi_.x() - x, y - lo_.y(), hi_.y() - y};
+      const int k = static_cast<int>(std::min_element(d, d + 4) - d);
+      const double nearest = d[k];
+      if (nearest >= margin_) continue;  // outputs arrive zeroed
+      // 0 at the margin, 1 on the edge, growing linearly beyond it.
+      out.cost(i) = (margin_ - nearest) / margin_;
+      if (out.gradient != nullptr) {
+        // d nearest / d x is +1 for the low x edge, -1 for the high one, etc.
+        const double sign[4] = {1, -1, 1, -1};
+        (*out.gradient)(i, k < 2 ? 0 : 1) = -sign[k] / margin_;
+      }
+    }
+  }
+
+ private:
+  double margin_;
+  Eigen::Vector2d lo_ = Eigen::Vector2d::Zero(), hi_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace handedness
+
+// The library's one entry point: register every plugin class it holds.
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<handedness::HandednessTranslator>();
+  registrar.add<handedness::EdgeClearanceCost>();
+}
