@@ -17,7 +17,10 @@ target_include_directories(gopla_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Boost.DLL on std::filesystem: no Boost.Filesystem library to link.
-target_compile_definitions(gopla_kernel PUBLIC BOOST_DLL_USE_STD_FS)
+target_compile_definitions(gopla_kernel PUBLIC BOOST_DLL_USE_STD_FS
+  PRIVATE GOPLA_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# Plugins and programs built against the kernel need C++20 too (installed package included).
+target_compile_features(gopla_kernel PUBLIC cxx_std_20)
 target_link_libraries(gopla_kernel
   PUBLIC nlohmann_json::nlohmann_json Boost::headers
   PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})

@@ -76,7 +76,9 @@ Detections TabletopDetector::read(const std::string& file, const YAML::Node& roo
   for (const auto& node : root["objects"]) {
     Detection d;
     d.id = node["id"] ? node["id"].as<int>() : static_cast<int>(out.items.size()) + 1;
-    if (!node["class"]) throw InputError(where(file, node) + "object without 'class'");
+    for (const char* field : {"class", "position"}) {
+      if (!node[field]) throw InputError(where(file, node) + "object without '" + field + "'");
+    }
     d.class_name = node["class"].Scalar();
     const Eigen::VectorXd position = numbers(file, node["position"], 2, "position");
     const YAML::Node size_node = node["size"];

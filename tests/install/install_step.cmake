@@ -152,7 +152,6 @@ elseif(STEP STREQUAL "invalid")
   file(READ "${PIPELINE}" text)
   string(REPLACE "params: { anchor: keyboard, diagonal: false }" "params: { diagonal: false }" text "${text}")
   string(REPLACE "margin: 0.05" "margin: 2.0" text "${text}")
-  get_filename_component(pipeline_dir "${PIPELINE}" DIRECTORY)
   set(broken "${WORK_DIR}/broken_pipeline.yaml")
   file(WRITE "${broken}" "${text}")
   run_checked(validate 2 "${gopla}" validate "${broken}")
@@ -223,12 +222,12 @@ stages:
     costs: [ { plugin: near_viewer, weight: -1 } ]
 ")
   run_checked(embed 2 "${PROGRAM}" "${SCENE}" "${broken}" --set plan.keep=abc)
-  foreach(expected "embed_broken.yaml:3:52: error: stage 'detect': unknown detector plugin 'tabletop_yml'"
-                   "embed_broken.yaml:9:27: error: stage 'plan': parameter 'hypotheses' = 0 is out of range"
-                   "embed_broken.yaml:10:49: error: stage 'plan' cost 'near_viewer': parameter 'weight'"
-                   "--set:1:11: error: stage 'plan': parameter 'keep' must be int")
-    string(FIND "${embed_err}" "${expected}" at)
-    if(at LESS 0)
+  # Every problem, each at its line (columns are the kernel tests' business).
+  foreach(expected "embed_broken\\.yaml:3:[0-9]+: error: stage 'detect': unknown detector plugin 'tabletop_yml'"
+                   "embed_broken\\.yaml:9:[0-9]+: error: stage 'plan': parameter 'hypotheses' = 0 is out of range"
+                   "embed_broken\\.yaml:10:[0-9]+: error: stage 'plan' cost 'near_viewer': parameter 'weight'"
+                   "--set:1:[0-9]+: error: stage 'plan': parameter 'keep' must be int")
+    if(NOT embed_err MATCHES "${expected}")
       fail("embed_example does not report '${expected}':\n${embed_err}")
     endif()
   endforeach()

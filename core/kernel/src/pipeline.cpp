@@ -18,6 +18,10 @@ double ms_since(Clock::time_point start) {
 }  // namespace
 
 struct Pipeline::Impl {
+  // Copies of the plugin records the graph points at, so that a pipeline does
+  // not depend on the registry outliving it. Declared first, destroyed last:
+  // they hold library handles too.
+  std::vector<std::unique_ptr<const RegisteredPlugin>> plugins;
   detail::ResolvedPipeline graph;
   std::vector<std::shared_ptr<PluginObject>> objects;  // one per stage, execution order
   std::vector<Stage*> stages;
@@ -48,6 +52,14 @@ PipelineSpec parse(const std::filesystem::path* file, const std::string* yaml, c
 std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::ResolvedPipeline graph) {
   auto impl = std::make_unique<Pipeline::Impl>();
   impl->graph = std::move(graph);
+  auto own = [&](const RegisteredPlugin*& plugin) {
+    impl->plugins.push_back(std::make_unique<const RegisteredPlugin>(*plugin));
+    plugin = impl->plugins.back().get();
+  };
+  for (auto& s : impl->graph.stages) {
+    own(s.plugin);
+    for (auto& c : s.costs) own(c.plugin);
+  }
   const auto& g = impl->graph;
 
   std::size_t slot_count = g.sources.size();

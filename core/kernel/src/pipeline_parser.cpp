@@ -287,11 +287,11 @@ void merge_stage(StageSpec& base, const StageSpec& over, Diagnostics& diag) {
     base.kind_at = over.kind_at;
   }
   if (!over.plugin.empty() && over.plugin != base.plugin) {
-    // Another plugin: the old plugin's parameters and costs mean nothing to it.
+    // Another plugin: the old plugin's parameters mean nothing to it. Cost
+    // terms are plugins of their own and stay (as with --set STAGE.plugin=).
     base.plugin = over.plugin;
     base.plugin_at = over.plugin_at;
     base.params.clear();
-    if (!over.has_costs) base.costs.clear();
   }
   for (const RawParam& p : over.params) {
     auto it = std::find_if(base.params.begin(), base.params.end(),

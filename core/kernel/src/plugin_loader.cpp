@@ -174,7 +174,12 @@ fs::path PluginLoader::builtin_directory() {
   std::error_code ec;
   const fs::path exe = boost::dll::program_location(ec);
   if (ec) return {};
-  return exe.parent_path().parent_path() / "lib" / "gopla" / "plugins";
+  // Installed: PREFIX/bin + PREFIX/LIBDIR/gopla/plugins (LIBDIR may be
+  // lib/x86_64-linux-gnu); build tree: build/bin + build/lib/gopla/plugins.
+  const fs::path prefix = exe.parent_path().parent_path();
+  const fs::path installed = prefix / GOPLA_INSTALL_LIBDIR / "gopla" / "plugins";
+  if (fs::is_directory(installed, ec)) return installed;
+  return prefix / "lib" / "gopla" / "plugins";
 }
 
 std::vector<fs::path> PluginLoader::search_path(const std::vector<fs::path>& extra) {

@@ -1,6 +1,7 @@
 #include "gopla/kernel/schema.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -118,6 +119,7 @@ json pipeline_schema(const Registry& registry) {
   json cost_rules = json::array();
   std::vector<std::string> stage_kinds;
   std::vector<std::string> stage_plugins;
+  std::map<std::string, std::vector<std::string>> plugins_of_kind;
   std::vector<std::string> cost_plugins;
   for (const auto* p : sorted(registry)) {
     const auto& d = p->descriptor;
@@ -136,10 +138,19 @@ json pipeline_schema(const Registry& registry) {
     if (std::find(stage_plugins.begin(), stage_plugins.end(), d.name) == stage_plugins.end()) {
       stage_plugins.push_back(d.name);
     }
+    plugins_of_kind[d.kind].push_back(d.name);
+    json then = {{"properties", {{"params", ref}}}};
+    // As the validator does: only plugins that accept costs may carry any.
+    if (!d.accepts_costs) then["properties"]["costs"] = {{"maxItems", 0}};
     stage_rules.push_back(
         {{"if", {{"properties", {{"kind", {{"const", d.kind}}}, {"plugin", {{"const", d.name}}}}},
                  {"required", {"kind", "plugin"}}}},
-         {"then", {{"properties", {{"params", ref}}}}}});
+         {"then", then}});
+  }
+  // The plugin must be one of its kind's: a translator stage cannot name a mapper.
+  for (const auto& [kind, names] : plugins_of_kind) {
+    stage_rules.push_back({{"if", {{"properties", {{"kind", {{"const", kind}}}}}, {"required", {"kind"}}}},
+                           {"then", {{"properties", {{"plugin", {{"enum", names}}}}}}}});
   }
   const json id = {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]+$"}};
   defs["cost"] = {

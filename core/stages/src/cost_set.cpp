@@ -31,6 +31,8 @@ void CostSet::prepare(const PlannerInputs& in, RunContext& ctx) {
       t.term->prepare(in, ctx);
     } catch (const CancelledError&) {
       throw;
+    } catch (const InputError& e) {  // bad input stays bad input (exit 2)
+      throw InputError("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const std::exception& e) {
       throw Error("cost '" + t.binding.id + "' (" + t.binding.plugin + "): prepare failed: " + e.what());
     }
@@ -50,6 +52,8 @@ void CostSet::evaluate(const PoseBatch& poses, Eigen::ArrayXd& total,
     const auto start = std::chrono::steady_clock::now();
     try {
       t.term->evaluate(poses, out);
+    } catch (const InputError& e) {
+      throw InputError("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const std::exception& e) {
       throw Error("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     }

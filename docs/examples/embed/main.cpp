@@ -113,8 +113,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // The registry must outlive every Pipeline made from it, and must not change
-  // while they live: declare it first, fill it completely, then load pipelines.
+  // Fill the registry completely, then load pipelines: a pipeline is validated
+  // against what the registry holds when it is loaded.
   gopla::Registry registry;
   try {
     registry.add_type<NearViewerCost>();

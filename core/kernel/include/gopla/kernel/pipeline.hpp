@@ -52,7 +52,8 @@ struct RunResult {
   [[nodiscard]] const Payload* find(std::string_view key) const;
   // The last output of the given type (e.g. the planner's placement), or null.
   [[nodiscard]] const Payload* find_type(std::string_view type) const;
-  // {"pipeline", "timings_ms": {...}, "total_ms", "outputs": {"STAGE.PORT": ...}}
+  // {"pipeline", "timings": [{stage, kind, plugin, ms}], "total_ms",
+  //  "outputs": {"STAGE.PORT": {"type", "value"}}}
   [[nodiscard]] nlohmann::json to_json() const;
 };
 

@@ -25,7 +25,24 @@ struct RawValue {
   std::filesystem::path base_dir;  // relative paths in this value resolve against it
 
   [[nodiscard]] std::string describe() const;  // "a map", "the scalar 'abc'", ...
+
+  // Declared here, defaulted below the class: `entries` nests RawValue in a
+  // std::pair, which clang (with libstdc++) needs complete before it can
+  // define these members.
+  RawValue();
+  RawValue(const RawValue&);
+  RawValue(RawValue&&) noexcept;
+  RawValue& operator=(const RawValue&);
+  RawValue& operator=(RawValue&&) noexcept;
+  ~RawValue();
 };
+
+inline RawValue::RawValue() = default;
+inline RawValue::RawValue(const RawValue&) = default;
+inline RawValue::RawValue(RawValue&&) noexcept = default;
+inline RawValue& RawValue::operator=(const RawValue&) = default;
+inline RawValue& RawValue::operator=(RawValue&&) noexcept = default;
+inline RawValue::~RawValue() = default;
 
 struct RawParam {
   std::string name;
