@@ -4,7 +4,9 @@ add_executable(gopla
   gopla/cmd_plugins.cpp
   gopla/cmd_schema.cpp
   gopla/cmd_validate.cpp
-  gopla/cmd_run.cpp)
+  gopla/cmd_run.cpp
+  gopla/cmd_mesh.cpp
+  gopla/cmd_scene.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}")
-target_link_libraries(gopla PRIVATE gopla::stages CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry CLI11::CLI11 spdlog::spdlog)
 install(TARGETS gopla EXPORT goplaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

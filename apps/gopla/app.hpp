@@ -38,5 +38,7 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_schema_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);
 Command add_run_command(CLI::App& app, const GlobalOptions& options);
+Command add_mesh_command(CLI::App& app, const GlobalOptions& options);
+Command add_scene_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace gopla::app

@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   add(&add_schema_command);
   add(&add_validate_command);
   add(&add_run_command);
+  add(&add_mesh_command);
+  add(&add_scene_command);
 
   try {
     app.parse(argc, argv);

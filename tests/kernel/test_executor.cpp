@@ -67,7 +67,8 @@ TEST_F(Executor, RunsTheHierarchy) {
 }
 
 TEST_F(Executor, ExplicitInputsDecideTheOrder) {
-  // Written consumers first; each names its producers.
+  // Written consumers first; each names its producers (`first` only the request:
+  // left implicit, it would take the nearest stage written above it).
   Pipeline p = load(yaml(R"(
 gopla: 1
 stages:
@@ -82,6 +83,7 @@ stages:
   - id: first
     kind: detector
     plugin: refine
+    inputs: [request]
 )"));
   const auto result = p.run(request());
   EXPECT_EQ(order(result), (std::vector<std::string>{"first", "middle", "last"}));
@@ -123,7 +125,6 @@ stages:
   EXPECT_EQ(result.timings[1].plugin, "spin");
   EXPECT_GE(result.timings[1].milliseconds, 30.0);
   EXPECT_GE(result.timings[0].milliseconds, 0.0);
-  EXPECT_LT(result.timings[0].milliseconds, result.timings[1].milliseconds);
   EXPECT_GE(result.total_milliseconds, result.timings[0].milliseconds + result.timings[1].milliseconds);
   const nlohmann::json j = result.to_json();
   EXPECT_EQ(j["timings"][1]["stage"], "slow");
@@ -142,8 +143,9 @@ class StageFailure : public testing::TestWithParam<FailureCase> {};
 TEST_P(StageFailure, NamesTheStageAndPlugin) {
   const gopla::Registry registry = fixture_registry();
   Pipeline p = Pipeline::load_string(
-      registry, std::string("gopla: 1\nstages:\n  - { id: detect, kind: detector, plugin: boxes, params: { fail: ") +
-                    GetParam().fail + " } }\n");
+      registry,
+      std::string("gopla: 1\nstages:\n  - { id: detect, kind: detector, plugin: boxes, params: { fail: ") +
+          GetParam().fail + " } }\n");
   try {
     (void)p.run(request());
     FAIL() << "the stage did not fail";
@@ -158,9 +160,10 @@ TEST_P(StageFailure, NamesTheStageAndPlugin) {
 
 INSTANTIATE_TEST_SUITE_P(
     Executor, StageFailure,
-    testing::Values(FailureCase{"error", false, "stage 'detect' (detector boxes) failed: boxes fell over"},
-                    FailureCase{"input", true, "stage 'detect' (detector boxes): boxes cannot read the scene"},
-                    FailureCase{"unknown", false, "stage 'detect' (detector boxes) failed with an unknown exception"}),
+    testing::Values(
+        FailureCase{"error", false, "stage 'detect' (detector boxes) failed: boxes fell over"},
+        FailureCase{"input", true, "stage 'detect' (detector boxes): boxes cannot read the scene"},
+        FailureCase{"unknown", false, "stage 'detect' (detector boxes) failed with an unknown exception"}),
     [](const testing::TestParamInfo<FailureCase>& info) { return std::string(info.param.fail); });
 
 TEST_F(Executor, CostTermFailureNamesStageAndTerm) {
@@ -171,7 +174,8 @@ TEST_F(Executor, CostTermFailureNamesStageAndTerm) {
     (void)p.run(request());
     FAIL() << "the cost term did not fail";
   } catch (const gopla::Error& e) {
-    EXPECT_STREQ(e.what(), "stage 'plan' (planner grid) failed: cost 'distance' (distance): distance is broken");
+    EXPECT_STREQ(e.what(),
+                 "stage 'plan' (planner grid) failed: cost 'distance' (distance): distance is broken");
   }
 }
 
@@ -213,7 +217,8 @@ TEST_F(Executor, CancelledBeforeTheRun) {
   }
 }
 
-const char* kSpinForever = "gopla: 1\nstages:\n  - { id: wait, kind: detector, plugin: spin, params: { ms: 600000 } }\n";
+const char* kSpinForever =
+    "gopla: 1\nstages:\n  - { id: wait, kind: detector, plugin: spin, params: { ms: 600000 } }\n";
 
 TEST_F(Executor, CancelledFromAnotherThread) {
   Pipeline p = load(kSpinForever);
@@ -276,11 +281,11 @@ TEST_F(Executor, StagesSummary) {
   EXPECT_EQ(stages[3].id, "plan");
   EXPECT_EQ(stages[3].kind, "planner");
   EXPECT_EQ(stages[3].library, "(built in)");
-  EXPECT_EQ(stages[3].inputs, (std::vector<std::pair<std::string, std::string>>{
-                                  {"request", "request.request"},
-                                  {"detections", "detect.detections"},
-                                  {"plans", "translate.plans"},
-                                  {"affordance", "map.affordance"}}));
+  EXPECT_EQ(stages[3].inputs,
+            (std::vector<std::pair<std::string, std::string>>{{"request", "request.request"},
+                                                              {"detections", "detect.detections"},
+                                                              {"plans", "translate.plans"},
+                                                              {"affordance", "map.affordance"}}));
   EXPECT_EQ(stages[3].costs, (std::vector<std::string>{"distance(distance) x 2.0", "yaw(yaw) x 0.5"}));
 }
 

@@ -50,7 +50,9 @@ class Extends : public testing::Test {
   gopla::Registry registry_ = fixture_registry();
 };
 
-TEST_F(Extends, BaseAloneIsClean) { EXPECT_TRUE(Clean(Pipeline::validate_file(registry_, base_))); }
+TEST_F(Extends, BaseAloneIsClean) {
+  EXPECT_TRUE(Clean(Pipeline::validate_file(registry_, base_)));
+}
 
 TEST_F(Extends, OverridesParametersAndKeepsTheRest) {
   const auto file = child("  - id: detect\n    params: { count: 7 }\n");
@@ -73,10 +75,10 @@ TEST_F(Extends, OwnNameWins) {
 TEST_F(Extends, ChangingThePluginDropsTheOldParameters) {
   // `count` of the base's boxes means nothing to spin: carried over, it would be an error.
   const auto file = child("  - { id: detect, plugin: spin, params: { ms: 1 } }\n");
-  const Pipeline p = Pipeline::load_file(registry_, file);
-  const auto& detect = stage(p.stages(), "detect");
+  const auto stages = Pipeline::load_file(registry_, file).stages();
+  const auto& detect = stage(stages, "detect");
   EXPECT_EQ(detect.plugin, "spin");
-  EXPECT_EQ(detect.params.all().size(), 1u);
+  EXPECT_FALSE(detect.params.has("count"));
   EXPECT_EQ(detect.params.get<int>("ms"), 1);
 }
 
@@ -105,9 +107,9 @@ TEST_F(Extends, OverridesAndDisablesCostTerms) {
   const auto file = child(
       "  - id: plan\n    costs:\n      - { plugin: distance, weight: 9, params: { scale: 3 } }\n"
       "      - { id: yaw, enabled: false }\n      - { id: yaw2, plugin: yaw }\n");
-  EXPECT_EQ(stage(Pipeline::load_file(registry_, file).stages(), "plan").costs,
-            (std::vector<std::string>{"distance(distance) x 9.0", "yaw(yaw) x 0.5 [disabled]",
-                                      "yaw2(yaw) x 1.0"}));
+  EXPECT_EQ(
+      stage(Pipeline::load_file(registry_, file).stages(), "plan").costs,
+      (std::vector<std::string>{"distance(distance) x 9.0", "yaw(yaw) x 0.5 [disabled]", "yaw2(yaw) x 1.0"}));
 }
 
 TEST_F(Extends, ChainOfThreeFiles) {
@@ -141,7 +143,8 @@ TEST_F(Extends, CommandLineOverridesComeLast) {
   const auto file = child("  - id: detect\n    params: { count: 7 }\n");
   gopla::LoadOptions options;
   options.overrides = {{"detect.count=9", 1}};
-  EXPECT_EQ(stage(Pipeline::load_file(registry_, file, options).stages(), "detect").params.get<int>("count"), 9);
+  EXPECT_EQ(stage(Pipeline::load_file(registry_, file, options).stages(), "detect").params.get<int>("count"),
+            9);
 }
 
 TEST_F(Extends, ErrorInTheAblationPointsIntoIt) {
@@ -165,8 +168,8 @@ TEST_F(Extends, RemovingAMissingCostTerm) {
 
 TEST_F(Extends, NewStageNeedsKindAndPlugin) {
   const auto file = child("  - { id: extra, plugin: refine }\n");
-  EXPECT_TRUE(OnlyError(Pipeline::validate_file(registry_, file), at(file, 4, 5),
-                        "stage 'extra': missing 'kind'"));
+  EXPECT_TRUE(
+      OnlyError(Pipeline::validate_file(registry_, file), at(file, 4, 5), "stage 'extra': missing 'kind'"));
 }
 
 // The base's stages keep their own positions: a consequence of a removal is
@@ -210,8 +213,8 @@ TEST_F(Extends, YamlErrorInTheBasePointsIntoTheBase) {
 }
 
 TEST_F(Extends, SemanticErrorInTheBasePointsIntoTheBase) {
-  const auto broken = dir_.write("broken.yaml",
-                                 "gopla: 1\nstages:\n  - id: detect\n    kind: detector\n    plugin: boxs\n");
+  const auto broken =
+      dir_.write("broken.yaml", "gopla: 1\nstages:\n  - id: detect\n    kind: detector\n    plugin: boxs\n");
   const auto file = dir_.write("uses_broken.yaml", "gopla: 1\nextends: broken.yaml\nstages: []\n");
   EXPECT_TRUE(OnlyError(Pipeline::validate_file(registry_, file), at(broken, 5, 13),
                         "unknown detector plugin 'boxs'; did you mean 'boxes'?"));

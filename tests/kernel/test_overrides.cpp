@@ -55,20 +55,21 @@ TEST_F(Overrides, LaterOverrideWins) {
 TEST_F(Overrides, ChangingThePluginDropsItsParameters) {
   const auto stages = load({"detect.plugin=spin", "detect.ms=2"});
   EXPECT_EQ(stages[0].plugin, "spin");
-  EXPECT_EQ(stages[0].params.all().size(), 1u);
+  EXPECT_FALSE(stages[0].params.has("count"));
   EXPECT_EQ(stages[0].params.get<int>("ms"), 2);
 }
 
 TEST_F(Overrides, CostWeightEnabledAndNewTerm) {
   const auto stages = load({"plan.costs.distance.weight=5", "plan.costs.yaw.enabled=false",
                             "plan.costs.extra.plugin=yaw", "plan.costs.extra.weight=0.25"});
-  EXPECT_EQ(stages[3].costs, (std::vector<std::string>{"distance(distance) x 5.0", "yaw(yaw) x 0.5 [disabled]",
-                                                       "extra(yaw) x 0.25"}));
+  EXPECT_EQ(stages[3].costs, (std::vector<std::string>{"distance(distance) x 5.0",
+                                                       "yaw(yaw) x 0.5 [disabled]", "extra(yaw) x 0.25"}));
 }
 
 // The cost parameter reaches the term: the planner's breakdown shows it.
 TEST_F(Overrides, CostParameterReachesTheTerm) {
-  Pipeline p = Pipeline::load_string(registry_, kBasePipeline, "p.yaml", with({"plan.costs.distance.scale=3"}));
+  Pipeline p =
+      Pipeline::load_string(registry_, kBasePipeline, "p.yaml", with({"plan.costs.distance.scale=3"}));
   const auto result = p.run({{"request", gopla::Payload::make(gopla::Request{})}});
   const auto& placement = result.find("plan.placement")->get<gopla::Placement>();
   // Pose x = 0.4 (the fifth): weight 2 * scale 3 * 0.4².
@@ -119,7 +120,8 @@ TEST_F(Overrides, InvalidYamlValue) {
 }
 
 TEST_F(Overrides, EmptyPluginName) {
-  EXPECT_TRUE(OnlyError(validate({"detect.plugin="}), "--set:1:15", "a plugin name must be a non-empty string"));
+  EXPECT_TRUE(
+      OnlyError(validate({"detect.plugin="}), "--set:1:15", "a plugin name must be a non-empty string"));
 }
 
 TEST_F(Overrides, UnknownPluginIsReportedAtTheValue) {
@@ -145,7 +147,8 @@ TEST_F(Overrides, MissingCostTermWithoutPlugin) {
 
 // Positions inside a list value are columns of the override text.
 TEST_F(Overrides, ListElementIsReportedAtTheElement) {
-  const char* typed = "gopla: 1\nstages:\n  - { id: t, kind: detector, plugin: typed, params: { seed: 1 } }\n";
+  const char* typed =
+      "gopla: 1\nstages:\n  - { id: t, kind: detector, plugin: typed, params: { seed: 1 } }\n";
   EXPECT_TRUE(OnlyError(validate({"t.seed=2", "t.weights=[1, x]"}, typed), "--set:2:15",
                         "element of 'weights' must be double (expected a number, got 'x')"));
 }

@@ -24,7 +24,9 @@ class Validation : public testing::Test {
   gopla::Registry registry_ = fixture_registry();
 };
 
-TEST_F(Validation, BasePipelineIsClean) { EXPECT_TRUE(Clean(validate(kBasePipeline))); }
+TEST_F(Validation, BasePipelineIsClean) {
+  EXPECT_TRUE(Clean(validate(kBasePipeline)));
+}
 
 TEST_F(Validation, MalformedYaml) {
   const auto d = validate(yaml(R"(
@@ -100,8 +102,8 @@ TEST_F(Validation, MissingStages) {
 }
 
 TEST_F(Validation, StagesNotAList) {
-  EXPECT_TRUE(HasError(validate("gopla: 1\nstages: {a: 1}\n"), "p.yaml:2:9",
-                       "'stages' must be a list of stages"));
+  EXPECT_TRUE(
+      HasError(validate("gopla: 1\nstages: {a: 1}\n"), "p.yaml:2:9", "'stages' must be a list of stages"));
 }
 
 TEST_F(Validation, EmptyStages) {
@@ -128,8 +130,9 @@ stages:
     plugin: boxes
     param: { count: 3 }
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:6:5", "unknown field 'param' in a stage (expected one of: costs, "
-                                         "id, inputs, kind, params, plugin, remove)"));
+  EXPECT_TRUE(OnlyError(d, "p.yaml:6:5",
+                        "unknown field 'param' in a stage (expected one of: costs, "
+                        "id, inputs, kind, params, plugin, remove)"));
 }
 
 TEST_F(Validation, StageWithoutId) {
@@ -179,8 +182,8 @@ stages:
     kind: detecter
     plugin: boxes
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:4:11",
-                        "stage 'detect': unknown kind 'detecter'; did you mean 'detector'?"));
+  EXPECT_TRUE(
+      OnlyError(d, "p.yaml:4:11", "stage 'detect': unknown kind 'detecter'; did you mean 'detector'?"));
 }
 
 TEST_F(Validation, CostIsNotAStageKind) {
@@ -227,8 +230,8 @@ stages:
     kind: planner
     plugin: diffusion
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:5:13",
-                        "unknown planner plugin 'diffusion' (registered planner plugins: grid)"));
+  EXPECT_TRUE(
+      OnlyError(d, "p.yaml:5:13", "unknown planner plugin 'diffusion' (registered planner plugins: grid)"));
   EXPECT_EQ(d.str().find("did you mean"), std::string::npos) << d.str();
 }
 
@@ -292,20 +295,22 @@ stages:
     plugin: typed
     params: { flag: true }
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:3:5",
-                        "stage 't': missing required parameter 'seed' (int >= 0: random seed)"));
+  EXPECT_TRUE(
+      OnlyError(d, "p.yaml:3:5", "stage 't': missing required parameter 'seed' (int >= 0: random seed)"));
 }
 
 // One `typed` stage with `seed` given and one more parameter line (line 7,
 // value at column 9 + name length).
 struct TypeCase {
   const char* name;
-  const char* line;      // "NAME: VALUE"
-  const char* where;     // expected LINE:COL
-  const char* message;   // expected substring
+  const char* line;     // "NAME: VALUE"
+  const char* where;    // expected LINE:COL
+  const char* message;  // expected substring
 };
 
-void PrintTo(const TypeCase& c, std::ostream* out) { *out << c.line; }
+void PrintTo(const TypeCase& c, std::ostream* out) {
+  *out << c.line;
+}
 
 class ParamTypes : public testing::TestWithParam<TypeCase> {};
 
@@ -394,8 +399,9 @@ stages:
     plugin:
     params: { count: 1 }
 )"));
-  EXPECT_TRUE(HasError(d, "p.yaml:7:7", "parameter 'count' must be int in [0, 100] (expected an "
-                                        "integer, got nothing)"));
+  EXPECT_TRUE(HasError(d, "p.yaml:7:7",
+                       "parameter 'count' must be int in [0, 100] (expected an "
+                       "integer, got nothing)"));
   EXPECT_TRUE(HasError(d, "p.yaml:11:5", "'plugin' must be a non-empty string"));
 }
 
@@ -509,8 +515,8 @@ stages:
     plugin: rules
     inputs: { detections: request }
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:6:27",
-                        "input 'detections' (gopla.Detections) is not part of the request"));
+  EXPECT_TRUE(
+      OnlyError(d, "p.yaml:6:27", "input 'detections' (gopla.Detections) is not part of the request"));
 }
 
 TEST_F(Validation, RequiredInputWithoutProducer) {
@@ -521,8 +527,8 @@ stages:
     kind: translator
     plugin: rules
 )"));
-  EXPECT_TRUE(OnlyError(d, "p.yaml:3:5",
-                        "stage 'translate': input 'detections' (gopla.Detections) has no producer"));
+  EXPECT_TRUE(
+      OnlyError(d, "p.yaml:3:5", "stage 'translate': input 'detections' (gopla.Detections) has no producer"));
 }
 
 TEST_F(Validation, Cycle) {
@@ -578,7 +584,8 @@ stages:
     kind: planner
     plugin: grid
     costs:
-      )") + cost + "\n";
+      )") +
+         cost + "\n";
 }
 
 TEST_F(Validation, PlannerWithCostsIsClean) {
@@ -724,8 +731,7 @@ stages:
     EXPECT_TRUE(HasError(e.diagnostics(), "p.yaml:3:43", "unknown detector plugin 'boxs'"));
     EXPECT_TRUE(HasError(e.diagnostics(), "p.yaml:4:66", "parameter 'count' = -1 is out of range"));
     const std::string what = e.what();
-    EXPECT_NE(what.find("p.yaml:3:43: error: stage 'detect': unknown detector plugin"),
-              std::string::npos)
+    EXPECT_NE(what.find("p.yaml:3:43: error: stage 'detect': unknown detector plugin"), std::string::npos)
         << what;
   }
 }

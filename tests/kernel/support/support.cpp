@@ -48,8 +48,7 @@ fs::path TempDir::copy(const fs::path& file, const std::string& name) const {
   return target;
 }
 
-ScopedEnv::ScopedEnv(std::string name, const std::optional<std::string>& value)
-    : name_(std::move(name)) {
+ScopedEnv::ScopedEnv(std::string name, const std::optional<std::string>& value) : name_(std::move(name)) {
   if (const char* old = std::getenv(name_.c_str())) saved_ = old;
   if (value) {
     setenv(name_.c_str(), value->c_str(), 1);
@@ -80,8 +79,7 @@ testing::AssertionResult HasError(const gopla::Diagnostics& diagnostics, const s
   for (const auto& d : diagnostics.items()) {
     if (matches(d, where, text)) return testing::AssertionSuccess();
   }
-  return testing::AssertionFailure() << "no error at " << where << " containing \"" << text
-                                     << "\"; got:\n"
+  return testing::AssertionFailure() << "no error at " << where << " containing \"" << text << "\"; got:\n"
                                      << diagnostics.str();
 }
 
@@ -90,8 +88,7 @@ testing::AssertionResult OnlyError(const gopla::Diagnostics& diagnostics, const 
   auto found = HasError(diagnostics, where, text);
   if (!found) return found;
   if (diagnostics.error_count() != 1) {
-    return testing::AssertionFailure() << "expected 1 error, got " << diagnostics.error_count()
-                                       << ":\n"
+    return testing::AssertionFailure() << "expected 1 error, got " << diagnostics.error_count() << ":\n"
                                        << diagnostics.str();
   }
   return testing::AssertionSuccess();

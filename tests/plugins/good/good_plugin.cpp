@@ -2,4 +2,6 @@
 #include "gopla/kernel/plugin.hpp"
 #include "gopla_test/fixture_plugins.hpp"
 
-GOPLA_PLUGIN_LIBRARY(registrar) { gopla_test::GoodPlugins::add_to(registrar); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  gopla_test::GoodPlugins::add_to(registrar);
+}

@@ -18,4 +18,6 @@ class Second final : public gopla::Detector {
 
 }  // namespace
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<Second>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<Second>();
+}

@@ -60,8 +60,11 @@ class Payload {
   void to_json(nlohmann::json& out) const;
 
   // Keeps the library whose code made this value loaded while the value lives
-  // (its deleter and virtual tables live there). Set by the executor.
-  void keep_alive(std::shared_ptr<const void> owner) { owner_ = std::move(owner); }
+  // (its deleter and virtual tables live there). Set by the executor. The first
+  // owner stays: a stage that forwards another library's value is not its maker.
+  void keep_alive(std::shared_ptr<const void> owner) {
+    if (!owner_) owner_ = std::move(owner);
+  }
 
  private:
   [[noreturn]] void throw_type_mismatch(std::string_view wanted) const;

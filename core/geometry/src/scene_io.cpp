@@ -1,0 +1,180 @@
+// read_scene / write_scene: dispatch on the kind of path, then the common
+// finish (back-projection, support plane).
+#include "gopla/geometry/scene_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "gopla/geometry/backproject.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+#include "scene_readers.hpp"
+
+namespace gopla::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The support plane on the support instance's points where they are known
+// (and enough), else on the whole cloud.
+SupportFrame fit_scene_support(const Scene& scene) {
+  const PointCloud& cloud = scene.cloud;
+  if (scene.support_instance != 0 && cloud.has_instance()) {
+    std::vector<Eigen::Index> on_support;
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      if (cloud.instance(i) == scene.support_instance) on_support.push_back(i);
+    }
+    if (static_cast<long>(on_support.size()) >= PlaneFitOptions{}.min_inliers) {
+      try {
+        return fit_support_plane(cloud.select(on_support));
+      } catch (const InputError&) {
+        // fall through to the whole cloud
+      }
+    }
+  }
+  try {
+    return fit_support_plane(cloud);
+  } catch (const InputError& e) {
+    throw InputError(scene.source + ": " + e.what());
+  }
+}
+
+void write_image(const fs::path& file, const cv::Mat& image) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(file.string(), image);
+  } catch (const cv::Exception& e) {
+    throw Error(file.string() + ": cannot write the image: " + e.what());
+  }
+  if (!ok) throw Error(file.string() + ": cannot write the image");
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  if (!out || !(out << text) || !(out.flush())) throw Error(file.string() + ": cannot write");
+}
+
+}  // namespace
+
+Scene read_scene(const fs::path& path, const SceneReadOptions& options) {
+  std::error_code ec;
+  detail::SceneFrame read;
+  if (fs::is_directory(path, ec)) {
+    read = detail::read_scene_directory(path, options);
+  } else if (fs::is_regular_file(path, ec)) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".pcd") {
+      throw InputError(path.string() +
+                       ": not a scene (expected a scene directory or an organized .pcd file)");
+    }
+    read = detail::read_scene_pcd(path, options);
+  } else {
+    throw InputError(path.string() + ": no such scene (neither a directory nor a file)");
+  }
+  Scene scene;
+  scene.source = path.string();
+  scene.frame = std::move(read.frame);
+  scene.support_instance = read.support_instance;
+  scene.cloud = backproject(scene.frame);
+  if (scene.cloud.empty()) {
+    throw InputError(path.string() +
+                     ": no depth within the usable range (0.05 .. 10 m) to make a cloud from");
+  }
+  if (options.fit_support) scene.support = fit_scene_support(scene);
+  return scene;
+}
+
+std::map<int, std::string> read_class_names(const fs::path& file, const std::string& scene_name) {
+  detail::ClassNames names = detail::read_objects_yaml(file, scene_name);
+  if (!names.found) throw InputError(file.string() + ": names no scene '" + scene_name + "'");
+  return names.classes;
+}
+
+void write_scene(const Scene& scene, const fs::path& directory) {
+  const Frame& frame = scene.frame;
+  const CameraIntrinsics& cam = frame.camera;
+  if (!cam.valid()) throw InputError("write_scene: the frame has no valid camera intrinsics");
+  auto check = [&](int w, int h, const char* what) {
+    if (w != cam.width || h != cam.height) {
+      throw InputError(std::string("write_scene: the ") + what + " image is " + std::to_string(w) + "x" +
+                       std::to_string(h) + ", the camera " + std::to_string(cam.width) + "x" +
+                       std::to_string(cam.height));
+    }
+  };
+  check(frame.depth.width, frame.depth.height, "depth");
+  if (!frame.rgb.empty()) {
+    check(frame.rgb.width, frame.rgb.height, "colour");
+    if (frame.rgb.channels != 3) throw InputError("write_scene: the colour image must have 3 channels");
+  }
+  if (!frame.instances.empty()) check(frame.instances.width, frame.instances.height, "instance");
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) throw Error(directory.string() + ": cannot create the directory: " + ec.message());
+
+  cv::Mat depth(cam.height, cam.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth.data.data()));
+  write_image(directory / "depth.png", depth);
+  if (!frame.rgb.empty()) {
+    cv::Mat bgr(cam.height, cam.width, CV_8UC3);
+    for (int v = 0; v < cam.height; ++v) {
+      for (int u = 0; u < cam.width; ++u) {
+        auto& px = bgr.at<cv::Vec3b>(v, u);
+        for (int c = 0; c < 3; ++c) px[2 - c] = frame.rgb.at(u, v, c);
+      }
+    }
+    write_image(directory / "rgb.png", bgr);
+  } else {
+    fs::remove(directory / "rgb.png", ec);  // no stale colour from an earlier write
+  }
+
+  YAML::Emitter camera;
+  camera.SetDoublePrecision(17);
+  camera << YAML::BeginMap << YAML::Key << "fx" << YAML::Value << cam.fx << YAML::Key << "fy" << YAML::Value
+         << cam.fy << YAML::Key << "cx" << YAML::Value << cam.cx << YAML::Key << "cy" << YAML::Value << cam.cy
+         << YAML::Key << "width" << YAML::Value << cam.width << YAML::Key << "height" << YAML::Value
+         << cam.height << YAML::Key << "depth_scale" << YAML::Value << cam.depth_scale;
+  if (frame.T_world_camera) {
+    const Eigen::Matrix4d m = frame.T_world_camera->matrix();
+    camera << YAML::Key << "T_world_camera" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) camera << m(r, c);
+    }
+    camera << YAML::EndSeq;
+  }
+  camera << YAML::EndMap;
+  write_text(directory / "camera.yaml", std::string(camera.c_str()) + "\n");
+
+  if (!frame.instances.empty()) {
+    cv::Mat ids(cam.height, cam.width, CV_16UC1, const_cast<std::uint16_t*>(frame.instances.data.data()));
+    write_image(directory / "instances.png", ids);
+    std::vector<char> seen(65536, 0);
+    for (const std::uint16_t id : frame.instances.data) seen[id] = 1;
+    YAML::Emitter objects;
+    objects << YAML::BeginMap;
+    for (const auto& [id, name] : frame.classes) {
+      if (id <= 0 || id > 65535 || !seen[static_cast<std::size_t>(id)]) {
+        throw InputError("write_scene: class '" + name + "' names instance " + std::to_string(id) +
+                         ", which has no pixel in the instance image");
+      }
+      objects << YAML::Key << id << YAML::Value << name;
+    }
+    if (scene.support_instance > 0 && scene.support_instance <= 65535 &&
+        seen[static_cast<std::size_t>(scene.support_instance)]) {
+      objects << YAML::Key << "support" << YAML::Value << scene.support_instance;
+    }
+    objects << YAML::EndMap;
+    write_text(directory / "objects.yaml", std::string(objects.c_str()) + "\n");
+  } else {
+    if (!frame.classes.empty())
+      throw InputError("write_scene: the frame names classes but has no instance image");
+    fs::remove(directory / "instances.png", ec);
+    fs::remove(directory / "objects.yaml", ec);
+  }
+}
+
+}  // namespace gopla::geometry

@@ -1,0 +1,1 @@
+gopla-fuzz-self-test

@@ -1,0 +1,413 @@
+// Scenes: the scene directory (round trip and every bad input), organized PCD
+// files, and the real mOSD frames in GOPLA_SHARED_DATA.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gopla::Frame;
+using gopla::Scene;
+using gopla::geometry::read_scene;
+using gopla::geometry::write_scene;
+
+// A 64x48 camera 0.6 m above a table pitched like mOSD's, with two boxes.
+Scene synthetic_scene() {
+  Scene scene;
+  Frame& frame = scene.frame;
+  frame.camera = {60.0, 61.0, 31.5, 23.5, 64, 48};
+  frame.camera.depth_scale = 0.0005;
+  frame.depth = gopla::DepthImage(64, 48);
+  frame.rgb = gopla::RgbImage(64, 48, 3);
+  frame.instances = gopla::InstanceImage(64, 48);
+  const Eigen::Vector3d n(0, -0.8, -0.6);
+  for (int v = 0; v < 48; ++v) {
+    for (int u = 0; u < 64; ++u) {
+      const Eigen::Vector3d ray = frame.camera.unproject(u, v, 1.0);
+      double z = -0.6 / n.dot(ray);
+      int id = 1;
+      if (u >= 10 && u < 20 && v >= 20 && v < 30) z -= 0.05, id = 2;
+      if (u >= 40 && u < 52 && v >= 15 && v < 25) z -= 0.08, id = 3;
+      if (u == 0) z = 0, id = 0;  // an invalid column
+      frame.depth.at(u, v) = static_cast<std::uint16_t>(std::lround(z / frame.camera.depth_scale));
+      frame.instances.at(u, v) = static_cast<std::uint16_t>(id);
+      for (int c = 0; c < 3; ++c) frame.rgb.at(u, v, c) = static_cast<std::uint8_t>(u * (c + 1) + v);
+    }
+  }
+  frame.classes = {{1, "table"}, {2, "mug"}, {3, "book"}};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  T.translation() << 0.1, -0.2, 1.3;
+  frame.T_world_camera = T;
+  scene.support_instance = 1;
+  return scene;
+}
+
+class SceneIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("gopla-scene-io-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    scene_dir_ = dir_ / "scene";
+    write_scene(synthetic_scene(), scene_dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write_text(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+  // read_scene(path) must throw InputError whose message holds every `parts`.
+  static void expect_input_error(const fs::path& path, std::initializer_list<std::string> parts,
+                                 const gopla::geometry::SceneReadOptions& options = {}) {
+    try {
+      (void)read_scene(path, options);
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const gopla::InputError& e) {
+      for (const auto& part : parts) {
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+            << "'" << part << "' not in: " << e.what();
+      }
+    }
+  }
+
+  fs::path dir_, scene_dir_;
+};
+
+TEST_F(SceneIo, DirectoryRoundTrip) {
+  const Scene original = synthetic_scene();
+  const Scene read = read_scene(scene_dir_);
+  const Frame& a = original.frame;
+  const Frame& b = read.frame;
+  EXPECT_EQ(b.camera.fx, a.camera.fx);
+  EXPECT_EQ(b.camera.cy, a.camera.cy);
+  EXPECT_EQ(b.camera.width, 64);
+  EXPECT_EQ(b.camera.depth_scale, 0.0005);
+  EXPECT_EQ(b.depth.data, a.depth.data);
+  EXPECT_EQ(b.rgb.data, a.rgb.data);
+  EXPECT_EQ(b.instances.data, a.instances.data);
+  EXPECT_EQ(b.classes, a.classes);
+  ASSERT_TRUE(b.T_world_camera.has_value());
+  EXPECT_TRUE(b.T_world_camera->isApprox(*a.T_world_camera, 1e-12));
+  EXPECT_EQ(read.support_instance, 1);
+  EXPECT_EQ(read.cloud.size(), 63 * 48) << "all but the invalid column";
+  ASSERT_TRUE(read.cloud.has_instance());
+  ASSERT_TRUE(read.support.valid());
+  EXPECT_NEAR(read.support.offset, 0.6, 0.005);
+  EXPECT_LT((read.support.normal - Eigen::Vector3d(0, -0.8, -0.6)).norm(), 0.02);
+  // The boxes stand 5 and 8 cm proud of the table along the rays: footprints above it.
+  const auto footprints = gopla::geometry::instance_footprints(read);
+  ASSERT_EQ(footprints.size(), 2U);
+  EXPECT_EQ(footprints[0].id, 2);
+  EXPECT_EQ(footprints[0].points, 100);
+  EXPECT_GT(footprints[1].footprint.max_z, 0.03);
+}
+
+TEST_F(SceneIo, DepthOnlySceneWithoutInstances) {
+  Scene scene = synthetic_scene();
+  scene.frame.rgb = {};
+  scene.frame.instances = {};
+  scene.frame.classes.clear();
+  scene.frame.T_world_camera.reset();
+  write_scene(scene, scene_dir_);  // over the full one: stale files go
+  EXPECT_FALSE(fs::exists(scene_dir_ / "rgb.png"));
+  EXPECT_FALSE(fs::exists(scene_dir_ / "objects.yaml"));
+  const Scene read = read_scene(scene_dir_);
+  EXPECT_TRUE(read.frame.rgb.empty());
+  EXPECT_FALSE(read.cloud.has_instance());
+  EXPECT_EQ(read.support_instance, 0);
+  EXPECT_TRUE(read.support.valid()) << "fitted on the whole cloud";
+}
+
+TEST_F(SceneIo, MissingFiles) {
+  expect_input_error(dir_ / "nowhere", {"nowhere", "no such scene"});
+  fs::remove(scene_dir_ / "depth.png");
+  expect_input_error(scene_dir_, {"depth.png", "no such file"});
+  fs::remove(scene_dir_ / "camera.yaml");
+  expect_input_error(scene_dir_, {"camera.yaml", "no such file"});
+  write_text(dir_ / "notes.txt", "hello");
+  expect_input_error(dir_ / "notes.txt", {"notes.txt", "not a scene"});
+  gopla::geometry::SceneReadOptions options;
+  options.objects_file = dir_ / "absent.yaml";
+  write_scene(synthetic_scene(), scene_dir_);
+  expect_input_error(scene_dir_, {"absent.yaml", "no such file"}, options);
+}
+
+TEST_F(SceneIo, WrongBitDepth) {
+  cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(100)));
+  expect_input_error(scene_dir_, {"depth.png", "16-bit", "got 8-bit"});
+  write_scene(synthetic_scene(), scene_dir_);
+  cv::imwrite((scene_dir_ / "rgb.png").string(), cv::Mat(48, 64, CV_16UC3, cv::Scalar(100, 100, 100)));
+  expect_input_error(scene_dir_, {"rgb.png", "8-bit", "got 16-bit"});
+  write_scene(synthetic_scene(), scene_dir_);
+  cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 64, CV_16UC3, cv::Scalar(100, 100, 100)));
+  expect_input_error(scene_dir_, {"depth.png", "single-channel", "3 channels"});
+  write_scene(synthetic_scene(), scene_dir_);
+  write_text(scene_dir_ / "depth.png", "not a png");
+  expect_input_error(scene_dir_, {"depth.png", "cannot decode"});
+}
+
+TEST_F(SceneIo, SizeMismatches) {
+  cv::imwrite((scene_dir_ / "rgb.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3)));
+  expect_input_error(scene_dir_, {"rgb.png", "32x24", "depth.png is 64x48"});
+  write_scene(synthetic_scene(), scene_dir_);
+  cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 60, CV_16UC1, cv::Scalar(1000)));
+  expect_input_error(scene_dir_, {"depth.png", "60x48", "camera.yaml is 64x48"});
+  write_scene(synthetic_scene(), scene_dir_);
+  cv::imwrite((scene_dir_ / "instances.png").string(), cv::Mat(40, 64, CV_16UC1, cv::Scalar(1)));
+  expect_input_error(scene_dir_, {"instances.png", "64x40"});
+}
+
+TEST_F(SceneIo, AllInvalidDepth) {
+  cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 64, CV_16UC1, cv::Scalar(0)));
+  expect_input_error(scene_dir_, {"depth.png", "no valid depth"});
+  // Valid values, but all beyond the usable range (10 m).
+  cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 64, CV_16UC1, cv::Scalar(60000)));
+  expect_input_error(scene_dir_, {"usable range"});
+}
+
+TEST_F(SceneIo, MalformedCameraYaml) {
+  const fs::path camera = scene_dir_ / "camera.yaml";
+  const std::string good = "fx: 60\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n";
+  const std::pair<std::string, std::vector<std::string>> cases[] = {
+      {"fy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n", {"missing field 'fx'"}},
+      {"fx: sixty\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n",
+       {"camera.yaml:1:", "'fx' must be a number"}},
+      {good + "depth_scale: -1\n", {"camera.yaml:7:", "'depth_scale' must be positive"}},
+      {"fx: 60\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64.5\nheight: 48\n", {"'width'", "whole number"}},
+      {good + "T_world_camera: [1, 0, 0]\n", {"camera.yaml:7:", "'T_world_camera'", "16 numbers", "got 3"}},
+      {good + "T_world_camera: [2,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n", {"'T_world_camera'", "not a rigid"}},
+      {good + "fxx: 3\n", {"camera.yaml:7:", "unknown field 'fxx'"}},
+      {"fx: [60\n", {"camera.yaml:", "not valid YAML"}},
+      {"- 60\n- 61\n", {"camera.yaml", "expected a map"}},
+      {"fx: 0\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n", {"'fx' must be positive"}}};
+  for (const auto& [text, parts] : cases) {
+    SCOPED_TRACE(text);
+    write_text(camera, text);
+    for (const auto& part : parts) {
+      try {
+        (void)read_scene(scene_dir_);
+        ADD_FAILURE() << "accepted";
+      } catch (const gopla::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+            << "'" << part << "' not in: " << e.what();
+      }
+    }
+  }
+  write_text(
+      camera,
+      good + "T_world_camera:\n  - [1, 0, 0, 0.5]\n  - [0, 1, 0, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n");
+  const Scene read = read_scene(scene_dir_);
+  ASSERT_TRUE(read.frame.T_world_camera.has_value()) << "4 rows of 4 are fine too";
+  EXPECT_EQ(read.frame.T_world_camera->translation().x(), 0.5);
+}
+
+TEST_F(SceneIo, ObjectsYamlNamingAnAbsentInstance) {
+  write_text(scene_dir_ / "objects.yaml", "1: table\n2: mug\n9: bottle\n");
+  expect_input_error(scene_dir_, {"objects.yaml:3", "instance 9", "bottle", "instances.png"});
+  write_text(scene_dir_ / "objects.yaml", "1: table\nsupport: 7\n");
+  expect_input_error(scene_dir_, {"objects.yaml", "support instance 7"});
+  write_text(scene_dir_ / "objects.yaml", "1: table\nmug: 2\n");
+  expect_input_error(scene_dir_, {"objects.yaml", "names no scene 'scene'"});
+  write_text(scene_dir_ / "objects.yaml", "1: table\n-3: mug\n");
+  expect_input_error(scene_dir_, {"objects.yaml:2:", "'-3' is not an instance id"});
+  write_text(scene_dir_ / "objects.yaml", "1: table\n2: [a, b]\n");
+  expect_input_error(scene_dir_, {"objects.yaml:2:", "must be a non-empty name"});
+  fs::remove(scene_dir_ / "instances.png");
+  write_text(scene_dir_ / "objects.yaml", "2: mug\n");
+  expect_input_error(scene_dir_, {"objects.yaml", "no instances.png"});
+  // Keyed by scene name (the directory's), like the mOSD file.
+  write_scene(synthetic_scene(), scene_dir_);
+  write_text(scene_dir_ / "objects.yaml", "other: {2: cup}\nscene: {2: cup, 3: laptop, support: 1}\n");
+  const Scene read = read_scene(scene_dir_);
+  EXPECT_EQ(read.frame.classes, (std::map<int, std::string>{{2, "cup"}, {3, "laptop"}}));
+  EXPECT_EQ(read.support_instance, 1);
+  EXPECT_EQ(read_scene(scene_dir_.string() + "/").frame.classes.size(), 2U) << "a trailing slash keeps the name";
+}
+
+// An organized ASCII PCD of `width` x `height` points, `point(u, v)` giving
+// "x y z rgb label" (rgb as a packed-uint32 number).
+void write_pcd(const fs::path& file, int width, int height, const std::function<std::string(int, int)>& point,
+               const std::string& viewpoint = "0 0 0 1 0 0 0") {
+  std::ofstream out(file);
+  out << "VERSION 0.7\nFIELDS x y z rgb label\nSIZE 4 4 4 4 4\nTYPE F F F U U\nCOUNT 1 1 1 1 1\nWIDTH "
+      << width << "\nHEIGHT " << height << "\nVIEWPOINT " << viewpoint << "\nPOINTS " << width * height
+      << "\nDATA ascii\n";
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) out << point(u, v) << "\n";
+  }
+}
+
+TEST_F(SceneIo, OrganizedPcdWithMosdLabelsAndFittedIntrinsics) {
+  // A 40x30 view of a tilted plane through a camera of fx 50, fy 52, cx 19.2, cy 14.7.
+  const gopla::CameraIntrinsics cam{50, 52, 19.2, 14.7, 40, 30};
+  const Eigen::Vector3d n(0, -0.8, -0.6);
+  write_pcd(dir_ / "frame7.pcd", 40, 30, [&](int u, int v) {
+    if (u < 3) return std::string("nan nan nan 0 0");
+    const Eigen::Vector3d ray = cam.unproject(u, v, 1.0);
+    const Eigen::Vector3d p = ray * (-0.7 / n.dot(ray));
+    const int label = (u > 20 && u < 30 && v > 10 && v < 20) ? 23 : (u % 2 == 0 ? 1 : 4);  // 1-9: table parts
+    const std::uint32_t rgb =
+        (static_cast<std::uint32_t>(u) << 16) | (static_cast<std::uint32_t>(v) << 8) | 7;
+    return std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + " " +
+           std::to_string(rgb) + " " + std::to_string(label);
+  });
+  write_text(dir_ / "objects.yaml", "frame6: {5: cup}\nframe7: {2: mug}\n");
+  const Scene scene = read_scene(dir_ / "frame7.pcd");
+  EXPECT_NEAR(scene.frame.camera.fx, 50, 0.05);
+  EXPECT_NEAR(scene.frame.camera.fy, 52, 0.05);
+  EXPECT_NEAR(scene.frame.camera.cx, 19.2, 0.05);
+  EXPECT_NEAR(scene.frame.camera.cy, 14.7, 0.05);
+  EXPECT_EQ(scene.frame.depth.at(0, 5), 0) << "NaN = invalid";
+  EXPECT_EQ(scene.frame.instances.at(25, 15), 2) << "label 23 -> instance 2";
+  EXPECT_EQ(scene.frame.instances.at(5, 5), 1) << "labels 1-9 -> the support, instance 1";
+  EXPECT_EQ(scene.frame.instances.at(6, 5), 1);
+  EXPECT_EQ(scene.frame.rgb.at(25, 15, 0), 25);
+  EXPECT_EQ(scene.frame.rgb.at(25, 15, 1), 15);
+  EXPECT_EQ(scene.support_instance, 1);
+  EXPECT_EQ(scene.frame.classes.at(2), "mug");
+  EXPECT_EQ(scene.frame.classes.at(1), "table");
+  EXPECT_EQ(scene.cloud.size(), 37 * 30);
+  EXPECT_NEAR(scene.support.offset, 0.7, 0.003);
+  // An explicit flat objects file instead.
+  write_text(dir_ / "names.yaml", "2: cup\n");
+  gopla::geometry::SceneReadOptions options;
+  options.objects_file = dir_ / "names.yaml";
+  EXPECT_EQ(read_scene(dir_ / "frame7.pcd", options).frame.classes.at(2), "cup");
+  // The labels as plain instance ids.
+  options.objects_file.clear();
+  options.mosd_labels = false;
+  write_text(dir_ / "objects.yaml", "frame7: {23: mug}\n");
+  const Scene plain = read_scene(dir_ / "frame7.pcd", options);
+  EXPECT_EQ(plain.frame.instances.at(25, 15), 23);
+  EXPECT_EQ(plain.support_instance, 0);
+}
+
+TEST_F(SceneIo, PcdViewpointBecomesTheCameraPose) {
+  // Points stored in a world frame; the header's VIEWPOINT is the camera's pose in it.
+  const gopla::CameraIntrinsics cam{50, 50, 19.5, 14.5, 40, 30};
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  const Eigen::Isometry3d T_world_camera = Eigen::Translation3d(0.1, -0.2, 0.5) * q;
+  write_pcd(
+      dir_ / "posed.pcd", 40, 30,
+      [&](int u, int v) {
+        const Eigen::Vector3d p = T_world_camera * cam.unproject(u, v, 1.0 + 0.01 * (u % 3));
+        return std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + " 0 0";
+      },
+      "0.1 -0.2 0.5 " + std::to_string(q.w()) + " " + std::to_string(q.x()) + " " + std::to_string(q.y()) +
+          " " + std::to_string(q.z()));
+  gopla::geometry::SceneReadOptions options;
+  options.fit_support = false;
+  const Scene scene = read_scene(dir_ / "posed.pcd", options);
+  ASSERT_TRUE(scene.frame.T_world_camera.has_value());
+  EXPECT_TRUE(scene.frame.T_world_camera->isApprox(T_world_camera, 1e-5));
+  EXPECT_NEAR(scene.frame.camera.fx, 50, 0.1) << "fitted in the camera frame";
+  EXPECT_EQ(scene.frame.depth.at(7, 3), 1010);
+}
+
+TEST_F(SceneIo, BadPcdScenes) {
+  write_pcd(dir_ / "nan.pcd", 8, 6, [](int, int) { return std::string("nan nan nan 0 0"); });
+  expect_input_error(dir_ / "nan.pcd", {"nan.pcd", "no valid point"});
+  write_pcd(dir_ / "flat.pcd", 48, 1, [](int u, int) { return std::to_string(u * 0.01) + " 0 1 0 0"; });
+  expect_input_error(dir_ / "flat.pcd", {"flat.pcd", "not organized"});
+  write_text(dir_ / "junk.pcd", "not a pcd\n");
+  expect_input_error(dir_ / "junk.pcd", {"junk.pcd"});
+  expect_input_error(dir_ / "gone.pcd", {"gone.pcd", "no such"});
+  // objects.yaml beside it naming a label the frame does not have.
+  write_pcd(dir_ / "few.pcd", 8, 6, [](int u, int v) {
+    return std::to_string(0.01 * (u - 4)) + " " + std::to_string(0.01 * (v - 3)) + " 1 0 " +
+           (u < 4 ? "1" : "20");
+  });
+  write_text(dir_ / "objects.yaml", "few: {2: box, 3: can}\n");
+  gopla::geometry::SceneReadOptions options;
+  options.fit_support = false;
+  expect_input_error(dir_ / "few.pcd", {"objects.yaml", "instance 3", "can", "few.pcd"}, options);
+  // An explicit objects file that names neither this scene nor ids.
+  write_text(dir_ / "other.yaml", "frame1: {2: box}\n");
+  options.objects_file = dir_ / "other.yaml";
+  expect_input_error(dir_ / "few.pcd", {"other.yaml", "names no scene 'few'"}, options);
+}
+
+// ---- the real mOSD frames ----
+
+fs::path mosd_dir() {
+  return fs::path(GOPLA_SHARED_DATA) / "real" / "mosd";
+}
+
+TEST(MosdFrames, AllLoadWithTableBelowTheCameraAndPlausibleObjects) {
+  if (!fs::exists(mosd_dir() / "objects.yaml")) {
+    GTEST_SKIP() << "shared data absent: " << mosd_dir() << " (set GOPLA_SHARED_DATA)";
+  }
+  int frames = 0;
+  for (const auto& entry : fs::directory_iterator(mosd_dir())) {
+    if (entry.path().extension() != ".pcd") continue;
+    ++frames;
+    SCOPED_TRACE(entry.path().filename().string());
+    const Scene scene = read_scene(entry.path());
+    EXPECT_EQ(scene.frame.camera.width, 640);
+    EXPECT_EQ(scene.frame.camera.height, 480);
+    EXPECT_NEAR(scene.frame.camera.fx, 525.0, 0.5);
+    EXPECT_NEAR(scene.frame.camera.cx, 319.5, 0.5);
+    EXPECT_NEAR(scene.frame.camera.cy, 239.5, 0.5);
+    EXPECT_GT(scene.cloud.size(), 100000);
+    ASSERT_EQ(scene.support_instance, 1);
+    ASSERT_TRUE(scene.support.valid());
+    const double camera_height = gopla::geometry::height_above(scene.support, Eigen::Vector3d::Zero());
+    EXPECT_GT(camera_height, 0.3) << "the camera is above the table";
+    EXPECT_LT(camera_height, 2.0);
+    EXPECT_GT(-scene.support.normal.y(), 0.5) << "the table's up is roughly image-up";
+    // Every named object is an instance with a footprint of household size.
+    const auto footprints = gopla::geometry::instance_footprints(scene);
+    std::map<int, const gopla::geometry::Footprint*> by_id;
+    for (const auto& f : footprints) by_id[f.id] = &f.footprint;
+    for (const auto& [id, name] : scene.frame.classes) {
+      if (id == scene.support_instance) continue;
+      ASSERT_EQ(by_id.count(id), 1U) << "instance " << id << " (" << name << ") has no points";
+      const auto extent = by_id[id]->extent();
+      EXPECT_GE(extent.minCoeff(), 0.02) << id << " " << name;
+      EXPECT_LE(extent.maxCoeff(), 0.60) << id << " " << name;
+      EXPECT_LT(by_id[id]->max_z, 0.5) << id << " " << name;
+      EXPECT_GT(by_id[id]->max_z, 0.02) << id << " " << name << " stands above the table";
+    }
+    EXPECT_GE(footprints.size(), 5U);
+    EXPECT_EQ(footprints.size() + 1, scene.frame.classes.size()) << "every labelled instance is named";
+  }
+  EXPECT_EQ(frames, 19);
+}
+
+TEST(MosdFrames, ClassNamesKeyedByFrame) {
+  const fs::path file = mosd_dir() / "objects.yaml";
+  if (!fs::exists(file)) GTEST_SKIP() << "shared data absent: " << file << " (set GOPLA_SHARED_DATA)";
+  const auto names = gopla::geometry::read_class_names(file, "test50");
+  EXPECT_EQ(names.size(), 7U);
+  EXPECT_EQ(names.at(2), "book");
+  EXPECT_THROW((void)gopla::geometry::read_class_names(file, "test99"), gopla::InputError);
+}
+
+TEST(MosdFrames, Test50HasTheTableAndSevenObjects) {
+  const fs::path file = mosd_dir() / "test50.pcd";
+  if (!fs::exists(file)) GTEST_SKIP() << "shared data absent: " << file << " (set GOPLA_SHARED_DATA)";
+  const Scene scene = read_scene(file);
+  const auto footprints = gopla::geometry::instance_footprints(scene);
+  ASSERT_EQ(footprints.size(), 7U);
+  EXPECT_EQ(scene.frame.classes.at(2), "book");
+  EXPECT_EQ(scene.frame.classes.at(8), "can");
+  EXPECT_NEAR(scene.support.offset, 0.59, 0.02);
+  // The book lies flat: thin, and wider than deep is tall.
+  EXPECT_LT(footprints[0].footprint.max_z, 0.06);
+  EXPECT_GT(footprints[0].footprint.area, 0.03);
+}
+
+}  // namespace
