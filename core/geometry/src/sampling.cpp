@@ -317,7 +317,8 @@ std::vector<Eigen::Index> farthest_point_sample(const Eigen::Matrix3Xf& points, 
     std::iota(out.begin(), out.end(), Index{0});
     return out;
   }
-  thread_local BlockedPoints blocked;
+  thread_local BlockedPoints per_thread;
+  BlockedPoints& blocked = per_thread;  // one TLS lookup, not one per use
   blocked.assign(points);
   out.reserve(static_cast<std::size_t>(count));
   const auto first = static_cast<std::uint32_t>(farthest_point_first_index(n, seed));

@@ -234,7 +234,8 @@ TEST_F(SceneIo, ObjectsYamlNamingAnAbsentInstance) {
   const Scene read = read_scene(scene_dir_);
   EXPECT_EQ(read.frame.classes, (std::map<int, std::string>{{2, "cup"}, {3, "laptop"}}));
   EXPECT_EQ(read.support_instance, 1);
-  EXPECT_EQ(read_scene(scene_dir_.string() + "/").frame.classes.size(), 2U) << "a trailing slash keeps the name";
+  EXPECT_EQ(read_scene(scene_dir_.string() + "/").frame.classes.size(), 2U)
+      << "a trailing slash keeps the name";
 }
 
 // An organized ASCII PCD of `width` x `height` points, `point(u, v)` giving
