@@ -36,6 +36,10 @@ find_package(Boost 1.74 REQUIRED)
 
 include(cmake/GoplaPlugin.cmake)
 
+if(GOPLA_BUILD_APPS AND NOT GOPLA_BUILD_GEOMETRY)
+  message(FATAL_ERROR "GOPLA_BUILD_APPS needs GOPLA_BUILD_GEOMETRY (the gopla command reads scenes and meshes)")
+endif()
+
 add_subdirectory(core)
 if(GOPLA_BUILD_APPS)
   find_package(CLI11 REQUIRED)
