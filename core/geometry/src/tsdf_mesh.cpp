@@ -83,6 +83,10 @@ void scan_triangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eig
   for (int axis = 0; axis < 3; ++axis) {
     sample_range(box_min[axis] - truncation, box_max[axis] + truncation, grid.origin[axis], voxel,
                  grid.dims[axis], tlo[axis], thi[axis]);
+    // Stay inside the mesh's sub-box: float rounding can put a triangle's
+    // range one sample past it, which would index outside `distance`.
+    tlo[axis] = std::max(tlo[axis], lo[axis]);
+    thi[axis] = std::min(thi[axis], lo[axis] + size[axis] - 1);
     if (tlo[axis] > thi[axis]) return;
   }
   Eigen::Vector3f normal = (b - a).cross(c - a);
@@ -122,6 +126,7 @@ void scan_triangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eig
         sample_range(s0, s1, grid.origin[major], voxel, grid.dims[major], slab_lo, slab_hi);
         first = std::max(first, slab_lo), last = std::min(last, slab_hi);
       }
+      first = std::max(first, tlo[major]), last = std::min(last, thi[major]);
       for (cell[major] = first; cell[major] <= last; ++cell[major]) {
         const Eigen::Vector3f p =
             grid.origin + voxel * Eigen::Vector3f(static_cast<float>(cell[0]), static_cast<float>(cell[1]),
