@@ -8,3 +8,4 @@ target_compile_definitions(test_cli PRIVATE
   GOPLA_NOT_A_PLUGIN="$<TARGET_FILE:gopla_types>")
 add_dependencies(test_cli gopla gopla_plugin_examples)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

@@ -10,12 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
+
+#include "yaml_to_json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -48,32 +49,6 @@ Outcome gopla(const std::string& args) {
   o.err = read_file(err);
   fs::remove(err);
   return o;
-}
-
-// YAML → JSON with YAML 1.2 core scalars (valijson's yaml-cpp adapter does not
-// compile with uniqueItems in this Debian version, so validate through JSON).
-nlohmann::json to_json(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map: {
-      auto j = nlohmann::json::object();
-      for (const auto& kv : node) j[kv.first.Scalar()] = to_json(kv.second);
-      return j;
-    }
-    case YAML::NodeType::Sequence: {
-      auto j = nlohmann::json::array();
-      for (const auto& item : node) j.push_back(to_json(item));
-      return j;
-    }
-    case YAML::NodeType::Scalar: {
-      const std::string& s = node.Scalar();
-      if (node.Tag() == "!") return s;  // quoted
-      if (s == "true" || s == "false") return s == "true";
-      if (std::regex_match(s, std::regex("[-+]?[0-9]+"))) return std::stoll(s);
-      if (std::regex_match(s, std::regex("[-+]?([0-9]*\\.[0-9]+|[0-9]+\\.?)([eE][-+]?[0-9]+)?"))) return std::stod(s);
-      return s;
-    }
-    default: return nullptr;
-  }
 }
 
 std::vector<fs::path> pipeline_files() {
@@ -156,7 +131,7 @@ TEST(Cli, EveryPipelineMatchesTheJsonSchema) {
   valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
   parser.populateSchema(schema_adapter, schema);
   for (const auto& f : pipeline_files()) {
-    const nlohmann::json doc = to_json(YAML::LoadFile(f.string()));
+    const nlohmann::json doc = gopla_testing::yaml_to_json(YAML::LoadFile(f.string()));
     valijson::Validator validator;
     valijson::ValidationResults results;
     valijson::adapters::NlohmannJsonAdapter target(doc);
@@ -168,7 +143,7 @@ TEST(Cli, EveryPipelineMatchesTheJsonSchema) {
     EXPECT_TRUE(why.empty()) << f << ":\n" << why;
   }
   // And the schema is not vacuous: an unknown parameter is rejected.
-  const nlohmann::json bad = to_json(YAML::Load(
+  const nlohmann::json bad = gopla_testing::yaml_to_json(YAML::Load(
       "gopla: 1\nstages:\n  - { id: d, kind: detector, plugin: tabletop_yaml, params: { nope: 1 } }\n"));
   valijson::Validator validator;
   valijson::adapters::NlohmannJsonAdapter target(bad);

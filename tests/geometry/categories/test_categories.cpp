@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
+
+#include "yaml_to_json.hpp"
 
 #include "gopla/geometry/categories.hpp"
 #include "gopla/kernel/error.hpp"
@@ -36,29 +37,6 @@ fs::path write(const std::string& name, const std::string& text) {
   return p;
 }
 
-nlohmann::json to_json(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map: {
-      auto j = nlohmann::json::object();
-      for (const auto& kv : node) j[kv.first.Scalar()] = to_json(kv.second);
-      return j;
-    }
-    case YAML::NodeType::Sequence: {
-      auto j = nlohmann::json::array();
-      for (const auto& item : node) j.push_back(to_json(item));
-      return j;
-    }
-    case YAML::NodeType::Scalar: {
-      const std::string& s = node.Scalar();
-      if (s == "true" || s == "false") return s == "true";
-      if (std::regex_match(s, std::regex("[-+]?[0-9]+"))) return std::stoll(s);
-      if (std::regex_match(s, std::regex("[-+]?[0-9]*\\.[0-9]+([eE][-+]?[0-9]+)?"))) return std::stod(s);
-      return s;
-    }
-    default: return nullptr;
-  }
-}
-
 }  // namespace
 
 TEST(Categories, TableLoadsAndMatchesItsSchema) {
@@ -71,7 +49,7 @@ TEST(Categories, TableLoadsAndMatchesItsSchema) {
   valijson::SchemaParser parser;
   valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
   parser.populateSchema(schema_adapter, schema);
-  const auto doc = to_json(YAML::LoadFile(kTable.string()));
+  const auto doc = gopla_testing::yaml_to_json(YAML::LoadFile(kTable.string()));
   valijson::Validator validator;
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter target(doc);
