@@ -20,5 +20,5 @@ stages:
     plugin: grid_search
     params: { hypotheses: 80, yaws: 4, keep: 5 }
     costs:
-      - { plugin: affordance, weight: 500 }
+      - { plugin: affordance_at_pose, weight: 500 }
       - { plugin: footprint_overlap, weight: 1000, params: { margin: 0.01 } }

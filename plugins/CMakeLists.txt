@@ -1,1 +1,13 @@
+# The bundled plugins: one shared library each, in plugins/<kind>/<name>/,
+# and the support library they share (plugins/common).
 add_subdirectory(examples)
+add_subdirectory(common)
+file(GLOB GOPLA_PLUGIN_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true
+     ${CMAKE_CURRENT_SOURCE_DIR}/detector/* ${CMAKE_CURRENT_SOURCE_DIR}/translator/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/mapper/* ${CMAKE_CURRENT_SOURCE_DIR}/planner/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/cost/*)
+foreach(dir ${GOPLA_PLUGIN_DIRS})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

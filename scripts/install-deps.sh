@@ -14,6 +14,8 @@ packages=(
   # category similarity. libopenmpi-dev: Debian's VTK (pulled in by PCL) needs MPI::MPI_C.
   libpcl-dev libopenmpi-dev libopencv-dev libfcl-dev libembree-dev libassimp-dev
   wordnet-base wordnet-dev
+  # Placement stages: local pose refinement, nearest-neighbour queries.
+  libnlopt-cxx-dev libnanoflann-dev
   # Learned stages need OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
   libopenblas0-pthread
 )

@@ -9,7 +9,8 @@ add_library(gopla_kernel SHARED
   src/pipeline_parser.cpp
   src/resolve.cpp
   src/pipeline.cpp
-  src/schema.cpp)
+  src/schema.cpp
+  src/stage_runner.cpp)
 add_library(gopla::kernel ALIAS gopla_kernel)
 set_target_properties(gopla_kernel PROPERTIES EXPORT_NAME kernel OUTPUT_NAME gopla_kernel
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

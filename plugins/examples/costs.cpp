@@ -11,7 +11,7 @@ namespace gopla::examples {
 AffordanceCost::AffordanceCost(const StageConfig& config) : neighbours_(config.params.get<int>("neighbours")) {}
 
 PluginDescriptor AffordanceCost::describe() {
-  return describe_kind("affordance", "1.0.0", "1 - affordance at the pose (example)")
+  return describe_kind("affordance_at_pose", "1.0.0", "1 - affordance at the pose (example)")
       .param(ParamSpec::integer("neighbours").def(4).range(1, 64).describe("points interpolated"));
 }
 

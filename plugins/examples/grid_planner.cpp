@@ -8,6 +8,7 @@
 //       - { plugin: affordance, weight: 500 }
 //       - { plugin: footprint_overlap, weight: 1000 }
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <numeric>
 
@@ -59,7 +60,20 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
     placement.candidates.push_back({batch.at(ranked[k]), total(ranked[k]), costs.breakdown(ranked[k])});
   }
   placement.feasible = !placement.candidates.empty() && std::isfinite(placement.candidates.front().cost);
-  if (!placement.feasible) placement.note = "no finite-cost candidate";
+  if (placement.feasible) {
+    // The example knows no camera: the pose is reported in the support frame only.
+    ChosenPose chosen;
+    chosen.pose = placement.candidates.front().pose;
+    chosen.T_support_object.block<2, 2>(0, 0) << std::cos(chosen.pose.yaw), -std::sin(chosen.pose.yaw),
+        std::sin(chosen.pose.yaw), std::cos(chosen.pose.yaw);
+    chosen.T_support_object(0, 3) = chosen.pose.x;
+    chosen.T_support_object(1, 3) = chosen.pose.y;
+    chosen.T_camera_object = chosen.T_support_object;
+    placement.chosen = chosen;
+  } else {
+    placement.reason = "no_free_space";
+    placement.note = "no finite-cost candidate";
+  }
   return placement;
 }
 

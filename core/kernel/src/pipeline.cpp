@@ -212,6 +212,8 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
       throw;
     } catch (const InputError& e) {
       throw InputError(who + ": " + e.what());
+    } catch (const InfeasibleError& e) {
+      throw InfeasibleError(e.reason(), who + ": " + e.what());
     } catch (const std::exception& e) {
       throw Error(who + " failed: " + e.what());
     } catch (...) {

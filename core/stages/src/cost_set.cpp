@@ -33,6 +33,8 @@ void CostSet::prepare(const PlannerInputs& in, RunContext& ctx) {
       throw;
     } catch (const InputError& e) {  // bad input stays bad input (exit 2)
       throw InputError("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
+    } catch (const InfeasibleError& e) {
+      throw InfeasibleError(e.reason(), "cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const std::exception& e) {
       throw Error("cost '" + t.binding.id + "' (" + t.binding.plugin + "): prepare failed: " + e.what());
     }

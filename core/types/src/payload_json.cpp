@@ -11,6 +11,12 @@ namespace gopla {
 
 namespace {
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+// 4x4 row-major, as 4 rows of 4 (DESIGN §5).
+nlohmann::json row_major(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
 }  // namespace
 
 const Detection* Detections::find(int id) const {
@@ -31,7 +37,8 @@ void gopla_payload_to_json(const Detections& detections, nlohmann::json& out) {
                      {"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
                      {"center", vec(d.center)},
                      {"size", vec(d.size)},
-                     {"yaw", d.yaw}});
+                     {"yaw", d.yaw},
+                     {"points", d.points}});
   }
   out["objects"] = items;
   out["support_min"] = {detections.support_min.x(), detections.support_min.y()};
@@ -58,6 +65,11 @@ void gopla_payload_to_json(const AffordanceField& field, nlohmann::json& out) {
     out["argmax"] = {field.points(0, best), field.points(1, best), field.points(2, best)};
     out["mean"] = field.composed.mean();
   }
+  auto centers = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < field.centers.cols(); ++k) {
+    centers.push_back({field.centers(0, k), field.centers(1, k), field.centers(2, k)});
+  }
+  out["centers"] = centers;
 }
 
 void gopla_payload_to_json(const Scene& scene, nlohmann::json& out) {
@@ -75,6 +87,7 @@ void gopla_payload_to_json(const Scene& scene, nlohmann::json& out) {
 void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
   out = nlohmann::json::object();
   out["feasible"] = placement.feasible;
+  if (!placement.reason.empty()) out["reason"] = placement.reason;
   if (!placement.note.empty()) out["note"] = placement.note;
   auto candidates = nlohmann::json::array();
   for (const auto& c : placement.candidates) {
@@ -83,7 +96,14 @@ void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
     candidates.push_back({{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"cost", c.cost}, {"costs", breakdown}});
   }
   out["candidates"] = candidates;
-  if (const auto* best = placement.best()) out["pose"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
+  if (placement.chosen) {
+    const ChosenPose& c = *placement.chosen;
+    out["pose"] = {{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"z", c.z}, {"candidate", c.candidate},
+                   {"T_CO", row_major(c.T_camera_object)}, {"T_SO", row_major(c.T_support_object)}};
+  } else if (const auto* best = placement.best()) {
+    out["best_rejected"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
+  }
+  out["T_CS"] = row_major(placement.T_camera_support);
   auto stats = nlohmann::json::array();
   for (const auto& s : placement.cost_stats) {
     stats.push_back({{"id", s.id}, {"plugin", s.plugin}, {"weight", s.weight}, {"enabled", s.enabled},

@@ -39,15 +39,15 @@ Request read_request(const fs::path& file) {
       }
       continue;
     }
-    if (key != "instruction" && key != "scene" && key != "object") {
+    if (key != "instruction" && key != "scene" && key != "object" && key != "objects") {
       throw InputError(where(kv.first) + ": error: unknown field '" + key +
-                       "' (expected instruction, scene, object, options)");
+                       "' (expected instruction, scene, object, objects, options)");
     }
     if (!v.IsScalar()) throw InputError(where(v) + ": error: '" + key + "' must be a string");
     if (key == "instruction") request.instruction = v.Scalar();
-    if (key == "scene") {
+    if (key == "scene" || key == "objects") {
       fs::path p = v.Scalar();
-      request.scene = p.is_relative() ? (base / p).lexically_normal() : p;
+      (key == "scene" ? request.scene : request.objects) = p.is_relative() ? (base / p).lexically_normal() : p;
     }
     if (key == "object") {
       // A mesh path is resolved like the scene; a bare category name stays as it is.
@@ -64,6 +64,7 @@ void gopla_payload_to_json(const Request& request, nlohmann::json& out) {
          {"scene", request.scene.string()},
          {"object", request.object},
          {"options", request.options}};
+  if (!request.objects.empty()) out["objects"] = request.objects.string();
 }
 
 }  // namespace gopla

@@ -65,7 +65,7 @@ stages:
     kind: planner
     plugin: grid_search
     costs:
-      - { plugin: affordance, weight: 500 }
+      - { plugin: affordance_at_pose, weight: 500 }
       - { plugin: footprint_overlap, weight: 1000 }
       - { plugin: near_viewer, weight: 20 }
 )";

@@ -24,6 +24,6 @@ stages:
     plugin: grid_search            # bundled
     params: { hypotheses: 80, yaws: 4, keep: 5 }
     costs:
-      - { plugin: affordance, weight: 500 }                               # bundled
+      - { plugin: affordance_at_pose, weight: 500 }                               # bundled
       - { plugin: footprint_overlap, weight: 1000 }                       # bundled
       - { plugin: edge_clearance, weight: 200, params: { margin: 0.05 } } # this project

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gopla {
@@ -65,6 +66,19 @@ class ValidationError : public InputError {
 
  private:
   Diagnostics diagnostics_;
+};
+
+// The request is well-formed but cannot be satisfied in this scene: the anchor
+// it names is not there, no free space is left, the object is larger than the
+// support. `reason` is a short machine-readable code ("anchor_not_found",
+// "no_free_space", "object_too_large", ...). Exit status 3.
+class InfeasibleError : public Error {
+ public:
+  InfeasibleError(std::string reason, const std::string& message) : Error(message), reason_(std::move(reason)) {}
+  [[nodiscard]] const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
 };
 
 // The run was cancelled or passed its deadline.

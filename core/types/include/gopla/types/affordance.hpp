@@ -13,7 +13,11 @@ namespace gopla {
 struct AffordanceField {
   Eigen::Matrix3Xd points;               // support frame, metres
   std::vector<Eigen::VectorXd> per_plan;  // one map per plan, values in [0, 1]
-  Eigen::VectorXd composed;               // the composition used for planning
+  Eigen::VectorXd composed;               // the fine composition, used by the guidance costs
+  // The coarse map (distance activation to the k-means centres of the
+  // high-affordance points), which planners draw hypotheses from; and those centres.
+  Eigen::VectorXd coarse;
+  Eigen::Matrix3Xd centers;
 
   [[nodiscard]] Eigen::Index size() const { return points.cols(); }
 };

@@ -1,6 +1,7 @@
 // Anchor proposals of a detector.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "gopla/kernel/payload.hpp"
 
 namespace gopla {
+
+struct Scene;
 
 struct Box2D {
   int x = 0, y = 0, width = 0, height = 0;  // pixels
@@ -26,6 +29,7 @@ struct Detection {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   double yaw = 0;
+  long points = 0;  // scene points of the instance (its mask in `Detections::scene`)
 };
 
 struct Detections {
@@ -33,6 +37,10 @@ struct Detections {
   // Extent of the support surface in its own frame (x, y), when known.
   Eigen::Vector2d support_min = Eigen::Vector2d::Zero();
   Eigen::Vector2d support_max = Eigen::Vector2d::Zero();
+  // The scene the detections were made in, with its support frame fitted and
+  // its instance ids (image and cloud) equal to the detections' ids: the masks.
+  // Null for detectors that see no RGB-D frame (the YAML example).
+  std::shared_ptr<const Scene> scene;
 
   [[nodiscard]] const Detection* find(int id) const;
 };

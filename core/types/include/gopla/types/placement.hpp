@@ -1,10 +1,12 @@
 // The planner's answer: ranked candidate poses with their cost breakdown.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
 #include "gopla/kernel/payload.hpp"
@@ -29,10 +31,22 @@ struct CostTermStats {
   double min = 0, max = 0, mean = 0;  // weighted cost per pose
 };
 
+// The pose returned: the best candidate that passed the exact collision check.
+struct ChosenPose {
+  Pose2 pose;
+  double z = 0;                  // height of the object's frame above the support plane
+  int candidate = 0;             // index into Placement::candidates
+  Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d T_support_object = Eigen::Matrix4d::Identity();
+};
+
 struct Placement {
   std::vector<Candidate> candidates;  // best first
-  bool feasible = false;              // a candidate satisfies the hard constraints
-  std::string note;                   // why not, when infeasible
+  bool feasible = false;              // `chosen` is set and passed the exact check
+  std::string reason;                 // machine-readable, when infeasible ("no_free_space", ...)
+  std::string note;                   // why not, in words, when infeasible
+  std::optional<ChosenPose> chosen;
+  Eigen::Matrix4d T_camera_support = Eigen::Matrix4d::Identity();
   std::vector<CostTermStats> cost_stats;
 
   [[nodiscard]] const Candidate* best() const { return candidates.empty() ? nullptr : &candidates.front(); }

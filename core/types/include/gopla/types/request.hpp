@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
@@ -11,11 +12,19 @@
 
 namespace gopla {
 
+struct ObjectModel;
+
 struct Request {
   std::string instruction;          // free-form English
   std::filesystem::path scene;      // scene directory, PCD file or scene YAML
   std::string object;               // mesh file or category name of the object to place
+  // Class names of the scene's instances (objects.yaml layout, DESIGN §5)
+  // instead of those found beside the scene; empty = the scene's own.
+  std::filesystem::path objects;
   std::map<std::string, std::string> options;  // free-form extras for plugins
+  // The object already loaded, for callers that hold it in memory (embedding,
+  // benchmarks); when null, stages load `object` themselves.
+  std::shared_ptr<const ObjectModel> object_model;
 };
 
 // Reads a request YAML file (instruction, scene, object, options); relative

@@ -1,0 +1,22 @@
+// The object being placed, as an ObjectModel: the request's own when the
+// caller loaded it, else read from its mesh file or built from its category.
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "gopla/types/mesh.hpp"
+#include "gopla/types/request.hpp"
+
+namespace gopla::plugins {
+
+// Models are cached per process by (object, sample count): the planner and
+// every cost term of one run share one load. A request object naming an
+// existing file (or with a mesh extension) is a mesh file; anything else is a
+// category of the procedural library. Throws InputError naming the file or
+// listing the categories.
+[[nodiscard]] std::shared_ptr<const ObjectModel> object_model_for(const Request& request,
+                                                                  Eigen::Index samples = 512);
+
+}  // namespace gopla::plugins
