@@ -4,6 +4,7 @@
 #   fuzz/     libFuzzer target for the YAML loader + validator (GOPLA_FUZZ)
 #   geometry/ the geometry layer: analytic answers and the real data in ../shared/data
 #   cli/      tests of the gopla command, pipelines/, schemas/
+#   placement/ the placement plugins alone (single-stage runner) and the offline pipeline end to end
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
 if(GOPLA_BUILD_TESTS)
@@ -17,6 +18,7 @@ if(GOPLA_BUILD_TESTS)
   if(GOPLA_BUILD_APPS)
     add_subdirectory(cli)
     add_subdirectory(install)
+    add_subdirectory(placement)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
     add_subdirectory(bench)
