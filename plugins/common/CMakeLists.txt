@@ -9,4 +9,5 @@ add_library(gopla::plugin_common ALIAS gopla_plugin_common)
 set_target_properties(gopla_plugin_common PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(gopla_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(gopla_plugin_common PUBLIC gopla::stages gopla::geometry)
+find_package(OpenCV REQUIRED COMPONENTS core)
+target_link_libraries(gopla_plugin_common PUBLIC gopla::stages gopla::geometry PRIVATE opencv_core NLopt::nlopt)

@@ -4,9 +4,11 @@
 #include <map>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/procedural.hpp"
+#include "gopla/geometry/sampling.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::plugins {
@@ -45,6 +47,17 @@ std::shared_ptr<const ObjectModel> object_model_for(const Request& request, Eige
   auto& slot = cache[{request.object, samples}];
   if (slot == nullptr) slot = load(request.object, samples);
   return slot;
+}
+
+}  // namespace gopla::plugins
+
+namespace gopla::plugins {
+
+Eigen::Matrix3Xf object_points(const ObjectModel& model, Eigen::Index count) {
+  const std::vector<Eigen::Index> chosen = geometry::farthest_point_sample(model.surface, count, /*seed=*/0);
+  Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(chosen.size()));
+  for (std::size_t k = 0; k < chosen.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = model.surface.col(chosen[k]);
+  return out;
 }
 
 }  // namespace gopla::plugins

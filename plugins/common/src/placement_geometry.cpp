@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "gopla/geometry/sampling.hpp"
+#include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::plugins {
@@ -50,6 +53,34 @@ Eigen::Isometry3d support_T_object(const Pose2& pose, double z) {
   T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(pose.x, pose.y, z);
   return T;
+}
+
+}  // namespace gopla::plugins
+
+namespace gopla::plugins {
+
+Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections, Eigen::Index count,
+                                  double margin, double below, double above, std::uint64_t seed) {
+  const Eigen::Matrix3Xd p = geometry::to_support_frame(scene.support, scene.cloud.xyz);
+  const bool bounded = (detections.support_max - detections.support_min).minCoeff() > 0;
+  const Eigen::Vector2d lo = detections.support_min.array() - margin;
+  const Eigen::Vector2d hi = detections.support_max.array() + margin;
+  std::vector<Eigen::Index> keep;
+  keep.reserve(static_cast<std::size_t>(p.cols()));
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    if (!p.col(i).allFinite() || p(2, i) < -below || p(2, i) > above) continue;
+    if (bounded && ((p.col(i).head<2>().array() < lo.array()).any() || (p.col(i).head<2>().array() > hi.array()).any())) {
+      continue;
+    }
+    keep.push_back(i);
+  }
+  if (keep.empty()) throw InputError(scene.source + ": no scene point over the support surface");
+  Eigen::Matrix3Xf kept(3, static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) kept.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
+  const std::vector<Eigen::Index> chosen = geometry::farthest_point_sample(kept, count, seed);
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(chosen.size()));
+  for (std::size_t k = 0; k < chosen.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = kept.col(chosen[k]).cast<double>();
+  return out;
 }
 
 }  // namespace gopla::plugins

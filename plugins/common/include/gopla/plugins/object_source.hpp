@@ -20,3 +20,11 @@ namespace gopla::plugins {
                                                                   Eigen::Index samples = 512);
 
 }  // namespace gopla::plugins
+
+namespace gopla::plugins {
+
+// `count` of the model's surface samples, farthest-point sampled (all when it
+// has fewer): the object cloud the guidance costs transform (paper: 512).
+[[nodiscard]] Eigen::Matrix3Xf object_points(const ObjectModel& model, Eigen::Index count);
+
+}  // namespace gopla::plugins

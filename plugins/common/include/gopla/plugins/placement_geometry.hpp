@@ -2,6 +2,7 @@
 // behind the detections, the height an object rests at, poses as transforms.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -33,5 +34,17 @@ namespace gopla::plugins {
 
 // True when (x, y) lies inside the detection's footprint box grown by `margin`.
 [[nodiscard]] bool footprint_contains(const Detection& d, double x, double y, double margin = 0.0);
+
+}  // namespace gopla::plugins
+
+namespace gopla::plugins {
+
+// The scene points a mapper works on (paper: 2048, farthest-point sampled),
+// support frame: finite points over the support's extent grown by `margin`,
+// from `below` under the plane to `above` over it. Deterministic from `seed`.
+// Throws InputError when no point is left.
+[[nodiscard]] Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections,
+                                                Eigen::Index count = 2048, double margin = 0.05,
+                                                double below = 0.02, double above = 0.6, std::uint64_t seed = 0);
 
 }  // namespace gopla::plugins

@@ -1,0 +1,59 @@
+// The affordance maps of the mid level: the label shape around a target
+// position (DESIGN §7), the target of a plan, and the paper's composition of
+// several maps into a fine map (guidance) and a coarse map (hypotheses).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gopla/types/detections.hpp"
+#include "gopla/types/plans.hpp"
+
+namespace gopla::plugins {
+
+// 1 − min(d^exponent, R)/R with d and R in millimetres: 1 at the target, 0 from
+// about R away (DESIGN §7: exponent 0.95, R = 200 mm).
+[[nodiscard]] double affordance_label(double distance_m, double radius_m = 0.2, double exponent = 0.95);
+
+// Half the extent of a detection's footprint box along the unit direction `d`
+// (support frame): the box's support function.
+[[nodiscard]] double half_extent_along(const Detection& d, const Eigen::Vector2d& direction);
+
+struct TargetOptions {
+  double gap = 0.03;        // metres of free space between the anchor and the object
+  double gap_scale = 0.10;  // plus this fraction of the anchor's footprint diagonal (big anchors, wider berth)
+};
+
+// Where the object's origin should go for `relation` to `anchor` (support
+// frame, z = 0 for the planar relations, the anchor's top for `on`): offset
+// from the anchor's footprint in the relation's direction by the anchor's and
+// the object's half extents plus the gap. `object_size` is the object's (x, y, z).
+[[nodiscard]] Eigen::Vector3d relation_target(const Detection& anchor, Relation relation,
+                                              const Eigen::Vector3d& object_size, const TargetOptions& options = {});
+
+// Fine composition (paper §IV inference): the mean of the maps, combined (averaged)
+// with each map, then the maximum over maps; a single map is returned as it is.
+[[nodiscard]] Eigen::VectorXd compose_fine(const std::vector<Eigen::VectorXd>& maps);
+
+struct CoarseOptions {
+  int clusters = 2;           // k of k-means (paper: 2)
+  int top_k = 2;              // cluster centres kept, by their mean fine affordance
+  double high_fraction = 0.8; // points with fine >= high_fraction * max are "high"
+  double radius = 0.10;       // metres: R of the distance activation around the centres
+  std::uint64_t seed = 0;
+};
+
+struct CoarseMap {
+  Eigen::VectorXd values;   // one per point, in [0, 1]
+  Eigen::Matrix3Xd centers; // kept cluster centres (support frame)
+};
+
+// Coarse map: k-means (OpenCV, k-means++ seeding, deterministic from `seed`)
+// over the high points of `fine`, then the label shape of the distance to the
+// nearest kept centre. Throws InputError when `points` and `fine` differ in size.
+[[nodiscard]] CoarseMap compose_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine,
+                                       const CoarseOptions& options = {});
+
+}  // namespace gopla::plugins
