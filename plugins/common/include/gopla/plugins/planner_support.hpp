@@ -1,0 +1,29 @@
+// What the placement planners share around their search: the checks that make
+// a request infeasible before any search, the ranked candidate list, and the
+// exact validation that picks the returned pose.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gopla/plugins/pose_validation.hpp"
+#include "gopla/stages/cost_set.hpp"
+#include "gopla/stages/cost_term.hpp"
+#include "gopla/types/placement.hpp"
+
+namespace gopla::plugins {
+
+// A placement that cannot start: "object_too_large" when the object's smaller
+// footprint side exceeds the support's larger one (or the `on` anchor's top).
+[[nodiscard]] std::optional<Placement> infeasible_before_search(const PlannerInputs& in);
+
+// Candidates (x, y, yaw, total cost, breakdown) sorted by total cost, best first;
+// `costs` must have last evaluated exactly `poses`, with `total`.
+[[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
+                                                       const CostSet& costs);
+
+// Validates best first (choose_first_valid) and trims the list to `keep`,
+// keeping the chosen candidate in it.
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options, int keep);
+
+}  // namespace gopla::plugins

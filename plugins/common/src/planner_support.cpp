@@ -1,0 +1,67 @@
+#include "gopla/plugins/planner_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "gopla/plugins/object_source.hpp"
+#include "gopla/plugins/placement_geometry.hpp"
+
+namespace gopla::plugins {
+
+std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
+  const Eigen::Vector3f size = object_model_for(in.request)->size();
+  const double object_side = std::min(size.x(), size.y());
+  Eigen::Vector2d room = in.detections.support_max - in.detections.support_min;
+  std::string what = "the support surface";
+  if (in.plans != nullptr) {
+    for (const Plan& p : in.plans->items) {
+      const Detection* a = p.relation == Relation::On ? in.detections.find(p.anchor_id) : nullptr;
+      if (a != nullptr) {
+        room = a->size.head<2>();
+        what = "the top of " + std::to_string(a->id) + " " + a->class_name;
+        break;
+      }
+    }
+  }
+  if ((room.array() <= 0).any() || object_side <= room.maxCoeff()) return std::nullopt;
+  Placement placement;
+  placement.reason = "object_too_large";
+  std::ostringstream note;
+  note.precision(3);
+  note << "the object (" << size.x() << " x " << size.y() << " m) is larger than " << what << " (" << room.x()
+       << " x " << room.y() << " m)";
+  placement.note = note.str();
+  if (in.detections.scene != nullptr) placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
+  return placement;
+}
+
+std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total, const CostSet& costs) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    const double ta = std::isfinite(total(a)) ? total(a) : INFINITY;
+    const double tb = std::isfinite(total(b)) ? total(b) : INFINITY;
+    return ta < tb;
+  });
+  std::vector<Candidate> out;
+  out.reserve(order.size());
+  for (const Eigen::Index i : order) out.push_back({poses.at(i), total(i), costs.breakdown(i)});
+  return out;
+}
+
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options, int keep) {
+  const Scene& scene = scene_of(in.detections, "the pose validation");
+  choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
+  const auto limit = static_cast<std::size_t>(std::max(keep, 1));
+  if (placement.chosen && static_cast<std::size_t>(placement.chosen->candidate) >= limit) {
+    // Keep the chosen one visible: it replaces the last kept candidate.
+    const auto c = static_cast<std::size_t>(placement.chosen->candidate);
+    placement.candidates[limit - 1] = placement.candidates[c];
+    placement.chosen->candidate = static_cast<int>(limit - 1);
+  }
+  if (placement.candidates.size() > limit) placement.candidates.resize(limit);
+}
+
+}  // namespace gopla::plugins

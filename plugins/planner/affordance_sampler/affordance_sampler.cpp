@@ -1,0 +1,79 @@
+// Planner `affordance_sampler`: poses drawn straight from the coarse
+// affordance map and ranked by the map's activation where they were drawn, no
+// optimisation (the paper's ablation V3: no planner). Cost terms, when
+// configured, are evaluated for the report only. The first candidate that
+// passes the exact collision check is returned.
+//
+//   - id: plan
+//     kind: planner
+//     plugin: affordance_sampler
+//     params: { hypotheses: 80 }
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/hypotheses.hpp"
+#include "gopla/plugins/planner_support.hpp"
+#include "gopla/stages/planner.hpp"
+
+namespace gopla::plugins {
+
+class AffordanceSamplerPlanner final : public Planner {
+ public:
+  explicit AffordanceSamplerPlanner(const StageConfig& config)
+      : Planner(config), keep_(config.params.get<int>("keep")) {
+    hypotheses_.count = config.params.get<int>("hypotheses");
+    hypotheses_.sharpness = config.params.get<double>("sharpness");
+    hypotheses_.jitter = config.params.get<double>("jitter");
+    hypotheses_.seed = static_cast<std::uint64_t>(config.params.get<int>("seed"));
+    validation_.tolerance = config.params.get<double>("tolerance");
+    validation_.max_checked = config.params.get<int>("max_checked");
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("affordance_sampler", "1.0.0",
+                         "poses drawn from the coarse map, ranked by it, no optimisation (ablation V3)")
+        .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+        .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
+                   .describe("drawn with probability ∝ coarse^sharpness"))
+        .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
+        .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
+                   .describe("exact check: object points this close to the scene collide (m)"))
+        .param(ParamSpec::integer("max_checked").def(64).range(1, 100000)
+                   .describe("candidates checked exactly, best first"))
+        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
+  }
+
+  Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
+    if (in.affordance == nullptr || in.affordance->size() == 0) {
+      throw InputError("affordance_sampler: no affordance map");
+    }
+    if (auto early = infeasible_before_search(in)) return *early;
+    const AffordanceField& field = *in.affordance;
+    const Eigen::VectorXd& activation = field.coarse.size() == field.size() ? field.coarse : field.composed;
+    std::vector<Eigen::Index> source;
+    const PoseBatch poses = draw_hypotheses(field, activation, hypotheses_, &source);
+    Eigen::ArrayXd report_costs;
+    costs.evaluate(poses, report_costs);  // zeros without cost terms
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+      return activation(source[static_cast<std::size_t>(a)]) > activation(source[static_cast<std::size_t>(b)]);
+    });
+    Placement placement;
+    for (const Eigen::Index i : order) placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+    finish_placement(placement, in, validation_, keep_);
+    return placement;
+  }
+
+ private:
+  int keep_;
+  HypothesisOptions hypotheses_;
+  ValidationOptions validation_;
+};
+
+}  // namespace gopla::plugins
+
+GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::AffordanceSamplerPlanner>(); }

@@ -1,0 +1,113 @@
+// Planner `sampling`: the offline low level. Pose hypotheses (x, y, yaw) are
+// drawn from the coarse affordance map, scored by the weighted cost terms, the
+// best of them refined by NLopt on the same costs, all ranked by total cost;
+// the first candidate that passes the exact collision check is returned.
+//
+//   - id: plan
+//     kind: planner
+//     plugin: sampling
+//     params: { hypotheses: 80, refine: 16, optimizer: lbfgs }
+//     costs:
+//       - { plugin: affordance, weight: 500 }
+//       - { plugin: tsdf_collision, weight: 1000 }
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/hypotheses.hpp"
+#include "gopla/plugins/planner_support.hpp"
+#include "gopla/stages/planner.hpp"
+
+namespace gopla::plugins {
+
+class SamplingPlanner final : public Planner {
+ public:
+  explicit SamplingPlanner(const StageConfig& config)
+      : Planner(config),
+        refine_(config.params.get<int>("refine")),
+        keep_(config.params.get<int>("keep")),
+        margin_(config.params.get<double>("bounds_margin")) {
+    hypotheses_.count = config.params.get<int>("hypotheses");
+    hypotheses_.sharpness = config.params.get<double>("sharpness");
+    hypotheses_.jitter = config.params.get<double>("jitter");
+    hypotheses_.seed = static_cast<std::uint64_t>(config.params.get<int>("seed"));
+    refinement_.algorithm = config.params.get<std::string>("optimizer");
+    refinement_.max_evaluations = config.params.get<int>("max_evaluations");
+    validation_.tolerance = config.params.get<double>("tolerance");
+    validation_.max_checked = config.params.get<int>("max_checked");
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("sampling", "1.0.0",
+                         "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation")
+        .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe("best hypotheses refined by NLopt"))
+        .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
+                   .def(std::string("lbfgs"))
+                   .describe("NLopt algorithm of the refinement"))
+        .param(ParamSpec::integer("max_evaluations").def(40).range(0, 100000)
+                   .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
+        .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
+                   .describe("hypotheses drawn with probability ∝ coarse^sharpness"))
+        .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
+        .param(ParamSpec::real("bounds_margin").def(0.05).range(0.0, 2.0)
+                   .describe("poses kept within the support's extent grown by this (m)"))
+        .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
+                   .describe("exact check: object points this close to the scene collide (m)"))
+        .param(ParamSpec::integer("max_checked").def(64).range(1, 100000)
+                   .describe("candidates checked exactly, best first"))
+        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
+  }
+
+  Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {
+    if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("sampling: no affordance map");
+    if (auto early = infeasible_before_search(in)) return *early;
+    const AffordanceField& field = *in.affordance;
+    const Eigen::VectorXd& activation = field.coarse.size() == field.size() ? field.coarse : field.composed;
+    PoseBatch all = draw_hypotheses(field, activation, hypotheses_, nullptr);
+    Eigen::ArrayXd total;
+    costs.evaluate(all, total);
+    ctx.check();
+
+    // Refine the best `refine` hypotheses together; keep the others as they are.
+    const int n = static_cast<int>(all.size());
+    const int r = std::min(refine_, n);
+    if (r > 0 && refinement_.max_evaluations > 0) {
+      std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+      PoseBatch best;
+      best.poses.resize(r, 3);
+      for (int k = 0; k < r; ++k) best.poses.row(k) = all.poses.row(order[static_cast<std::size_t>(k)]);
+      RefineOptions options = refinement_;
+      options.lower = in.detections.support_min.array() - margin_;
+      options.upper = in.detections.support_max.array() + margin_;
+      if (!((options.upper - options.lower).array() > 0).all()) {
+        options.lower = Eigen::Vector2d::Constant(-10);
+        options.upper = Eigen::Vector2d::Constant(10);
+      }
+      Eigen::ArrayXd refined_total;
+      refine_poses(best, costs, options, refined_total);
+      for (int k = 0; k < r; ++k) all.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
+      ctx.check();
+    }
+    costs.evaluate(all, total);  // one batch again: totals and breakdowns of every candidate
+    Placement placement;
+    placement.candidates = ranked_candidates(all, total, costs);
+    finish_placement(placement, in, validation_, keep_);
+    return placement;
+  }
+
+ private:
+  int refine_, keep_;
+  double margin_;
+  HypothesisOptions hypotheses_;
+  RefineOptions refinement_;
+  ValidationOptions validation_;
+};
+
+}  // namespace gopla::plugins
+
+GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::SamplingPlanner>(); }
