@@ -1,0 +1,80 @@
+#include "gopla/detectors/colour_names.hpp"
+
+#include <array>
+#include <cstddef>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace gopla::detectors {
+
+namespace {
+
+enum Colour : std::uint8_t {
+  Red,
+  Orange,
+  Yellow,
+  Green,
+  Blue,
+  Purple,
+  Pink,
+  Brown,
+  Black,
+  White,
+  Grey,
+  Count
+};
+
+// Hue h in degrees [0, 360), saturation s and value v in [0, 1] (OpenCV's float HSV).
+// Value only separates black/grey/white and the dark variants (brown, purple)
+// whose hue they share with a light one; a shaded face keeps hue and saturation.
+Colour classify(float h, float s, float v) {
+  if (v < 0.2f) return Black;
+  if (s < 0.2f) return v >= 0.75f ? White : Grey;
+  if (h < 15.0f || h >= 340.0f) return (s < 0.55f && v > 0.7f) ? Pink : Red;
+  if (h < 45.0f) return (v < 0.6f || s < 0.5f) ? Brown : Orange;  // brown: dark or greyed orange (cardboard)
+  if (h < 70.0f) return v < 0.45f ? Brown : Yellow;
+  if (h < 165.0f) return Green;
+  if (h < 255.0f) return Blue;
+  if (h < 300.0f) return Purple;
+  return v < 0.6f ? Purple : Pink;  // magenta: light is pink, dark is purple
+}
+
+// HSV of every column through OpenCV (RGB order, float so that hue is in degrees).
+cv::Mat to_hsv(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb) {
+  // The matrix is column-major with 3 rows: its data is R G B R G B ..., one 1xN 3-channel row.
+  const cv::Mat bytes(1, static_cast<int>(rgb.cols()), CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
+  cv::Mat unit, hsv;
+  bytes.convertTo(unit, CV_32FC3, 1.0 / 255.0);
+  cv::cvtColor(unit, hsv, cv::COLOR_RGB2HSV);
+  return hsv;
+}
+
+}  // namespace
+
+const std::vector<std::string>& colour_palette() {
+  static const std::vector<std::string> names{"red",  "orange", "yellow", "green", "blue", "purple",
+                                              "pink", "brown",  "black",  "white", "grey"};
+  return names;
+}
+
+std::string colour_name(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> one(3, 1);
+  one << r, g, b;
+  return dominant_colour(one);
+}
+
+std::string dominant_colour(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb) {
+  if (rgb.cols() == 0) return {};
+  const cv::Mat hsv = to_hsv(rgb);
+  std::array<long, Count> votes{};
+  const auto* px = hsv.ptr<cv::Vec3f>(0);
+  for (int i = 0; i < hsv.cols; ++i) ++votes[classify(px[i][0], px[i][1], px[i][2])];
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < votes.size(); ++c) {
+    if (votes[c] > votes[best]) best = c;
+  }
+  return colour_palette()[best];
+}
+
+}  // namespace gopla::detectors

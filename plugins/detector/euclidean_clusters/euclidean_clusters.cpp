@@ -1,0 +1,211 @@
+// Detector: the objects of an unlabelled RGB-D scene (real sensor frames) as
+// Euclidean clusters of the points above the support plane. Labels the scene
+// may carry are ignored.
+//
+//   - id: detect
+//     kind: detector
+//     plugin: euclidean_clusters
+//     params:
+//       distance_threshold: 0.01  # m: plane inliers (the support, instance 1)
+//       min_height: 0.01          # m: object points lie at least this high above the plane
+//       max_height: 1.0           # m: and at most this high
+//       edge_margin: 0.02         # m: and within this of the support's convex extent
+//       cluster_tolerance: 0.02   # m: neighbours closer than this join a cluster
+//       voxel: 0.005              # m: cluster a voxel grid of this leaf (0: every point)
+//       min_points: 100           # clusters with fewer / more scene points are dropped
+//       max_points: 200000
+//       hints: hints.yaml         # optional: class names by pixel or position (hints.hpp)
+//
+// Clusters become instances 2, 3, ... by decreasing size, in the cloud and in
+// the image mask; class "object" unless a hint names them.
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "clustering.hpp"
+#include "gopla/detectors/detections_from_scene.hpp"
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/stages/detector.hpp"
+#include "hints.hpp"
+
+namespace gopla::detectors {
+
+namespace {
+
+constexpr int kSupportId = 1;
+
+// True when (x, y) lies in the convex polygon (counter-clockwise) or within `margin` of it.
+bool near_polygon(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p, double margin) {
+  if (hull.size() < 3) return false;
+  bool inside = true;
+  for (std::size_t i = 0; i < hull.size() && inside; ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d e = hull[(i + 1) % hull.size()] - a;
+    inside = e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()) >= 0;
+  }
+  return inside || (margin > 0 && geometry::polygon_distance({p}, hull) <= margin);
+}
+
+std::string scene_name(const std::filesystem::path& scene) {
+  const std::filesystem::path p = scene.has_filename() ? scene : scene.parent_path();
+  return std::filesystem::is_directory(p) ? p.filename().string() : p.stem().string();
+}
+
+class EuclideanClustersDetector final : public Detector {
+ public:
+  explicit EuclideanClustersDetector(const StageConfig& config)
+      : distance_threshold_(config.params.get<double>("distance_threshold")),
+        min_height_(config.params.get<double>("min_height")),
+        max_height_(config.params.get<double>("max_height")),
+        edge_margin_(config.params.get<double>("edge_margin")),
+        hints_(config.params.get_or<std::filesystem::path>("hints", {})) {
+    clusters_.tolerance = config.params.get<double>("cluster_tolerance");
+    clusters_.voxel = config.params.get<double>("voxel");
+    clusters_.min_points = config.params.get<std::int64_t>("min_points");
+    clusters_.max_points = config.params.get<std::int64_t>("max_points");
+    matching_.radius = config.params.get<double>("hint_radius");
+    matching_.pixels = config.params.get<double>("hint_pixels");
+    options_.min_points = clusters_.min_points;
+    options_.below = config.params.get<double>("below");
+    if (max_height_ <= min_height_) throw InputError("euclidean_clusters: max_height must exceed min_height");
+    if (clusters_.max_points < clusters_.min_points)
+      throw InputError("euclidean_clusters: max_points must be at least min_points");
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind(
+               "euclidean_clusters", "1.0.0",
+               "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)")
+        .param(ParamSpec::real("distance_threshold")
+                   .def(0.01)
+                   .range(0.001, 0.1)
+                   .describe("m: points this close to the fitted plane are the support (instance 1)"))
+        .param(ParamSpec::real("min_height")
+                   .def(0.01)
+                   .range(0.0, 0.5)
+                   .describe("m: object points lie at least this high above the plane"))
+        .param(ParamSpec::real("max_height")
+                   .def(1.0)
+                   .range(0.01, 5.0)
+                   .describe("m: object points lie at most this high above the plane"))
+        .param(ParamSpec::real("edge_margin")
+                   .def(0.02)
+                   .range(0.0, 0.5)
+                   .describe("m: object points lie within this distance of the support's convex extent"))
+        .param(ParamSpec::real("cluster_tolerance")
+                   .def(0.02)
+                   .range(0.001, 0.5)
+                   .describe("m: points closer than this join one cluster (pcl::EuclideanClusterExtraction)"))
+        .param(ParamSpec::real("voxel").def(0.005).range(0.0, 0.05).describe(
+            "m: leaf of the voxel grid clustered for speed (every point takes its nearest voxel's cluster); "
+            "0 = none"))
+        .param(ParamSpec::integer("min_points")
+                   .def(100)
+                   .range(1, 1e7)
+                   .describe("clusters with fewer scene points are dropped"))
+        .param(ParamSpec::integer("max_points")
+                   .def(200000)
+                   .range(1, 1e8)
+                   .describe("clusters with more scene points are dropped"))
+        .param(ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
+            "m: points further under the plane are left out of the footprints"))
+        .param(ParamSpec::path("hints").describe("YAML of class hints: [{class, pixel: [u, v]} | {class, "
+                                                 "near: [x, y]}], or such lists by scene name"))
+        .param(ParamSpec::real("hint_radius")
+                   .def(0.1)
+                   .range(0.0, 10.0)
+                   .describe("m: a `near` hint names the cluster whose centre is nearest, if within this"))
+        .param(ParamSpec::real("hint_pixels")
+                   .def(10.0)
+                   .range(0.0, 10000.0)
+                   .describe(
+                       "px: a `pixel` hint names the cluster with the nearest mask pixel, if within this"));
+  }
+
+  Detections detect(const DetectorInputs& in, RunContext& ctx) override {
+    const std::filesystem::path& file = in.request.scene;
+    if (file.empty()) throw InputError("euclidean_clusters: the request names no scene");
+    // Hints first: a broken hints file should fail before the work.
+    const std::vector<ClassHint> hints =
+        hints_.empty() ? std::vector<ClassHint>{} : read_hints(hints_, scene_name(file));
+    geometry::SceneReadOptions read;
+    read.fit_support = false;
+    Scene scene = geometry::read_scene(file, read);
+    scene.frame.instances = {};
+    scene.frame.classes.clear();
+    scene.support_instance = kSupportId;
+    geometry::PlaneFitOptions plane;
+    plane.distance_threshold = distance_threshold_;
+    try {
+      scene.support = geometry::fit_support_plane(scene.cloud, plane);
+    } catch (const InputError& e) {
+      throw InputError(file.string() + ": " + e.what());
+    }
+    ctx.check();
+    label(scene);
+    ctx.check();
+    apply_hints(hints, scene, matching_);
+    return detections_from_scene(std::move(scene), options_);
+  }
+
+ private:
+  // Support inliers -> 1, clusters of the points above the support -> 2, 3, ...
+  // in the cloud and in the image.
+  void label(Scene& scene) const {
+    PointCloud& cloud = scene.cloud;
+    const Eigen::Matrix3Xd s = geometry::to_support_frame(scene.support, cloud.xyz);
+    cloud.instance = Eigen::VectorXi::Zero(cloud.size());
+    std::vector<Eigen::Vector2d> support_xy;
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      if (std::abs(s(2, i)) <= distance_threshold_) {
+        cloud.instance(i) = kSupportId;
+        support_xy.emplace_back(s(0, i), s(1, i));
+      }
+    }
+    const std::vector<Eigen::Vector2d> hull = geometry::convex_hull(std::move(support_xy));
+    std::vector<Eigen::Index> candidates;
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      const double h = s(2, i);
+      if (h >= min_height_ && h <= max_height_ && near_polygon(hull, s.col(i).head<2>(), edge_margin_))
+        candidates.push_back(i);
+    }
+    Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(candidates.size()));
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+      points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(candidates[k]);
+    const std::vector<int> labels = euclidean_cluster_labels(points, clusters_);
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      if (labels[k] > 0) cloud.instance(candidates[k]) = kSupportId + labels[k];
+    }
+
+    // The image mask: every point back to its pixel (the cloud came from the depth image).
+    const CameraIntrinsics& cam = scene.frame.camera;
+    InstanceImage mask(cam.width, cam.height, 1, 0);
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      if (cloud.instance(i) == 0) continue;
+      const Eigen::Vector2d uv = cam.project(cloud.xyz.col(i).cast<double>());
+      const long u = std::lround(uv.x()), v = std::lround(uv.y());
+      if (u >= 0 && v >= 0 && u < cam.width && v < cam.height)
+        mask.at(static_cast<int>(u), static_cast<int>(v)) = static_cast<std::uint16_t>(cloud.instance(i));
+    }
+    scene.frame.instances = std::move(mask);
+  }
+
+  double distance_threshold_, min_height_, max_height_, edge_margin_;
+  std::filesystem::path hints_;
+  ClusterOptions clusters_;
+  HintMatching matching_;
+  DetectionOptions options_;
+};
+
+}  // namespace
+
+}  // namespace gopla::detectors
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::detectors::EuclideanClustersDetector>();
+}

@@ -1,0 +1,109 @@
+#include "hints.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
+
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+
+namespace gopla::detectors {
+
+namespace {
+
+std::string where(const std::string& file, const YAML::Node& node) {
+  return file + ":" + std::to_string(node.Mark().line + 1);
+}
+
+Eigen::Vector2d pair_of(const std::string& at, const YAML::Node& node, const char* what) {
+  if (!node.IsSequence() || node.size() != 2)
+    throw InputError(at + ": " + what + " must be a list of 2 numbers");
+  Eigen::Vector2d v;
+  for (int i = 0; i < 2; ++i) {
+    if (!YAML::convert<double>::decode(node[i], v(i)) || !std::isfinite(v(i)))
+      throw InputError(at + ": " + what + " holds '" + node[i].Scalar() + "', not a number");
+  }
+  return v;
+}
+
+ClassHint hint_of(const std::string& file, const YAML::Node& node) {
+  ClassHint h;
+  h.where = where(file, node);
+  if (!node.IsMap() || !node["class"] || !node["class"].IsScalar() || node["class"].Scalar().empty())
+    throw InputError(h.where + ": a hint needs a 'class' (and a 'pixel' or a 'near')");
+  h.class_name = node["class"].Scalar();
+  if (node["pixel"]) h.pixel = pair_of(h.where, node["pixel"], "pixel");
+  if (node["near"]) h.near = pair_of(h.where, node["near"], "near");
+  if (h.pixel.has_value() == h.near.has_value())
+    throw InputError(h.where + ": a hint needs exactly one of 'pixel' [u, v] and 'near' [x, y]");
+  return h;
+}
+
+}  // namespace
+
+std::vector<ClassHint> read_hints(const std::filesystem::path& path, const std::string& scene_name) {
+  const std::string file = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": no such hints file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  YAML::Node list = root;
+  if (root.IsMap()) {
+    list = root[scene_name];
+    if (!list) throw InputError(file + ": names no scene '" + scene_name + "'");
+  }
+  if (list.IsNull()) return {};
+  if (!list.IsSequence())
+    throw InputError(where(file, list) + ": hints must be a list of {class, pixel|near}");
+  std::vector<ClassHint> out;
+  for (const auto& node : list) out.push_back(hint_of(file, node));
+  return out;
+}
+
+void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMatching& matching) {
+  if (hints.empty()) return;
+  const PointCloud& cloud = scene.cloud;
+  auto is_object = [&](int id) { return id != 0 && id != scene.support_instance; };
+
+  // Centre of each instance on the plane: the mean of its points in the support frame.
+  std::map<int, Eigen::Vector3d> sums;  // x, y, count
+  if (cloud.has_instance()) {
+    const Eigen::Matrix3Xd s = geometry::to_support_frame(scene.support, cloud.xyz);
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      if (is_object(cloud.instance(i))) sums[cloud.instance(i)] += Eigen::Vector3d(s(0, i), s(1, i), 1.0);
+    }
+  }
+
+  std::map<int, std::string> picks;
+  for (const ClassHint& hint : hints) {
+    int best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    if (hint.near) {
+      for (const auto& [id, sum] : sums) {
+        const double d = (sum.head<2>() / sum.z() - *hint.near).norm();
+        if (d < best_d) best = id, best_d = d;
+      }
+      if (best_d > matching.radius) continue;
+    } else {
+      const InstanceImage& image = scene.frame.instances;
+      for (int v = 0; v < image.height; ++v) {
+        for (int u = 0; u < image.width; ++u) {
+          if (!is_object(image.at(u, v))) continue;
+          const double d = (Eigen::Vector2d(u, v) - *hint.pixel).norm();
+          if (d < best_d) best = image.at(u, v), best_d = d;
+        }
+      }
+      if (best_d > matching.pixels) continue;
+    }
+    picks.try_emplace(best, hint.class_name);  // the first hint for an instance names it
+  }
+  for (const auto& [id, name] : picks) scene.frame.classes[id] = name;
+}
+
+}  // namespace gopla::detectors

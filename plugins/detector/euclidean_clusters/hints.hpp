@@ -1,0 +1,47 @@
+// Class hints for unlabelled scenes: which cluster is the mug, the bowl, ...
+//
+// A YAML file, either a list of hints for the scene, or a map from scene name
+// (a PCD file's stem, a scene folder's name) to such a list, like objects.yaml:
+//
+//   - { class: mug, pixel: [412, 233] }   # image pixel on (or near) the object
+//   - { class: bowl, near: [0.24, 0.05] } # support frame x, y (m) near its centre
+//
+//   test62:
+//     - { class: bowl, near: [0.24, 0.05] }
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gopla/types/scene.hpp"
+
+namespace gopla::detectors {
+
+struct ClassHint {
+  std::string class_name;
+  std::optional<Eigen::Vector2d> pixel;  // u, v
+  std::optional<Eigen::Vector2d> near;   // support frame x, y
+  std::string where;                     // "file:line" for messages
+};
+
+// Throws InputError naming file and line for a missing file, bad YAML, an entry
+// with no class or with neither (or both) of pixel/near, or, for a map, a file
+// that names no `scene_name`.
+[[nodiscard]] std::vector<ClassHint> read_hints(const std::filesystem::path& file,
+                                                const std::string& scene_name);
+
+struct HintMatching {
+  double radius = 0.1;  // m: a `near` hint picks the nearest cluster centre within this
+  double pixels = 10;   // px: a `pixel` hint picks the cluster with the nearest mask pixel within this
+};
+
+// Names the instances (ids other than 0 and the support) that the hints pick,
+// in scene.frame.classes. A hint that picks nothing is ignored; where two
+// hints pick one instance, the first in the file names it.
+void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMatching& matching = {});
+
+}  // namespace gopla::detectors

@@ -1,0 +1,86 @@
+// Detector: the ground-truth instances of a labelled RGB-D scene (a scene
+// directory with instances.png, or an organized PCD with a label field, such
+// as the mOSD frames), one detection per instance.
+//
+//   - id: detect
+//     kind: detector
+//     plugin: gt_instances
+//     params:
+//       min_points: 30        # smaller instances are dropped (and cleared from the masks)
+//       mosd_labels: true     # PCD labels 1-9 = table, 10k..10k+9 = instance k
+//       below: 0.02           # m: points further under the plane stay out of footprints
+//       objects: names.yaml   # optional: class names (objects.yaml layout)
+//
+// Class names: the request's `objects` if set, else the `objects` parameter,
+// else objects.yaml beside the scene; instances without one are "object".
+#include <filesystem>
+#include <string>
+
+#include "gopla/detectors/detections_from_scene.hpp"
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/stages/detector.hpp"
+
+namespace gopla::detectors {
+
+namespace {
+
+class GtInstancesDetector final : public Detector {
+ public:
+  explicit GtInstancesDetector(const StageConfig& config)
+      : mosd_labels_(config.params.get<bool>("mosd_labels")),
+        objects_(config.params.get_or<std::filesystem::path>("objects", {})) {
+    options_.min_points = config.params.get<std::int64_t>("min_points");
+    options_.below = config.params.get<double>("below");
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("gt_instances", "1.0.0",
+                         "one detection per labelled instance of an RGB-D scene (ground truth)")
+        .param(
+            ParamSpec::integer("min_points")
+                .def(30)
+                .range(1, 1e7)
+                .describe(
+                    "instances with fewer scene points are not detections (and are cleared from the masks)"))
+        .param(ParamSpec::boolean("mosd_labels")
+                   .def(true)
+                   .describe("PCD labels in the mOSD scheme (1-9 the table, label / 10 the instance); false: "
+                             "label = instance id"))
+        .param(ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
+            "points more than this (m) under the support plane are left out of the footprints"))
+        .param(ParamSpec::path("objects").describe("class names (objects.yaml layout: id: class, or keyed by "
+                                                   "scene name) when the request names none"));
+  }
+
+  Detections detect(const DetectorInputs& in, RunContext& ctx) override {
+    const std::filesystem::path& file = in.request.scene;
+    if (file.empty()) throw InputError("gt_instances: the request names no scene");
+    geometry::SceneReadOptions read;
+    read.objects_file = !in.request.objects.empty() ? in.request.objects : objects_;
+    read.mosd_labels = mosd_labels_;
+    read.fit_support = true;
+    Scene scene = geometry::read_scene(file, read);
+    if (!scene.cloud.has_instance()) {
+      throw InputError(file.string() +
+                       ": the scene carries no instance labels (gt_instances needs them; "
+                       "euclidean_clusters segments unlabelled scenes)");
+    }
+    ctx.check();
+    return detections_from_scene(std::move(scene), options_);
+  }
+
+ private:
+  DetectionOptions options_;
+  bool mosd_labels_;
+  std::filesystem::path objects_;
+};
+
+}  // namespace
+
+}  // namespace gopla::detectors
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::detectors::GtInstancesDetector>();
+}
