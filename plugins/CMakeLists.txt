@@ -1,5 +1,8 @@
 # The bundled plugins: one shared library each, in plugins/<kind>/<name>/,
 # and the support library they share (plugins/common).
+# Found here so that every plugin folder below sees the imported targets.
+find_package(NLopt REQUIRED)
+find_package(nanoflann REQUIRED)
 add_subdirectory(examples)
 add_subdirectory(common)
 file(GLOB GOPLA_PLUGIN_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true

@@ -1,8 +1,6 @@
 # What the placement plugins share: the object being placed, the observed
 # scene behind the detections, resting heights, the exact validation of the
 # chosen pose. A static library (position independent) linked into each plugin.
-find_package(NLopt REQUIRED)
-find_package(nanoflann REQUIRED)
 file(GLOB GOPLA_PLUGIN_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gopla_plugin_common STATIC ${GOPLA_PLUGIN_COMMON_SOURCES})
 add_library(gopla::plugin_common ALIAS gopla_plugin_common)
