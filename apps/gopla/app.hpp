@@ -19,6 +19,7 @@ namespace gopla::app {
 inline constexpr int kOk = 0;
 inline constexpr int kRuntimeFailure = 1;
 inline constexpr int kBadInput = 2;
+inline constexpr int kInfeasible = 3;  // well-formed, but no placement exists in this scene
 
 struct GlobalOptions {
   std::vector<std::string> plugin_paths;  // --plugin-path
@@ -38,6 +39,7 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options);
 Command add_schema_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);
 Command add_run_command(CLI::App& app, const GlobalOptions& options);
+Command add_place_command(CLI::App& app, const GlobalOptions& options);
 Command add_mesh_command(CLI::App& app, const GlobalOptions& options);
 Command add_scene_command(CLI::App& app, const GlobalOptions& options);
 

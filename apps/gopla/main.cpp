@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add(&add_schema_command);
   add(&add_validate_command);
   add(&add_run_command);
+  add(&add_place_command);
   add(&add_mesh_command);
   add(&add_scene_command);
 
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
   } catch (const gopla::InputError& e) {
     std::cerr << "gopla: error: " << e.what() << '\n';
     return kBadInput;
+  } catch (const gopla::InfeasibleError& e) {
+    std::cerr << "gopla: not feasible (" << e.reason() << "): " << e.what() << '\n';
+    return kInfeasible;
   } catch (const std::exception& e) {
     std::cerr << "gopla: error: " << e.what() << '\n';
     return kRuntimeFailure;

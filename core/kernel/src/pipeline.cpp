@@ -173,6 +173,28 @@ std::vector<StageSummary> Pipeline::stages() const {
   return out;
 }
 
+namespace {
+
+// Rethrows the exception in flight as the same class of error, named by the
+// stage `who`: bad input stays bad input, an infeasible request stays one.
+[[noreturn]] void rethrow_named(const std::string& who) {
+  try {
+    throw;
+  } catch (const CancelledError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(who + ": " + e.what());
+  } catch (const InfeasibleError& e) {
+    throw InfeasibleError(e.reason(), who + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw Error(who + " failed: " + e.what());
+  } catch (...) {
+    throw Error(who + " failed with an unknown exception");
+  }
+}
+
+}  // namespace
+
 RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
   std::lock_guard<std::mutex> lock(impl_->run_mutex);
   auto& impl = *impl_;
@@ -198,6 +220,16 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
 
   RunResult result;
   result.pipeline = g.name;
+  // Moves the outputs of the first `count` stages into the result.
+  auto collect_outputs = [&](std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto& outs = g.stages[i].plugin->descriptor.outputs;
+      for (std::size_t k = 0; k < outs.size(); ++k) {
+        Payload& p = impl.slots[impl.first_output[i] + k];
+        if (!p.empty()) result.outputs.emplace_back(g.stages[i].id + "." + outs[k].name, std::move(p));
+      }
+    }
+  };
   result.timings.reserve(g.stages.size());
   for (std::size_t i = 0; i < g.stages.size(); ++i) {
     const auto& s = g.stages[i];
@@ -208,27 +240,19 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
     const auto stage_start = Clock::now();
     try {
       impl.stages[i]->run(impl.ios[i], ctx);
-    } catch (const CancelledError&) {
-      throw;
-    } catch (const InputError& e) {
-      throw InputError(who + ": " + e.what());
-    } catch (const InfeasibleError& e) {
-      throw InfeasibleError(e.reason(), who + ": " + e.what());
-    } catch (const std::exception& e) {
-      throw Error(who + " failed: " + e.what());
     } catch (...) {
-      throw Error(who + " failed with an unknown exception");
+      if (options.partial != nullptr) {  // what the earlier stages made, for the caller's report
+        result.total_milliseconds = ms_since(start);
+        collect_outputs(i);
+        *options.partial = std::move(result);
+        for (auto& slot : impl.slots) slot = Payload();
+      }
+      rethrow_named(who);
     }
     result.timings.push_back({s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name, ms_since(stage_start)});
   }
   result.total_milliseconds = ms_since(start);
-  for (std::size_t i = 0; i < g.stages.size(); ++i) {
-    const auto& outs = g.stages[i].plugin->descriptor.outputs;
-    for (std::size_t k = 0; k < outs.size(); ++k) {
-      Payload& p = impl.slots[impl.first_output[i] + k];
-      if (!p.empty()) result.outputs.emplace_back(g.stages[i].id + "." + outs[k].name, std::move(p));
-    }
-  }
+  collect_outputs(g.stages.size());
   for (auto& slot : impl.slots) slot = Payload();  // the result owns the values now
   return result;
 }

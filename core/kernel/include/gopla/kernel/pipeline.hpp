@@ -29,9 +29,15 @@ struct LoadOptions {
   std::vector<PortSpec> sources{{"request", "gopla.Request", true, "the placement request"}};
 };
 
+struct RunResult;
+
 struct RunOptions {
   CancellationToken cancel;
   std::optional<std::chrono::milliseconds> timeout;  // deadline from the start of run()
+  // When set and a stage throws, receives what the stages before it produced
+  // (timings and outputs) before the exception propagates: an infeasible
+  // request can still be reported with its detections.
+  RunResult* partial = nullptr;
 };
 
 using RunInputs = std::map<std::string, Payload>;

@@ -1,0 +1,99 @@
+// gopla place --pipeline P --scene DIR|PCD --object MESH|CATEGORY --instruction TEXT
+//             [--objects FILE] [--out result.json] [--viz viz.png] [--ply scene.ply] [--set ...]
+// Exit status: 0 placed, 3 no feasible placement (the result says why), 2 bad input, 1 failure.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app.hpp"
+#include "gopla/place/placer.hpp"
+#include "place_report.hpp"
+
+namespace gopla::app {
+
+namespace {
+
+struct PlaceArgs {
+  std::string pipeline, request_file, scene, object, instruction, objects, out, viz, ply;
+  std::vector<std::string> sets;
+  long timeout_ms = 0;
+};
+
+void print_summary(const PlaceResult& result) {
+  std::cerr << std::fixed << std::setprecision(1) << "pipeline " << result.run.pipeline << ": "
+            << result.run.total_milliseconds << " ms (";
+  for (std::size_t i = 0; i < result.run.timings.size(); ++i) {
+    const auto& t = result.run.timings[i];
+    std::cerr << (i ? ", " : "") << t.id << " " << t.milliseconds;
+  }
+  std::cerr << ")\n";
+  if (result.plans != nullptr) {
+    for (const Plan& p : result.plans->items) {
+      std::cerr << "plan: " << to_string(p.relation) << " of " << p.anchor_id << " " << p.anchor_class << "\n";
+    }
+  }
+  if (result.placed()) {
+    const ChosenPose& c = result.pose();
+    std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y << " yaw=" << c.pose.yaw
+              << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate << "\n";
+  } else {
+    std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
+  }
+}
+
+}  // namespace
+
+Command add_place_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand("place", "place an object in an RGB-D scene as an instruction says; print the result JSON");
+  auto args = std::make_shared<PlaceArgs>();
+  cmd->add_option("--pipeline", args->pipeline, "pipeline YAML (e.g. pipelines/gopla-offline.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--request", args->request_file, "request YAML to start from (the options below override it)");
+  cmd->add_option("--scene", args->scene, "scene directory or organized PCD file");
+  cmd->add_option("--object", args->object, "object to place: a mesh file or a category of the procedural library");
+  cmd->add_option("--instruction", args->instruction, "where to put it, in English");
+  cmd->add_option("--objects", args->objects, "class names of the scene's instances (objects.yaml layout)");
+  cmd->add_option("--out", args->out, "write the result JSON to FILE (instead of standard output)");
+  cmd->add_option("--viz", args->viz, "draw detections, plans, affordance, candidates and the pose into a PNG");
+  cmd->add_option("--ply", args->ply, "write the scene with affordance colours and the placed object as PLY");
+  cmd->add_option("--set", args->sets, "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
+  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel after this many milliseconds")->check(CLI::NonNegativeNumber);
+  return [&options, args]() {
+    Request request;
+    if (!args->request_file.empty()) request = read_request(args->request_file);
+    if (!args->scene.empty()) request.scene = args->scene;
+    if (!args->object.empty()) request.object = args->object;
+    if (!args->instruction.empty()) request.instruction = args->instruction;
+    if (!args->objects.empty()) request.objects = args->objects;
+    if (request.scene.empty()) throw InputError("place: no scene (--scene DIR|PCD)");
+    if (request.object.empty()) throw InputError("place: no object (--object MESH|CATEGORY)");
+    if (request.instruction.empty()) throw InputError("place: no instruction (--instruction TEXT)");
+
+    Registry registry;
+    load_plugins(registry, options);
+    LoadOptions load;
+    load.overrides = overrides_from(args->sets);
+    Pipeline pipeline = Pipeline::load_file(registry, args->pipeline, load);
+    RunOptions run;
+    if (args->timeout_ms > 0) run.timeout = std::chrono::milliseconds(args->timeout_ms);
+    const PlaceResult result = place(pipeline, request, run);
+
+    const std::string text = result.to_json().dump(2) + "\n";
+    if (args->out.empty()) {
+      std::cout << text;
+    } else {
+      std::ofstream file(args->out);
+      if (!file || !(file << text)) throw Error(args->out + ": cannot write the result");
+    }
+    if (!args->viz.empty()) write_placement_image(result, args->viz);
+    if (!args->ply.empty()) write_placement_cloud(result, args->ply);
+    if (!options.quiet) print_summary(result);
+    return result.placed() ? kOk : kInfeasible;
+  };
+}
+
+}  // namespace gopla::app

@@ -1,0 +1,215 @@
+#include "place_report.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gopla/geometry/cloud_io.hpp"
+#include "gopla/geometry/mesh_sampling.hpp"
+#include "gopla/geometry/sampling.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/plugins/object_source.hpp"
+#include "gopla/plugins/placement_geometry.hpp"
+#include "gopla/types/scene.hpp"
+
+namespace gopla::app {
+
+namespace {
+
+const Scene& scene_in(const PlaceResult& result) {
+  if (result.detections == nullptr || result.detections->scene == nullptr) {
+    throw InputError("the result holds no RGB-D scene to draw on (the pipeline stopped before detection, or its "
+                     "detector reads none)");
+  }
+  return *result.detections->scene;
+}
+
+cv::Mat base_image(const Scene& scene) {
+  const Frame& f = scene.frame;
+  if (!f.rgb.empty()) {
+    cv::Mat rgb(f.rgb.height, f.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+  }
+  cv::Mat depth(f.depth.height, f.depth.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth.data.data()));
+  cv::Mat grey, bgr;
+  depth.convertTo(grey, CV_8U, 255.0 / 3000.0);  // 0..3 m
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+// Support-frame point -> pixel; false when behind the camera.
+bool project(const Scene& scene, const Eigen::Vector3d& p_support, cv::Point& px) {
+  const Eigen::Vector3d q = scene.support.T_camera_support * p_support;
+  if (q.z() <= 1e-3) return false;
+  const Eigen::Vector2d uv = scene.frame.camera.project(q);
+  px = cv::Point(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
+  return true;
+}
+
+cv::Vec3b heat(double value) {
+  cv::Mat v(1, 1, CV_8UC1, cv::Scalar(static_cast<int>(std::clamp(value, 0.0, 1.0) * 255)));
+  cv::Mat c;
+  cv::applyColorMap(v, c, cv::COLORMAP_JET);
+  return c.at<cv::Vec3b>(0, 0);
+}
+
+void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour, double scale = 0.45) {
+  int base = 0;
+  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
+  cv::rectangle(img, at + cv::Point(-1, base), at + cv::Point(size.width + 1, -size.height - 2), cv::Scalar(0, 0, 0),
+                cv::FILLED);
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+// The corners of an object box (footprint size x, y; height h) at a pose.
+std::array<Eigen::Vector3d, 8> box_corners(const Pose2& pose, double z, const Eigen::Vector3f& size) {
+  std::array<Eigen::Vector3d, 8> out;
+  const Eigen::Isometry3d T = plugins::support_T_object(pose, z);
+  for (int k = 0; k < 8; ++k) {
+    out[static_cast<std::size_t>(k)] =
+        T * Eigen::Vector3d(((k & 1) ? 0.5 : -0.5) * size.x(), ((k & 2) ? 0.5 : -0.5) * size.y(),
+                            (k & 4) ? static_cast<double>(size.z()) : 0.0);
+  }
+  return out;
+}
+
+void draw_box(cv::Mat& img, const Scene& scene, const std::array<Eigen::Vector3d, 8>& corners, const cv::Scalar& colour,
+              int thickness, bool footprint_only) {
+  static constexpr std::array<std::array<int, 2>, 12> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7},
+                                                              {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+  for (std::size_t e = 0; e < (footprint_only ? 4 : kEdges.size()); ++e) {
+    cv::Point a, b;
+    if (project(scene, corners[static_cast<std::size_t>(kEdges[e][0])], a) &&
+        project(scene, corners[static_cast<std::size_t>(kEdges[e][1])], b)) {
+      cv::line(img, a, b, colour, thickness, cv::LINE_AA);
+    }
+  }
+}
+
+std::string fixed(double v, int digits = 2) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+void write_placement_image(const PlaceResult& result, const std::filesystem::path& file) {
+  const Scene& scene = scene_in(result);
+  cv::Mat img = base_image(scene);
+  // Affordance heat map, blended over the image.
+  if (result.affordance != nullptr && result.affordance->composed.size() == result.affordance->size()) {
+    cv::Mat overlay = img.clone();
+    const AffordanceField& field = *result.affordance;
+    for (Eigen::Index i = 0; i < field.size(); ++i) {
+      cv::Point px;
+      if (field.composed(i) < 0.05 || !project(scene, field.points.col(i), px)) continue;
+      const cv::Vec3b c = heat(field.composed(i));
+      cv::circle(overlay, px, 4, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
+    }
+    cv::addWeighted(overlay, 0.65, img, 0.35, 0, img);
+    for (Eigen::Index k = 0; k < field.centers.cols(); ++k) {
+      cv::Point px;
+      if (project(scene, field.centers.col(k), px)) {
+        cv::drawMarker(img, px, cv::Scalar(255, 0, 255), cv::MARKER_CROSS, 14, 2);
+      }
+    }
+  }
+  if (result.detections != nullptr) {
+    for (const Detection& d : result.detections->items) {
+      if (d.box.width <= 0) continue;
+      cv::rectangle(img, cv::Rect(d.box.x, d.box.y, d.box.width, d.box.height), cv::Scalar(255, 200, 0), 1);
+      label(img, std::to_string(d.id) + " " + d.class_name, cv::Point(d.box.x + 2, d.box.y + 12),
+            cv::Scalar(255, 230, 120), 0.4);
+    }
+  }
+  const Eigen::Vector3f size = plugins::object_model_for(result.request)->size();
+  if (result.placement != nullptr) {
+    const Placement& p = *result.placement;
+    for (std::size_t i = 0; i < p.candidates.size(); ++i) {
+      if (p.chosen && static_cast<int>(i) == p.chosen->candidate) continue;
+      draw_box(img, scene, box_corners(p.candidates[i].pose, 0, size), cv::Scalar(0, 140, 255), 1, true);
+    }
+    if (p.chosen) {
+      draw_box(img, scene, box_corners(p.chosen->pose, p.chosen->z, size), cv::Scalar(0, 255, 0), 2, false);
+    }
+  }
+  // Text: the instruction, the plans, the outcome.
+  int y = 18;
+  label(img, "\"" + result.request.instruction + "\"", cv::Point(6, y), cv::Scalar(255, 255, 255), 0.5);
+  if (result.plans != nullptr) {
+    for (const Plan& plan : result.plans->items) {
+      y += 18;
+      label(img, "plan: " + std::string(to_string(plan.relation)) + " of " + std::to_string(plan.anchor_id) + " " +
+                     plan.anchor_class,
+            cv::Point(6, y), cv::Scalar(200, 255, 200));
+    }
+  }
+  y += 20;
+  if (result.placed()) {
+    const ChosenPose& c = result.pose();
+    label(img, "placed: x " + fixed(c.pose.x) + " y " + fixed(c.pose.y) + " yaw " + fixed(c.pose.yaw) + " (support frame)",
+          cv::Point(6, y), cv::Scalar(0, 255, 0), 0.5);
+  } else {
+    label(img, "not placed: " + result.status, cv::Point(6, y), cv::Scalar(0, 0, 255), 0.5);
+  }
+  if (!cv::imwrite(file.string(), img)) throw Error(file.string() + ": cannot write the image");
+}
+
+void write_placement_cloud(const PlaceResult& result, const std::filesystem::path& file) {
+  const Scene& scene = scene_in(result);
+  const PointCloud sparse = geometry::voxel_downsample(scene.cloud, 0.004f);
+  std::vector<Eigen::Vector3f> xyz;
+  std::vector<std::array<std::uint8_t, 3>> rgb;
+  std::vector<float> affordance, part;
+  for (Eigen::Index i = 0; i < sparse.size(); ++i) {
+    xyz.push_back(sparse.xyz.col(i));
+    rgb.push_back(sparse.has_rgb() ? std::array<std::uint8_t, 3>{sparse.rgb(0, i), sparse.rgb(1, i), sparse.rgb(2, i)}
+                                   : std::array<std::uint8_t, 3>{160, 160, 160});
+    affordance.push_back(0);
+    part.push_back(0);
+  }
+  if (result.affordance != nullptr && result.affordance->composed.size() == result.affordance->size()) {
+    const AffordanceField& field = *result.affordance;
+    for (Eigen::Index i = 0; i < field.size(); ++i) {
+      xyz.push_back((scene.support.T_camera_support * field.points.col(i)).cast<float>());
+      const cv::Vec3b c = heat(field.composed(i));  // BGR
+      rgb.push_back({c[2], c[1], c[0]});
+      affordance.push_back(static_cast<float>(field.composed(i)));
+      part.push_back(1);
+    }
+  }
+  if (result.placed()) {
+    const ChosenPose& c = result.pose();
+    const auto model = plugins::object_model_for(result.request);
+    const Eigen::Matrix3Xf surface = geometry::sample_surface(model->mesh, 4096, 1).points;
+    const Eigen::Isometry3d T(c.T_camera_object);
+    for (Eigen::Index k = 0; k < surface.cols(); ++k) {
+      xyz.push_back((T * surface.col(k).cast<double>()).cast<float>());
+      rgb.push_back({40, 230, 40});
+      affordance.push_back(0);
+      part.push_back(2);
+    }
+  }
+  PointCloud out;
+  const auto n = static_cast<Eigen::Index>(xyz.size());
+  out.xyz.resize(3, n);
+  out.rgb.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.xyz.col(i) = xyz[static_cast<std::size_t>(i)];
+    for (int c = 0; c < 3; ++c) out.rgb(c, i) = rgb[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+  }
+  out.set_field("affordance", Eigen::Map<Eigen::VectorXf>(affordance.data(), n));
+  out.set_field("part", Eigen::Map<Eigen::VectorXf>(part.data(), n));
+  geometry::write_point_cloud(out, file);
+}
+
+}  // namespace gopla::app

@@ -1,0 +1,80 @@
+// The placement API for programs that embed gopla: load a pipeline once, then
+// place(request) -> result as often as needed.
+//
+//   gopla::Placer placer("pipelines/gopla-offline.yaml");
+//   gopla::Request request;
+//   request.scene = "scene_dir";
+//   request.object = "mug";            // or a mesh file
+//   request.instruction = "put the mug in front of the bowl";
+//   gopla::PlaceResult result = placer.place(request);
+//   if (result.placed()) use(result.pose().T_camera_object);
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "gopla/kernel/pipeline.hpp"
+#include "gopla/kernel/registry.hpp"
+#include "gopla/types/affordance.hpp"
+#include "gopla/types/detections.hpp"
+#include "gopla/types/placement.hpp"
+#include "gopla/types/plans.hpp"
+#include "gopla/types/request.hpp"
+
+namespace gopla {
+
+// What one placement produced. The payloads point into `run` (null where the
+// pipeline stopped before making them, or has no such stage).
+struct PlaceResult {
+  Request request;
+  RunResult run;
+  // "placed", or why not: the planner's reason ("no_free_space",
+  // "object_too_large") or an infeasible stage's ("anchor_not_found").
+  std::string status = "placed";
+  std::string note;  // in words, when not placed
+  const Detections* detections = nullptr;
+  const Plans* plans = nullptr;
+  const AffordanceField* affordance = nullptr;
+  const Placement* placement = nullptr;
+
+  [[nodiscard]] bool placed() const { return status == "placed"; }
+  // The chosen pose; throws gopla::Error when not placed.
+  [[nodiscard]] const ChosenPose& pose() const;
+  // The result JSON of DESIGN §5: status, pose (T_CO row-major, x/y/yaw/z),
+  // plans, detections, candidates with their cost breakdown, cost-term
+  // statistics, per-stage timings (ms).
+  [[nodiscard]] nlohmann::json to_json() const;
+};
+
+// Runs `pipeline` on `request`. A request that cannot be satisfied
+// (InfeasibleError from a stage, or an infeasible placement) is a result, not
+// an exception; bad input (InputError) and failures (Error) still throw.
+[[nodiscard]] PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& options = {});
+
+struct PlacerOptions {
+  std::vector<std::filesystem::path> plugin_paths;  // searched after the built-in folder and GOPLA_PLUGIN_PATH
+  std::vector<Override> overrides;                  // like --set
+};
+
+// A registry and one loaded pipeline.
+class Placer {
+ public:
+  explicit Placer(const std::filesystem::path& pipeline_file, const PlacerOptions& options = {});
+  ~Placer();
+  Placer(Placer&&) noexcept;
+  Placer& operator=(Placer&&) noexcept;
+
+  [[nodiscard]] PlaceResult place(const Request& request, const RunOptions& options = {});
+  [[nodiscard]] Pipeline& pipeline();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gopla

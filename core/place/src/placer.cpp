@@ -1,0 +1,117 @@
+#include "gopla/place/placer.hpp"
+
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "gopla/kernel/plugin_loader.hpp"
+
+namespace gopla {
+
+namespace {
+
+template <typename T>
+const T* last_of(const RunResult& run) {
+  const Payload* p = run.find_type(PayloadTraits<T>::name);
+  return p != nullptr ? &p->get<T>() : nullptr;
+}
+
+void point_into(PlaceResult& r) {
+  r.detections = last_of<Detections>(r.run);
+  r.plans = last_of<Plans>(r.run);
+  r.affordance = last_of<AffordanceField>(r.run);
+  r.placement = last_of<Placement>(r.run);
+}
+
+template <typename T>
+nlohmann::json json_of(const T* value) {
+  nlohmann::json j;
+  if (value != nullptr) gopla_payload_to_json(*value, j);
+  return j;
+}
+
+}  // namespace
+
+const ChosenPose& PlaceResult::pose() const {
+  if (!placed() || placement == nullptr || !placement->chosen) {
+    throw Error("no placement: " + status + (note.empty() ? "" : " (" + note + ")"));
+  }
+  return *placement->chosen;
+}
+
+nlohmann::json PlaceResult::to_json() const {
+  nlohmann::json j;
+  j["status"] = status;
+  j["placed"] = placed();
+  if (!note.empty()) j["note"] = note;
+  nlohmann::json req;
+  gopla_payload_to_json(request, req);
+  j["request"] = req;
+  j["pipeline"] = run.pipeline;
+  if (placement != nullptr) {
+    nlohmann::json p = json_of(placement);
+    if (p.contains("pose")) j["pose"] = p["pose"];
+    j["T_CS"] = p["T_CS"];
+    j["candidates"] = p["candidates"];
+    j["cost_terms"] = p["cost_terms"];
+  }
+  if (plans != nullptr) j["plans"] = json_of(plans);
+  if (detections != nullptr) j["detections"] = json_of(detections);
+  if (affordance != nullptr) j["affordance"] = json_of(affordance);
+  nlohmann::json timing = nlohmann::json::array();
+  for (const auto& t : run.timings) {
+    timing.push_back({{"stage", t.id}, {"kind", t.kind}, {"plugin", t.plugin}, {"ms", t.milliseconds}});
+  }
+  j["timings"] = timing;
+  j["total_ms"] = run.total_milliseconds;
+  return j;
+}
+
+PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& options) {
+  PlaceResult result;
+  result.request = request;
+  RunOptions run_options = options;
+  RunResult partial;
+  run_options.partial = &partial;
+  try {
+    result.run = pipeline.run({{"request", Payload::make(request)}}, run_options);
+  } catch (const InfeasibleError& e) {
+    result.run = std::move(partial);
+    result.status = e.reason();
+    result.note = e.what();
+  }
+  point_into(result);
+  if (result.placed()) {
+    if (result.placement == nullptr) throw Error("pipeline '" + pipeline.name() + "' has no planner: nothing placed");
+    if (!result.placement->feasible) {
+      result.status = result.placement->reason.empty() ? "no_free_space" : result.placement->reason;
+      result.note = result.placement->note;
+    }
+  }
+  return result;
+}
+
+struct Placer::Impl {
+  Registry registry;
+  std::optional<Pipeline> pipeline;
+};
+
+Placer::Placer(const std::filesystem::path& pipeline_file, const PlacerOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  PluginLoader(impl_->registry).load_search_path(options.plugin_paths);
+  LoadOptions load;
+  load.overrides = options.overrides;
+  impl_->pipeline.emplace(Pipeline::load_file(impl_->registry, pipeline_file, load));
+}
+
+Placer::~Placer() = default;
+Placer::Placer(Placer&&) noexcept = default;
+Placer& Placer::operator=(Placer&&) noexcept = default;
+
+PlaceResult Placer::place(const Request& request, const RunOptions& options) {
+  return gopla::place(*impl_->pipeline, request, options);
+}
+
+Pipeline& Placer::pipeline() { return *impl_->pipeline; }
+
+}  // namespace gopla
