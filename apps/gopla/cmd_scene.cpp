@@ -2,6 +2,7 @@
 // valid depth, support plane, objects with their footprints on it).
 // gopla scene export SCENE --ply OUT.ply [--pcd OUT.pcd] [--ascii] [--support-frame]:
 // the coloured cloud with instance ids, for MeshLab / CloudCompare / PCL.
+// gopla scene render LAYOUT.yaml --out DIR: a table-top layout rendered into a scene directory.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,6 +15,7 @@
 #include "app.hpp"
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/layout.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
@@ -28,6 +30,7 @@ struct SceneArgs {
   std::string ply, pcd;
   bool ascii = false;
   bool support_frame = false;
+  std::string layout, out;
 };
 
 Scene load(const SceneArgs& args) {
@@ -129,7 +132,20 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& options) {
   exp->add_flag("--support-frame", args->support_frame,
                 "points in the support frame (z up) instead of the camera's");
 
-  return [&options, args, info, exp]() {
+  auto* render = cmd->add_subcommand("render", "render a table-top layout YAML into a scene directory (RGB-D + instances)");
+  render->add_option("LAYOUT", args->layout, "layout YAML (support, objects, optional camera)")->required();
+  render->add_option("--out", args->out, "scene directory to write")->required();
+
+  return [&options, args, info, exp, render]() {
+    if (render->parsed()) {
+      const geometry::RenderedLayout rendered = geometry::render_layout(geometry::read_layout(args->layout));
+      geometry::write_scene(rendered.scene, args->out);
+      if (!options.quiet) {
+        spdlog::info("rendered {} objects into {} ({} points)", rendered.models.size(), args->out,
+                     rendered.scene.cloud.size());
+      }
+      return kOk;
+    }
     if (info->parsed()) {
       const nlohmann::json out = scene_info(load(*args));
       if (args->json) {
