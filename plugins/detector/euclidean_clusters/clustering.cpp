@@ -1,7 +1,10 @@
 #include "clustering.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <numeric>
+#include <unordered_map>
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -26,9 +29,9 @@ std::vector<int> euclidean_cluster_labels(const Eigen::Matrix3Xf& points, const 
   // A 5 mm grid keeps a 2 cm neighbourhood at tens of points instead of the
   // hundreds a Kinect-class frame has at table distance.
   pcl::PointCloud<pcl::PointXYZ>::Ptr seeds = cloud;
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
   if (options.voxel > 0) {
     seeds = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    pcl::VoxelGrid<pcl::PointXYZ> grid;
     grid.setInputCloud(cloud);
     const auto leaf = static_cast<float>(options.voxel);
     grid.setLeafSize(leaf, leaf, leaf);
@@ -54,12 +57,28 @@ std::vector<int> euclidean_cluster_labels(const Eigen::Matrix3Xf& points, const 
   if (seeds == cloud) {
     point_cluster = seed_cluster;
   } else {
-    pcl::KdTreeFLANN<pcl::PointXYZ> nearest;
-    nearest.setInputCloud(seeds);
+    // Every point takes the cluster of its voxel: a voxel's centroid lies in the
+    // voxel, so the centroids' grid cells name the voxels (one hash look-up a
+    // point; a k-d tree query a point took 250 ms for 50k points).
+    auto key = [&](const pcl::PointXYZ& p) {
+      const Eigen::Vector3i g = grid.getGridCoordinates(p.x, p.y, p.z);
+      constexpr std::int64_t kBias = 1 << 20, kMask = (1 << 21) - 1;
+      return ((g.x() + kBias) & kMask) << 42 | ((g.y() + kBias) & kMask) << 21 | ((g.z() + kBias) & kMask);
+    };
+    std::unordered_map<std::int64_t, int> voxel_seed;
+    voxel_seed.reserve(seeds->size());
+    for (std::size_t s = 0; s < seeds->size(); ++s) voxel_seed.emplace(key((*seeds)[s]), static_cast<int>(s));
+    pcl::KdTreeFLANN<pcl::PointXYZ> nearest;  // for the rare centroid rounded into a neighbouring cell
+    bool nearest_ready = false;
     pcl::Indices found(1);
     std::vector<float> sq(1);
     const double max_sq = options.tolerance * options.tolerance;
     for (std::size_t i = 0; i < n; ++i) {
+      if (const auto it = voxel_seed.find(key((*cloud)[i])); it != voxel_seed.end()) {
+        point_cluster[i] = seed_cluster[static_cast<std::size_t>(it->second)];
+        continue;
+      }
+      if (!nearest_ready) nearest.setInputCloud(seeds), nearest_ready = true;
       if (nearest.nearestKSearch((*cloud)[i], 1, found, sq) == 1 && sq[0] <= max_sq)
         point_cluster[i] = seed_cluster[static_cast<std::size_t>(found[0])];
     }

@@ -17,11 +17,12 @@ std::string where(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(node.Mark().line + 1);
 }
 
-Eigen::Vector2d pair_of(const std::string& at, const YAML::Node& node, const char* what) {
-  if (!node.IsSequence() || node.size() != 2)
-    throw InputError(at + ": " + what + " must be a list of 2 numbers");
-  Eigen::Vector2d v;
-  for (int i = 0; i < 2; ++i) {
+template <int N>
+Eigen::Matrix<double, N, 1> numbers_of(const std::string& at, const YAML::Node& node, const char* what) {
+  if (!node.IsSequence() || node.size() != N)
+    throw InputError(at + ": " + what + " must be a list of " + std::to_string(N) + " numbers");
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) {
     if (!YAML::convert<double>::decode(node[i], v(i)) || !std::isfinite(v(i)))
       throw InputError(at + ": " + what + " holds '" + node[i].Scalar() + "', not a number");
   }
@@ -32,12 +33,14 @@ ClassHint hint_of(const std::string& file, const YAML::Node& node) {
   ClassHint h;
   h.where = where(file, node);
   if (!node.IsMap() || !node["class"] || !node["class"].IsScalar() || node["class"].Scalar().empty())
-    throw InputError(h.where + ": a hint needs a 'class' (and a 'pixel' or a 'near')");
+    throw InputError(h.where + ": a hint needs a 'class' (and a 'pixel', 'point' or 'near')");
   h.class_name = node["class"].Scalar();
-  if (node["pixel"]) h.pixel = pair_of(h.where, node["pixel"], "pixel");
-  if (node["near"]) h.near = pair_of(h.where, node["near"], "near");
-  if (h.pixel.has_value() == h.near.has_value())
-    throw InputError(h.where + ": a hint needs exactly one of 'pixel' [u, v] and 'near' [x, y]");
+  if (node["pixel"]) h.pixel = numbers_of<2>(h.where, node["pixel"], "pixel");
+  if (node["point"]) h.point = numbers_of<3>(h.where, node["point"], "point");
+  if (node["near"]) h.near = numbers_of<2>(h.where, node["near"], "near");
+  if (int{h.pixel.has_value()} + int{h.point.has_value()} + int{h.near.has_value()} != 1)
+    throw InputError(h.where +
+                     ": a hint needs exactly one of 'pixel' [u, v], 'point' [x, y, z] and 'near' [x, y]");
   return h;
 }
 
@@ -76,7 +79,10 @@ void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMa
   if (cloud.has_instance()) {
     const Eigen::Matrix3Xd s = geometry::to_support_frame(scene.support, cloud.xyz);
     for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      if (is_object(cloud.instance(i))) sums[cloud.instance(i)] += Eigen::Vector3d(s(0, i), s(1, i), 1.0);
+      if (!is_object(cloud.instance(i))) continue;
+      // Eigen does not zero-initialise: start each sum explicitly.
+      auto [it, added] = sums.try_emplace(cloud.instance(i), Eigen::Vector3d::Zero());
+      it->second += Eigen::Vector3d(s(0, i), s(1, i), 1.0);
     }
   }
 
@@ -88,6 +94,14 @@ void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMa
       for (const auto& [id, sum] : sums) {
         const double d = (sum.head<2>() / sum.z() - *hint.near).norm();
         if (d < best_d) best = id, best_d = d;
+      }
+      if (best_d > matching.radius) continue;
+    } else if (hint.point) {
+      const Eigen::Vector3f p = hint.point->cast<float>();
+      for (Eigen::Index i = 0; i < cloud.size() && cloud.has_instance(); ++i) {
+        if (!is_object(cloud.instance(i))) continue;
+        const double d = (cloud.xyz.col(i) - p).norm();
+        if (d < best_d) best = cloud.instance(i), best_d = d;
       }
       if (best_d > matching.radius) continue;
     } else {

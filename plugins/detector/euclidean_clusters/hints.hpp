@@ -3,8 +3,14 @@
 // A YAML file, either a list of hints for the scene, or a map from scene name
 // (a PCD file's stem, a scene folder's name) to such a list, like objects.yaml:
 //
-//   - { class: mug, pixel: [412, 233] }   # image pixel on (or near) the object
-//   - { class: bowl, near: [0.24, 0.05] } # support frame x, y (m) near its centre
+//   - { class: mug, pixel: [412, 233] }            # image pixel on (or near) the object
+//   - { class: bottle, point: [0.12, 0.15, 0.71] } # camera-frame point (m) on (or near) it
+//   - { class: bowl, near: [0.24, 0.05] }          # support frame x, y (m) near its centre
+//
+// `pixel` and `point` (the coordinates of the PCD file, or of a viewer's point
+// picking) do not depend on the plane fit; `near` does: the support frame's
+// origin is where this detector's fitted plane puts it, so take its values
+// from a previous run of the detector on the same scene.
 //
 //   test62:
 //     - { class: bowl, near: [0.24, 0.05] }
@@ -24,19 +30,22 @@ namespace gopla::detectors {
 struct ClassHint {
   std::string class_name;
   std::optional<Eigen::Vector2d> pixel;  // u, v
+  std::optional<Eigen::Vector3d> point;  // camera frame x, y, z
   std::optional<Eigen::Vector2d> near;   // support frame x, y
   std::string where;                     // "file:line" for messages
 };
 
 // Throws InputError naming file and line for a missing file, bad YAML, an entry
-// with no class or with neither (or both) of pixel/near, or, for a map, a file
+// with no class or not exactly one of pixel/point/near, or, for a map, a file
 // that names no `scene_name`.
 [[nodiscard]] std::vector<ClassHint> read_hints(const std::filesystem::path& file,
                                                 const std::string& scene_name);
 
 struct HintMatching {
-  double radius = 0.1;  // m: a `near` hint picks the nearest cluster centre within this
-  double pixels = 10;   // px: a `pixel` hint picks the cluster with the nearest mask pixel within this
+  // m: a `near` hint picks the nearest cluster centre within this, a `point`
+  // hint the cluster with the nearest point within this
+  double radius = 0.1;
+  double pixels = 10;  // px: a `pixel` hint picks the cluster with the nearest mask pixel within this
 };
 
 // Names the instances (ids other than 0 and the support) that the hints pick,

@@ -1,5 +1,6 @@
 #include "gopla/detectors/colour_names.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -30,7 +31,7 @@ enum Colour : std::uint8_t {
 // whose hue they share with a light one; a shaded face keeps hue and saturation.
 Colour classify(float h, float s, float v) {
   if (v < 0.2f) return Black;
-  if (s < 0.2f) return v >= 0.75f ? White : Grey;
+  if (s < 0.25f) return v >= 0.55f ? White : Grey;  // sensors' white balance leaves a faint cast
   if (h < 15.0f || h >= 340.0f) return (s < 0.55f && v > 0.7f) ? Pink : Red;
   if (h < 45.0f) return (v < 0.6f || s < 0.5f) ? Brown : Orange;  // brown: dark or greyed orange (cardboard)
   if (h < 70.0f) return v < 0.45f ? Brown : Yellow;
@@ -58,23 +59,42 @@ const std::vector<std::string>& colour_palette() {
   return names;
 }
 
-std::string colour_name(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+std::string colour_name(std::uint8_t r, std::uint8_t g, std::uint8_t b, double white_level) {
   Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> one(3, 1);
   one << r, g, b;
-  return dominant_colour(one);
+  return dominant_colour(one, white_level);
 }
 
-std::string dominant_colour(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb) {
+std::string dominant_colour(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb, double white_level) {
   if (rgb.cols() == 0) return {};
   const cv::Mat hsv = to_hsv(rgb);
+  const auto gain = static_cast<float>(1.0 / std::clamp(white_level, 0.01, 1.0));
   std::array<long, Count> votes{};
   const auto* px = hsv.ptr<cv::Vec3f>(0);
-  for (int i = 0; i < hsv.cols; ++i) ++votes[classify(px[i][0], px[i][1], px[i][2])];
+  for (int i = 0; i < hsv.cols; ++i) ++votes[classify(px[i][0], px[i][1], std::min(1.0f, px[i][2] * gain))];
   std::size_t best = 0;
   for (std::size_t c = 1; c < votes.size(); ++c) {
     if (votes[c] > votes[best]) best = c;
   }
   return colour_palette()[best];
+}
+
+double white_level(const std::vector<std::uint8_t>& rgb) {
+  const std::size_t n = rgb.size() / 3;
+  if (n == 0) return 1.0;
+  std::array<std::size_t, 256> histogram{};
+  for (std::size_t i = 0; i < n; ++i) ++histogram[std::max({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]})];
+  const auto target = static_cast<std::size_t>(0.98 * static_cast<double>(n));
+  std::size_t seen = 0;
+  int level = 255;
+  for (int v = 0; v < 256; ++v) {
+    seen += histogram[static_cast<std::size_t>(v)];
+    if (seen > target) {
+      level = v;
+      break;
+    }
+  }
+  return std::clamp(level / 255.0, 0.25, 1.0);
 }
 
 }  // namespace gopla::detectors
