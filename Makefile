@@ -1,5 +1,5 @@
 # gopla — the two commands that matter on a fresh machine:
-#   make demo   place a mug on the bundled desk scene with the offline example pipeline
+#   make demo   render the bundled desk scene and place a mug on it with the offline pipeline
 #   make test   install what is missing, build, run every test (incl. sanitizer + fuzz)
 BUILD      ?= build
 SAN_BUILD  ?= build-san
@@ -31,9 +31,10 @@ test-san:
 	cmake --build $(SAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS)
 
+# The bundled desk layout rendered into a scene, then a placement on it with the
+# offline pipeline: result JSON, picture and cloud in $(BUILD)/demo/.
 demo: deps build
-	$(GOPLA) run pipelines/demo.yaml --request data/demo/request.yaml --out $(BUILD)/demo-result.json
-	@echo "result JSON: $(BUILD)/demo-result.json"
+	$(GOPLA) demo --out $(BUILD)/demo
 
 # Regenerates the checked-in JSON Schema from the bundled plugins' descriptors.
 schema: build

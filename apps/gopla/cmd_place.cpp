@@ -1,12 +1,7 @@
 // gopla place --pipeline P --scene DIR|PCD --object MESH|CATEGORY --instruction TEXT
 //             [--objects FILE] [--out result.json] [--viz viz.png] [--ply scene.ply] [--set ...]
 // Exit status: 0 placed, 3 no feasible placement (the result says why), 2 bad input, 1 failure.
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "app.hpp"
 #include "gopla/place/placer.hpp"
@@ -21,28 +16,6 @@ struct PlaceArgs {
   std::vector<std::string> sets;
   long timeout_ms = 0;
 };
-
-void print_summary(const PlaceResult& result) {
-  std::cerr << std::fixed << std::setprecision(1) << "pipeline " << result.run.pipeline << ": "
-            << result.run.total_milliseconds << " ms (";
-  for (std::size_t i = 0; i < result.run.timings.size(); ++i) {
-    const auto& t = result.run.timings[i];
-    std::cerr << (i ? ", " : "") << t.id << " " << t.milliseconds;
-  }
-  std::cerr << ")\n";
-  if (result.plans != nullptr) {
-    for (const Plan& p : result.plans->items) {
-      std::cerr << "plan: " << to_string(p.relation) << " of " << p.anchor_id << " " << p.anchor_class << "\n";
-    }
-  }
-  if (result.placed()) {
-    const ChosenPose& c = result.pose();
-    std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y << " yaw=" << c.pose.yaw
-              << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate << "\n";
-  } else {
-    std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
-  }
-}
 
 }  // namespace
 
@@ -82,16 +55,8 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
     if (args->timeout_ms > 0) run.timeout = std::chrono::milliseconds(args->timeout_ms);
     const PlaceResult result = place(pipeline, request, run);
 
-    const std::string text = result.to_json().dump(2) + "\n";
-    if (args->out.empty()) {
-      std::cout << text;
-    } else {
-      std::ofstream file(args->out);
-      if (!file || !(file << text)) throw Error(args->out + ": cannot write the result");
-    }
-    if (!args->viz.empty()) write_placement_image(result, args->viz);
-    if (!args->ply.empty()) write_placement_cloud(result, args->ply);
-    if (!options.quiet) print_summary(result);
+    write_placement_outputs(result, args->out, args->viz, args->ply);
+    if (!options.quiet) print_placement_summary(result);
     return result.placed() ? kOk : kInfeasible;
   };
 }

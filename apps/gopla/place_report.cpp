@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,6 +21,7 @@
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/types/scene.hpp"
+#include "gopla/types/relation.hpp"
 
 namespace gopla::app {
 
@@ -211,5 +216,41 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
   out.set_field("part", Eigen::Map<Eigen::VectorXf>(part.data(), n));
   geometry::write_point_cloud(out, file);
 }
+
+void write_placement_outputs(const PlaceResult& result, const std::string& json_file, const std::string& image_file,
+                             const std::string& cloud_file) {
+  const std::string text = result.to_json().dump(2) + "\n";
+  if (json_file.empty()) {
+    std::cout << text;
+  } else {
+    std::ofstream file(json_file);
+    if (!file || !(file << text)) throw Error(json_file + ": cannot write the result");
+  }
+  if (!image_file.empty()) write_placement_image(result, image_file);
+  if (!cloud_file.empty()) write_placement_cloud(result, cloud_file);
+}
+
+void print_placement_summary(const PlaceResult& result) {
+  std::cerr << std::fixed << std::setprecision(1) << "pipeline " << result.run.pipeline << ": "
+            << result.run.total_milliseconds << " ms (";
+  for (std::size_t i = 0; i < result.run.timings.size(); ++i) {
+    const auto& t = result.run.timings[i];
+    std::cerr << (i ? ", " : "") << t.id << " " << t.milliseconds;
+  }
+  std::cerr << ")\n";
+  if (result.plans != nullptr) {
+    for (const Plan& p : result.plans->items) {
+      std::cerr << "plan: " << to_string(p.relation) << " of " << p.anchor_id << " " << p.anchor_class << "\n";
+    }
+  }
+  if (result.placed()) {
+    const ChosenPose& c = result.pose();
+    std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y << " yaw=" << c.pose.yaw
+              << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate << "\n";
+  } else {
+    std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
+  }
+}
+
 
 }  // namespace gopla::app

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "gopla/place/placer.hpp"
 
@@ -18,5 +19,13 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
 // affordance points (heat colours, `affordance` field) and the placed object's
 // surface (green), with a `part` field (0 scene, 1 affordance, 2 object).
 void write_placement_cloud(const PlaceResult& result, const std::filesystem::path& file);
+
+// The result JSON to `json_file` (standard output when empty), and the picture
+// and cloud when their files are named.
+void write_placement_outputs(const PlaceResult& result, const std::string& json_file, const std::string& image_file,
+                             const std::string& cloud_file);
+
+// Timings, plans and the outcome, a line each, on standard error.
+void print_placement_summary(const PlaceResult& result);
 
 }  // namespace gopla::app
