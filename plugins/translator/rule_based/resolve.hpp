@@ -1,0 +1,65 @@
+// Finds the detections a noun phrase names: category (with plural, alias and
+// similar-category fallback), colour, pick ("the leftmost", "second from the
+// right", "the far one"), nesting ("the mug closest to the laptop"), and the
+// deterministic choice among several ("the mug" with two mugs).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gopla/types/detections.hpp"
+#include "lexicon.hpp"
+#include "reference.hpp"
+
+namespace gopla::rule_based {
+
+struct Resolved {
+  std::vector<const Detection*> members;  // one, or all of a plural / group
+  std::string category;
+  // What the resolver decided that the instruction did not say (a synonym,
+  // an ambiguous choice), for the rationale; empty when nothing.
+  std::vector<std::string> notes;
+  bool refined_by_position = false;  // the reference's position picked among several
+};
+
+class Resolver {
+ public:
+  // `object_category`: the category of the object being placed ("the others"); may be empty.
+  Resolver(const Lexicon& lexicon, const Detections& detections, SimilarityOptions similarity,
+           std::string object_category);
+
+  // Throws InfeasibleError("anchor_not_found", ...) when the scene has no such object,
+  // InputError for "the others" when the object's category is unknown.
+  [[nodiscard]] Resolved resolve(const Reference& ref) const;
+
+  // Where salience is measured from: the support's centre when its extent is
+  // known, else the centroid of the detections.
+  [[nodiscard]] Eigen::Vector2d centre() const { return centre_; }
+  [[nodiscard]] const Detection* nearest_centre(const std::vector<const Detection*>& among) const;
+  [[nodiscard]] std::string category_of(const Detection& d) const { return lexicon_.canonical(d.class_name); }
+  [[nodiscard]] std::size_t count(const std::string& category) const;
+  [[nodiscard]] const std::string& object_category() const { return object_category_; }
+
+  // "no 'teapot' in the scene; it has: 2 bottle (red), 3 mug (blue)"
+  [[nodiscard]] std::string scene_listing() const;
+
+ private:
+  std::vector<const Detection*> of_category(const std::string& category) const;
+
+  const Lexicon& lexicon_;
+  const Detections& detections_;
+  SimilarityOptions similarity_;
+  std::string object_category_;
+  Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
+};
+
+// The member most extreme along a pick, or the `ordinal`-th (1-based; -1 = the last).
+[[nodiscard]] std::vector<const Detection*> order_by(const std::vector<const Detection*>& members,
+                                                     const Pick& pick);
+
+// "mug #3 (blue)"
+[[nodiscard]] std::string describe(const Detection& d);
+
+}  // namespace gopla::rule_based

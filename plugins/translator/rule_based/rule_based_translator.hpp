@@ -1,0 +1,33 @@
+// The rule-based English translator: instruction + detections -> plans, with
+// no model and no network. See docs/plugins/translators.md for what it reads.
+//
+//   - id: translate
+//     kind: translator
+//     plugin: rule_based
+//     params: { synonym_threshold: 0.55, default_relation_for_near: right }
+#pragma once
+
+#include <vector>
+
+#include "gopla/geometry/categories.hpp"
+#include "gopla/stages/translator.hpp"
+
+namespace gopla::rule_based {
+
+class RuleBasedTranslator final : public Translator {
+ public:
+  explicit RuleBasedTranslator(const StageConfig& config);
+
+  static PluginDescriptor describe();
+
+  Plans translate(const TranslatorInputs& in, RunContext& ctx) override;
+
+ private:
+  geometry::CategoryTable table_;
+  double synonym_threshold_;
+  double unknown_word_threshold_;
+  std::vector<Relation> near_preference_;
+  std::vector<std::string> work_objects_;
+};
+
+}  // namespace gopla::rule_based

@@ -1,0 +1,129 @@
+// Noun phrases and their resolution: ordinals, positions, colours, synonyms, ambiguity.
+#include <gtest/gtest.h>
+
+#include "gopla/kernel/error.hpp"
+#include "parser.hpp"
+#include "reference.hpp"
+#include "resolve.hpp"
+
+namespace gopla::rule_based {
+namespace {
+
+Detection object(int id, const std::string& cls, const std::string& colour, double x, double y) {
+  Detection d;
+  d.id = id;
+  d.class_name = cls;
+  d.colour = colour;
+  d.center = {x, y, 0.05};
+  d.size = {0.1, 0.1, 0.1};
+  return d;
+}
+
+class References : public ::testing::Test {
+ protected:
+  References()
+      : table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        scene_(make_scene()),
+        lexicon_(table_, scene_),
+        context_{lexicon_, [this](const std::string& c) { return resolver_.count(c); }},
+        resolver_(lexicon_, scene_, SimilarityOptions{}, "pen") {}
+
+  static Detections make_scene() {
+    Detections s;
+    s.support_min = {-0.5, -0.4};
+    s.support_max = {0.5, 0.4};
+    s.items = {object(1, "book", "red", -0.3, 0.0),    object(2, "book", "green", 0.0, 0.1),
+               object(3, "book", "blue", 0.3, -0.2),   object(4, "mug", "blue", 0.1, -0.3),
+               object(5, "laptop", "gray", -0.1, 0.3), object(6, "pen", "black", 0.4, 0.3)};
+    return s;
+  }
+
+  Reference ref(const std::string& text) {
+    auto r = parse_reference(tokenize(text), 0, context_);
+    EXPECT_TRUE(r.has_value()) << text;
+    return r.value_or(Reference{});
+  }
+  int resolve_one(const std::string& text) {
+    const Resolved r = resolver_.resolve(ref(text));
+    EXPECT_EQ(r.members.size(), 1u) << text;
+    return r.members.front()->id;
+  }
+
+  geometry::CategoryTable table_;
+  Detections scene_;
+  Lexicon lexicon_;
+  ReferenceContext context_;
+  Resolver resolver_;
+};
+
+TEST_F(References, ParsesModifiers) {
+  const Reference r = ref("the second book from the left");
+  EXPECT_EQ(r.category, "book");
+  EXPECT_EQ(r.ordinal, 2);
+  ASSERT_TRUE(r.pick.has_value());
+  EXPECT_EQ(r.pick->direction.x(), -1);
+  EXPECT_TRUE(ref("the books").plural);
+  EXPECT_EQ(ref("the blue one").colours, std::vector<std::string>{"blue"});
+  EXPECT_TRUE(ref("the blue one").one);
+  EXPECT_TRUE(ref("the other pens").others);
+  EXPECT_TRUE(ref("the desk").support);
+  EXPECT_FALSE(ref("the teapot").known);
+  EXPECT_FALSE(parse_reference(tokenize("putting"), 0, context_).has_value());
+  EXPECT_EQ(ref("the mug's left").possessive, Relation::Left);
+  EXPECT_EQ(ref("the book on the right").position, Relation::Right);
+}
+
+TEST_F(References, OrdinalsAndPositions) {
+  EXPECT_EQ(resolve_one("the second book from the left"), 2);
+  EXPECT_EQ(resolve_one("the first book from the right"), 3);
+  EXPECT_EQ(resolve_one("the third book"), 3);
+  EXPECT_EQ(resolve_one("the last book"), 3);
+  EXPECT_EQ(resolve_one("the leftmost book"), 1);
+  EXPECT_EQ(resolve_one("the book on the right"), 3);
+  EXPECT_EQ(resolve_one("the nearest book"), 3);
+  EXPECT_EQ(resolve_one("the far book"), 2);
+  EXPECT_EQ(resolve_one("the book closest to the laptop"), 2);
+  EXPECT_EQ(resolve_one("the middle book"), 2);
+  EXPECT_THROW((void)resolve_one("the fourth book"), InfeasibleError);
+}
+
+TEST_F(References, ColoursSynonymsAndAmbiguity) {
+  EXPECT_EQ(resolve_one("the blue book"), 3);
+  EXPECT_EQ(resolve_one("the novel"), 2);  // an alias; three books: the one nearest the centre
+  EXPECT_EQ(resolve_one("the cup"), 4);    // no cup: the similar mug
+  EXPECT_EQ(resolve_one("the computer"), 5);
+  try {
+    (void)resolve_one("the yellow book");
+    FAIL();
+  } catch (const InfeasibleError& e) {
+    EXPECT_EQ(e.reason(), "anchor_not_found");
+  }
+  try {
+    (void)resolver_.resolve(ref("the teapot"));
+    FAIL();
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 book (red), 2 book (green)"), std::string::npos) << e.what();
+  }
+  const Resolved group = resolver_.resolve(ref("the others"));
+  ASSERT_EQ(group.members.size(), 1u);
+  EXPECT_EQ(group.members.front()->id, 6);
+}
+
+TEST_F(References, ClausesOfAnInstruction) {
+  const auto parsed =
+      parse_instruction(tokenize("put the pen left of the mug and in front of the laptop"), context_);
+  ASSERT_EQ(parsed.clauses.size(), 2u);
+  EXPECT_EQ(parsed.clauses[0].relation, Relation::Left);
+  EXPECT_EQ(parsed.clauses[1].relation, Relation::Front);
+  ASSERT_EQ(parsed.mentions.size(), 1u);
+  EXPECT_EQ(parsed.mentions[0].category, "pen");
+  const auto between = parse_instruction(tokenize("between the red book and the laptop"), context_);
+  ASSERT_EQ(between.clauses.size(), 1u);
+  EXPECT_EQ(between.clauses[0].anchors.size(), 2u);
+  const auto compound = parse_instruction(tokenize("behind and to the right of the mug"), context_);
+  ASSERT_EQ(compound.clauses.size(), 1u);
+  EXPECT_EQ(compound.clauses[0].relation, Relation::RightBehind);
+}
+
+}  // namespace
+}  // namespace gopla::rule_based
