@@ -14,5 +14,8 @@ target_compile_definitions(gopla-test-placement-detector PRIVATE
   GOPLA_GT_INSTANCES_PLUGIN="$<TARGET_FILE:gopla_plugin_gt_instances>"
   GOPLA_EUCLIDEAN_CLUSTERS_PLUGIN="$<TARGET_FILE:gopla_plugin_euclidean_clusters>")
 add_dependencies(gopla-test-placement-detector gopla_plugin_gt_instances gopla_plugin_euclidean_clusters)
+# Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
+# list given in PROPERTIES ("LABELS placement;detector" makes `detector` a property name).
+set_property(DIRECTORY APPEND PROPERTY LABELS placement detector)
 gtest_discover_tests(gopla-test-placement-detector TEST_PREFIX "placement.detector." DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS "placement;detector" TIMEOUT 120)
+  PROPERTIES TIMEOUT 120)
