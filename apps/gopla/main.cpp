@@ -8,6 +8,7 @@
 
 #include "app.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/place/placer.hpp"
 
 #ifndef GOPLA_VERSION
 #define GOPLA_VERSION "0.0.0"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kOk : kBadInput;
   }
+  gopla::tune_allocator_for_placement();
   // Logs go to stderr: stdout carries the results (JSON, listings).
   spdlog::set_default_logger(spdlog::stderr_color_mt("gopla"));
   spdlog::set_level(options.verbose ? spdlog::level::debug : options.quiet ? spdlog::level::err : spdlog::level::info);

@@ -154,8 +154,14 @@ double height_above(const SupportFrame& support, const Eigen::Vector3d& p_camera
 }
 
 Eigen::Matrix3Xd to_support_frame(const SupportFrame& support, const Eigen::Matrix3Xf& p_camera) {
-  const Eigen::Isometry3d T_support_camera = support.T_camera_support.inverse();
-  return (T_support_camera.linear() * p_camera.cast<double>()).colwise() + T_support_camera.translation();
+  // A plain loop: the expression form evaluated a double copy of the cloud
+  // first (a second 7 MB temporary for an mOSD frame, and its page faults).
+  const Eigen::Isometry3d T = support.T_camera_support.inverse();
+  const Eigen::Matrix3d R = T.linear();
+  const Eigen::Vector3d t = T.translation();
+  Eigen::Matrix3Xd out(3, p_camera.cols());
+  for (Eigen::Index i = 0; i < p_camera.cols(); ++i) out.col(i) = R * p_camera.col(i).cast<double>() + t;
+  return out;
 }
 
 }  // namespace gopla::geometry

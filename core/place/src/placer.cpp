@@ -2,6 +2,10 @@
 
 #include <optional>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <nlohmann/json.hpp>
 
 #include "gopla/kernel/plugin_loader.hpp"
@@ -91,6 +95,14 @@ PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& 
   return result;
 }
 
+void tune_allocator_for_placement() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
+#endif
+}
+
 struct Placer::Impl {
   Registry registry;
   std::optional<Pipeline> pipeline;
@@ -98,6 +110,7 @@ struct Placer::Impl {
 
 Placer::Placer(const std::filesystem::path& pipeline_file, const PlacerOptions& options)
     : impl_(std::make_unique<Impl>()) {
+  if (options.tune_allocator) tune_allocator_for_placement();
   PluginLoader(impl_->registry).load_search_path(options.plugin_paths);
   LoadOptions load;
   load.overrides = options.overrides;

@@ -56,9 +56,18 @@ struct PlaceResult {
 // an exception; bad input (InputError) and failures (Error) still throw.
 [[nodiscard]] PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& options = {});
 
+// Keeps freed large buffers in the heap for reuse instead of returning them to
+// the kernel (glibc mallopt: mmap threshold 256 MB, trim threshold 1 GB, top
+// pad 256 MB). Each placement allocates and frees tens of MB (clouds, images,
+// volumes); on the 2-core VM the page faults of fresh memory cost half the
+// run: gopla-bench-place went from 164 to 78 ms. Process-wide; the gopla
+// command calls it, Placer does unless told not to. No-op without glibc.
+void tune_allocator_for_placement();
+
 struct PlacerOptions {
   std::vector<std::filesystem::path> plugin_paths;  // searched after the built-in folder and GOPLA_PLUGIN_PATH
   std::vector<Override> overrides;                  // like --set
+  bool tune_allocator = true;                       // call tune_allocator_for_placement()
 };
 
 // A registry and one loaded pipeline.

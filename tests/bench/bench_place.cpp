@@ -1,0 +1,67 @@
+// gopla-bench-place: the whole offline pipeline (pipelines/gopla-offline.yaml)
+// on the crowded desk (data/demo/crowded-desk.yaml: 640x480, 12 objects),
+// 80 hypotheses. Target: p50 < 100 ms on 2 cores. Reports the per-stage split
+// as counters (ms, mean over the iterations). Run: build/bin/gopla-bench-place
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "gopla/geometry/layout.hpp"
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/place/placer.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path& scene_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / "gopla-bench-place-scene";
+    const auto rendered =
+        gopla::geometry::render_layout(gopla::geometry::read_layout(fs::path(GOPLA_SOURCE_DIR) / "data/demo/crowded-desk.yaml"));
+    gopla::geometry::write_scene(rendered.scene, d);
+    return d;
+  }();
+  return dir;
+}
+
+void run_place(benchmark::State& state, const std::string& instruction, const std::vector<gopla::Override>& sets) {
+  gopla::PlacerOptions options;
+  options.overrides = sets;
+  gopla::Placer placer(fs::path(GOPLA_SOURCE_DIR) / "pipelines/gopla-offline.yaml", options);
+  gopla::Request request;
+  request.scene = scene_dir();
+  request.object = "mug";
+  request.instruction = instruction;
+  (void)placer.place(request);  // warm: loads the object model once, like a robot's loop
+  std::map<std::string, double> stage_ms;
+  long placed = 0;
+  for (auto _ : state) {
+    const gopla::PlaceResult result = placer.place(request);
+    placed += result.placed() ? 1 : 0;
+    for (const auto& t : result.run.timings) stage_ms[t.id] += t.milliseconds;
+    benchmark::DoNotOptimize(result);
+  }
+  for (const auto& [id, ms] : stage_ms) state.counters[id + "_ms"] = ms / static_cast<double>(state.iterations());
+  state.counters["placed"] = static_cast<double>(placed) / static_cast<double>(state.iterations());
+}
+
+void BM_PlaceOffline(benchmark::State& state) { run_place(state, "put the mug in front of the bowl", {}); }
+BENCHMARK(BM_PlaceOffline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void BM_PlaceOfflineBetween(benchmark::State& state) {
+  run_place(state, "put the mug between the keyboard and the bottle", {});
+}
+BENCHMARK(BM_PlaceOfflineBetween)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// The paper's V3 ablation: poses straight from the coarse map.
+void BM_PlaceAffordanceSampler(benchmark::State& state) {
+  run_place(state, "put the mug in front of the bowl", {{"plan.plugin=affordance_sampler", 1}});
+}
+BENCHMARK(BM_PlaceAffordanceSampler)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
