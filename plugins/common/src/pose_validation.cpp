@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cmath>
 #include <string>
 
 #include "gopla/geometry/collision.hpp"
@@ -14,7 +15,7 @@ namespace gopla::plugins {
 
 struct PoseValidator::Impl {
   ValidationOptions options;
-  geometry::CollisionWorld world;  // obstacles in the support frame
+  Eigen::Matrix3Xf obstacles;      // support frame; the search structure is built per check, cropped
   Eigen::Matrix3Xf object_points;  // object frame
   Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
   Eigen::Vector2d support_min = Eigen::Vector2d::Zero(), support_max = Eigen::Vector2d::Zero();
@@ -41,12 +42,10 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
     if (labelled && scene.cloud.instance(i) == scene.support_instance) continue;
     keep.push_back(i);
   }
-  PointCloud obstacles;
-  obstacles.xyz.resize(3, static_cast<Eigen::Index>(keep.size()));
+  m.obstacles.resize(3, static_cast<Eigen::Index>(keep.size()));
   for (std::size_t k = 0; k < keep.size(); ++k) {
-    obstacles.xyz.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
+    m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   }
-  m.world.set_cloud(obstacles);
   m.object_points = geometry::sample_surface(object.mesh, options.object_samples, /*seed=*/7).points;
   const Eigen::Vector3f size = object.size();
   m.half_size = Eigen::Vector2d(size.x(), size.y()) / 2;
@@ -83,9 +82,30 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses, c
       }
     }
   }
-  geometry::CloudQuery query;
-  query.tolerance = m.options.tolerance;
-  const std::vector<bool> hits = m.world.cloud_collides(m.object_points, transforms, query);
+  // Only obstacles that some pose can reach go into the k-d tree: building it
+  // over the whole cloud cost more than the queries.
+  const double reach = m.object_points.topRows<2>().colwise().norm().maxCoeff() + m.options.tolerance;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
+  for (const Pose2& p : poses) {
+    lo = lo.cwiseMin(Eigen::Vector2d(p.x, p.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(p.x, p.y));
+  }
+  std::vector<Eigen::Index> near;
+  for (Eigen::Index i = 0; i < m.obstacles.cols(); ++i) {
+    const double x = m.obstacles(0, i), y = m.obstacles(1, i);
+    if (x >= lo.x() - reach && x <= hi.x() + reach && y >= lo.y() - reach && y <= hi.y() + reach) near.push_back(i);
+  }
+  std::vector<bool> hits(poses.size(), false);
+  if (!near.empty() && !poses.empty()) {
+    PointCloud cropped;
+    cropped.xyz.resize(3, static_cast<Eigen::Index>(near.size()));
+    for (std::size_t k = 0; k < near.size(); ++k) cropped.xyz.col(static_cast<Eigen::Index>(k)) = m.obstacles.col(near[k]);
+    geometry::CollisionWorld world;
+    world.set_cloud(cropped);
+    geometry::CloudQuery query;
+    query.tolerance = m.options.tolerance;
+    hits = world.cloud_collides(m.object_points, transforms, query);
+  }
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (hits[i] && out[i].empty()) out[i] = "collision";
   }
