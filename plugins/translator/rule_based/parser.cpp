@@ -119,7 +119,7 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
       break;
     }
     if (consumed) continue;
-    if (auto ref = parse_reference(t, i, context); ref && ref->end > i) {
+    if (auto ref = parse_reference(t, i, context, false); ref && ref->end > i) {
       if (ref->possessive) {
         // "to the mug's left"
         Clause c;
@@ -147,6 +147,13 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
   for (auto& m : out.mentions) in_order.push_back(&m);
   std::sort(in_order.begin(), in_order.end(),
             [](const Reference* a, const Reference* b) { return a->begin < b->begin; });
+  // "between the blue and the red mug"
+  for (auto& c : out.clauses) {
+    if (c.anchors.size() == 2 && c.anchors[0].one && c.anchors[0].category.empty() && c.anchors[1].known) {
+      c.anchors[0].category = c.anchors[1].category;
+      c.anchors[0].known = true;
+    }
+  }
   // The object of a placing verb ("put the pen") is the object being placed, not an antecedent.
   static const std::set<std::string> verbs{"put",   "place", "set",  "move",  "leave",
                                            "pop",   "stick", "hold", "keep",  "get",

@@ -57,6 +57,9 @@ void add_side(TableBuilder& t, const std::string& w, Relation r) {
         t.direction(prep + w + tail, r, false);
     }
   }
+  // "the mug on the far right"
+  for (const std::string prep : {"on the far ", "to the far ", "at the far ", "far "})
+    t.direction(prep + w, r, false);
   // "next to the lamp, on its right"
   for (const std::string prep : {"on its ", "to its ", "at its ", "on their ", "to their "}) {
     t.direction(prep + w, r, false);

@@ -129,17 +129,20 @@ Eigen::Vector2d relation_vector(Relation r) {
   return v.norm() > 0 ? v.normalized() : v;
 }
 
-std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const ReferenceContext& context) {
+std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const ReferenceContext& context,
+                                         bool anchor) {
   const Lexicon& lexicon = context.lexicon;
   Reference ref;
   ref.begin = at;
   std::size_t k = at;
   bool determiner = false;
+  bool one_of = false;
   // Determiners: "the", "one of the", "all of the", "both".
   while (k < t.size()) {
     if (t[k] == "one" && k + 1 < t.size() && t[k + 1] == "of") {
       k += 2;
       determiner = true;
+      one_of = true;
       continue;
     }
     if (!is_determiner(t[k]) || starts_hand(t, k)) break;  // "my left hand" is handedness
@@ -233,6 +236,13 @@ std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const 
     }
     break;
   }
+  if (!head && unknown.empty() && (!ref.colours.empty() || ref.pick) && k < t.size() && t[k] == "and") {
+    // "between the blue and the red mug": the head comes after the "and".
+    ref.one = true;
+    ref.head = "one";
+    head = true;
+    --k;
+  }
   if (!head) {
     if (unknown.empty()) return std::nullopt;
     // The last unknown word of a determiner phrase is its head ("the old teapot").
@@ -322,7 +332,7 @@ std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const 
       continue;
     }
     // "the mug next to the laptop", only when "the mug" alone is ambiguous.
-    if ((w == "next" || w == "beside" || w == "by" || w == "near") && ref.known && context.count &&
+    if (anchor && (w == "next" || w == "beside" || w == "by" || w == "near") && ref.known && context.count &&
         context.count(ref.category) > 1) {
       std::size_t q = j + 1;
       if (w == "next" && q < t.size() && t[q] == "to") ++q;
@@ -340,6 +350,7 @@ std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const 
       continue;
     }
   }
+  if (one_of) ref.plural = false;  // "one of the books" is one book
   ref.end = k;
   ref.text = join(t, at, k);
   return ref;

@@ -33,7 +33,7 @@ struct Reference {
   bool known = false;              // the head is an object word of the lexicon
   bool plural = false;
   bool others = false;   // "the others", "the rest", "the other mugs"
-  bool one = false;      // "the blue one": the category comes from the context
+  bool one = false;      // "the blue one": the category comes from the context, else any object
   bool support = false;  // "the desk", "the table": the support itself, never an anchor
   std::vector<std::string> colours;
   std::optional<Pick> pick;
@@ -54,8 +54,10 @@ struct ReferenceContext {
 
 // The noun phrase starting at `at`, or empty. An unknown head word is accepted
 // only after a determiner ("the teapot"), never bare ("by putting").
+// `anchor`: the phrase follows a placement phrase, so "the mug next to the
+// laptop" may nest; a free noun phrase ("put the pen next to ...") never does.
 [[nodiscard]] std::optional<Reference> parse_reference(const Tokens& tokens, std::size_t at,
-                                                       const ReferenceContext& context);
+                                                       const ReferenceContext& context, bool anchor = true);
 
 // Whether `word` names the support surface itself ("desk", "table").
 [[nodiscard]] bool is_support_word(const std::string& word);

@@ -126,7 +126,7 @@ std::string Resolver::scene_listing() const {
 Resolved Resolver::resolve(const Reference& ref) const {
   Resolved out;
   std::string category = ref.category;
-  if (category.empty() && (ref.others || ref.one)) {
+  if (category.empty() && ref.others) {
     if (object_category_.empty()) {
       throw InputError(
           "'" + ref.text +
@@ -135,12 +135,18 @@ Resolved Resolver::resolve(const Reference& ref) const {
     }
     category = object_category_;
   }
-  if (category.empty()) {
+  std::vector<const Detection*> members;
+  if (category.empty() && ref.one) {
+    // "the black one" with no object word before it: any object of that colour or place.
+    for (const auto& d : detections_.items) members.push_back(&d);
+    out.category = "object";
+  } else if (category.empty()) {
     throw InputError("'" + ref.text + "' names no object; say which, e.g. 'the blue mug'");
+  } else {
+    out.category = category;
+    members = of_category(category);
   }
-  out.category = category;
-  std::vector<const Detection*> members = of_category(category);
-  if (members.empty()) {
+  if (members.empty() && !category.empty()) {
     std::vector<std::string> present;
     for (const auto& d : detections_.items) {
       const std::string c = category_of(d);

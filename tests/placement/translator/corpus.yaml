@@ -273,3 +273,37 @@ cases:
   - {scene: study, object: mug, instruction: "close to the laptop", expect: [[1, right]]}
   - {scene: kitchen, object: spoon, instruction: "in front of the teapot", error: anchor_not_found}
   - {scene: office, object: pen, instruction: "Put it in front of the plate", error: anchor_not_found}
+
+  # --- longer and looser sentences ---
+  - {scene: study, object: pen, instruction: "Put the pen on the left next to the laptop", expect: [[1, left]]}
+  - {scene: office, object: pen, instruction: "place the pen in my office next to the lamp", expect: [[11, left]]}
+  - {scene: office, object: pen, instruction: "put the pen under the lamp and next to the red mug", expect: [[5, left]]}
+  - {scene: office, object: pen, instruction: "put it to the north of the mug", error: input}
+  - {scene: office, object: pen, instruction: "Hey robot, can you grab the pen and drop it off beside my keyboard?", expect: [[1, behind]]}
+  - {scene: office, object: pen, instruction: "the pen needs to go in front of the mug on the far right", expect: [[5, front]]}
+  - {scene: office, object: pen, instruction: "put it between the blue and the red mug", expect: [[4, right], [5, left]]}
+  - {scene: office, object: pen, instruction: "place it between the mugs", expect: [[5, front], [6, behind]]}
+  - {scene: office, object: pen, instruction: "Put the pen to the left of the keyboard and the mouse", expect: [[1, left], [3, left]]}
+  - {scene: office, object: pen, instruction: "in front of the keyboard, slightly to the right", expect: [[1, right-front]]}
+  - {scene: office, object: pen, instruction: "next to the book nearest to the monitor", expect: [[7, left]]}
+  - {scene: office, object: pen, instruction: "put it on the table in front of the monitor", expect: [[2, front]]}
+  - {scene: office, object: pen, instruction: "Put it on the right of the white lamp", expect: [[11, right]]}
+  - {scene: office, object: pen, instruction: "put it to the left of the bottles", expect: [[9, left]]}
+  - {scene: office, object: pen, instruction: "behind the books, please", expect: [[7, behind]]}
+  - {scene: office, object: pen, instruction: "put it on one of the books", expect: [[7, on]]}
+  - {scene: office, object: pen, instruction: "I'd love it if you could put it by the phone", expect: [[10, left]]}
+  - {scene: office, object: pen, instruction: "Place the pen at the right end of the keyboard", expect: [[1, right]]}
+  - {scene: office, object: pen, instruction: "left of the black phone", expect: [[10, left]]}
+  - {scene: office, object: pen, instruction: "to the left of the black one", expect: [[1, left]]}
+  - {scene: office, object: mug, instruction: "put the mug next to the other ones", expect: [[5, left]]}
+  - {scene: office, object: pen, instruction: "Put it in the middle of the keyboard and the monitor", expect: [[1, behind], [2, front]]}
+  - {scene: kitchen, object: fork, instruction: "Put the fork on the left side of the plate, like a proper table setting", expect: [[1, left]]}
+  - {scene: kitchen, object: spoon, instruction: "put it to the right of the knife", expect: [[4, right]]}
+  - {scene: kitchen, object: spoon, instruction: "put it in the cup", expect: [[11, on]]}
+  - {scene: kitchen, object: spoon, instruction: "Put it behind the glass on the right", expect: [[7, behind]]}
+  - {scene: kitchen, object: bowl, instruction: "Put the bowl to the left of the spoons", expect: [[5, left]]}
+  - {scene: study, object: pen, instruction: "I'm a lefty; the pen goes next to the notebook", expect: [[2, left]]}
+  - {scene: study, object: pen, instruction: "Could you put the pen next to the laptop, on its left side?", expect: [[1, left]]}
+  - {scene: study, object: pen, instruction: "place it in front of the pencil and to the left of the phone", expect: [[5, front], [8, left]]}
+  - {scene: office, object: pen, instruction: "put it in front of the keyboard near the phone", expect: [[1, front], [10, left]]}
+  - {scene: office, object: pen, instruction: "Put it on top of the book on the right", expect: [[7, on]]}
