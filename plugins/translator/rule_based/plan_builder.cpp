@@ -23,7 +23,10 @@ Plan make_plan(const Detection& d, Relation r) {
 }
 
 std::string relation_text(Relation r) {
-  return r == Relation::On ? "on" : std::string(to_string(r)) + " of";
+  if (r == Relation::On) return "on";
+  if (r == Relation::Behind) return "behind";
+  if (r == Relation::Front) return "in front of";
+  return std::string(to_string(r)) + " of";
 }
 
 std::string metres(double m) {

@@ -48,7 +48,7 @@ PluginDescriptor RuleBasedTranslator::describe() {
                  .def(0.9)
                  .range(0.0, 1.0)
                  .describe("WordNet similarity a word outside the category table needs to stand for a scene "
-                           "category ('goblet' -> a glass; 'teapot' stays not found)"))
+                           "category ('goblet' -> a cup or glass; 'teapot' stays not found)"))
       .param(
           ParamSpec::enumeration("default_relation_for_near", {"right", "left", "front", "behind"})
               .def("right")
