@@ -35,8 +35,9 @@ class TsdfCollisionCost final : public CostTerm {
         .param(ParamSpec::real("truncation").def(0.03).range(0.005, 0.5).describe("TSDF truncation (m)"))
         .param(ParamSpec::real("occluded_depth").def(0.08).range(0.0, 1.0)
                    .describe("depth behind an observed surface counted as occupied (m); 0 = unobserved is free"))
-        .param(ParamSpec::real("margin").def(0.005).range(0.0, 0.1)
-                   .describe("clearance wanted from surfaces (m); 0 = eq. 4 exactly"))
+        .param(ParamSpec::real("margin").def(0.012).range(0.0, 0.1)
+                   .describe("clearance wanted from surfaces (m); 0 = eq. 4 exactly. A little over the exact "
+                             "check's 1 cm tolerance, so that refined poses pass it"))
         .param(ParamSpec::integer("object_points").def(512).range(1, 100000)
                    .describe("object surface points tested (farthest-point sampled; paper: 512)"))
         .param(ParamSpec::enumeration("reduction", {"mean", "sum"}).def(std::string("mean"))

@@ -40,7 +40,7 @@ class AffordanceSamplerPlanner final : public Planner {
         .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
         .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
                    .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked").def(64).range(1, 100000)
+        .param(ParamSpec::integer("max_checked").def(1000).range(1, 100000)
                    .describe("candidates checked exactly, best first"))
         .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
         .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));

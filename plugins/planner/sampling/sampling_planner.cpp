@@ -26,6 +26,7 @@ class SamplingPlanner final : public Planner {
   explicit SamplingPlanner(const StageConfig& config)
       : Planner(config),
         refine_(config.params.get<int>("refine")),
+        rounds_(config.params.get<int>("rounds")),
         keep_(config.params.get<int>("keep")),
         margin_(config.params.get<double>("bounds_margin")) {
     hypotheses_.count = config.params.get<int>("hypotheses");
@@ -48,6 +49,8 @@ class SamplingPlanner final : public Planner {
                    .describe("NLopt algorithm of the refinement"))
         .param(ParamSpec::integer("max_evaluations").def(40).range(0, 100000)
                    .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
+        .param(ParamSpec::integer("rounds").def(3).range(1, 10)
+                   .describe("sampling rounds: the coarse map, then wider draws from the fine map while nothing passes"))
         .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
                    .describe("hypotheses drawn with probability ∝ coarse^sharpness"))
         .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
@@ -55,7 +58,7 @@ class SamplingPlanner final : public Planner {
                    .describe("poses kept within the support's extent grown by this (m)"))
         .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
                    .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked").def(64).range(1, 100000)
+        .param(ParamSpec::integer("max_checked").def(1000).range(1, 100000)
                    .describe("candidates checked exactly, best first"))
         .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
         .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
@@ -65,43 +68,63 @@ class SamplingPlanner final : public Planner {
     if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("sampling: no affordance map");
     if (auto early = infeasible_before_search(in)) return *early;
     const AffordanceField& field = *in.affordance;
-    const Eigen::VectorXd& activation = field.coarse.size() == field.size() ? field.coarse : field.composed;
-    PoseBatch all = draw_hypotheses(field, activation, hypotheses_, nullptr);
-    Eigen::ArrayXd total;
-    costs.evaluate(all, total);
-    ctx.check();
-
-    // Refine the best `refine` hypotheses together; keep the others as they are.
-    const int n = static_cast<int>(all.size());
-    const int r = std::min(refine_, n);
-    if (r > 0 && refinement_.max_evaluations > 0) {
-      std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
-      PoseBatch best;
-      best.poses.resize(r, 3);
-      for (int k = 0; k < r; ++k) best.poses.row(k) = all.poses.row(order[static_cast<std::size_t>(k)]);
-      RefineOptions options = refinement_;
-      options.lower = in.detections.support_min.array() - margin_;
-      options.upper = in.detections.support_max.array() + margin_;
-      if (!((options.upper - options.lower).array() > 0).all()) {
-        options.lower = Eigen::Vector2d::Constant(-10);
-        options.upper = Eigen::Vector2d::Constant(10);
-      }
-      Eigen::ArrayXd refined_total;
-      refine_poses(best, costs, options, refined_total);
-      for (int k = 0; k < r; ++k) all.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
-      ctx.check();
-    }
-    costs.evaluate(all, total);  // one batch again: totals and breakdowns of every candidate
+    // Round 0 draws from the coarse map (the paper); when none of its
+    // candidates survives the exact check (the obvious spot is taken), later
+    // rounds draw from the fine map, wider and flatter, and keep what they find.
     Placement placement;
-    placement.candidates = ranked_candidates(all, total, costs);
-    finish_placement(placement, in, validation_, keep_);
+    PoseBatch pool;
+    pool.poses.resize(0, 3);
+    for (int round = 0; round < rounds_; ++round) {
+      const bool coarse = round == 0 && field.coarse.size() == field.size();
+      const Eigen::VectorXd& activation = coarse ? field.coarse : field.composed;
+      HypothesisOptions options = hypotheses_;
+      options.seed = hypotheses_.seed + 7919ULL * static_cast<std::uint64_t>(round);
+      options.jitter = hypotheses_.jitter * (1 << (2 * round));    // 1, 4, 16 x
+      options.sharpness = hypotheses_.sharpness / (1 << round);   // flatter
+      PoseBatch drawn = draw_hypotheses(field, activation, options, nullptr);
+      refine_best(drawn, costs, in);
+      ctx.check();
+      PoseBatch merged;
+      merged.poses.resize(pool.size() + drawn.size(), 3);
+      merged.poses << pool.poses, drawn.poses;
+      pool = std::move(merged);
+      Eigen::ArrayXd total;
+      costs.evaluate(pool, total);  // one batch: totals and breakdowns of every candidate so far
+      placement = Placement();
+      placement.candidates = ranked_candidates(pool, total, costs);
+      finish_placement(placement, in, validation_, keep_);
+      if (placement.feasible || placement.reason != "no_free_space") break;
+    }
     return placement;
   }
 
  private:
-  int refine_, keep_;
+  // Refines the best `refine_` poses of `poses` (by total cost) in place.
+  void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in) const {
+    Eigen::ArrayXd total;
+    costs.evaluate(poses, total);
+    const int n = static_cast<int>(poses.size());
+    const int r = std::min(refine_, n);
+    if (r <= 0 || refinement_.max_evaluations <= 0) return;
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+    PoseBatch best;
+    best.poses.resize(r, 3);
+    for (int k = 0; k < r; ++k) best.poses.row(k) = poses.poses.row(order[static_cast<std::size_t>(k)]);
+    RefineOptions options = refinement_;
+    options.lower = in.detections.support_min.array() - margin_;
+    options.upper = in.detections.support_max.array() + margin_;
+    if (!((options.upper - options.lower).array() > 0).all()) {
+      options.lower = Eigen::Vector2d::Constant(-10);
+      options.upper = Eigen::Vector2d::Constant(10);
+    }
+    Eigen::ArrayXd refined_total;
+    refine_poses(best, costs, options, refined_total);
+    for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
+  }
+
+  int refine_, rounds_, keep_;
   double margin_;
   HypothesisOptions hypotheses_;
   RefineOptions refinement_;

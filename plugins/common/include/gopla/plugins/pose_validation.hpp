@@ -19,7 +19,7 @@ struct ValidationOptions {
   double support_clearance = 0.01;  // metres: scene points this low above the plane are the support
   Eigen::Index object_samples = 2048;
   bool require_on_support = true;   // the footprint's corners inside the support's extent
-  int max_checked = 64;             // candidates checked, best first
+  int max_checked = 1000;           // candidates checked, best first
 };
 
 class PoseValidator {
