@@ -99,6 +99,12 @@ void draw_box(cv::Mat& img, const Scene& scene, const std::array<Eigen::Vector3d
   }
 }
 
+// "left of", "behind", "on": how a plan reads in a sentence.
+std::string relation_phrase(Relation r) {
+  if (r == Relation::Behind || r == Relation::On) return std::string(to_string(r));
+  return std::string(to_string(r)) + " of";
+}
+
 std::string fixed(double v, int digits = 2) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -153,7 +159,7 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
   if (result.plans != nullptr) {
     for (const Plan& plan : result.plans->items) {
       y += 18;
-      label(img, "plan: " + std::string(to_string(plan.relation)) + " of " + std::to_string(plan.anchor_id) + " " +
+      label(img, "plan: " + relation_phrase(plan.relation) + " " + std::to_string(plan.anchor_id) + " " +
                      plan.anchor_class,
             cv::Point(6, y), cv::Scalar(200, 255, 200));
     }
@@ -240,7 +246,7 @@ void print_placement_summary(const PlaceResult& result) {
   std::cerr << ")\n";
   if (result.plans != nullptr) {
     for (const Plan& p : result.plans->items) {
-      std::cerr << "plan: " << to_string(p.relation) << " of " << p.anchor_id << " " << p.anchor_class << "\n";
+      std::cerr << "plan: " << relation_phrase(p.relation) << " " << p.anchor_id << " " << p.anchor_class << "\n";
     }
   }
   if (result.placed()) {

@@ -4,6 +4,7 @@
 #   docs/examples/out_of_tree_plugin  find_package(gopla) + gopla_add_plugin, found
 #                                     through GOPLA_PLUGIN_PATH by the installed `gopla`
 #   docs/examples/embed               a program linking the kernel
+#   docs/examples/place               a program placing a mug through gopla::Placer
 # They need the complete build (the install copies what is built), so run them
 # after `cmake --build`:  ctest --test-dir BUILD -L install --output-on-failure
 set(work ${CMAKE_CURRENT_BINARY_DIR})
@@ -68,6 +69,16 @@ install_test(install.embed.invalid embed_invalid ${embed_args})
 set_tests_properties(install.embed.run install.embed.invalid
   PROPERTIES FIXTURES_REQUIRED "gopla_install_prefix;gopla_install_embed")
 
-set(install_tests install.prefix install.plugin.build install.plugin.listed install.plugin.validate
+# Placement API program.
+set(place_build ${work}/place)
+install_test(install.place.build build -DSOURCE=${examples}/place -DBINARY=${place_build} ${build_args})
+set_tests_properties(install.place.build PROPERTIES
+  FIXTURES_REQUIRED gopla_install_prefix FIXTURES_SETUP gopla_install_place)
+install_test(install.place.run place -DPROGRAM=${place_build}/place_example
+  -DLAYOUT=${PROJECT_SOURCE_DIR}/data/demo/desk.yaml -DPIPELINE=${PROJECT_SOURCE_DIR}/pipelines/gopla-offline.yaml
+  -DWORK_DIR=${work})
+set_tests_properties(install.place.run PROPERTIES FIXTURES_REQUIRED "gopla_install_prefix;gopla_install_place")
+
+set(install_tests install.place.build install.place.run install.prefix install.plugin.build install.plugin.listed install.plugin.validate
   install.plugin.invalid install.plugin.run install.embed.build install.embed.run install.embed.invalid)
 set_tests_properties(${install_tests} PROPERTIES LABELS install TIMEOUT 300)

@@ -11,6 +11,9 @@
 #                                                 gopla run exits 0 and uses the new plugins
 #   STEP=embed     PROGRAM SCENE                  the embedding example places the mug
 #   STEP=embed_invalid PROGRAM SCENE WORK_DIR     ... and reports every diagnostic (exit 2)
+#   STEP=place     PREFIX PROGRAM LAYOUT PIPELINE WORK_DIR
+#                                                 the installed gopla renders the layout; the place
+#                                                 example places a mug on it (exit 0, prints T_CO)
 cmake_minimum_required(VERSION 3.20)
 
 function(fail)
@@ -196,6 +199,16 @@ elseif(STEP STREQUAL "run")
     fail("the result has no evaluated cost term edge_clearance")
   endif()
 
+elseif(STEP STREQUAL "place")
+  set(scene "${WORK_DIR}/place-scene")
+  run_checked(render 0 "${PREFIX}/bin/gopla" scene render "${LAYOUT}" --out "${scene}")
+  run_checked(place 0 "${PROGRAM}" "${PIPELINE}" "${scene}" mug "put the mug to the right of the keyboard")
+  foreach(expected "placed: x=" "T_CO =" "plan: right of 2 keyboard")
+    string(FIND "${place_out}" "${expected}" at)
+    if(at LESS 0)
+      fail("place_example does not print '${expected}':\n${place_out}\n--- stderr\n${place_err}")
+    endif()
+  endforeach()
 elseif(STEP STREQUAL "embed")
   run_checked(embed 0 "${PROGRAM}" "${SCENE}")
   foreach(expected "pipeline embedded ran in" "placement: x=" "cost near_viewer: ")
