@@ -42,6 +42,8 @@ schema: build
 
 bench: build
 	$(BUILD)/bin/gopla-bench-kernel
+	$(BUILD)/bin/gopla-bench-geometry
+	$(BUILD)/bin/gopla-bench-place
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
