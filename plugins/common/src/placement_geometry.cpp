@@ -1,5 +1,6 @@
 #include "gopla/plugins/placement_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -60,7 +61,7 @@ Eigen::Isometry3d support_T_object(const Pose2& pose, double z) {
 namespace gopla::plugins {
 
 Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections, Eigen::Index count,
-                                  double margin, double below, double above, std::uint64_t seed) {
+                                  double margin, double below, double above, std::uint64_t seed, int stride) {
   const Eigen::Matrix3Xd p = geometry::to_support_frame(scene.support, scene.cloud.xyz);
   const bool bounded = (detections.support_max - detections.support_min).minCoeff() > 0;
   const Eigen::Vector2d lo = detections.support_min.array() - margin;
@@ -75,6 +76,12 @@ Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detectio
     keep.push_back(i);
   }
   if (keep.empty()) throw InputError(scene.source + ": no scene point over the support surface");
+  const auto step = static_cast<std::size_t>(std::max(1, stride));
+  if (step > 1 && keep.size() / step >= static_cast<std::size_t>(count)) {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < keep.size(); k += step) keep[n++] = keep[k];
+    keep.resize(n);
+  }
   Eigen::Matrix3Xf kept(3, static_cast<Eigen::Index>(keep.size()));
   for (std::size_t k = 0; k < keep.size(); ++k) kept.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   const std::vector<Eigen::Index> chosen = geometry::farthest_point_sample(kept, count, seed);

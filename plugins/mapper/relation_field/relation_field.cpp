@@ -27,6 +27,7 @@ class RelationFieldMapper final : public Mapper {
         radius_(config.params.get<double>("radius")),
         exponent_(config.params.get<double>("exponent")),
         crop_margin_(config.params.get<double>("crop_margin")),
+        stride_(config.params.get<int>("stride")),
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
     target_.gap = config.params.get<double>("gap");
     target_.gap_scale = config.params.get<double>("gap_scale");
@@ -54,6 +55,8 @@ class RelationFieldMapper final : public Mapper {
                    .describe("R of the coarse activation around the centres (m)"))
         .param(ParamSpec::real("crop_margin").def(0.05).range(0.0, 2.0)
                    .describe("scene points kept this far beyond the support's extent (m)"))
+        .param(ParamSpec::integer("stride").def(4).range(1, 64)
+                   .describe("farthest-point sampling over every stride-th scene point (1 = all)"))
         .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
   }
 
@@ -62,7 +65,7 @@ class RelationFieldMapper final : public Mapper {
     const Scene& scene = scene_of(in.detections, "relation_field");
     const Eigen::Vector3d object_size = object_model_for(in.request)->size().cast<double>();
     AffordanceField field;
-    field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_);
+    field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_, stride_);
     ctx.check();
     for (const Plan& plan : in.plans->items) {
       const Detection* anchor = in.detections.find(plan.anchor_id);
@@ -85,7 +88,7 @@ class RelationFieldMapper final : public Mapper {
   }
 
  private:
-  int points_;
+  int points_, stride_;
   double radius_, exponent_, crop_margin_;
   std::uint64_t seed_;
   TargetOptions target_;

@@ -41,10 +41,13 @@ namespace gopla::plugins {
 
 // The scene points a mapper works on (paper: 2048, farthest-point sampled),
 // support frame: finite points over the support's extent grown by `margin`,
-// from `below` under the plane to `above` over it. Deterministic from `seed`.
-// Throws InputError when no point is left.
+// from `below` under the plane to `above` over it; the sampling runs over
+// every `stride`-th of them (a VGA frame holds ~100x more points than are
+// sampled: stride 4 makes it 4x cheaper and changes the spacing by under a mm).
+// Deterministic from `seed`. Throws InputError when no point is left.
 [[nodiscard]] Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections,
                                                 Eigen::Index count = 2048, double margin = 0.05,
-                                                double below = 0.02, double above = 0.6, std::uint64_t seed = 0);
+                                                double below = 0.02, double above = 0.6, std::uint64_t seed = 0,
+                                                int stride = 4);
 
 }  // namespace gopla::plugins
