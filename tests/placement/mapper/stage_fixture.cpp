@@ -54,6 +54,15 @@ const Detection& TableScene::detection(int id) const {
   return *d;
 }
 
+Eigen::Vector2d TableScene::support_xy(double table_x, double table_y) const {
+  const Eigen::Isometry3d T_world_support = layout.T_world_camera * detections.scene->support.T_camera_support;
+  return (T_world_support.inverse() * Eigen::Vector3d(table_x, table_y, 0.0)).head<2>();
+}
+
+Eigen::Vector3d TableScene::camera_in_support() const {
+  return detections.scene->support.T_camera_support.inverse().translation();
+}
+
 std::shared_ptr<const TableScene> render_table_scene(const std::string& name, const std::string& layout_yaml,
                                                      const std::string& object) {
   auto scene = std::make_shared<TableScene>();

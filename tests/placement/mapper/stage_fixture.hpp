@@ -41,6 +41,10 @@ struct TableScene {
   Request request;
 
   [[nodiscard]] const Detection& detection(int id) const;  // throws when absent
+  // A point of the layout's table frame (x, y on the table top) in the fitted
+  // support frame the detections and poses are in: their origins differ.
+  [[nodiscard]] Eigen::Vector2d support_xy(double table_x, double table_y) const;
+  [[nodiscard]] Eigen::Vector3d camera_in_support() const;
 };
 
 // `layout_yaml` is the text of a layout file (geometry/layout.hpp).

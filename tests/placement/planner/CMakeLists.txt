@@ -1,0 +1,14 @@
+# The planners (plugins/planner): sampling and affordance_sampler run alone
+# through the single-stage runner on rendered table tops (the fixture of
+# ../mapper): ranking, independent re-validation of the chosen pose, seeds,
+# hypotheses/keep, refinement, and the infeasible answers.
+# ctest names: placement.planner.<Suite>.<Test>.
+file(GLOB GOPLA_PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(gopla-test-placement-planner ${GOPLA_PLANNER_TEST_SOURCES})
+target_link_libraries(gopla-test-placement-planner PRIVATE gopla-test-placement-stage-fixture GTest::gtest_main)
+target_compile_options(gopla-test-placement-planner PRIVATE -Wall -Wextra)
+# Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
+# list given in PROPERTIES.
+set_property(DIRECTORY APPEND PROPERTY LABELS placement planner)
+gtest_discover_tests(gopla-test-placement-planner TEST_PREFIX "placement.planner." DISCOVERY_MODE PRE_TEST
+  PROPERTIES TIMEOUT 120)
