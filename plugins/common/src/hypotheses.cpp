@@ -10,6 +10,7 @@
 #include <nlopt.hpp>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/plugins/placement_geometry.hpp"
 
 namespace gopla::plugins {
 
@@ -37,6 +38,25 @@ PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& a
     if (source != nullptr) (*source)[static_cast<std::size_t>(k)] = i;
   }
   return out;
+}
+
+Eigen::VectorXd on_resting_surface(const AffordanceField& field, const Eigen::VectorXd& activation,
+                                   const Detections& detections, const Plans* plans, double tolerance) {
+  if (activation.size() != field.size()) throw InputError("hypotheses: activation and field differ in size");
+  PoseBatch at;
+  at.poses.resize(field.size(), 3);
+  at.poses.col(0) = field.points.row(0).transpose().array();
+  at.poses.col(1) = field.points.row(1).transpose().array();
+  at.poses.col(2).setZero();
+  const Eigen::VectorXd rest = resting_heights(at, detections, plans);
+  Eigen::VectorXd out = activation;
+  bool any = false;
+  for (Eigen::Index i = 0; i < field.size(); ++i) {
+    const bool on_surface = std::abs(field.points(2, i) - rest(i)) <= tolerance;
+    if (!on_surface) out(i) = 0;
+    any = any || (on_surface && activation(i) > 0);
+  }
+  return any ? out : activation;
 }
 
 namespace {

@@ -46,7 +46,11 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
   for (std::size_t k = 0; k < keep.size(); ++k) {
     m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   }
-  m.object_points = geometry::sample_surface(object.mesh, options.object_samples, /*seed=*/7).points;
+  // Dense enough that no scene point can slip between samples: about one per
+  // (tolerance / 2)^2 of surface (a mug: ~2k, a book: ~4k), at least object_samples.
+  const double spacing = std::max(0.5 * options.tolerance, 1e-3);
+  const auto by_area = static_cast<Eigen::Index>(std::min(object.mesh.surface_area() / (spacing * spacing), 20000.0));
+  m.object_points = geometry::sample_surface(object.mesh, std::max(options.object_samples, by_area), /*seed=*/7).points;
   const Eigen::Vector3f size = object.size();
   m.half_size = Eigen::Vector2d(size.x(), size.y()) / 2;
   m.support_min = detections.support_min;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/hypotheses.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
@@ -28,6 +29,7 @@ class SamplingPlanner final : public Planner {
         refine_(config.params.get<int>("refine")),
         rounds_(config.params.get<int>("rounds")),
         keep_(config.params.get<int>("keep")),
+        relaxed_radius_(config.params.get<double>("relaxed_radius")),
         margin_(config.params.get<double>("bounds_margin")) {
     hypotheses_.count = config.params.get<int>("hypotheses");
     hypotheses_.sharpness = config.params.get<double>("sharpness");
@@ -49,8 +51,10 @@ class SamplingPlanner final : public Planner {
                    .describe("NLopt algorithm of the refinement"))
         .param(ParamSpec::integer("max_evaluations").def(40).range(0, 100000)
                    .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
-        .param(ParamSpec::integer("rounds").def(3).range(1, 10)
-                   .describe("sampling rounds: the coarse map, then wider draws from the fine map while nothing passes"))
+        .param(ParamSpec::integer("rounds").def(4).range(1, 10)
+                   .describe("sampling rounds while nothing passes the exact check: coarse map, fine map, relaxed maps"))
+        .param(ParamSpec::real("relaxed_radius").def(0.4).range(0.01, 5.0)
+                   .describe("R of the relaxed map of rounds 3 and later (m)"))
         .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
                    .describe("hypotheses drawn with probability ∝ coarse^sharpness"))
         .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
@@ -68,15 +72,21 @@ class SamplingPlanner final : public Planner {
     if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("sampling: no affordance map");
     if (auto early = infeasible_before_search(in)) return *early;
     const AffordanceField& field = *in.affordance;
-    // Round 0 draws from the coarse map (the paper); when none of its
-    // candidates survives the exact check (the obvious spot is taken), later
-    // rounds draw from the fine map, wider and flatter, and keep what they find.
+    // Round 0 draws from the coarse map (the paper). When none of its
+    // candidates survives the exact check (the obvious spot is taken), round 1
+    // draws from the fine map, wider and flatter, and the last rounds from a
+    // relaxed map: the label shape around the coarse centres with
+    // `relaxed_radius` instead of R, as close to the wanted spot as there is
+    // room. Candidates of every round compete; hypotheses are centred on
+    // visible resting surface only (not on top of other objects).
     Placement placement;
     PoseBatch pool;
     pool.poses.resize(0, 3);
     for (int round = 0; round < rounds_; ++round) {
       const bool coarse = round == 0 && field.coarse.size() == field.size();
-      const Eigen::VectorXd& activation = coarse ? field.coarse : field.composed;
+      const bool relaxed = round >= 2 && field.centers.cols() > 0;
+      const Eigen::VectorXd activation = on_resting_surface(
+          field, relaxed ? relaxed_map(field, round) : coarse ? field.coarse : field.composed, in.detections, in.plans);
       HypothesisOptions options = hypotheses_;
       options.seed = hypotheses_.seed + 7919ULL * static_cast<std::uint64_t>(round);
       options.jitter = hypotheses_.jitter * (1 << (2 * round));    // 1, 4, 16 x
@@ -99,6 +109,17 @@ class SamplingPlanner final : public Planner {
   }
 
  private:
+  // The label shape around the coarse centres, `relaxed_radius` wide (growing by half per extra round).
+  [[nodiscard]] Eigen::VectorXd relaxed_map(const AffordanceField& field, int round) const {
+    const double radius = relaxed_radius_ * (1.0 + 0.5 * (round - 2));
+    Eigen::VectorXd out(field.size());
+    for (Eigen::Index i = 0; i < field.size(); ++i) {
+      const double d = (field.centers.colwise() - field.points.col(i)).colwise().norm().minCoeff();
+      out(i) = affordance_label(d, radius);
+    }
+    return out;
+  }
+
   // Refines the best `refine_` poses of `poses` (by total cost) in place.
   void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in) const {
     Eigen::ArrayXd total;
@@ -125,7 +146,7 @@ class SamplingPlanner final : public Planner {
   }
 
   int refine_, rounds_, keep_;
-  double margin_;
+  double relaxed_radius_, margin_;
   HypothesisOptions hypotheses_;
   RefineOptions refinement_;
   ValidationOptions validation_;

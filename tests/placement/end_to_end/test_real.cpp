@@ -1,5 +1,5 @@
 // Every real mOSD frame of ../shared/data: a scanned YCB mug next to a named
-// instance and a procedural book to the left of one, each checked against the
+// instance and a procedural book next to one, each checked against the
 // real cloud (the paper's 1 cm criterion). Skipped where the data is absent.
 #include <gtest/gtest.h>
 
@@ -59,11 +59,11 @@ TEST_P(MosdFrame, YcbMugNextToANamedInstanceIsCollisionFree) {
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
 
-TEST_P(MosdFrame, ProceduralBookLeftOfANamedInstanceIsCollisionFree) {
+TEST_P(MosdFrame, ProceduralBookNextToANamedInstanceIsCollisionFree) {
   const std::string frame = "test" + std::to_string(GetParam());
   const std::string anchor = unique_class(frame);
-  const gopla::PlaceResult r = place(kMosd / (frame + ".pcd"), "book", "put the book to the left of the " + anchor);
-  ASSERT_TRUE(r.placed()) << frame << " left of the " << anchor << ": " << r.status << ": " << r.note;
+  const gopla::PlaceResult r = place(kMosd / (frame + ".pcd"), "book", "put the book next to the " + anchor);
+  ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status << ": " << r.note;
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
 

@@ -9,6 +9,8 @@
 
 #include "gopla/stages/cost_set.hpp"
 #include "gopla/types/affordance.hpp"
+#include "gopla/types/detections.hpp"
+#include "gopla/types/plans.hpp"
 #include "gopla/types/pose.hpp"
 
 namespace gopla::plugins {
@@ -27,6 +29,14 @@ struct HypothesisOptions {
 [[nodiscard]] PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& activation,
                                         const HypothesisOptions& options,
                                         std::vector<Eigen::Index>* source = nullptr);
+
+// `activation` where the field point lies on a surface the object could rest
+// on (within `tolerance` of its resting height there: the plane, or the top of
+// an `on` anchor), 0 elsewhere: hypotheses are not centred on top of other
+// objects. Unchanged when no point qualifies.
+[[nodiscard]] Eigen::VectorXd on_resting_surface(const AffordanceField& field, const Eigen::VectorXd& activation,
+                                                 const Detections& detections, const Plans* plans,
+                                                 double tolerance = 0.015);
 
 struct RefineOptions {
   std::string algorithm = "lbfgs";  // lbfgs, mma, slsqp (gradient) or bobyqa, sbplx (derivative-free)

@@ -17,7 +17,7 @@ namespace gopla::plugins {
 struct ValidationOptions {
   double tolerance = 0.01;          // metres: any object point this close to a scene point collides
   double support_clearance = 0.01;  // metres: scene points this low above the plane are the support
-  Eigen::Index object_samples = 2048;
+  Eigen::Index object_samples = 2048;  // at least; more on large objects (one per (tolerance/2)^2 of surface)
   bool require_on_support = true;   // the footprint's corners inside the support's extent
   int max_checked = 1000;           // candidates checked, best first
 };
