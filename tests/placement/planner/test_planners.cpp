@@ -4,6 +4,7 @@
 // keep, refinement, and the infeasible answers.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +110,9 @@ TEST(SamplingPlanner, RankedValidatedAndInTheRelationsSector) {
   const double angle = std::atan2(p.chosen->pose.y - keyboard.center.y(), p.chosen->pose.x - keyboard.center.x());
   EXPECT_EQ(relation_for_angle(angle), Relation::Front) << angle * 180 / M_PI << " deg";
   ASSERT_EQ(p.cost_stats.size(), 4u);
+  std::printf("chosen candidate %d, cost %.4g:", p.chosen->candidate, p.candidates[static_cast<std::size_t>(p.chosen->candidate)].cost);
+  for (const auto& [id, value] : p.candidates[static_cast<std::size_t>(p.chosen->candidate)].breakdown) std::printf(" %s %.3g", id.c_str(), value);
+  std::printf("\n");
 }
 
 TEST(SamplingPlanner, DeterministicForASeedDifferentForAnother) {
@@ -162,6 +166,7 @@ TEST(SamplingPlanner, RefinementNeverMakesTheBestCostWorse) {
     ASSERT_FALSE(refined.candidates.empty());
     const double best_raw = raw.candidates.front().cost, best_refined = refined.candidates.front().cost;
     EXPECT_LE(best_refined, best_raw + 1e-12);
+    std::printf("seed %d: best total cost %.4g unrefined, %.4g refined\n", seed, best_raw, best_refined);
     gained = std::max(gained, best_raw - best_refined);
     // Pose for pose (the same draws; the 16 best moved): no candidate's cost got worse either.
     std::vector<double> a, b;
