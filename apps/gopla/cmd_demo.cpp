@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "app.hpp"
 #include "gopla/geometry/layout.hpp"
@@ -40,16 +40,19 @@ fs::path project_root(const std::string& given) {
   for (const fs::path& c : candidates) {
     if (fs::exists(c / "data/demo/desk.yaml") && fs::exists(c / "pipelines/gopla-offline.yaml")) return c;
   }
-  throw InputError("demo: cannot find data/demo/desk.yaml and pipelines/gopla-offline.yaml; run from the gopla "
-                   "source tree or give --source DIR");
+  throw InputError(
+      "demo: cannot find data/demo/desk.yaml and pipelines/gopla-offline.yaml; run from the gopla "
+      "source tree or give --source DIR");
 }
 
 }  // namespace
 
 Command add_demo_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("demo", "render the bundled desk scene and place a mug on it (offline pipeline)");
+  auto* cmd =
+      app.add_subcommand("demo", "render the bundled desk scene and place a mug on it (offline pipeline)");
   auto args = std::make_shared<DemoArgs>();
-  cmd->add_option("--out", args->out, "folder for the scene, result.json, placement.png and placement.ply")->capture_default_str();
+  cmd->add_option("--out", args->out, "folder for the scene, result.json, placement.png and placement.ply")
+      ->capture_default_str();
   cmd->add_option("--instruction", args->instruction, "where to put it")->capture_default_str();
   cmd->add_option("--object", args->object, "mesh file or category")->capture_default_str();
   cmd->add_option("--source", args->source, "the gopla source tree (data/, pipelines/)");
@@ -57,7 +60,8 @@ Command add_demo_command(CLI::App& app, const GlobalOptions& options) {
     const fs::path root = project_root(args->source);
     const fs::path out(args->out);
     fs::create_directories(out);
-    const geometry::RenderedLayout rendered = geometry::render_layout(geometry::read_layout(root / "data/demo/desk.yaml"));
+    const geometry::RenderedLayout rendered =
+        geometry::render_layout(geometry::read_layout(root / "data/demo/desk.yaml"));
     geometry::write_scene(rendered.scene, out / "scene");
 
     Registry registry;

@@ -20,21 +20,27 @@ struct PlaceArgs {
 }  // namespace
 
 Command add_place_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("place", "place an object in an RGB-D scene as an instruction says; print the result JSON");
+  auto* cmd = app.add_subcommand(
+      "place", "place an object in an RGB-D scene as an instruction says; print the result JSON");
   auto args = std::make_shared<PlaceArgs>();
   cmd->add_option("--pipeline", args->pipeline, "pipeline YAML (e.g. pipelines/gopla-offline.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--request", args->request_file, "request YAML to start from (the options below override it)");
+  cmd->add_option("--request", args->request_file,
+                  "request YAML to start from (the options below override it)");
   cmd->add_option("--scene", args->scene, "scene directory or organized PCD file");
-  cmd->add_option("--object", args->object, "object to place: a mesh file or a category of the procedural library");
+  cmd->add_option("--object", args->object,
+                  "object to place: a mesh file or a category of the procedural library");
   cmd->add_option("--instruction", args->instruction, "where to put it, in English");
   cmd->add_option("--objects", args->objects, "class names of the scene's instances (objects.yaml layout)");
   cmd->add_option("--out", args->out, "write the result JSON to FILE (instead of standard output)");
-  cmd->add_option("--viz", args->viz, "draw detections, plans, affordance, candidates and the pose into a PNG");
+  cmd->add_option("--viz", args->viz,
+                  "draw detections, plans, affordance, candidates and the pose into a PNG");
   cmd->add_option("--ply", args->ply, "write the scene with affordance colours and the placed object as PLY");
-  cmd->add_option("--set", args->sets, "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
-  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel after this many milliseconds")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", args->sets,
+                  "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
+  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel after this many milliseconds")
+      ->check(CLI::NonNegativeNumber);
   return [&options, args]() {
     Request request;
     if (!args->request_file.empty()) request = read_request(args->request_file);

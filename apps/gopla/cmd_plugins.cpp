@@ -36,14 +36,16 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options) {
       std::cout << "  " << p["name"].get<std::string>() << " " << p["version"].get<std::string>() << " — "
                 << p["doc"].get<std::string>() << "\n";
       for (const auto& param : p["params"]) {
-        std::cout << "      " << param["name"].get<std::string>() << ": " << param["type_text"].get<std::string>();
+        std::cout << "      " << param["name"].get<std::string>() << ": "
+                  << param["type_text"].get<std::string>();
         if (param.contains("default")) std::cout << " = " << param["default"].dump();
         if (param["required"].get<bool>()) std::cout << " (required)";
         std::cout << "  " << param["doc"].get<std::string>() << "\n";
       }
       std::cout << "      from " << p["library"].get<std::string>() << "\n";
     }
-    if (selected.empty()) std::cout << "no plugins found (search path: built-in folder, GOPLA_PLUGIN_PATH, --plugin-path)\n";
+    if (selected.empty())
+      std::cout << "no plugins found (search path: built-in folder, GOPLA_PLUGIN_PATH, --plugin-path)\n";
     return kOk;
   };
 }

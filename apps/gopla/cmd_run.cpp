@@ -23,15 +23,15 @@ void print_summary(const RunResult& result) {
   std::cerr << "pipeline " << result.pipeline << " ran in " << std::fixed << std::setprecision(1)
             << result.total_milliseconds << " ms\n";
   for (const auto& t : result.timings) {
-    std::cerr << "  " << std::left << std::setw(12) << t.id << std::setw(12) << t.kind << std::setw(20) << t.plugin
-              << std::right << std::setw(9) << std::setprecision(2) << t.milliseconds << " ms\n";
+    std::cerr << "  " << std::left << std::setw(12) << t.id << std::setw(12) << t.kind << std::setw(20)
+              << t.plugin << std::right << std::setw(9) << std::setprecision(2) << t.milliseconds << " ms\n";
   }
   if (const Payload* p = result.find_type(PayloadTraits<Placement>::name)) {
     const auto& placement = p->get<Placement>();
     if (const auto* best = placement.best()) {
       std::cerr << "placement: x=" << std::setprecision(3) << best->pose.x << " y=" << best->pose.y
-                << " yaw=" << best->pose.yaw << " cost=" << best->cost << (placement.feasible ? "" : " (infeasible)")
-                << "\n";
+                << " yaw=" << best->pose.yaw << " cost=" << best->cost
+                << (placement.feasible ? "" : " (infeasible)") << "\n";
     } else {
       std::cerr << "placement: none (" << placement.note << ")\n";
     }
@@ -47,7 +47,8 @@ Command add_run_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--instruction", args->instruction, "instruction (overrides the request file's)");
   cmd->add_option("--scene", args->scene, "scene path (overrides the request file's)");
   cmd->add_option("--object", args->object, "object to place: mesh file or category (overrides)");
-  cmd->add_option("--set", args->sets, "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
+  cmd->add_option("--set", args->sets,
+                  "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   cmd->add_option("--out", args->out, "write the result JSON to FILE instead of standard output");
   cmd->add_option("--timeout-ms", args->timeout_ms, "cancel the run after this many milliseconds")
       ->check(CLI::NonNegativeNumber);

@@ -132,7 +132,8 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& options) {
   exp->add_flag("--support-frame", args->support_frame,
                 "points in the support frame (z up) instead of the camera's");
 
-  auto* render = cmd->add_subcommand("render", "render a table-top layout YAML into a scene directory (RGB-D + instances)");
+  auto* render = cmd->add_subcommand(
+      "render", "render a table-top layout YAML into a scene directory (RGB-D + instances)");
   render->add_option("LAYOUT", args->layout, "layout YAML (support, objects, optional camera)")->required();
   render->add_option("--out", args->out, "scene directory to write")->required();
 

@@ -12,7 +12,8 @@
 namespace gopla::app {
 
 Command add_schema_command(CLI::App& app, const GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("schema", "print the JSON Schema of pipeline YAML (from the plugin descriptors)");
+  auto* cmd =
+      app.add_subcommand("schema", "print the JSON Schema of pipeline YAML (from the plugin descriptors)");
   auto out = std::make_shared<std::string>();
   cmd->add_option("--out", *out, "write to FILE instead of standard output");
   return [&options, out]() {

@@ -13,7 +13,8 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
   auto sets = std::make_shared<std::vector<std::string>>();
   auto graph = std::make_shared<bool>(false);
   cmd->add_option("files", *files, "pipeline YAML files")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--set", *sets, "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
+  cmd->add_option("--set", *sets,
+                  "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   cmd->add_flag("--graph", *graph, "print the stages, their wiring and parameters");
   return [&options, files, sets, graph]() {
     Registry registry;
@@ -36,7 +37,8 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
       for (const auto& s : pipeline.stages()) {
         std::cout << "  " << s.id << ": " << s.kind << " " << s.plugin << "\n";
         for (const auto& [port, from] : s.inputs) std::cout << "      " << port << " <- " << from << "\n";
-        for (const auto& [name, value] : s.params.all()) std::cout << "      " << name << " = " << value.str() << "\n";
+        for (const auto& [name, value] : s.params.all())
+          std::cout << "      " << name << " = " << value.str() << "\n";
         for (const auto& c : s.costs) std::cout << "      cost " << c << "\n";
       }
     }

@@ -2,9 +2,9 @@
 #include <iostream>
 #include <map>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "app.hpp"
 #include "gopla/kernel/error.hpp"
@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
   gopla::tune_allocator_for_placement();
   // Logs go to stderr: stdout carries the results (JSON, listings).
   spdlog::set_default_logger(spdlog::stderr_color_mt("gopla"));
-  spdlog::set_level(options.verbose ? spdlog::level::debug : options.quiet ? spdlog::level::err : spdlog::level::info);
+  spdlog::set_level(options.verbose ? spdlog::level::debug
+                    : options.quiet ? spdlog::level::err
+                                    : spdlog::level::info);
   spdlog::set_pattern("gopla: %^%l%$: %v");
 
   try {

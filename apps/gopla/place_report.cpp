@@ -20,8 +20,8 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
-#include "gopla/types/scene.hpp"
 #include "gopla/types/relation.hpp"
+#include "gopla/types/scene.hpp"
 
 namespace gopla::app {
 
@@ -29,8 +29,9 @@ namespace {
 
 const Scene& scene_in(const PlaceResult& result) {
   if (result.detections == nullptr || result.detections->scene == nullptr) {
-    throw InputError("the result holds no RGB-D scene to draw on (the pipeline stopped before detection, or its "
-                     "detector reads none)");
+    throw InputError(
+        "the result holds no RGB-D scene to draw on (the pipeline stopped before detection, or its "
+        "detector reads none)");
   }
   return *result.detections->scene;
 }
@@ -66,11 +67,12 @@ cv::Vec3b heat(double value) {
   return c.at<cv::Vec3b>(0, 0);
 }
 
-void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour, double scale = 0.45) {
+void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour,
+           double scale = 0.45) {
   int base = 0;
   const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
-  cv::rectangle(img, at + cv::Point(-1, base), at + cv::Point(size.width + 1, -size.height - 2), cv::Scalar(0, 0, 0),
-                cv::FILLED);
+  cv::rectangle(img, at + cv::Point(-1, base), at + cv::Point(size.width + 1, -size.height - 2),
+                cv::Scalar(0, 0, 0), cv::FILLED);
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
@@ -86,10 +88,10 @@ std::array<Eigen::Vector3d, 8> box_corners(const Pose2& pose, double z, const Ei
   return out;
 }
 
-void draw_box(cv::Mat& img, const Scene& scene, const std::array<Eigen::Vector3d, 8>& corners, const cv::Scalar& colour,
-              int thickness, bool footprint_only) {
-  static constexpr std::array<std::array<int, 2>, 12> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7},
-                                                              {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+void draw_box(cv::Mat& img, const Scene& scene, const std::array<Eigen::Vector3d, 8>& corners,
+              const cv::Scalar& colour, int thickness, bool footprint_only) {
+  static constexpr std::array<std::array<int, 2>, 12> kEdges{
+      {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7}, {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
   for (std::size_t e = 0; e < (footprint_only ? 4 : kEdges.size()); ++e) {
     cv::Point a, b;
     if (project(scene, corners[static_cast<std::size_t>(kEdges[e][0])], a) &&
@@ -159,15 +161,18 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
   if (result.plans != nullptr) {
     for (const Plan& plan : result.plans->items) {
       y += 18;
-      label(img, "plan: " + relation_phrase(plan.relation) + " " + std::to_string(plan.anchor_id) + " " +
-                     plan.anchor_class,
+      label(img,
+            "plan: " + relation_phrase(plan.relation) + " " + std::to_string(plan.anchor_id) + " " +
+                plan.anchor_class,
             cv::Point(6, y), cv::Scalar(200, 255, 200));
     }
   }
   y += 20;
   if (result.placed()) {
     const ChosenPose& c = result.pose();
-    label(img, "placed: x " + fixed(c.pose.x) + " y " + fixed(c.pose.y) + " yaw " + fixed(c.pose.yaw) + " (support frame)",
+    label(img,
+          "placed: x " + fixed(c.pose.x) + " y " + fixed(c.pose.y) + " yaw " + fixed(c.pose.yaw) +
+              " (support frame)",
           cv::Point(6, y), cv::Scalar(0, 255, 0), 0.5);
   } else {
     label(img, "not placed: " + result.status, cv::Point(6, y), cv::Scalar(0, 0, 255), 0.5);
@@ -183,8 +188,9 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
   std::vector<float> affordance, part;
   for (Eigen::Index i = 0; i < sparse.size(); ++i) {
     xyz.push_back(sparse.xyz.col(i));
-    rgb.push_back(sparse.has_rgb() ? std::array<std::uint8_t, 3>{sparse.rgb(0, i), sparse.rgb(1, i), sparse.rgb(2, i)}
-                                   : std::array<std::uint8_t, 3>{160, 160, 160});
+    rgb.push_back(sparse.has_rgb()
+                      ? std::array<std::uint8_t, 3>{sparse.rgb(0, i), sparse.rgb(1, i), sparse.rgb(2, i)}
+                      : std::array<std::uint8_t, 3>{160, 160, 160});
     affordance.push_back(0);
     part.push_back(0);
   }
@@ -223,8 +229,8 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
   geometry::write_point_cloud(out, file);
 }
 
-void write_placement_outputs(const PlaceResult& result, const std::string& json_file, const std::string& image_file,
-                             const std::string& cloud_file) {
+void write_placement_outputs(const PlaceResult& result, const std::string& json_file,
+                             const std::string& image_file, const std::string& cloud_file) {
   const std::string text = result.to_json().dump(2) + "\n";
   if (json_file.empty()) {
     std::cout << text;
@@ -246,17 +252,18 @@ void print_placement_summary(const PlaceResult& result) {
   std::cerr << ")\n";
   if (result.plans != nullptr) {
     for (const Plan& p : result.plans->items) {
-      std::cerr << "plan: " << relation_phrase(p.relation) << " " << p.anchor_id << " " << p.anchor_class << "\n";
+      std::cerr << "plan: " << relation_phrase(p.relation) << " " << p.anchor_id << " " << p.anchor_class
+                << "\n";
     }
   }
   if (result.placed()) {
     const ChosenPose& c = result.pose();
-    std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y << " yaw=" << c.pose.yaw
-              << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate << "\n";
+    std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y
+              << " yaw=" << c.pose.yaw << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate
+              << "\n";
   } else {
     std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
   }
 }
-
 
 }  // namespace gopla::app

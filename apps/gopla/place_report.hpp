@@ -22,8 +22,8 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
 
 // The result JSON to `json_file` (standard output when empty), and the picture
 // and cloud when their files are named.
-void write_placement_outputs(const PlaceResult& result, const std::string& json_file, const std::string& image_file,
-                             const std::string& cloud_file);
+void write_placement_outputs(const PlaceResult& result, const std::string& json_file,
+                             const std::string& image_file, const std::string& cloud_file);
 
 // Timings, plans and the outcome, a line each, on standard error.
 void print_placement_summary(const PlaceResult& result);

@@ -8,7 +8,8 @@
 
 namespace gopla::examples {
 
-AffordanceCost::AffordanceCost(const StageConfig& config) : neighbours_(config.params.get<int>("neighbours")) {}
+AffordanceCost::AffordanceCost(const StageConfig& config)
+    : neighbours_(config.params.get<int>("neighbours")) {}
 
 PluginDescriptor AffordanceCost::describe() {
   return describe_kind("affordance_at_pose", "1.0.0", "1 - affordance at the pose (example)")
@@ -62,8 +63,10 @@ FootprintOverlapCost::FootprintOverlapCost(const StageConfig& config)
 PluginDescriptor FootprintOverlapCost::describe() {
   return describe_kind("footprint_overlap", "1.0.0",
                        "fraction of the footprint over other objects or off the support (example)")
-      .param(ParamSpec::real("margin").def(0.01).range(0.0, 0.5).describe("clearance added around the object (m)"))
-      .param(ParamSpec::boolean("stay_on_support").def(true).describe("count area off the support surface too"));
+      .param(ParamSpec::real("margin").def(0.01).range(0.0, 0.5).describe(
+          "clearance added around the object (m)"))
+      .param(
+          ParamSpec::boolean("stay_on_support").def(true).describe("count area off the support surface too"));
 }
 
 void FootprintOverlapCost::prepare(const PlannerInputs& in, RunContext& /*ctx*/) {

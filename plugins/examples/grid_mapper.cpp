@@ -17,8 +17,10 @@ GridFieldMapper::GridFieldMapper(const StageConfig& config)
 PluginDescriptor GridFieldMapper::describe() {
   return describe_kind("grid_field", "1.0.0", "affordance on a grid, peaked beside the anchor (example)")
       .param(ParamSpec::real("spacing").def(0.02).range(0.005, 0.5).describe("grid spacing (m)"))
-      .param(ParamSpec::real("gap").def(0.08).range(0.0, 1.0).describe("free distance kept from the anchor (m)"))
-      .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe("R of the label 1 - min(d^0.95, R)/R (m)"));
+      .param(
+          ParamSpec::real("gap").def(0.08).range(0.0, 1.0).describe("free distance kept from the anchor (m)"))
+      .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
+          "R of the label 1 - min(d^0.95, R)/R (m)"));
 }
 
 AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
@@ -32,7 +34,8 @@ AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
   field.points.resize(3, static_cast<Eigen::Index>(nx) * ny);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      field.points.col(static_cast<Eigen::Index>(j) * nx + i) << lo.x() + i * spacing_, lo.y() + j * spacing_, 0.0;
+      field.points.col(static_cast<Eigen::Index>(j) * nx + i) << lo.x() + i * spacing_, lo.y() + j * spacing_,
+          0.0;
     }
   }
   const double radius_mm = radius_ * 1000.0;
@@ -40,7 +43,8 @@ AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
   for (const Plan& plan : in.plans->items) {
     ctx.check();
     const Detection* anchor = det.find(plan.anchor_id);
-    if (anchor == nullptr) throw InputError("plan anchor " + std::to_string(plan.anchor_id) + " is not detected");
+    if (anchor == nullptr)
+      throw InputError("plan anchor " + std::to_string(plan.anchor_id) + " is not detected");
     Eigen::Vector2d target = anchor->center.head<2>();
     if (auto angle = relation_angle(plan.relation)) {
       const Eigen::Vector2d dir(std::cos(*angle), std::sin(*angle));

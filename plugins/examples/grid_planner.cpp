@@ -24,13 +24,16 @@ GridSearchPlanner::GridSearchPlanner(const StageConfig& config)
 
 PluginDescriptor GridSearchPlanner::describe() {
   return describe_kind("grid_search", "1.0.0", "cost terms evaluated on the best affordance points (example)")
-      .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("grid points taken, best first"))
-      .param(ParamSpec::integer("yaws").def(4).range(1, 72).describe("yaw angles tried per point, over 180 degrees"))
+      .param(
+          ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("grid points taken, best first"))
+      .param(ParamSpec::integer("yaws").def(4).range(1, 72).describe(
+          "yaw angles tried per point, over 180 degrees"))
       .param(ParamSpec::integer("keep").def(5).range(1, 1000).describe("candidates reported"));
 }
 
 Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) {
-  if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("no affordance map to plan on");
+  if (in.affordance == nullptr || in.affordance->size() == 0)
+    throw InputError("no affordance map to plan on");
   const AffordanceField& field = *in.affordance;
   std::vector<Eigen::Index> order(static_cast<std::size_t>(field.size()));
   std::iota(order.begin(), order.end(), 0);
@@ -53,7 +56,8 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
   costs.evaluate(batch, total);
   std::vector<Eigen::Index> ranked(static_cast<std::size_t>(batch.size()));
   std::iota(ranked.begin(), ranked.end(), 0);
-  std::stable_sort(ranked.begin(), ranked.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
 
   Placement placement;
   for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < keep_; ++k) {

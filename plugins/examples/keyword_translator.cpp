@@ -11,20 +11,28 @@ namespace gopla::examples {
 
 namespace {
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
 // Longest phrases first so that "behind and to the left" wins over "left".
 const std::vector<std::pair<std::string, Relation>>& phrases() {
   static const std::vector<std::pair<std::string, Relation>> table{
-      {"behind and to the left", Relation::LeftBehind}, {"behind and to the right", Relation::RightBehind},
-      {"in front and to the left", Relation::LeftFront}, {"in front and to the right", Relation::RightFront},
-      {"left front", Relation::LeftFront},   {"right front", Relation::RightFront},
-      {"left behind", Relation::LeftBehind}, {"right behind", Relation::RightBehind},
-      {"on top of", Relation::On},           {"in front of", Relation::Front},
-      {"behind", Relation::Behind},          {"left", Relation::Left},
-      {"right", Relation::Right},            {"front", Relation::Front},
+      {"behind and to the left", Relation::LeftBehind},
+      {"behind and to the right", Relation::RightBehind},
+      {"in front and to the left", Relation::LeftFront},
+      {"in front and to the right", Relation::RightFront},
+      {"left front", Relation::LeftFront},
+      {"right front", Relation::RightFront},
+      {"left behind", Relation::LeftBehind},
+      {"right behind", Relation::RightBehind},
+      {"on top of", Relation::On},
+      {"in front of", Relation::Front},
+      {"behind", Relation::Behind},
+      {"left", Relation::Left},
+      {"right", Relation::Right},
+      {"front", Relation::Front},
       {" on ", Relation::On}};
   return table;
 }
@@ -34,9 +42,11 @@ KeywordTranslator::KeywordTranslator(const StageConfig& config)
     : fallback_to_nearest_(config.params.get<bool>("any_anchor")) {}
 
 PluginDescriptor KeywordTranslator::describe() {
-  return describe_kind("keyword", "1.0.0", "one relation phrase and one anchor class from the instruction (example)")
-      .param(ParamSpec::boolean("any_anchor").def(false).describe(
-          "if no object is named, anchor to the first detection instead of failing"));
+  return describe_kind("keyword", "1.0.0",
+                       "one relation phrase and one anchor class from the instruction (example)")
+      .param(ParamSpec::boolean("any_anchor")
+                 .def(false)
+                 .describe("if no object is named, anchor to the first detection instead of failing"));
 }
 
 Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
@@ -64,7 +74,8 @@ Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx
       anchor = &d;
     }
   }
-  if (anchor == nullptr && fallback_to_nearest_ && !in.detections.items.empty()) anchor = &in.detections.items.front();
+  if (anchor == nullptr && fallback_to_nearest_ && !in.detections.items.empty())
+    anchor = &in.detections.items.front();
   if (anchor == nullptr) {
     std::string names;
     for (const auto& d : in.detections.items) names += (names.empty() ? "" : ", ") + d.class_name;

@@ -17,7 +17,9 @@ std::array<Eigen::Vector2d, 4> footprint_corners(const Eigen::Vector2d& center, 
 }
 
 namespace {
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 }  // namespace
 
 double overlap_area(const std::array<Eigen::Vector2d, 4>& a, const std::array<Eigen::Vector2d, 4>& b) {
@@ -53,18 +55,19 @@ Eigen::Vector3d object_size(const Request& request) {
     Eigen::Vector3d size;
     char comma = 0;
     if ((in >> size.x() >> comma >> size.y() >> comma >> size.z()) && (size.array() > 0).all()) return size;
-    throw InputError("request option object_size='" + it->second + "' is not three positive sizes 'x,y,z' in metres");
+    throw InputError("request option object_size='" + it->second +
+                     "' is not three positive sizes 'x,y,z' in metres");
   }
   static const std::map<std::string, Eigen::Vector3d> typical{
-      {"mug", {0.10, 0.10, 0.10}},      {"bottle", {0.08, 0.08, 0.20}},  {"bowl", {0.15, 0.15, 0.08}},
-      {"keyboard", {0.40, 0.20, 0.05}}, {"laptop", {0.40, 0.30, 0.30}},  {"monitor", {0.50, 0.15, 0.40}},
-      {"phone", {0.09, 0.16, 0.02}},    {"book", {0.15, 0.25, 0.05}},    {"pen", {0.015, 0.18, 0.015}},
-      {"cup", {0.08, 0.08, 0.10}},      {"plate", {0.25, 0.25, 0.02}},   {"mouse", {0.07, 0.11, 0.04}}};
+      {"mug", {0.10, 0.10, 0.10}},      {"bottle", {0.08, 0.08, 0.20}}, {"bowl", {0.15, 0.15, 0.08}},
+      {"keyboard", {0.40, 0.20, 0.05}}, {"laptop", {0.40, 0.30, 0.30}}, {"monitor", {0.50, 0.15, 0.40}},
+      {"phone", {0.09, 0.16, 0.02}},    {"book", {0.15, 0.25, 0.05}},   {"pen", {0.015, 0.18, 0.015}},
+      {"cup", {0.08, 0.08, 0.10}},      {"plate", {0.25, 0.25, 0.02}},  {"mouse", {0.07, 0.11, 0.04}}};
   if (auto it = typical.find(request.object); it != typical.end()) return it->second;
   std::string known;
   for (const auto& [name, size] : typical) known += (known.empty() ? "" : ", ") + name;
-  throw InputError("object '" + request.object + "': the example plugins know no size for it (known: " + known +
-                   "); set the request option object_size: 'x,y,z'");
+  throw InputError("object '" + request.object + "': the example plugins know no size for it (known: " +
+                   known + "); set the request option object_size: 'x,y,z'");
 }
 
 }  // namespace gopla::examples

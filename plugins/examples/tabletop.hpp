@@ -13,8 +13,8 @@
 namespace gopla::examples {
 
 // Corners of a footprint (centre, size x/y, yaw) counter-clockwise.
-std::array<Eigen::Vector2d, 4> footprint_corners(const Eigen::Vector2d& center,
-                                                 const Eigen::Vector2d& size, double yaw);
+std::array<Eigen::Vector2d, 4> footprint_corners(const Eigen::Vector2d& center, const Eigen::Vector2d& size,
+                                                 double yaw);
 
 // Area of the intersection of two convex polygons given counter-clockwise.
 double overlap_area(const std::array<Eigen::Vector2d, 4>& a, const std::array<Eigen::Vector2d, 4>& b);

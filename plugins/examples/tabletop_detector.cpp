@@ -41,8 +41,10 @@ TabletopDetector::TabletopDetector(const StageConfig& config)
 
 PluginDescriptor TabletopDetector::describe() {
   return describe_kind("tabletop_yaml", "1.0.0", "objects of a tabletop scene described in YAML (example)")
-      .param(ParamSpec::real("default_height").def(0.1).range(0.001, 2.0).describe(
-          "height (m) of objects whose size gives only x and y"));
+      .param(ParamSpec::real("default_height")
+                 .def(0.1)
+                 .range(0.001, 2.0)
+                 .describe("height (m) of objects whose size gives only x and y"));
 }
 
 Detections TabletopDetector::detect(const DetectorInputs& in, RunContext& /*ctx*/) {
@@ -92,7 +94,8 @@ Detections TabletopDetector::read(const std::string& file, const YAML::Node& roo
     d.center = Eigen::Vector3d(position(0), position(1), size.z() / 2);
     d.yaw = node["yaw"] ? node["yaw"].as<double>() : 0.0;
     if (node["colour"]) d.colour = node["colour"].Scalar();
-    if (out.find(d.id) != nullptr) throw InputError(where(file, node) + "duplicate object id " + std::to_string(d.id));
+    if (out.find(d.id) != nullptr)
+      throw InputError(where(file, node) + "duplicate object id " + std::to_string(d.id));
     out.items.push_back(d);
   }
   return out;

@@ -14,7 +14,9 @@ namespace {
 struct Token {
   long value = 0;
 };
-void gopla_payload_to_json(const Token& t, nlohmann::json& out) { out = t.value; }
+void gopla_payload_to_json(const Token& t, nlohmann::json& out) {
+  out = t.value;
+}
 
 }  // namespace
 

@@ -19,15 +19,16 @@ namespace fs = std::filesystem;
 const fs::path& scene_dir() {
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / "gopla-bench-place-scene";
-    const auto rendered =
-        gopla::geometry::render_layout(gopla::geometry::read_layout(fs::path(GOPLA_SOURCE_DIR) / "data/demo/crowded-desk.yaml"));
+    const auto rendered = gopla::geometry::render_layout(
+        gopla::geometry::read_layout(fs::path(GOPLA_SOURCE_DIR) / "data/demo/crowded-desk.yaml"));
     gopla::geometry::write_scene(rendered.scene, d);
     return d;
   }();
   return dir;
 }
 
-void run_place(benchmark::State& state, const std::string& instruction, const std::vector<gopla::Override>& sets) {
+void run_place(benchmark::State& state, const std::string& instruction,
+               const std::vector<gopla::Override>& sets) {
   gopla::PlacerOptions options;
   options.overrides = sets;
   gopla::Placer placer(fs::path(GOPLA_SOURCE_DIR) / "pipelines/gopla-offline.yaml", options);
@@ -44,11 +45,14 @@ void run_place(benchmark::State& state, const std::string& instruction, const st
     for (const auto& t : result.run.timings) stage_ms[t.id] += t.milliseconds;
     benchmark::DoNotOptimize(result);
   }
-  for (const auto& [id, ms] : stage_ms) state.counters[id + "_ms"] = ms / static_cast<double>(state.iterations());
+  for (const auto& [id, ms] : stage_ms)
+    state.counters[id + "_ms"] = ms / static_cast<double>(state.iterations());
   state.counters["placed"] = static_cast<double>(placed) / static_cast<double>(state.iterations());
 }
 
-void BM_PlaceOffline(benchmark::State& state) { run_place(state, "put the mug in front of the bowl", {}); }
+void BM_PlaceOffline(benchmark::State& state) {
+  run_place(state, "put the mug in front of the bowl", {});
+}
 BENCHMARK(BM_PlaceOffline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void BM_PlaceOfflineBetween(benchmark::State& state) {

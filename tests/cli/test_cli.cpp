@@ -111,8 +111,10 @@ TEST(Cli, CheckedInSchemaIsCurrent) {
   auto o = gopla("schema");
   ASSERT_EQ(o.status, 0) << o.err;
   const auto generated = nlohmann::json::parse(o.out);
-  const auto checked_in = nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
-  EXPECT_EQ(generated, checked_in) << "schemas/pipeline.schema.json is stale: run `make schema` and commit it";
+  const auto checked_in =
+      nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
+  EXPECT_EQ(generated, checked_in)
+      << "schemas/pipeline.schema.json is stale: run `make schema` and commit it";
 }
 
 TEST(Cli, EveryPipelineValidates) {
@@ -125,7 +127,8 @@ TEST(Cli, EveryPipelineValidates) {
 }
 
 TEST(Cli, EveryPipelineMatchesTheJsonSchema) {
-  const auto schema_json = nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
+  const auto schema_json =
+      nlohmann::json::parse(read_file(fs::path(GOPLA_SOURCE_DIR) / "schemas/pipeline.schema.json"));
   valijson::Schema schema;
   valijson::SchemaParser parser;
   valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
@@ -169,11 +172,13 @@ TEST(Cli, ValidateReportsEveryMistakeWithItsLine) {
   auto o = gopla("validate '" + file.string() + "'");
   EXPECT_EQ(o.status, 2);
   const std::string f = file.string();
-  EXPECT_NE(o.err.find(f + ":6:13: error: stage 'detect': unknown detector plugin 'tabletop_yml'; did you mean "
-                           "'tabletop_yaml'?"),
-            std::string::npos)
+  EXPECT_NE(
+      o.err.find(f + ":6:13: error: stage 'detect': unknown detector plugin 'tabletop_yml'; did you mean "
+                     "'tabletop_yaml'?"),
+      std::string::npos)
       << o.err;
-  EXPECT_NE(o.err.find(f + ":10:27: error: stage 'translate': parameter 'any_anchor' must be bool"), std::string::npos)
+  EXPECT_NE(o.err.find(f + ":10:27: error: stage 'translate': parameter 'any_anchor' must be bool"),
+            std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find(f + ":14:27: error: stage 'plan': parameter 'hypotheses' = 0 is out of range"),
             std::string::npos)
@@ -202,7 +207,8 @@ TEST(Cli, DemoPlacesTheMugRightOfTheKeyboardWithoutOverlap) {
 TEST(Cli, SetOverridesChangeTheOutcome) {
   auto base = gopla("run pipelines/demo.yaml --request data/demo/request.yaml -q");
   auto ablated = gopla(
-      "run pipelines/demo.yaml --request data/demo/request.yaml -q --set plan.costs.footprint_overlap.enabled=false");
+      "run pipelines/demo.yaml --request data/demo/request.yaml -q --set "
+      "plan.costs.footprint_overlap.enabled=false");
   ASSERT_EQ(base.status, 0);
   ASSERT_EQ(ablated.status, 0) << ablated.err;
   const auto a = nlohmann::json::parse(base.out)["outputs"]["plan.placement"]["value"]["pose"];
@@ -213,7 +219,8 @@ TEST(Cli, SetOverridesChangeTheOutcome) {
 TEST(Cli, BadOverrideIsLocated) {
   auto o = gopla("validate pipelines/demo.yaml --set plan.hypotheses=lots --set nosuch.x=1");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("--set:1:17: error: stage 'plan': parameter 'hypotheses' must be int"), std::string::npos)
+  EXPECT_NE(o.err.find("--set:1:17: error: stage 'plan': parameter 'hypotheses' must be int"),
+            std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("--set:2:1: error: no stage 'nosuch'"), std::string::npos) << o.err;
 }
@@ -225,7 +232,8 @@ TEST(Cli, MissingRequestFileIsBadInput) {
 }
 
 TEST(Cli, StageFailureNamesStageAndPlugin) {
-  const auto request = temp_file("request.yaml", "instruction: left of the mug\nscene: missing-scene.yaml\nobject: mug\n");
+  const auto request =
+      temp_file("request.yaml", "instruction: left of the mug\nscene: missing-scene.yaml\nobject: mug\n");
   auto o = gopla("run pipelines/demo.yaml --request '" + request.string() + "'");
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("stage 'detect' (detector tabletop_yaml): "), std::string::npos) << o.err;
@@ -235,7 +243,8 @@ TEST(Cli, StageFailureNamesStageAndPlugin) {
 TEST(Cli, ExplicitNonPluginLibraryIsRefused) {
   auto o = gopla("--plugin-path '" GOPLA_NOT_A_PLUGIN "' plugins");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("not a gopla plugin: it does not export gopla_plugin_abi_v1"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("not a gopla plugin: it does not export gopla_plugin_abi_v1"), std::string::npos)
+      << o.err;
 }
 
 TEST(Cli, MissingPluginFolderInEnvironmentIsOnlyAWarning) {

@@ -33,7 +33,8 @@ inline nlohmann::json yaml_to_json(const YAML::Node& node) {
       }
       return s;
     }
-    default: return nullptr;
+    default:
+      return nullptr;
   }
 }
 

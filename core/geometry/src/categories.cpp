@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -31,7 +32,8 @@ Eigen::Vector3f size_of(const std::string& file, const YAML::Node& node, const s
   for (int i = 0; i < 3; ++i) {
     float x = 0;
     if (!YAML::convert<float>::decode(node[i], x) || !(x > 0) || x > 3) {
-      throw InputError(at(file, node[i]) + what + " holds '" + node[i].Scalar() + "', not a size in (0, 3] m");
+      throw InputError(at(file, node[i]) + what + " holds '" + node[i].Scalar() +
+                       "', not a size in (0, 3] m");
     }
     v(i) = x;
   }
@@ -66,8 +68,8 @@ CategoryTable CategoryTable::load(const fs::path& path) {
     if (!n.IsMap()) throw InputError(at(file, n) + "category '" + c.name + "' must be a map");
     for (const auto& field : n) {
       const std::string key = field.first.Scalar();
-      if (key != "wordnet" && key != "size_min" && key != "size_max" && key != "anchor" && key != "supports" &&
-          key != "aliases") {
+      if (key != "wordnet" && key != "size_min" && key != "size_max" && key != "anchor" &&
+          key != "supports" && key != "aliases") {
         throw InputError(at(file, field.first) + "unknown field '" + key + "' in category '" + c.name +
                          "' (expected wordnet, size_min, size_max, anchor, supports, aliases)");
       }
@@ -97,7 +99,8 @@ CategoryTable CategoryTable::load(const fs::path& path) {
 fs::path CategoryTable::default_file() {
   // The source tree (tests, `make demo`) or the installed share folder.
 #ifdef GOPLA_SOURCE_DIR
-  if (fs::exists(fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml")) return fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml";
+  if (fs::exists(fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml"))
+    return fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml";
 #endif
   return fs::path("data/categories.yaml");
 }

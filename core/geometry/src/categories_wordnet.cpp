@@ -41,7 +41,8 @@ const std::vector<long>& hypernyms(long offset) {
   char empty[] = "";
   if (SynsetPtr s = ::read_synset(NOUN, offset, empty)) {
     for (int i = 0; i < s->ptrcount; ++i) {
-      if ((s->ptrtyp[i] == HYPERPTR || s->ptrtyp[i] == INSTANCE) && s->ppos[i] == NOUN) up.push_back(s->ptroff[i]);
+      if ((s->ptrtyp[i] == HYPERPTR || s->ptrtyp[i] == INSTANCE) && s->ppos[i] == NOUN)
+        up.push_back(s->ptroff[i]);
     }
     ::free_synset(s);
   }
@@ -76,7 +77,8 @@ std::map<long, int> ancestors(long offset) {
 long sense_offset(const std::string& sense) {
   // "lemma.n.NN"
   const auto n = sense.rfind(".n.");
-  if (n == std::string::npos || n == 0) throw InputError("WordNet sense '" + sense + "' is not of the form lemma.n.NN");
+  if (n == std::string::npos || n == 0)
+    throw InputError("WordNet sense '" + sense + "' is not of the form lemma.n.NN");
   std::string lemma = sense.substr(0, n);
   const int number = std::atoi(sense.c_str() + n + 3);
   if (number <= 0) throw InputError("WordNet sense '" + sense + "' has no sense number");
@@ -129,8 +131,8 @@ double functional_similarity(const CategoryTable& table, const std::string& a, c
   return s;
 }
 
-std::vector<std::pair<std::string, double>> similar_categories(const CategoryTable& table, const std::string& name,
-                                                               double threshold) {
+std::vector<std::pair<std::string, double>> similar_categories(const CategoryTable& table,
+                                                               const std::string& name, double threshold) {
   std::vector<std::pair<std::string, double>> out;
   const Category* self = table.resolve(name);
   if (self == nullptr) throw InputError("unknown category '" + name + "'");

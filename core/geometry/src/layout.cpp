@@ -51,8 +51,9 @@ struct Reader {
   [[nodiscard]] Rgb8 colour(const YAML::Node& n) const {
     if (n.IsScalar()) {
       if (auto c = colour_by_name(n.Scalar())) return *c;
-      throw InputError(at(n) + "unknown colour '" + n.Scalar() +
-                       "' (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey or [r, g, b])");
+      throw InputError(
+          at(n) + "unknown colour '" + n.Scalar() +
+          "' (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey or [r, g, b])");
     }
     const Eigen::VectorXd v = numbers(n, 3, "colour");
     return v.cwiseMax(0).cwiseMin(255).cast<std::uint8_t>();
@@ -63,9 +64,10 @@ struct Reader {
 
 std::optional<Rgb8> colour_by_name(const std::string& name) {
   static const std::map<std::string, Rgb8> kColours{
-      {"red", {200, 30, 30}},    {"green", {40, 160, 60}},   {"blue", {40, 70, 200}},   {"yellow", {230, 210, 40}},
-      {"orange", {240, 130, 20}}, {"purple", {130, 50, 160}}, {"pink", {240, 130, 180}}, {"brown", {120, 75, 40}},
-      {"black", {25, 25, 25}},   {"white", {240, 240, 240}}, {"grey", {128, 128, 128}}, {"gray", {128, 128, 128}}};
+      {"red", {200, 30, 30}},     {"green", {40, 160, 60}},   {"blue", {40, 70, 200}},
+      {"yellow", {230, 210, 40}}, {"orange", {240, 130, 20}}, {"purple", {130, 50, 160}},
+      {"pink", {240, 130, 180}},  {"brown", {120, 75, 40}},   {"black", {25, 25, 25}},
+      {"white", {240, 240, 240}}, {"grey", {128, 128, 128}},  {"gray", {128, 128, 128}}};
   auto it = kColours.find(name);
   if (it == kColours.end()) return std::nullopt;
   return it->second;
@@ -79,18 +81,21 @@ Layout read_layout(const std::filesystem::path& file) {
   } catch (const YAML::BadFile&) {
     throw InputError(file.string() + ": cannot read the layout file");
   } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": error: invalid YAML: " + e.msg);
+    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": error: invalid YAML: " + e.msg);
   }
   if (!root.IsMap() || !root["support"] || !root["objects"] || !root["objects"].IsSequence()) {
-    throw InputError(file.string() + ":1:1: error: a layout needs 'support' (a map with 'size') and 'objects' (a list)");
+    throw InputError(file.string() +
+                     ":1:1: error: a layout needs 'support' (a map with 'size') and 'objects' (a list)");
   }
   Layout layout;
   layout.source = file.string();
   const YAML::Node support = root["support"];
-  if (!support.IsMap() || !support["size"]) throw InputError(r.at(support) + "'support' needs 'size: [x, y]'");
+  if (!support.IsMap() || !support["size"])
+    throw InputError(r.at(support) + "'support' needs 'size: [x, y]'");
   layout.support_size = r.numbers(support["size"], 2, "support.size");
-  if ((layout.support_size.array() <= 0).any()) throw InputError(r.at(support["size"]) + "support size must be positive");
+  if ((layout.support_size.array() <= 0).any())
+    throw InputError(r.at(support["size"]) + "support size must be positive");
   if (support["colour"]) layout.support_colour = r.colour(support["colour"]);
   if (const YAML::Node cam = root["camera"]) {
     if (!cam.IsMap()) throw InputError(r.at(cam) + "'camera' must be a map");
@@ -112,7 +117,8 @@ Layout read_layout(const std::filesystem::path& file) {
     }
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
-      static const std::set<std::string> kKeys{"id", "class", "position", "yaw", "size", "colour", "on", "seed"};
+      static const std::set<std::string> kKeys{"id",   "class",  "position", "yaw",
+                                               "size", "colour", "on",       "seed"};
       if (kKeys.count(key) == 0) {
         throw InputError(r.at(kv.first) + "unknown object field '" + key +
                          "' (expected id, class, position, yaw, size, colour, on, seed)");
@@ -121,7 +127,8 @@ Layout read_layout(const std::filesystem::path& file) {
     LayoutObject o;
     o.id = r.scalar<int>(node["id"], "id");
     if (o.id <= 0 || o.id > 65534) throw InputError(r.at(node["id"]) + "object ids run from 1 to 65534");
-    if (!ids.insert(o.id).second) throw InputError(r.at(node["id"]) + "object id " + std::to_string(o.id) + " is used twice");
+    if (!ids.insert(o.id).second)
+      throw InputError(r.at(node["id"]) + "object id " + std::to_string(o.id) + " is used twice");
     o.category = r.scalar<std::string>(node["class"], "class");
     o.position = r.numbers(node["position"], 2, "position");
     if (node["yaw"]) o.yaw = r.scalar<double>(node["yaw"], "yaw");
@@ -137,8 +144,8 @@ Layout read_layout(const std::filesystem::path& file) {
   layout.support_id = ids.count(1) == 0 ? 1 : *ids.rbegin() + 1;
   for (const LayoutObject& o : layout.objects) {
     if (o.on != 0 && ids.count(o.on) == 0) {
-      throw InputError(file.string() + ": object " + std::to_string(o.id) + " is 'on' " + std::to_string(o.on) +
-                       ", which is not in the layout");
+      throw InputError(file.string() + ": object " + std::to_string(o.id) + " is 'on' " +
+                       std::to_string(o.on) + ", which is not in the layout");
     }
   }
   return layout;
@@ -183,9 +190,8 @@ RenderedLayout render_layout(const Layout& layout) {
   std::vector<const LayoutObject*> pending;
   for (const LayoutObject& o : layout.objects) pending.push_back(&o);
   // Objects on others are placed after those they rest on.
-  std::stable_sort(pending.begin(), pending.end(), [](const LayoutObject* a, const LayoutObject* b) {
-    return (a->on != 0) < (b->on != 0);
-  });
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const LayoutObject* a, const LayoutObject* b) { return (a->on != 0) < (b->on != 0); });
   out.models.resize(layout.objects.size());
   out.T_world_object.resize(layout.objects.size());
   for (const LayoutObject* o : pending) {
@@ -195,18 +201,20 @@ RenderedLayout render_layout(const Layout& layout) {
     double z = 0;
     if (o->on != 0) {
       auto it = top.find(o->on);
-      if (it == top.end()) throw InputError(layout.source + ": object " + std::to_string(o->id) + " rests on " +
-                                            std::to_string(o->on) + ", which rests on another object");
+      if (it == top.end())
+        throw InputError(layout.source + ": object " + std::to_string(o->id) + " rests on " +
+                         std::to_string(o->on) + ", which rests on another object");
       z = it->second;
     }
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = Eigen::AngleAxisd(o->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     T.translation() << o->position.x(), o->position.y(), z;
     top[o->id] = z + mesh.bounds().max().z();
-    renderer.add_instance(renderer.add_asset(mesh, BvhBuild::Fast), T, static_cast<std::uint16_t>(o->id), o->category,
-                          o->colour);
-    out.models[index] = make_object_model(std::move(mesh), o->category,
-                                          "procedural:" + o->category + ":" + std::to_string(o->seed), 512, o->seed);
+    renderer.add_instance(renderer.add_asset(mesh, BvhBuild::Fast), T, static_cast<std::uint16_t>(o->id),
+                          o->category, o->colour);
+    out.models[index] =
+        make_object_model(std::move(mesh), o->category,
+                          "procedural:" + o->category + ":" + std::to_string(o->seed), 512, o->seed);
     if (o->colour) out.models[index].mesh.rgb = *o->colour;
     out.T_world_object[index] = T;
   }

@@ -7,8 +7,7 @@ namespace gopla {
 
 std::string SourceLocation::str() const {
   std::ostringstream out;
-  out << (file.empty() ? "<unknown>" : file) << ':' << std::max(line, 1) << ':'
-      << std::max(column, 1);
+  out << (file.empty() ? "<unknown>" : file) << ':' << std::max(line, 1) << ':' << std::max(column, 1);
   return out.str();
 }
 
@@ -31,7 +30,9 @@ void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }
 
-bool Diagnostics::has_errors() const { return error_count() > 0; }
+bool Diagnostics::has_errors() const {
+  return error_count() > 0;
+}
 
 std::size_t Diagnostics::error_count() const {
   return static_cast<std::size_t>(std::count_if(

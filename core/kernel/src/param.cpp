@@ -7,13 +7,20 @@ namespace gopla {
 
 const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::Path: return "path";
-    case ParamType::Enum: return "enum";
-    case ParamType::List: return "list";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::String:
+      return "string";
+    case ParamType::Path:
+      return "path";
+    case ParamType::Enum:
+      return "enum";
+    case ParamType::List:
+      return "list";
   }
   return "?";
 }
@@ -49,11 +56,21 @@ ParamSpec make(std::string name, ParamType type) {
 }
 }  // namespace
 
-ParamSpec ParamSpec::boolean(std::string name) { return make(std::move(name), ParamType::Bool); }
-ParamSpec ParamSpec::integer(std::string name) { return make(std::move(name), ParamType::Int); }
-ParamSpec ParamSpec::real(std::string name) { return make(std::move(name), ParamType::Double); }
-ParamSpec ParamSpec::string(std::string name) { return make(std::move(name), ParamType::String); }
-ParamSpec ParamSpec::path(std::string name) { return make(std::move(name), ParamType::Path); }
+ParamSpec ParamSpec::boolean(std::string name) {
+  return make(std::move(name), ParamType::Bool);
+}
+ParamSpec ParamSpec::integer(std::string name) {
+  return make(std::move(name), ParamType::Int);
+}
+ParamSpec ParamSpec::real(std::string name) {
+  return make(std::move(name), ParamType::Double);
+}
+ParamSpec ParamSpec::string(std::string name) {
+  return make(std::move(name), ParamType::String);
+}
+ParamSpec ParamSpec::path(std::string name) {
+  return make(std::move(name), ParamType::Path);
+}
 ParamSpec ParamSpec::enumeration(std::string name, std::vector<std::string> choices) {
   ParamSpec spec = make(std::move(name), ParamType::Enum);
   spec.choices = std::move(choices);
@@ -94,7 +111,8 @@ std::string ParamSpec::type_text() const {
 
 const Value& Params::value(const std::string& name) const {
   auto it = values_.find(name);
-  if (it == values_.end()) throw Error("parameter '" + name + "' has no value (not declared, or optional and unset)");
+  if (it == values_.end())
+    throw Error("parameter '" + name + "' has no value (not declared, or optional and unset)");
   return it->second;
 }
 

@@ -141,8 +141,8 @@ Pipeline Pipeline::load_file(const Registry& registry, const std::filesystem::pa
   return Pipeline(build(registry, std::move(graph)));
 }
 
-Pipeline Pipeline::load_string(const Registry& registry, const std::string& yaml,
-                               const std::string& name, const LoadOptions& options) {
+Pipeline Pipeline::load_string(const Registry& registry, const std::string& yaml, const std::string& name,
+                               const LoadOptions& options) {
   Diagnostics diagnostics;
   PipelineSpec spec = parse(nullptr, &yaml, name, options, diagnostics);
   auto graph = detail::resolve(spec, registry, options.sources, diagnostics);
@@ -150,14 +150,16 @@ Pipeline Pipeline::load_string(const Registry& registry, const std::string& yaml
   return Pipeline(build(registry, std::move(graph)));
 }
 
-const std::string& Pipeline::name() const { return impl_->graph.name; }
+const std::string& Pipeline::name() const {
+  return impl_->graph.name;
+}
 
 std::vector<StageSummary> Pipeline::stages() const {
   std::vector<StageSummary> out;
   const auto& g = impl_->graph;
   for (const auto& s : g.stages) {
-    StageSummary summary{s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name,
-                         s.plugin->library, {}, {}, s.params};
+    StageSummary summary{
+        s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name, s.plugin->library, {}, {}, s.params};
     for (const auto& w : s.inputs) {
       std::string from = !w.connected     ? "(not connected)"
                          : w.producer < 0 ? std::string(detail::kRequestProducer) + "." + w.producer_port
@@ -235,8 +237,8 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
     const auto& s = g.stages[i];
     RunContext ctx(s.id, options.cancel, deadline, &impl.ios[i]);
     ctx.check();
-    const std::string who = "stage '" + s.id + "' (" + s.plugin->descriptor.kind + " " +
-                            s.plugin->descriptor.name + ")";
+    const std::string who =
+        "stage '" + s.id + "' (" + s.plugin->descriptor.kind + " " + s.plugin->descriptor.name + ")";
     const auto stage_start = Clock::now();
     try {
       impl.stages[i]->run(impl.ios[i], ctx);
@@ -249,7 +251,8 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
       }
       rethrow_named(who);
     }
-    result.timings.push_back({s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name, ms_since(stage_start)});
+    result.timings.push_back(
+        {s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name, ms_since(stage_start)});
   }
   result.total_milliseconds = ms_since(start);
   collect_outputs(g.stages.size());

@@ -14,10 +14,14 @@ namespace fs = std::filesystem;
 
 std::string RawValue::describe() const {
   switch (form) {
-    case Form::Null: return "nothing";
-    case Form::Scalar: return "'" + scalar + "'";
-    case Form::Sequence: return "a list";
-    case Form::Map: return "a map";
+    case Form::Null:
+      return "nothing";
+    case Form::Scalar:
+      return "'" + scalar + "'";
+    case Form::Sequence:
+      return "a list";
+    case Form::Map:
+      return "a map";
   }
   return "?";
 }
@@ -63,7 +67,9 @@ class Parser {
         v.form = RawValue::Form::Map;
         for (const auto& kv : node) v.entries.emplace_back(kv.first.Scalar(), raw(kv.second));
         break;
-      default: v.form = RawValue::Form::Null; break;
+      default:
+        v.form = RawValue::Form::Null;
+        break;
     }
     return v;
   }
@@ -119,8 +125,8 @@ class Parser {
   }
 
   template <typename Fn>
-  void for_each_key(const YAML::Node& map, const std::set<std::string>& allowed,
-                    const std::string& what, Fn&& fn) {
+  void for_each_key(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what,
+                    Fn&& fn) {
     std::set<std::string> seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.Scalar();
@@ -247,8 +253,8 @@ class Parser {
 
 void merge_costs(StageSpec& base, const StageSpec& over, Diagnostics& diag) {
   for (const CostSpec& c : over.costs) {
-    auto it = std::find_if(base.costs.begin(), base.costs.end(),
-                           [&](const CostSpec& b) { return b.id == c.id; });
+    auto it =
+        std::find_if(base.costs.begin(), base.costs.end(), [&](const CostSpec& b) { return b.id == c.id; });
     if (it == base.costs.end()) {
       if (c.remove) {
         diag.error(c.where, "cannot remove cost term '" + c.id + "': stage '" + base.id +
@@ -315,8 +321,8 @@ void merge_stage(StageSpec& base, const StageSpec& over, Diagnostics& diag) {
 PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const fs::path& base_dir,
                         Diagnostics& diag, std::vector<fs::path>& chain);
 
-PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referenced_from,
-                             Diagnostics& diag, std::vector<fs::path>& chain) {
+PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referenced_from, Diagnostics& diag,
+                             std::vector<fs::path>& chain) {
   PipelineSpec spec;
   spec.file = file;
   const std::string name = file.string();
@@ -377,7 +383,7 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
                      int version = 0;
                      if (!v.IsScalar() || !YAML::convert<int>::decode(v, version)) {
                        diag.error(p.value_at(k, v), "'gopla' must be the integer format version " +
-                                      std::to_string(kFormatVersion));
+                                                        std::to_string(kFormatVersion));
                      } else if (version != kFormatVersion) {
                        p.error(v, "unsupported format version " + std::to_string(version) +
                                       "; this gopla reads version " + std::to_string(kFormatVersion));
@@ -462,8 +468,8 @@ PipelineSpec parse_pipeline_file(const fs::path& file, Diagnostics& diagnostics)
   return parse_file_impl(file, {}, diagnostics, chain);
 }
 
-PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& name,
-                                   const fs::path& base_dir, Diagnostics& diagnostics) {
+PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& name, const fs::path& base_dir,
+                                   Diagnostics& diagnostics) {
   PipelineSpec spec;
   spec.file = name;
   YAML::Node root;
@@ -479,8 +485,7 @@ PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& n
   return spec;
 }
 
-void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
-                     Diagnostics& diagnostics) {
+void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides, Diagnostics& diagnostics) {
   for (const Override& o : overrides) {
     const auto eq = o.text.find('=');
     SourceLocation where{"--set", o.index, 1};
@@ -502,8 +507,8 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
     const bool cost_path = path.size() == 4 && path[1] == "costs";
     if (!(path.size() == 2 || cost_path) ||
         std::any_of(path.begin(), path.end(), [](const std::string& s) { return s.empty(); })) {
-      diagnostics.error(where, "'" + o.text.substr(0, eq) +
-                                   "' is not STAGE.PARAM, STAGE.plugin or STAGE.costs.COST.FIELD");
+      diagnostics.error(
+          where, "'" + o.text.substr(0, eq) + "' is not STAGE.PARAM, STAGE.plugin or STAGE.costs.COST.FIELD");
       continue;
     }
     const std::string value_text = o.text.substr(eq + 1);
@@ -533,8 +538,7 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
       continue;
     }
     auto set_param = [&](std::vector<RawParam>& params, const std::string& name) {
-      auto it = std::find_if(params.begin(), params.end(),
-                             [&](const RawParam& r) { return r.name == name; });
+      auto it = std::find_if(params.begin(), params.end(), [&](const RawParam& r) { return r.name == name; });
       RawParam param{name, where, value};
       if (it == params.end()) {
         params.push_back(param);
@@ -567,8 +571,8 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
         std::string ids;
         for (const auto& c : stage->costs) ids += (ids.empty() ? "" : ", ") + c.id;
         diagnostics.error(where, "stage '" + stage->id + "' has no cost term '" + path[2] +
-                                     "' (cost terms: " + (ids.empty() ? "none" : ids) +
-                                     "); add one with " + path[0] + ".costs." + path[2] + ".plugin=NAME");
+                                     "' (cost terms: " + (ids.empty() ? "none" : ids) + "); add one with " +
+                                     path[0] + ".costs." + path[2] + ".plugin=NAME");
         continue;
       }
       CostSpec added;

@@ -17,25 +17,24 @@ std::string abi_mismatch(const GoplaAbiDescriptor& kernel, const GoplaAbiDescrip
   if (plugin.magic != GOPLA_ABI_MAGIC) return "ABI descriptor has a wrong magic number";
   if (plugin.abi_major != kernel.abi_major) {
     return "built for gopla ABI " + std::to_string(plugin.abi_major) + "." +
-           std::to_string(plugin.abi_minor) + ", this kernel has ABI " +
-           std::to_string(kernel.abi_major) + "." + std::to_string(kernel.abi_minor);
+           std::to_string(plugin.abi_minor) + ", this kernel has ABI " + std::to_string(kernel.abi_major) +
+           "." + std::to_string(kernel.abi_minor);
   }
   if (plugin.abi_minor > kernel.abi_minor) {
     return "built for a newer gopla ABI " + std::to_string(plugin.abi_major) + "." +
-           std::to_string(plugin.abi_minor) + " than this kernel's " +
-           std::to_string(kernel.abi_major) + "." + std::to_string(kernel.abi_minor);
+           std::to_string(plugin.abi_minor) + " than this kernel's " + std::to_string(kernel.abi_major) +
+           "." + std::to_string(kernel.abi_minor);
   }
   if (std::strncmp(plugin.stdlib, kernel.stdlib, sizeof plugin.stdlib) != 0) {
-    return std::string("built with standard library ") + plugin.stdlib + ", the kernel with " +
-           kernel.stdlib;
+    return std::string("built with standard library ") + plugin.stdlib + ", the kernel with " + kernel.stdlib;
   }
   if (std::strncmp(plugin.cxx_abi, kernel.cxx_abi, sizeof plugin.cxx_abi) != 0) {
-    return std::string("built for the ") + plugin.cxx_abi + " C++ ABI (compiler " +
-           plugin.compiler + "), the kernel for " + kernel.cxx_abi;
+    return std::string("built for the ") + plugin.cxx_abi + " C++ ABI (compiler " + plugin.compiler +
+           "), the kernel for " + kernel.cxx_abi;
   }
   if (plugin.cxx11_string != kernel.cxx11_string) {
-    return "built with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(plugin.cxx11_string) +
-           ", the kernel with " + std::to_string(kernel.cxx11_string);
+    return "built with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(plugin.cxx11_string) + ", the kernel with " +
+           std::to_string(kernel.cxx11_string);
   }
   if (plugin.debug_stdlib != kernel.debug_stdlib) {
     return std::string("built ") + (plugin.debug_stdlib ? "with" : "without") +

@@ -33,8 +33,8 @@ void check_descriptor(const PluginDescriptor& d) {
 void Registry::add(RegisteredPlugin plugin) {
   check_descriptor(plugin.descriptor);
   if (const auto* existing = find(plugin.descriptor.kind, plugin.descriptor.name)) {
-    throw Error(plugin.descriptor.kind + " plugin '" + plugin.descriptor.name + "' from " +
-                plugin.library + " is already registered by " + existing->library);
+    throw Error(plugin.descriptor.kind + " plugin '" + plugin.descriptor.name + "' from " + plugin.library +
+                " is already registered by " + existing->library);
   }
   plugins_.push_back(std::move(plugin));
 }
@@ -51,9 +51,8 @@ std::vector<const RegisteredPlugin*> Registry::of_kind(const std::string& kind) 
   for (const auto& p : plugins_) {
     if (p.descriptor.kind == kind) out.push_back(&p);
   }
-  std::sort(out.begin(), out.end(), [](const auto* a, const auto* b) {
-    return a->descriptor.name < b->descriptor.name;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const auto* a, const auto* b) { return a->descriptor.name < b->descriptor.name; });
   return out;
 }
 

@@ -129,7 +129,9 @@ bool convert_scalar(const RawValue& raw, ParamType type, const ParamSpec& spec, 
       }
       out = raw.scalar;
       return true;
-    case ParamType::List: why = "lists of lists are not supported"; return false;
+    case ParamType::List:
+      why = "lists of lists are not supported";
+      return false;
   }
   return false;
 }
@@ -148,11 +150,11 @@ bool in_range(const Value& v, const ParamSpec& spec) {
 
 }  // namespace
 
-bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string& owner,
-                   Value& out, Diagnostics& diagnostics) {
+bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string& owner, Value& out,
+                   Diagnostics& diagnostics) {
   auto fail = [&](const std::string& why) {
-    diagnostics.error(raw.where, owner + ": parameter '" + spec.name + "' must be " +
-                                     spec.type_text() + " (" + why + ", got " + raw.describe() + ")");
+    diagnostics.error(raw.where, owner + ": parameter '" + spec.name + "' must be " + spec.type_text() +
+                                     " (" + why + ", got " + raw.describe() + ")");
     return false;
   };
   std::string why;
@@ -163,8 +165,8 @@ bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string
       Value v;
       if (!convert_scalar(item, spec.element, spec, v, why)) {
         diagnostics.error(item.where, owner + ": element of '" + spec.name + "' must be " +
-                                          to_string(spec.element) + " (" + why + ", got " +
-                                          item.describe() + ")");
+                                          to_string(spec.element) + " (" + why + ", got " + item.describe() +
+                                          ")");
         return false;
       }
       if (!in_range(v, spec)) {
@@ -189,25 +191,24 @@ bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string
 namespace {
 
 // Types the raw parameters of one stage or cost term; fills defaults.
-Params convert_params(const std::vector<RawParam>& raw, const PluginDescriptor& d,
-                      const std::string& owner, const SourceLocation& owner_at,
-                      Diagnostics& diagnostics) {
+Params convert_params(const std::vector<RawParam>& raw, const PluginDescriptor& d, const std::string& owner,
+                      const SourceLocation& owner_at, Diagnostics& diagnostics) {
   Params params;
   std::vector<std::string> names;
   for (const auto& spec : d.params) names.push_back(spec.name);
   for (const RawParam& r : raw) {
     const ParamSpec* spec = d.find_param(r.name);
     if (spec == nullptr) {
-      diagnostics.error(r.key_at, owner + ": plugin '" + d.name + "' has no parameter '" + r.name +
-                                      "'" + suggestion(r.name, names) + " (parameters: " +
-                                      join(names) + ")");
+      diagnostics.error(r.key_at, owner + ": plugin '" + d.name + "' has no parameter '" + r.name + "'" +
+                                      suggestion(r.name, names) + " (parameters: " + join(names) + ")");
       continue;
     }
     Value v;
     if (convert_value(r.value, *spec, owner, v, diagnostics)) params.set(r.name, std::move(v));
   }
   for (const ParamSpec& spec : d.params) {
-    const bool given = std::any_of(raw.begin(), raw.end(), [&](const RawParam& r) { return r.name == spec.name; });
+    const bool given =
+        std::any_of(raw.begin(), raw.end(), [&](const RawParam& r) { return r.name == spec.name; });
     if (given) continue;
     if (spec.required) {
       diagnostics.error(owner_at, owner + ": missing required parameter '" + spec.name + "' (" +
@@ -230,9 +231,8 @@ const RegisteredPlugin* find_plugin(const Registry& registry, const std::string&
                                     const SourceLocation& where, Diagnostics& diagnostics) {
   if (const auto* p = registry.find(kind, name)) return p;
   const auto names = plugin_names(registry, kind);
-  diagnostics.error(where, owner + ": unknown " + kind + " plugin '" + name + "'" +
-                               suggestion(name, names) + " (registered " + kind +
-                               " plugins: " + join(names) + ")");
+  diagnostics.error(where, owner + ": unknown " + kind + " plugin '" + name + "'" + suggestion(name, names) +
+                               " (registered " + kind + " plugins: " + join(names) + ")");
   return nullptr;
 }
 
@@ -273,7 +273,8 @@ std::vector<ResolvedCost> resolve_costs(const StageSpec& s, const Registry& regi
         rc.enabled = std::get<bool>(v.data);
       }
     }
-    if (plugin != nullptr) rc.params = convert_params(c.params, plugin->descriptor, owner, c.where, diagnostics);
+    if (plugin != nullptr)
+      rc.params = convert_params(c.params, plugin->descriptor, owner, c.where, diagnostics);
     out.push_back(std::move(rc));
   }
   return out;
@@ -299,7 +300,8 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
   std::vector<const StageSpec*> specs;
   std::map<std::string, std::size_t> index_of;
   std::vector<std::string> known_kinds = registry.kinds();
-  known_kinds.erase(std::remove(known_kinds.begin(), known_kinds.end(), std::string(kCostKind)), known_kinds.end());
+  known_kinds.erase(std::remove(known_kinds.begin(), known_kinds.end(), std::string(kCostKind)),
+                    known_kinds.end());
   for (const StageSpec& s : spec.stages) {
     if (s.id.empty()) continue;  // already reported by the parser
     const std::string owner = "stage '" + s.id + "'";
@@ -320,22 +322,22 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
     if (s.kind.empty()) {
       diagnostics.error(s.where, owner + ": missing 'kind' (one of: " + join(known_kinds) + ")");
     } else if (s.kind == kCostKind) {
-      diagnostics.error(s.kind_at, owner + ": cost terms are not stages; list them under a planner's 'costs:'");
+      diagnostics.error(s.kind_at,
+                        owner + ": cost terms are not stages; list them under a planner's 'costs:'");
     } else if (std::find(known_kinds.begin(), known_kinds.end(), s.kind) == known_kinds.end()) {
       diagnostics.error(s.kind_at, owner + ": unknown kind '" + s.kind + "'" +
-                                       suggestion(s.kind, known_kinds) + " (kinds with registered plugins: " +
-                                       join(known_kinds) + ")");
+                                       suggestion(s.kind, known_kinds) +
+                                       " (kinds with registered plugins: " + join(known_kinds) + ")");
     } else if (s.plugin.empty()) {
-      diagnostics.error(s.where, owner + ": missing 'plugin' (registered " + s.kind + " plugins: " +
-                                     join(plugin_names(registry, s.kind)) + ")");
+      diagnostics.error(s.where, owner + ": missing 'plugin' (registered " + s.kind +
+                                     " plugins: " + join(plugin_names(registry, s.kind)) + ")");
     } else {
       r.plugin = find_plugin(registry, s.kind, s.plugin, owner, s.plugin_at, diagnostics);
     }
     if (r.plugin != nullptr) {
       r.params = convert_params(s.params, r.plugin->descriptor, owner, s.where, diagnostics);
       if (!s.costs.empty() && !r.plugin->descriptor.accepts_costs) {
-        diagnostics.error(s.costs.front().where, owner + ": plugin '" + s.plugin +
-                                                     "' takes no cost terms");
+        diagnostics.error(s.costs.front().where, owner + ": plugin '" + s.plugin + "' takes no cost terms");
       }
     }
     if (r.plugin == nullptr || r.plugin->descriptor.accepts_costs) {
@@ -368,17 +370,19 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
     return false;
   };
   // Output of stage `p` that can feed `in`: the named port, else one of the same type.
-  auto match_output = [&](std::size_t p, const PortSpec& in, const std::string& wanted_port) -> const PortSpec* {
+  auto match_output = [&](std::size_t p, const PortSpec& in,
+                          const std::string& wanted_port) -> const PortSpec* {
     const auto& outs = stages[p].plugin->descriptor.outputs;
     if (!wanted_port.empty()) {
-      auto it = std::find_if(outs.begin(), outs.end(), [&](const PortSpec& o) { return o.name == wanted_port; });
+      auto it =
+          std::find_if(outs.begin(), outs.end(), [&](const PortSpec& o) { return o.name == wanted_port; });
       return it == outs.end() ? nullptr : &*it;
     }
-    auto same_name = std::find_if(outs.begin(), outs.end(), [&](const PortSpec& o) {
-      return o.name == in.name && o.type == in.type;
-    });
+    auto same_name = std::find_if(outs.begin(), outs.end(),
+                                  [&](const PortSpec& o) { return o.name == in.name && o.type == in.type; });
     if (same_name != outs.end()) return &*same_name;
-    auto same_type = std::find_if(outs.begin(), outs.end(), [&](const PortSpec& o) { return o.type == in.type; });
+    auto same_type =
+        std::find_if(outs.begin(), outs.end(), [&](const PortSpec& o) { return o.type == in.type; });
     return same_type == outs.end() ? nullptr : &*same_type;
   };
 
@@ -398,9 +402,9 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
       if (in.port.empty()) {
         listed.push_back(&in);
       } else if (desc.find_input(in.port) == nullptr) {
-        diagnostics.error(in.where, owner + ": plugin '" + desc.name + "' has no input port '" +
-                                        in.port + "'" + suggestion(in.port, in_names) +
-                                        " (inputs: " + join(in_names) + ")");
+        diagnostics.error(in.where, owner + ": plugin '" + desc.name + "' has no input port '" + in.port +
+                                        "'" + suggestion(in.port, in_names) + " (inputs: " + join(in_names) +
+                                        ")");
       } else {
         named[in.port] = &in;
       }
@@ -441,14 +445,13 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
         if (it == index_of.end() || it->second == i || stages[it->second].plugin == nullptr) return;
         const PortSpec* out = match_output(it->second, in, named_in.producer_port);
         if (out == nullptr || out->type != in.type) {
-          diagnostics.error(named_in.where,
-                            owner + ": incompatible port: input '" + in.name + "' expects " + in.type +
-                                ", but stage '" + named_in.producer + "' (" +
-                                stages[it->second].plugin->descriptor.kind + " " +
-                                stages[it->second].plugin->descriptor.name + ") produces " +
-                                (out != nullptr && !named_in.producer_port.empty()
-                                     ? named_in.producer_port + ": " + out->type
-                                     : describe_outputs(it->second)));
+          diagnostics.error(named_in.where, owner + ": incompatible port: input '" + in.name + "' expects " +
+                                                in.type + ", but stage '" + named_in.producer + "' (" +
+                                                stages[it->second].plugin->descriptor.kind + " " +
+                                                stages[it->second].plugin->descriptor.name + ") produces " +
+                                                (out != nullptr && !named_in.producer_port.empty()
+                                                     ? named_in.producer_port + ": " + out->type
+                                                     : describe_outputs(it->second)));
           return;
         }
         w.producer = static_cast<int>(it->second);
@@ -532,8 +535,8 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
         std::string text;
         for (auto it = seen; it != path.end(); ++it) text += stages[*it].id + " <- ";
         text += stages[next].id;
-        diagnostics.error(specs[next]->where, "stage '" + stages[next].id +
-                                                  "': the inputs form a cycle: " + text);
+        diagnostics.error(specs[next]->where,
+                          "stage '" + stages[next].id + "': the inputs form a cycle: " + text);
         break;
       }
       path.push_back(next);

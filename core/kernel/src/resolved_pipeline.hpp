@@ -39,8 +39,8 @@ struct ResolvedStage {
 struct ResolvedPipeline {
   std::string name;
   std::string file;
-  std::vector<PortSpec> sources;     // ports the caller provides
-  std::vector<ResolvedStage> stages; // in execution (topological) order
+  std::vector<PortSpec> sources;      // ports the caller provides
+  std::vector<ResolvedStage> stages;  // in execution (topological) order
 };
 
 // Types every value against the descriptors, wires the ports and orders the
@@ -50,7 +50,7 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
                          const std::vector<PortSpec>& sources, Diagnostics& diagnostics);
 
 // Converts one raw value to the declared type; false (and a diagnostic) if it does not fit.
-bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string& owner,
-                   Value& out, Diagnostics& diagnostics);
+bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string& owner, Value& out,
+                   Diagnostics& diagnostics);
 
 }  // namespace gopla::detail

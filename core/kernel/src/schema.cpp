@@ -34,13 +34,24 @@ json port_json(const PortSpec& p) {
 json scalar_schema(ParamType type, const ParamSpec& spec) {
   json s;
   switch (type) {
-    case ParamType::Bool: s["type"] = "boolean"; break;
-    case ParamType::Int: s["type"] = "integer"; break;
-    case ParamType::Double: s["type"] = "number"; break;
+    case ParamType::Bool:
+      s["type"] = "boolean";
+      break;
+    case ParamType::Int:
+      s["type"] = "integer";
+      break;
+    case ParamType::Double:
+      s["type"] = "number";
+      break;
     case ParamType::String:
-    case ParamType::Path: s["type"] = "string"; break;
-    case ParamType::Enum: s["enum"] = spec.choices; break;
-    case ParamType::List: break;
+    case ParamType::Path:
+      s["type"] = "string";
+      break;
+    case ParamType::Enum:
+      s["enum"] = spec.choices;
+      break;
+    case ParamType::List:
+      break;
   }
   if (type == ParamType::Int || type == ParamType::Double) {
     if (spec.min) s["minimum"] = *spec.min;
@@ -78,7 +89,8 @@ std::vector<const RegisteredPlugin*> sorted(const Registry& registry) {
   std::vector<const RegisteredPlugin*> all;
   for (const auto& p : registry.all()) all.push_back(&p);
   std::sort(all.begin(), all.end(), [](const auto* a, const auto* b) {
-    return std::tie(a->descriptor.kind, a->descriptor.name) < std::tie(b->descriptor.kind, b->descriptor.name);
+    return std::tie(a->descriptor.kind, a->descriptor.name) <
+           std::tie(b->descriptor.kind, b->descriptor.name);
   });
   return all;
 }
@@ -89,8 +101,11 @@ json describe_plugin(const RegisteredPlugin& plugin) {
   const auto& d = plugin.descriptor;
   json params = json::array();
   for (const auto& p : d.params) {
-    json j = {{"name", p.name},          {"type", to_string(p.type)}, {"doc", p.doc},
-              {"required", p.required}, {"type_text", p.type_text()}};
+    json j = {{"name", p.name},
+              {"type", to_string(p.type)},
+              {"doc", p.doc},
+              {"required", p.required},
+              {"type_text", p.type_text()}};
     if (p.type == ParamType::List) j["element"] = to_string(p.element);
     if (p.default_value) j["default"] = value_json(*p.default_value);
     if (p.min) j["min"] = *p.min;
@@ -102,9 +117,15 @@ json describe_plugin(const RegisteredPlugin& plugin) {
   for (const auto& p : d.inputs) inputs.push_back(port_json(p));
   json outputs = json::array();
   for (const auto& p : d.outputs) outputs.push_back(port_json(p));
-  return {{"name", d.name},       {"kind", d.kind},           {"version", d.version},
-          {"doc", d.doc},         {"library", plugin.library}, {"params", params},
-          {"inputs", inputs},     {"outputs", outputs},        {"accepts_costs", d.accepts_costs}};
+  return {{"name", d.name},
+          {"kind", d.kind},
+          {"version", d.version},
+          {"doc", d.doc},
+          {"library", plugin.library},
+          {"params", params},
+          {"inputs", inputs},
+          {"outputs", outputs},
+          {"accepts_costs", d.accepts_costs}};
 }
 
 json describe_plugins(const Registry& registry) {
@@ -128,8 +149,9 @@ json pipeline_schema(const Registry& registry) {
     const json ref = {{"$ref", "#/definitions/" + def}};
     if (d.kind == kCostKind) {
       cost_plugins.push_back(d.name);
-      cost_rules.push_back({{"if", {{"properties", {{"plugin", {{"const", d.name}}}}}, {"required", {"plugin"}}}},
-                            {"then", {{"properties", {{"params", ref}}}}}});
+      cost_rules.push_back(
+          {{"if", {{"properties", {{"plugin", {{"const", d.name}}}}}, {"required", {"plugin"}}}},
+           {"then", {{"properties", {{"params", ref}}}}}});
       continue;
     }
     if (std::find(stage_kinds.begin(), stage_kinds.end(), d.kind) == stage_kinds.end()) {
@@ -142,10 +164,10 @@ json pipeline_schema(const Registry& registry) {
     json then = {{"properties", {{"params", ref}}}};
     // As the validator does: only plugins that accept costs may carry any.
     if (!d.accepts_costs) then["properties"]["costs"] = {{"maxItems", 0}};
-    stage_rules.push_back(
-        {{"if", {{"properties", {{"kind", {{"const", d.kind}}}, {"plugin", {{"const", d.name}}}}},
-                 {"required", {"kind", "plugin"}}}},
-         {"then", then}});
+    stage_rules.push_back({{"if",
+                            {{"properties", {{"kind", {{"const", d.kind}}}, {"plugin", {{"const", d.name}}}}},
+                             {"required", {"kind", "plugin"}}}},
+                           {"then", then}});
   }
   // The plugin must be one of its kind's: a translator stage cannot name a mapper.
   for (const auto& [kind, names] : plugins_of_kind) {
@@ -153,33 +175,31 @@ json pipeline_schema(const Registry& registry) {
                            {"then", {{"properties", {{"plugin", {{"enum", names}}}}}}}});
   }
   const json id = {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]+$"}};
-  defs["cost"] = {
-      {"type", "object"},
-      {"additionalProperties", false},
-      {"properties",
-       {{"id", id},
-        {"plugin", {{"enum", cost_plugins}}},
-        {"weight", {{"type", "number"}, {"minimum", 0}}},
-        {"enabled", {{"type", "boolean"}}},
-        {"params", {{"type", "object"}}},
-        {"remove", {{"type", "boolean"}}}}},
-      {"allOf", cost_rules}};
-  defs["stage"] = {
-      {"type", "object"},
-      {"additionalProperties", false},
-      {"required", {"id"}},
-      {"properties",
-       {{"id", id},
-        {"kind", {{"enum", stage_kinds}}},
-        {"plugin", {{"enum", stage_plugins}}},
-        {"params", {{"type", "object"}}},
-        {"inputs",
-         {{"oneOf",
-           {{{"type", "object"}, {"additionalProperties", {{"type", "string"}}}},
-            {{"type", "array"}, {"items", {{"type", "string"}}}}}}}},
-        {"costs", {{"type", "array"}, {"items", {{"$ref", "#/definitions/cost"}}}}},
-        {"remove", {{"type", "boolean"}}}}},
-      {"allOf", stage_rules}};
+  defs["cost"] = {{"type", "object"},
+                  {"additionalProperties", false},
+                  {"properties",
+                   {{"id", id},
+                    {"plugin", {{"enum", cost_plugins}}},
+                    {"weight", {{"type", "number"}, {"minimum", 0}}},
+                    {"enabled", {{"type", "boolean"}}},
+                    {"params", {{"type", "object"}}},
+                    {"remove", {{"type", "boolean"}}}}},
+                  {"allOf", cost_rules}};
+  defs["stage"] = {{"type", "object"},
+                   {"additionalProperties", false},
+                   {"required", {"id"}},
+                   {"properties",
+                    {{"id", id},
+                     {"kind", {{"enum", stage_kinds}}},
+                     {"plugin", {{"enum", stage_plugins}}},
+                     {"params", {{"type", "object"}}},
+                     {"inputs",
+                      {{"oneOf",
+                        {{{"type", "object"}, {"additionalProperties", {{"type", "string"}}}},
+                         {{"type", "array"}, {"items", {{"type", "string"}}}}}}}},
+                     {"costs", {{"type", "array"}, {"items", {{"$ref", "#/definitions/cost"}}}}},
+                     {"remove", {{"type", "boolean"}}}}},
+                   {"allOf", stage_rules}};
   defs["complete_stage"] = {{"required", {"id", "kind", "plugin"}}};
   return {
       {"$schema", "http://json-schema.org/draft-07/schema#"},
@@ -196,8 +216,9 @@ json pipeline_schema(const Registry& registry) {
         {"stages", {{"type", "array"}, {"items", {{"$ref", "#/definitions/stage"}}}}}}},
       // Without `extends`, every stage must name its kind and plugin.
       {"if", {{"not", {{"required", {"extends"}}}}}},
-      {"then", {{"required", {"gopla", "stages"}},
-                {"properties", {{"stages", {{"items", {{"$ref", "#/definitions/complete_stage"}}}}}}}}},
+      {"then",
+       {{"required", {"gopla", "stages"}},
+        {"properties", {{"stages", {{"items", {{"$ref", "#/definitions/complete_stage"}}}}}}}}},
       {"definitions", defs}};
 }
 

@@ -86,7 +86,8 @@ PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& 
   }
   point_into(result);
   if (result.placed()) {
-    if (result.placement == nullptr) throw Error("pipeline '" + pipeline.name() + "' has no planner: nothing placed");
+    if (result.placement == nullptr)
+      throw Error("pipeline '" + pipeline.name() + "' has no planner: nothing placed");
     if (!result.placement->feasible) {
       result.status = result.placement->reason.empty() ? "no_free_space" : result.placement->reason;
       result.note = result.placement->note;
@@ -125,6 +126,8 @@ PlaceResult Placer::place(const Request& request, const RunOptions& options) {
   return gopla::place(*impl_->pipeline, request, options);
 }
 
-Pipeline& Placer::pipeline() { return *impl_->pipeline; }
+Pipeline& Placer::pipeline() {
+  return *impl_->pipeline;
+}
 
 }  // namespace gopla

@@ -8,7 +8,8 @@ namespace gopla {
 CostSet::CostSet(const std::vector<CostBinding>& bindings) {
   for (const CostBinding& b : bindings) {
     auto* term = dynamic_cast<CostTerm*>(b.object.get());
-    if (term == nullptr) throw Error("cost '" + b.id + "' (plugin " + b.plugin + ") is not a gopla::CostTerm");
+    if (term == nullptr)
+      throw Error("cost '" + b.id + "' (plugin " + b.plugin + ") is not a gopla::CostTerm");
     Term t;
     t.binding = b;
     t.term = term;
@@ -34,7 +35,8 @@ void CostSet::prepare(const PlannerInputs& in, RunContext& ctx) {
     } catch (const InputError& e) {  // bad input stays bad input (exit 2)
       throw InputError("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const InfeasibleError& e) {
-      throw InfeasibleError(e.reason(), "cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
+      throw InfeasibleError(e.reason(),
+                            "cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const std::exception& e) {
       throw Error("cost '" + t.binding.id + "' (" + t.binding.plugin + "): prepare failed: " + e.what());
     }

@@ -52,7 +52,9 @@ PluginDescriptor Translator::describe_kind(std::string name, std::string version
 }
 
 void Translator::run(StageIO& io, RunContext& ctx) {
-  io.output("plans", translate(TranslatorInputs{io.input<Request>("request"), io.input<Detections>("detections")}, ctx));
+  io.output(
+      "plans",
+      translate(TranslatorInputs{io.input<Request>("request"), io.input<Detections>("detections")}, ctx));
 }
 
 PluginDescriptor Mapper::describe_kind(std::string name, std::string version, std::string doc) {

@@ -56,13 +56,16 @@ Mesh Mesh::transformed(const Eigen::Isometry3f& T) const {
 
 void Mesh::append(const Mesh& other) {
   const Eigen::Index offset = vertices.cols();
-  const bool colours = vertex_rgb.cols() == vertices.cols() || other.vertex_rgb.cols() == other.vertices.cols();
+  const bool colours =
+      vertex_rgb.cols() == vertices.cols() || other.vertex_rgb.cols() == other.vertices.cols();
   Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> merged_rgb;
   if (colours) {
     merged_rgb.resize(3, offset + other.vertices.cols());
-    for (Eigen::Index i = 0; i < offset; ++i) merged_rgb.col(i) = vertex_rgb.cols() == offset ? vertex_rgb.col(i) : rgb;
+    for (Eigen::Index i = 0; i < offset; ++i)
+      merged_rgb.col(i) = vertex_rgb.cols() == offset ? vertex_rgb.col(i) : rgb;
     for (Eigen::Index i = 0; i < other.vertices.cols(); ++i) {
-      merged_rgb.col(offset + i) = other.vertex_rgb.cols() == other.vertices.cols() ? other.vertex_rgb.col(i) : other.rgb;
+      merged_rgb.col(offset + i) =
+          other.vertex_rgb.cols() == other.vertices.cols() ? other.vertex_rgb.col(i) : other.rgb;
     }
   }
   Eigen::Matrix3Xf v(3, offset + other.vertices.cols());

@@ -10,7 +10,9 @@
 namespace gopla {
 
 namespace {
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 // 4x4 row-major, as 4 rows of 4 (DESIGN §5).
 nlohmann::json row_major(const Eigen::Matrix4d& m) {
   nlohmann::json rows = nlohmann::json::array();
@@ -49,7 +51,8 @@ void gopla_payload_to_json(const Plans& plans, nlohmann::json& out) {
   out = nlohmann::json::object();
   auto items = nlohmann::json::array();
   for (const auto& p : plans.items) {
-    items.push_back({{"anchor", p.anchor_id}, {"anchor_class", p.anchor_class}, {"relation", to_string(p.relation)}});
+    items.push_back(
+        {{"anchor", p.anchor_id}, {"anchor_class", p.anchor_class}, {"relation", to_string(p.relation)}});
   }
   out["plans"] = items;
   out["translator"] = plans.translator;
@@ -93,22 +96,35 @@ void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
   for (const auto& c : placement.candidates) {
     nlohmann::json breakdown = nlohmann::json::object();
     for (const auto& [id, value] : c.breakdown) breakdown[id] = value;
-    candidates.push_back({{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"cost", c.cost}, {"costs", breakdown}});
+    candidates.push_back(
+        {{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"cost", c.cost}, {"costs", breakdown}});
   }
   out["candidates"] = candidates;
   if (placement.chosen) {
     const ChosenPose& c = *placement.chosen;
-    out["pose"] = {{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"z", c.z}, {"candidate", c.candidate},
-                   {"T_CO", row_major(c.T_camera_object)}, {"T_SO", row_major(c.T_support_object)}};
+    out["pose"] = {{"x", c.pose.x},
+                   {"y", c.pose.y},
+                   {"yaw", c.pose.yaw},
+                   {"z", c.z},
+                   {"candidate", c.candidate},
+                   {"T_CO", row_major(c.T_camera_object)},
+                   {"T_SO", row_major(c.T_support_object)}};
   } else if (const auto* best = placement.best()) {
     out["best_rejected"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
   }
   out["T_CS"] = row_major(placement.T_camera_support);
   auto stats = nlohmann::json::array();
   for (const auto& s : placement.cost_stats) {
-    stats.push_back({{"id", s.id}, {"plugin", s.plugin}, {"weight", s.weight}, {"enabled", s.enabled},
-                     {"evaluations", s.evaluations}, {"poses", s.poses}, {"ms", s.milliseconds},
-                     {"min", s.min}, {"max", s.max}, {"mean", s.mean}});
+    stats.push_back({{"id", s.id},
+                     {"plugin", s.plugin},
+                     {"weight", s.weight},
+                     {"enabled", s.enabled},
+                     {"evaluations", s.evaluations},
+                     {"poses", s.poses},
+                     {"ms", s.milliseconds},
+                     {"min", s.min},
+                     {"max", s.max},
+                     {"mean", s.mean}});
   }
   out["cost_terms"] = stats;
 }

@@ -9,15 +9,24 @@ namespace gopla {
 
 std::string_view to_string(Relation r) {
   switch (r) {
-    case Relation::Left: return "left";
-    case Relation::Right: return "right";
-    case Relation::Front: return "front";
-    case Relation::Behind: return "behind";
-    case Relation::LeftFront: return "left-front";
-    case Relation::LeftBehind: return "left-behind";
-    case Relation::RightFront: return "right-front";
-    case Relation::RightBehind: return "right-behind";
-    case Relation::On: return "on";
+    case Relation::Left:
+      return "left";
+    case Relation::Right:
+      return "right";
+    case Relation::Front:
+      return "front";
+    case Relation::Behind:
+      return "behind";
+    case Relation::LeftFront:
+      return "left-front";
+    case Relation::LeftBehind:
+      return "left-behind";
+    case Relation::RightFront:
+      return "right-front";
+    case Relation::RightBehind:
+      return "right-behind";
+    case Relation::On:
+      return "on";
   }
   return "?";
 }
@@ -43,15 +52,24 @@ std::optional<Relation> parse_relation(std::string_view text) {
 std::optional<double> relation_angle(Relation r) {
   constexpr double q = std::numbers::pi / 4;
   switch (r) {
-    case Relation::Right: return 0.0;
-    case Relation::RightBehind: return q;
-    case Relation::Behind: return 2 * q;
-    case Relation::LeftBehind: return 3 * q;
-    case Relation::Left: return 4 * q;
-    case Relation::LeftFront: return -3 * q;
-    case Relation::Front: return -2 * q;
-    case Relation::RightFront: return -q;
-    case Relation::On: return std::nullopt;
+    case Relation::Right:
+      return 0.0;
+    case Relation::RightBehind:
+      return q;
+    case Relation::Behind:
+      return 2 * q;
+    case Relation::LeftBehind:
+      return 3 * q;
+    case Relation::Left:
+      return 4 * q;
+    case Relation::LeftFront:
+      return -3 * q;
+    case Relation::Front:
+      return -2 * q;
+    case Relation::RightFront:
+      return -q;
+    case Relation::On:
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -63,9 +81,9 @@ Relation relation_for_angle(double angle) {
   if (a < 0) a += 2 * std::numbers::pi;  // now in [0, 2π)
   int k = static_cast<int>(std::floor((a + q / 2) / q)) % 8;
   if (k < 0) k += 8;
-  static constexpr std::array<Relation, 8> by_sector{Relation::Right,      Relation::RightBehind, Relation::Behind,
-                                                     Relation::LeftBehind, Relation::Left,        Relation::LeftFront,
-                                                     Relation::Front,      Relation::RightFront};
+  static constexpr std::array<Relation, 8> by_sector{
+      Relation::Right, Relation::RightBehind, Relation::Behind, Relation::LeftBehind,
+      Relation::Left,  Relation::LeftFront,   Relation::Front,  Relation::RightFront};
   return by_sector[static_cast<std::size_t>(k)];
 }
 

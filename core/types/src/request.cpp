@@ -23,7 +23,8 @@ Request read_request(const fs::path& file) {
     const auto m = n.Mark();
     return name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
   };
-  if (!root.IsMap()) throw InputError(name + ":1:1: error: a request must be a map (instruction, scene, object)");
+  if (!root.IsMap())
+    throw InputError(name + ":1:1: error: a request must be a map (instruction, scene, object)");
   Request request;
   const fs::path base = file.parent_path();
   for (const auto& kv : root) {
@@ -47,13 +48,15 @@ Request read_request(const fs::path& file) {
     if (key == "instruction") request.instruction = v.Scalar();
     if (key == "scene" || key == "objects") {
       fs::path p = v.Scalar();
-      (key == "scene" ? request.scene : request.objects) = p.is_relative() ? (base / p).lexically_normal() : p;
+      (key == "scene" ? request.scene : request.objects) =
+          p.is_relative() ? (base / p).lexically_normal() : p;
     }
     if (key == "object") {
       // A mesh path is resolved like the scene; a bare category name stays as it is.
       fs::path p = v.Scalar();
       const bool looks_like_file = p.has_extension() || p.has_parent_path();
-      request.object = looks_like_file && p.is_relative() ? (base / p).lexically_normal().string() : v.Scalar();
+      request.object =
+          looks_like_file && p.is_relative() ? (base / p).lexically_normal().string() : v.Scalar();
     }
   }
   return request;

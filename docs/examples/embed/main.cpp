@@ -35,7 +35,8 @@ class NearViewerCost final : public gopla::CostTerm {
   explicit NearViewerCost(const gopla::StageConfig& /*config*/) {}
 
   static gopla::PluginDescriptor describe() {
-    return describe_kind("near_viewer", "1.0.0", "0 at the front edge of the support, 1 at the back (in-process)");
+    return describe_kind("near_viewer", "1.0.0",
+                         "0 at the front edge of the support, 1 at the back (in-process)");
   }
 
   void prepare(const gopla::PlannerInputs& in, gopla::RunContext& /*ctx*/) override {

@@ -19,16 +19,17 @@
 #include <string>
 #include <vector>
 
-#include "gopla/kernel/plugin.hpp"        // GOPLA_PLUGIN_LIBRARY
-#include "gopla/stages/cost_term.hpp"     // gopla::CostTerm
-#include "gopla/stages/translator.hpp"    // gopla::Translator
+#include "gopla/kernel/plugin.hpp"      // GOPLA_PLUGIN_LIBRARY
+#include "gopla/stages/cost_term.hpp"   // gopla::CostTerm
+#include "gopla/stages/translator.hpp"  // gopla::Translator
 
 namespace handedness {
 
 namespace {
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -57,13 +58,15 @@ class HandednessTranslator final : public gopla::Translator {
     using gopla::ParamSpec;
     using gopla::ParamType;
     using gopla::ValueList;
-    return describe_kind("handedness", "1.0.0", "the person's hand side of an anchor object (out-of-tree example)")
+    return describe_kind("handedness", "1.0.0",
+                         "the person's hand side of an anchor object (out-of-tree example)")
         .param(ParamSpec::string("anchor").mandatory().describe("class of the anchor object, e.g. keyboard"))
         .param(ParamSpec::enumeration("hand", {"auto", "left", "right"})
                    .def("auto")
                    .describe("auto: read it from the instruction"))
-        .param(ParamSpec::boolean("diagonal").def(false).describe(
-            "use left-front / right-front (nearer the person) instead of left / right"))
+        .param(ParamSpec::boolean("diagonal")
+                   .def(false)
+                   .describe("use left-front / right-front (nearer the person) instead of left / right"))
         .param(ParamSpec::list("left_words", ParamType::String)
                    .def(ValueList{"left-handed", "left handed", "lefty", "left hand"})
                    .describe("phrases that mean the left hand"))
@@ -96,8 +99,8 @@ class HandednessTranslator final : public gopla::Translator {
     if (anchor == nullptr) {
       std::string classes;
       for (const auto& d : in.detections.items) classes += (classes.empty() ? "" : ", ") + d.class_name;
-      throw gopla::InputError("no '" + anchor_ + "' in the scene (objects: " + (classes.empty() ? "none" : classes) +
-                              ")");
+      throw gopla::InputError("no '" + anchor_ +
+                              "' in the scene (objects: " + (classes.empty() ? "none" : classes) + ")");
     }
 
     using gopla::Relation;
@@ -105,7 +108,8 @@ class HandednessTranslator final : public gopla::Translator {
                                              : (diagonal_ ? Relation::RightFront : Relation::Right);
     gopla::Plans plans;
     plans.translator = "handedness";
-    plans.rationale = hand + "-handed: " + std::string(gopla::to_string(relation)) + " of the " + anchor->class_name;
+    plans.rationale =
+        hand + "-handed: " + std::string(gopla::to_string(relation)) + " of the " + anchor->class_name;
     plans.items.push_back({anchor->id, anchor->class_name, relation});
     return plans;
   }
@@ -120,12 +124,16 @@ class HandednessTranslator final : public gopla::Translator {
 
 class EdgeClearanceCost final : public gopla::CostTerm {
  public:
-  explicit EdgeClearanceCost(const gopla::StageConfig& config) : margin_(config.params.get<double>("margin")) {}
+  explicit EdgeClearanceCost(const gopla::StageConfig& config)
+      : margin_(config.params.get<double>("margin")) {}
 
   static gopla::PluginDescriptor describe() {
-    return describe_kind("edge_clearance", "1.0.0", "keeps poses away from the support's edge (out-of-tree example)")
-        .param(gopla::ParamSpec::real("margin").def(0.05).range(0.001, 0.5).describe(
-            "distance from the edge (m) below which the cost rises from 0 to 1"));
+    return describe_kind("edge_clearance", "1.0.0",
+                         "keeps poses away from the support's edge (out-of-tree example)")
+        .param(gopla::ParamSpec::real("margin")
+                   .def(0.05)
+                   .range(0.001, 0.5)
+                   .describe("distance from the edge (m) below which the cost rises from 0 to 1"));
   }
 
   // Once per planning call, before any evaluate(): keep what evaluate() needs.

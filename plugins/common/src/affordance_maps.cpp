@@ -22,8 +22,8 @@ double half_extent_along(const Detection& d, const Eigen::Vector2d& direction) {
   return std::abs(direction.dot(u)) * d.size.x() / 2 + std::abs(direction.dot(v)) * d.size.y() / 2;
 }
 
-Eigen::Vector3d relation_target(const Detection& anchor, Relation relation, const Eigen::Vector3d& object_size,
-                                const TargetOptions& options) {
+Eigen::Vector3d relation_target(const Detection& anchor, Relation relation,
+                                const Eigen::Vector3d& object_size, const TargetOptions& options) {
   const std::optional<double> angle = relation_angle(relation);
   if (!angle) return {anchor.center.x(), anchor.center.y(), anchor.center.z() + anchor.size.z() / 2};
   const Eigen::Vector2d d(std::cos(*angle), std::sin(*angle));
@@ -47,7 +47,8 @@ Eigen::VectorXd compose_fine(const std::vector<Eigen::VectorXd>& maps) {
   return fine;
 }
 
-CoarseMap compose_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine, const CoarseOptions& options) {
+CoarseMap compose_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine,
+                         const CoarseOptions& options) {
   if (points.cols() != fine.size()) throw InputError("coarse map: points and affordance differ in size");
   CoarseMap out;
   out.values = Eigen::VectorXd::Zero(fine.size());
@@ -61,12 +62,13 @@ CoarseMap compose_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& 
   const int k = std::max(1, std::min<int>(options.clusters, static_cast<int>(high.size())));
   cv::Mat samples(static_cast<int>(high.size()), 3, CV_32F);
   for (std::size_t r = 0; r < high.size(); ++r) {
-    for (int c = 0; c < 3; ++c) samples.at<float>(static_cast<int>(r), c) = static_cast<float>(points(c, high[r]));
+    for (int c = 0; c < 3; ++c)
+      samples.at<float>(static_cast<int>(r), c) = static_cast<float>(points(c, high[r]));
   }
   cv::Mat labels, centers;
   cv::theRNG().state = options.seed + 0x9E3779B97F4A7C15ULL;  // OpenCV's k-means++ draws from theRNG()
-  cv::kmeans(samples, k, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-5), 3,
-             cv::KMEANS_PP_CENTERS, centers);
+  cv::kmeans(samples, k, labels, cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-5),
+             3, cv::KMEANS_PP_CENTERS, centers);
   // Rank the clusters by the mean fine affordance of their members.
   std::vector<double> score(static_cast<std::size_t>(k), 0.0);
   std::vector<int> members(static_cast<std::size_t>(k), 0);

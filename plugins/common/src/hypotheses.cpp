@@ -121,7 +121,8 @@ double evaluate(Problem& p, unsigned n, const double* x, double* grad) {
 
 }  // namespace
 
-RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions& options, Eigen::ArrayXd& total) {
+RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions& options,
+                          Eigen::ArrayXd& total) {
   RefineReport report;
   const Eigen::Index count = poses.size();
   Problem p{&costs, poses, {}, {}, poses, Eigen::ArrayXd::Constant(count, INFINITY)};
@@ -140,7 +141,8 @@ RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions&
     upper[i + 1] = options.upper.y();
     lower[i + 2] = poses.poses(k, 2) - 2 * std::numbers::pi;
     upper[i + 2] = poses.poses(k, 2) + 2 * std::numbers::pi;
-    for (int c = 0; c < 3; ++c) x[i + static_cast<std::size_t>(c)] = std::clamp(poses.poses(k, c), lower[i + c], upper[i + c]);
+    for (int c = 0; c < 3; ++c)
+      x[i + static_cast<std::size_t>(c)] = std::clamp(poses.poses(k, c), lower[i + c], upper[i + c]);
   }
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);

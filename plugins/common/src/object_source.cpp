@@ -19,8 +19,8 @@ bool names_a_file(const std::string& object) {
   const std::filesystem::path p(object);
   if (std::filesystem::exists(p)) return true;
   const std::string ext = p.extension().string();
-  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".glb" || ext == ".gltf" ||
-         ext == ".dae" || ext == ".fbx";
+  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".glb" ||
+         ext == ".gltf" || ext == ".dae" || ext == ".fbx";
 }
 
 std::shared_ptr<const ObjectModel> load(const std::string& object, Eigen::Index samples) {
@@ -56,7 +56,8 @@ namespace gopla::plugins {
 Eigen::Matrix3Xf object_points(const ObjectModel& model, Eigen::Index count) {
   const std::vector<Eigen::Index> chosen = geometry::farthest_point_sample(model.surface, count, /*seed=*/0);
   Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(chosen.size()));
-  for (std::size_t k = 0; k < chosen.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = model.surface.col(chosen[k]);
+  for (std::size_t k = 0; k < chosen.size(); ++k)
+    out.col(static_cast<Eigen::Index>(k)) = model.surface.col(chosen[k]);
   return out;
 }
 

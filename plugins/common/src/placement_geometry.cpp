@@ -17,7 +17,8 @@ const Scene& scene_of(const Detections& detections, std::string_view who) {
                      " needs the observed RGB-D scene: use a detector that reads one (gt_instances, "
                      "euclidean_clusters)");
   }
-  if (!detections.scene->support.valid()) throw InputError(std::string(who) + ": the scene has no support plane");
+  if (!detections.scene->support.valid())
+    throw InputError(std::string(who) + ": the scene has no support plane");
   return *detections.scene;
 }
 
@@ -70,7 +71,8 @@ Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detectio
   keep.reserve(static_cast<std::size_t>(p.cols()));
   for (Eigen::Index i = 0; i < p.cols(); ++i) {
     if (!p.col(i).allFinite() || p(2, i) < -below || p(2, i) > above) continue;
-    if (bounded && ((p.col(i).head<2>().array() < lo.array()).any() || (p.col(i).head<2>().array() > hi.array()).any())) {
+    if (bounded && ((p.col(i).head<2>().array() < lo.array()).any() ||
+                    (p.col(i).head<2>().array() > hi.array()).any())) {
       continue;
     }
     keep.push_back(i);
@@ -83,10 +85,12 @@ Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detectio
     keep.resize(n);
   }
   Eigen::Matrix3Xf kept(3, static_cast<Eigen::Index>(keep.size()));
-  for (std::size_t k = 0; k < keep.size(); ++k) kept.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
+  for (std::size_t k = 0; k < keep.size(); ++k)
+    kept.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   const std::vector<Eigen::Index> chosen = geometry::farthest_point_sample(kept, count, seed);
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(chosen.size()));
-  for (std::size_t k = 0; k < chosen.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = kept.col(chosen[k]).cast<double>();
+  for (std::size_t k = 0; k < chosen.size(); ++k)
+    out.col(static_cast<Eigen::Index>(k)) = kept.col(chosen[k]).cast<double>();
   return out;
 }
 

@@ -25,7 +25,10 @@ std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
       }
     }
   }
-  if ((room.array() <= 0).any() || object_side <= room.maxCoeff()) return std::nullopt;
+  // Too large when the object's narrow side exceeds the room's narrow side, or
+  // its long side the room's diagonal: it fits in no orientation.
+  const double object_long = std::max(size.x(), size.y());
+  if ((room.array() <= 0).any() || (object_side <= room.minCoeff() && object_long <= room.norm())) return std::nullopt;
   Placement placement;
   placement.reason = "object_too_large";
   std::ostringstream note;
@@ -33,11 +36,13 @@ std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
   note << "the object (" << size.x() << " x " << size.y() << " m) is larger than " << what << " (" << room.x()
        << " x " << room.y() << " m)";
   placement.note = note.str();
-  if (in.detections.scene != nullptr) placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
+  if (in.detections.scene != nullptr)
+    placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
   return placement;
 }
 
-std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total, const CostSet& costs) {
+std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
+                                         const CostSet& costs) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
@@ -51,7 +56,8 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
   return out;
 }
 
-void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options, int keep) {
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
+                      int keep) {
   const Scene& scene = scene_of(in.detections, "the pose validation");
   choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
   const auto limit = static_cast<std::size_t>(std::max(keep, 1));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cmath>
 #include <string>
 
 #include "gopla/geometry/collision.hpp"
@@ -49,8 +48,10 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
   // Dense enough that no scene point can slip between samples: about one per
   // (tolerance / 2)^2 of surface (a mug: ~2k, a book: ~4k), at least object_samples.
   const double spacing = std::max(0.5 * options.tolerance, 1e-3);
-  const auto by_area = static_cast<Eigen::Index>(std::min(object.mesh.surface_area() / (spacing * spacing), 20000.0));
-  m.object_points = geometry::sample_surface(object.mesh, std::max(options.object_samples, by_area), /*seed=*/7).points;
+  const auto by_area =
+      static_cast<Eigen::Index>(std::min(object.mesh.surface_area() / (spacing * spacing), 20000.0));
+  m.object_points =
+      geometry::sample_surface(object.mesh, std::max(options.object_samples, by_area), /*seed=*/7).points;
   const Eigen::Vector3f size = object.size();
   m.half_size = Eigen::Vector2d(size.x(), size.y()) / 2;
   m.support_min = detections.support_min;
@@ -62,7 +63,8 @@ PoseValidator::~PoseValidator() = default;
 PoseValidator::PoseValidator(PoseValidator&&) noexcept = default;
 PoseValidator& PoseValidator::operator=(PoseValidator&&) noexcept = default;
 
-std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses, const std::vector<double>& z) const {
+std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
+                                              const std::vector<double>& z) const {
   const Impl& m = *impl_;
   std::vector<std::string> out(poses.size());
   std::vector<Eigen::Isometry3d> transforms;
@@ -79,7 +81,8 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses, c
         for (const double sy : {-1.0, 1.0}) {
           const double u = sx * m.half_size.x(), v = sy * m.half_size.y();
           const Eigen::Vector2d corner(poses[i].x + c * u - s * v, poses[i].y + s * u + c * v);
-          if ((corner.array() < m.support_min.array()).any() || (corner.array() > m.support_max.array()).any()) {
+          if ((corner.array() < m.support_min.array()).any() ||
+              (corner.array() > m.support_max.array()).any()) {
             out[i] = "off_support";
           }
         }
@@ -97,13 +100,15 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses, c
   std::vector<Eigen::Index> near;
   for (Eigen::Index i = 0; i < m.obstacles.cols(); ++i) {
     const double x = m.obstacles(0, i), y = m.obstacles(1, i);
-    if (x >= lo.x() - reach && x <= hi.x() + reach && y >= lo.y() - reach && y <= hi.y() + reach) near.push_back(i);
+    if (x >= lo.x() - reach && x <= hi.x() + reach && y >= lo.y() - reach && y <= hi.y() + reach)
+      near.push_back(i);
   }
   std::vector<bool> hits(poses.size(), false);
   if (!near.empty() && !poses.empty()) {
     PointCloud cropped;
     cropped.xyz.resize(3, static_cast<Eigen::Index>(near.size()));
-    for (std::size_t k = 0; k < near.size(); ++k) cropped.xyz.col(static_cast<Eigen::Index>(k)) = m.obstacles.col(near[k]);
+    for (std::size_t k = 0; k < near.size(); ++k)
+      cropped.xyz.col(static_cast<Eigen::Index>(k)) = m.obstacles.col(near[k]);
     geometry::CollisionWorld world;
     world.set_cloud(cropped);
     geometry::CloudQuery query;
@@ -128,7 +133,8 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
     return;
   }
   const PoseValidator validator(scene, object, detections, plans, options);
-  const std::size_t n = std::min<std::size_t>(placement.candidates.size(), static_cast<std::size_t>(options.max_checked));
+  const std::size_t n =
+      std::min<std::size_t>(placement.candidates.size(), static_cast<std::size_t>(options.max_checked));
   std::vector<Pose2> poses;
   PoseBatch batch;
   batch.poses.resize(static_cast<Eigen::Index>(n), 3);
@@ -158,7 +164,8 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
     (verdicts[i] == "collision" ? collisions : off) += 1;
   }
   placement.reason = "no_free_space";
-  placement.note = "none of the " + std::to_string(n) + " best candidates is free: " + std::to_string(collisions) +
+  placement.note = "none of the " + std::to_string(n) +
+                   " best candidates is free: " + std::to_string(collisions) +
                    " collide with the scene (1 cm tolerance), " + std::to_string(off) + " leave the support";
 }
 

@@ -24,14 +24,22 @@ class AffordanceCost final : public CostTerm {
         mean_(config.params.get<std::string>("reduction") == "mean") {}
 
   static PluginDescriptor describe() {
-    return describe_kind("affordance", "1.0.0",
-                         "squared point-set distance of the placed object to the high-affordance points (eq. 4)")
-        .param(ParamSpec::real("high_fraction").def(0.8).range(0.0, 1.0)
+    return describe_kind(
+               "affordance", "1.0.0",
+               "squared point-set distance of the placed object to the high-affordance points (eq. 4)")
+        .param(ParamSpec::real("high_fraction")
+                   .def(0.8)
+                   .range(0.0, 1.0)
                    .describe("scene points at this fraction of the fine map's peak or more are 'high'"))
-        .param(ParamSpec::integer("object_points").def(128).range(1, 100000)
+        .param(ParamSpec::integer("object_points")
+                   .def(128)
+                   .range(1, 100000)
                    .describe("object surface points transformed (farthest-point sampled)"))
-        .param(ParamSpec::enumeration("reduction", {"mean", "sum"}).def(std::string("mean"))
-                   .describe("over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
+        .param(
+            ParamSpec::enumeration("reduction", {"mean", "sum"})
+                .def(std::string("mean"))
+                .describe(
+                    "over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& /*ctx*/) override {
@@ -45,7 +53,8 @@ class AffordanceCost final : public CostTerm {
       if (field.composed(i) >= high_fraction_ * peak) high.push_back(i);
     }
     high_.resize(3, static_cast<Eigen::Index>(high.size()));
-    for (std::size_t k = 0; k < high.size(); ++k) high_.col(static_cast<Eigen::Index>(k)) = field.points.col(high[k]);
+    for (std::size_t k = 0; k < high.size(); ++k)
+      high_.col(static_cast<Eigen::Index>(k)) = field.points.col(high[k]);
     tree_ = std::make_unique<Tree>(3, std::cref(high_), 10);
     object_ = object_points(*object_model_for(in.request), object_count_).cast<double>();
     detections_ = &in.detections;
@@ -95,4 +104,6 @@ class AffordanceCost final : public CostTerm {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::AffordanceCost>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::AffordanceCost>();
+}

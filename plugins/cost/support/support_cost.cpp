@@ -32,11 +32,12 @@ class SupportCost final : public CostTerm {
       : samples_(config.params.get<int>("samples")), inset_(config.params.get<double>("inset")) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("support", "1.0.0",
-                         "footprint outside its support (the surface's extent, or the top of an 'on' anchor), in m")
+    return describe_kind(
+               "support", "1.0.0",
+               "footprint outside its support (the surface's extent, or the top of an 'on' anchor), in m")
         .param(ParamSpec::integer("samples").def(5).range(2, 50).describe("footprint samples per side"))
-        .param(ParamSpec::real("inset").def(0.0).range(0.0, 0.5)
-                   .describe("the support region shrunk by this much on every side (m)"));
+        .param(ParamSpec::real("inset").def(0.0).range(0.0, 0.5).describe(
+            "the support region shrunk by this much on every side (m)"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& /*ctx*/) override {
@@ -105,4 +106,6 @@ class SupportCost final : public CostTerm {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::SupportCost>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::SupportCost>();
+}

@@ -33,15 +33,23 @@ class TsdfCollisionCost final : public CostTerm {
                          "penetration of the placed object into the TSDF of the detected objects (eq. 4)")
         .param(ParamSpec::real("voxel_size").def(0.01).range(0.002, 0.1).describe("TSDF voxel edge (m)"))
         .param(ParamSpec::real("truncation").def(0.03).range(0.005, 0.5).describe("TSDF truncation (m)"))
-        .param(ParamSpec::real("occluded_depth").def(0.08).range(0.0, 1.0)
-                   .describe("depth behind an observed surface counted as occupied (m); 0 = unobserved is free"))
-        .param(ParamSpec::real("margin").def(0.012).range(0.0, 0.1)
-                   .describe("clearance wanted from surfaces (m); 0 = eq. 4 exactly. A little over the exact "
-                             "check's 1 cm tolerance, so that refined poses pass it"))
-        .param(ParamSpec::integer("object_points").def(512).range(1, 100000)
+        .param(
+            ParamSpec::real("occluded_depth")
+                .def(0.08)
+                .range(0.0, 1.0)
+                .describe("depth behind an observed surface counted as occupied (m); 0 = unobserved is free"))
+        .param(ParamSpec::real("margin").def(0.012).range(0.0, 0.1).describe(
+            "clearance wanted from surfaces (m); 0 = eq. 4 exactly. A little over the exact "
+            "check's 1 cm tolerance, so that refined poses pass it"))
+        .param(ParamSpec::integer("object_points")
+                   .def(512)
+                   .range(1, 100000)
                    .describe("object surface points tested (farthest-point sampled; paper: 512)"))
-        .param(ParamSpec::enumeration("reduction", {"mean", "sum"}).def(std::string("mean"))
-                   .describe("over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
+        .param(
+            ParamSpec::enumeration("reduction", {"mean", "sum"})
+                .def(std::string("mean"))
+                .describe(
+                    "over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& ctx) override {
@@ -51,7 +59,8 @@ class TsdfCollisionCost final : public CostTerm {
     std::set<int> detected;
     for (const Detection& d : in.detections.items) detected.insert(d.id);
     InstanceImage exclude(frame.depth.width, frame.depth.height, 1, 0);
-    const bool labelled = frame.instances.width == frame.depth.width && frame.instances.height == frame.depth.height;
+    const bool labelled =
+        frame.instances.width == frame.depth.width && frame.instances.height == frame.depth.height;
     if (!labelled) throw InputError("tsdf_collision: the scene has no instance masks for its detections");
     for (int v = 0; v < frame.depth.height; ++v) {
       for (int u = 0; u < frame.depth.width; ++u) {
@@ -65,9 +74,10 @@ class TsdfCollisionCost final : public CostTerm {
       lo = Eigen::Vector2d::Constant(-0.5);
       hi = Eigen::Vector2d::Constant(0.5);
     }
-    const Eigen::AlignedBox3f box(Eigen::Vector3f(static_cast<float>(lo.x() - 0.1), static_cast<float>(lo.y() - 0.1), -0.03f),
-                                  Eigen::Vector3f(static_cast<float>(hi.x() + 0.1), static_cast<float>(hi.y() + 0.1),
-                                                  static_cast<float>(top)));
+    const Eigen::AlignedBox3f box(
+        Eigen::Vector3f(static_cast<float>(lo.x() - 0.1), static_cast<float>(lo.y() - 0.1), -0.03f),
+        Eigen::Vector3f(static_cast<float>(hi.x() + 0.1), static_cast<float>(hi.y() + 0.1),
+                        static_cast<float>(top)));
     const auto grid =
         geometry::TsdfGrid::covering(box, static_cast<float>(voxel_), static_cast<float>(truncation_), 0.0f);
     volume_.emplace(grid);
@@ -103,4 +113,6 @@ class TsdfCollisionCost final : public CostTerm {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::TsdfCollisionCost>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::TsdfCollisionCost>();
+}

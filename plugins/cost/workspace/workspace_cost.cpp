@@ -19,12 +19,18 @@ namespace gopla::plugins {
 class WorkspaceCost final : public CostTerm {
  public:
   explicit WorkspaceCost(const StageConfig& config)
-      : border_(config.params.get<double>("border")), max_distance_(config.params.get<double>("max_distance")) {}
+      : border_(config.params.get<double>("border")),
+        max_distance_(config.params.get<double>("max_distance")) {}
 
   static PluginDescriptor describe() {
     return describe_kind("workspace", "1.0.0", "object outside the camera's view or reach, in m")
-        .param(ParamSpec::real("border").def(10.0).range(0.0, 1000.0).describe("image border kept free (pixels)"))
-        .param(ParamSpec::real("max_distance").def(0.0).range(0.0, 100.0)
+        .param(ParamSpec::real("border")
+                   .def(10.0)
+                   .range(0.0, 1000.0)
+                   .describe("image border kept free (pixels)"))
+        .param(ParamSpec::real("max_distance")
+                   .def(0.0)
+                   .range(0.0, 100.0)
                    .describe("farthest object corner from the camera (m); 0 = no limit"));
   }
 
@@ -34,7 +40,8 @@ class WorkspaceCost final : public CostTerm {
     T_cs_ = scene.support.T_camera_support;
     const Eigen::Vector3f size = object_model_for(in.request)->size();
     for (int k = 0; k < 8; ++k) {
-      corners_[static_cast<std::size_t>(k)] = {((k & 1) ? 0.5 : -0.5) * size.x(), ((k & 2) ? 0.5 : -0.5) * size.y(),
+      corners_[static_cast<std::size_t>(k)] = {((k & 1) ? 0.5 : -0.5) * size.x(),
+                                               ((k & 2) ? 0.5 : -0.5) * size.y(),
                                                (k & 4) ? static_cast<double>(size.z()) : 0.0};
     }
     detections_ = &in.detections;
@@ -48,9 +55,12 @@ class WorkspaceCost final : public CostTerm {
       const Pose2 p = poses.at(i);
       out.cost(i) = cost_at(p, z(i));
       if (out.gradient != nullptr) {
-        (*out.gradient)(i, 0) = (cost_at({p.x + h, p.y, p.yaw}, z(i)) - cost_at({p.x - h, p.y, p.yaw}, z(i))) / (2 * h);
-        (*out.gradient)(i, 1) = (cost_at({p.x, p.y + h, p.yaw}, z(i)) - cost_at({p.x, p.y - h, p.yaw}, z(i))) / (2 * h);
-        (*out.gradient)(i, 2) = (cost_at({p.x, p.y, p.yaw + h}, z(i)) - cost_at({p.x, p.y, p.yaw - h}, z(i))) / (2 * h);
+        (*out.gradient)(i, 0) =
+            (cost_at({p.x + h, p.y, p.yaw}, z(i)) - cost_at({p.x - h, p.y, p.yaw}, z(i))) / (2 * h);
+        (*out.gradient)(i, 1) =
+            (cost_at({p.x, p.y + h, p.yaw}, z(i)) - cost_at({p.x, p.y - h, p.yaw}, z(i))) / (2 * h);
+        (*out.gradient)(i, 2) =
+            (cost_at({p.x, p.y, p.yaw + h}, z(i)) - cost_at({p.x, p.y, p.yaw - h}, z(i))) / (2 * h);
       }
     }
   }
@@ -69,7 +79,8 @@ class WorkspaceCost final : public CostTerm {
       const Eigen::Vector2d px = camera_.project(q);
       const double over_u = std::max({0.0, border_ - px.x(), px.x() - (camera_.width - 1 - border_)});
       const double over_v = std::max({0.0, border_ - px.y(), px.y() - (camera_.height - 1 - border_)});
-      cost += over_u * q.z() / camera_.fx + over_v * q.z() / camera_.fy;  // pixels back to metres at that depth
+      cost +=
+          over_u * q.z() / camera_.fx + over_v * q.z() / camera_.fy;  // pixels back to metres at that depth
     }
     return cost;
   }
@@ -84,4 +95,6 @@ class WorkspaceCost final : public CostTerm {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::WorkspaceCost>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::WorkspaceCost>();
+}

@@ -41,23 +41,40 @@ class RelationFieldMapper final : public Mapper {
   static PluginDescriptor describe() {
     return describe_kind("relation_field", "1.0.0",
                          "analytic affordance around each plan's target position, composed fine and coarse")
-        .param(ParamSpec::integer("points").def(2048).range(16, 1 << 20).describe("scene points (farthest-point sampled)"))
-        .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe("R of the label 1 - min(d^e, R)/R (m)"))
-        .param(ParamSpec::real("exponent").def(0.95).range(0.1, 4.0).describe("e of the label (distance in mm)"))
-        .param(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe("free space between anchor and object (m)"))
-        .param(ParamSpec::real("gap_scale").def(0.1).range(0.0, 2.0)
+        .param(ParamSpec::integer("points")
+                   .def(2048)
+                   .range(16, 1 << 20)
+                   .describe("scene points (farthest-point sampled)"))
+        .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
+            "R of the label 1 - min(d^e, R)/R (m)"))
+        .param(
+            ParamSpec::real("exponent").def(0.95).range(0.1, 4.0).describe("e of the label (distance in mm)"))
+        .param(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe(
+            "free space between anchor and object (m)"))
+        .param(ParamSpec::real("gap_scale")
+                   .def(0.1)
+                   .range(0.0, 2.0)
                    .describe("extra gap per metre of the anchor's footprint diagonal"))
-        .param(ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
-        .param(ParamSpec::integer("top_k").def(2).range(1, 16).describe("cluster centres kept for the coarse map"))
-        .param(ParamSpec::real("high_fraction").def(0.8).range(0.0, 1.0)
+        .param(
+            ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
+        .param(ParamSpec::integer("top_k").def(2).range(1, 16).describe(
+            "cluster centres kept for the coarse map"))
+        .param(ParamSpec::real("high_fraction")
+                   .def(0.8)
+                   .range(0.0, 1.0)
                    .describe("points at this fraction of the peak or more are clustered"))
-        .param(ParamSpec::real("coarse_radius").def(0.1).range(0.005, 2.0)
+        .param(ParamSpec::real("coarse_radius")
+                   .def(0.1)
+                   .range(0.005, 2.0)
                    .describe("R of the coarse activation around the centres (m)"))
-        .param(ParamSpec::real("crop_margin").def(0.05).range(0.0, 2.0)
+        .param(ParamSpec::real("crop_margin")
+                   .def(0.05)
+                   .range(0.0, 2.0)
                    .describe("scene points kept this far beyond the support's extent (m)"))
-        .param(ParamSpec::integer("stride").def(4).range(1, 64)
-                   .describe("farthest-point sampling over every stride-th scene point (1 = all)"))
-        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
+        .param(ParamSpec::integer("stride").def(4).range(1, 64).describe(
+            "farthest-point sampling over every stride-th scene point (1 = all)"))
+        .param(
+            ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
   }
 
   AffordanceField map(const MapperInputs& in, RunContext& ctx) override {
@@ -70,8 +87,8 @@ class RelationFieldMapper final : public Mapper {
     for (const Plan& plan : in.plans->items) {
       const Detection* anchor = in.detections.find(plan.anchor_id);
       if (anchor == nullptr) {
-        throw InfeasibleError("anchor_not_found",
-                              "relation_field: plan anchor " + std::to_string(plan.anchor_id) + " is not detected");
+        throw InfeasibleError("anchor_not_found", "relation_field: plan anchor " +
+                                                      std::to_string(plan.anchor_id) + " is not detected");
       }
       const Eigen::Vector3d target = relation_target(*anchor, plan.relation, object_size, target_);
       Eigen::VectorXd values(field.size());
@@ -97,4 +114,6 @@ class RelationFieldMapper final : public Mapper {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::RelationFieldMapper>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::RelationFieldMapper>();
+}

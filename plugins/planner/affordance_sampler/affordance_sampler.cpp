@@ -35,12 +35,19 @@ class AffordanceSamplerPlanner final : public Planner {
     return describe_kind("affordance_sampler", "1.0.0",
                          "poses drawn from the coarse map, ranked by it, no optimisation (ablation V3)")
         .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
-        .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
+        .param(ParamSpec::real("sharpness")
+                   .def(2.0)
+                   .range(0.0, 50.0)
                    .describe("drawn with probability ∝ coarse^sharpness"))
-        .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
-        .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
+        .param(
+            ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
+        .param(ParamSpec::real("tolerance")
+                   .def(0.01)
+                   .range(0.0, 0.1)
                    .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked").def(1000).range(1, 100000)
+        .param(ParamSpec::integer("max_checked")
+                   .def(1000)
+                   .range(1, 100000)
                    .describe("candidates checked exactly, best first"))
         .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
         .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
@@ -60,10 +67,12 @@ class AffordanceSamplerPlanner final : public Planner {
     std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return activation(source[static_cast<std::size_t>(a)]) > activation(source[static_cast<std::size_t>(b)]);
+      return activation(source[static_cast<std::size_t>(a)]) >
+             activation(source[static_cast<std::size_t>(b)]);
     });
     Placement placement;
-    for (const Eigen::Index i : order) placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+    for (const Eigen::Index i : order)
+      placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
     finish_placement(placement, in, validation_, keep_);
     return placement;
   }
@@ -76,4 +85,6 @@ class AffordanceSamplerPlanner final : public Planner {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::AffordanceSamplerPlanner>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::AffordanceSamplerPlanner>();
+}

@@ -42,34 +42,50 @@ class SamplingPlanner final : public Planner {
   }
 
   static PluginDescriptor describe() {
-    return describe_kind("sampling", "1.0.0",
-                         "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation")
+    return describe_kind(
+               "sampling", "1.0.0",
+               "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation")
         .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
-        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe("best hypotheses refined by NLopt"))
+        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+            "best hypotheses refined by NLopt"))
         .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
                    .def(std::string("lbfgs"))
                    .describe("NLopt algorithm of the refinement"))
-        .param(ParamSpec::integer("max_evaluations").def(40).range(0, 100000)
+        .param(ParamSpec::integer("max_evaluations")
+                   .def(40)
+                   .range(0, 100000)
                    .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
-        .param(ParamSpec::integer("rounds").def(4).range(1, 10)
-                   .describe("sampling rounds while nothing passes the exact check: coarse map, fine map, relaxed maps"))
-        .param(ParamSpec::real("relaxed_radius").def(0.4).range(0.01, 5.0)
+        .param(ParamSpec::integer("rounds").def(4).range(1, 10).describe(
+            "sampling rounds while nothing passes the exact check: coarse map, fine map, relaxed maps"))
+        .param(ParamSpec::real("relaxed_radius")
+                   .def(0.4)
+                   .range(0.01, 5.0)
                    .describe("R of the relaxed map of rounds 3 and later (m)"))
-        .param(ParamSpec::real("sharpness").def(2.0).range(0.0, 50.0)
+        .param(ParamSpec::real("sharpness")
+                   .def(2.0)
+                   .range(0.0, 50.0)
                    .describe("hypotheses drawn with probability ∝ coarse^sharpness"))
-        .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
-        .param(ParamSpec::real("bounds_margin").def(0.05).range(0.0, 2.0)
+        .param(
+            ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
+        .param(ParamSpec::real("bounds_margin")
+                   .def(0.05)
+                   .range(0.0, 2.0)
                    .describe("poses kept within the support's extent grown by this (m)"))
-        .param(ParamSpec::real("tolerance").def(0.01).range(0.0, 0.1)
+        .param(ParamSpec::real("tolerance")
+                   .def(0.01)
+                   .range(0.0, 0.1)
                    .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked").def(1000).range(1, 100000)
+        .param(ParamSpec::integer("max_checked")
+                   .def(1000)
+                   .range(1, 100000)
                    .describe("candidates checked exactly, best first"))
         .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
         .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {
-    if (in.affordance == nullptr || in.affordance->size() == 0) throw InputError("sampling: no affordance map");
+    if (in.affordance == nullptr || in.affordance->size() == 0)
+      throw InputError("sampling: no affordance map");
     if (auto early = infeasible_before_search(in)) return *early;
     const AffordanceField& field = *in.affordance;
     // Round 0 draws from the coarse map (the paper). When none of its
@@ -85,12 +101,15 @@ class SamplingPlanner final : public Planner {
     for (int round = 0; round < rounds_; ++round) {
       const bool coarse = round == 0 && field.coarse.size() == field.size();
       const bool relaxed = round >= 2 && field.centers.cols() > 0;
-      const Eigen::VectorXd activation = on_resting_surface(
-          field, relaxed ? relaxed_map(field, round) : coarse ? field.coarse : field.composed, in.detections, in.plans);
+      const Eigen::VectorXd activation = on_resting_surface(field,
+                                                            relaxed  ? relaxed_map(field, round)
+                                                            : coarse ? field.coarse
+                                                                     : field.composed,
+                                                            in.detections, in.plans);
       HypothesisOptions options = hypotheses_;
       options.seed = hypotheses_.seed + 7919ULL * static_cast<std::uint64_t>(round);
-      options.jitter = hypotheses_.jitter * (1 << (2 * round));    // 1, 4, 16 x
-      options.sharpness = hypotheses_.sharpness / (1 << round);   // flatter
+      options.jitter = hypotheses_.jitter * std::min(1 << (2 * round), 16);  // 1, 4, 16, 16 x
+      options.sharpness = hypotheses_.sharpness / (1 << round);  // flatter
       PoseBatch drawn = draw_hypotheses(field, activation, options, nullptr);
       refine_best(drawn, costs, in);
       ctx.check();
@@ -129,7 +148,8 @@ class SamplingPlanner final : public Planner {
     if (r <= 0 || refinement_.max_evaluations <= 0) return;
     std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
     PoseBatch best;
     best.poses.resize(r, 3);
     for (int k = 0; k < r; ++k) best.poses.row(k) = poses.poses.row(order[static_cast<std::size_t>(k)]);
@@ -154,4 +174,6 @@ class SamplingPlanner final : public Planner {
 
 }  // namespace gopla::plugins
 
-GOPLA_PLUGIN_LIBRARY(registrar) { registrar.add<gopla::plugins::SamplingPlanner>(); }
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::SamplingPlanner>();
+}

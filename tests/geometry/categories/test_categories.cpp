@@ -29,10 +29,13 @@ const CategoryTable& table() {
   return t;
 }
 
-double sim(const std::string& a, const std::string& b) { return functional_similarity(table(), a, b); }
+double sim(const std::string& a, const std::string& b) {
+  return functional_similarity(table(), a, b);
+}
 
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("gopla-categories-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("gopla-categories-" + std::to_string(::getpid()) + "-" + name);
   std::ofstream(p) << text;
   return p;
 }
@@ -64,7 +67,8 @@ TEST(Categories, TableLoadsAndMatchesItsSchema) {
 TEST(Categories, EveryWordNetSenseExists) {
   for (const auto& name : table().names()) {
     const auto* c = table().find(name);
-    EXPECT_NO_THROW(gopla::geometry::wordnet_similarity(c->wordnet, "artifact.n.01")) << name << " " << c->wordnet;
+    EXPECT_NO_THROW(gopla::geometry::wordnet_similarity(c->wordnet, "artifact.n.01"))
+        << name << " " << c->wordnet;
   }
 }
 
@@ -87,10 +91,10 @@ TEST(Categories, SimilarityRanksFunctionalNeighboursFirst) {
   EXPECT_NEAR(sim("mug", "cup"), sim("cup", "mug"), 1e-12);
   const std::vector<std::tuple<std::string, std::string, std::string>> closer{
       // (a, b, c): sim(a, b) > sim(a, c)
-      {"mug", "cup", "keyboard"},    {"mug", "teacup", "book"},     {"mug", "bottle", "laptop"},
-      {"fork", "spoon", "phone"},    {"fork", "knife", "bowl"},     {"pen", "pencil", "plate"},
-      {"bowl", "plate", "pen"},      {"laptop", "monitor", "mug"},  {"keyboard", "mouse", "spoon"},
-      {"book", "notebook", "bottle"}, {"orange", "pear", "box"},     {"can", "bottle", "book"}};
+      {"mug", "cup", "keyboard"},     {"mug", "teacup", "book"},    {"mug", "bottle", "laptop"},
+      {"fork", "spoon", "phone"},     {"fork", "knife", "bowl"},    {"pen", "pencil", "plate"},
+      {"bowl", "plate", "pen"},       {"laptop", "monitor", "mug"}, {"keyboard", "mouse", "spoon"},
+      {"book", "notebook", "bottle"}, {"orange", "pear", "box"},    {"can", "bottle", "book"}};
   for (const auto& [a, b, c] : closer) {
     EXPECT_GT(sim(a, b), sim(a, c)) << a << "~" << b << " = " << sim(a, b) << " vs " << a << "~" << c << " = "
                                     << sim(a, c);
@@ -126,15 +130,18 @@ TEST(Categories, BadTablesAreRejectedWithTheirLine) {
   expect_error("gopla_categories: 1\ncategories:\n  mug: { size_min: [1, 1, 1], size_max: [1, 1, 1] }\n",
                ":3:8: error: category 'mug' needs 'wordnet");
   expect_error(
-      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.1, 0.1], size_max: [1, 1, 1] }\n",
+      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.1, 0.1], size_max: [1, 1, "
+      "1] }\n",
       ":3:39: error: size_min must be a list of three sizes");
   expect_error(
-      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.2, 0.1, 0.1], size_max: [0.1, 1, 1], "
+      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.2, 0.1, 0.1], size_max: "
+      "[0.1, 1, 1], "
       "colour: red }\n",
       "unknown field 'colour'");
-  expect_error("gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.2, 0.1, 0.1], size_max: "
-               "[0.1, 1, 1] }\n",
-               "size_min of 'mug' exceeds its size_max");
+  expect_error(
+      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.2, 0.1, 0.1], size_max: "
+      "[0.1, 1, 1] }\n",
+      "size_min of 'mug' exceeds its size_max");
   EXPECT_THROW((void)CategoryTable::load("/nonexistent/categories.yaml"), gopla::InputError);
   EXPECT_THROW((void)gopla::geometry::wordnet_similarity("mug.n.99", "cup.n.01"), gopla::InputError);
   EXPECT_THROW((void)gopla::geometry::wordnet_similarity("mug", "cup.n.01"), gopla::InputError);

@@ -16,7 +16,9 @@
 namespace gopla_testing {
 
 namespace {
-const gopla::Mesh& object_mesh(const gopla::PlaceResult& r) { return gopla::plugins::object_model_for(r.request)->mesh; }
+const gopla::Mesh& object_mesh(const gopla::PlaceResult& r) {
+  return gopla::plugins::object_model_for(r.request)->mesh;
+}
 }  // namespace
 
 RenderedScene render_scene(const std::string& name, const std::string& layout_yaml) {
@@ -62,7 +64,8 @@ double clearance_to_layout(const gopla::PlaceResult& result, const RenderedScene
   for (std::size_t i = 0; i < scene.layout.models.size(); ++i) {
     world.add_mesh(scene.layout.models[i].mesh, scene.layout.T_world_object[i], static_cast<int>(i) + 1);
   }
-  const Eigen::Isometry3d T_world_object = scene.layout.T_world_camera * Eigen::Isometry3d(result.pose().T_camera_object);
+  const Eigen::Isometry3d T_world_object =
+      scene.layout.T_world_camera * Eigen::Isometry3d(result.pose().T_camera_object);
   return world.distances(gopla::geometry::CollisionMesh(object_mesh(result)), {T_world_object}).front();
 }
 

@@ -20,7 +20,8 @@ struct Outcome {
 };
 
 Outcome gopla(const std::string& args) {
-  const std::string cmd = "cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args + " 2>&1";
+  const std::string cmd =
+      "cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args + " 2>&1";
   Outcome o;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) return o;
@@ -85,17 +86,19 @@ TEST(PlaceCommand, AMissingAnchorExitsThreeWithTheResultWritten) {
 
 TEST(PlaceCommand, BadInputExitsTwoNamingTheProblem) {
   const Outcome missing = gopla(
-      "place --pipeline pipelines/gopla-offline.yaml --scene /nonexistent/scene --object mug --instruction 'left of the "
+      "place --pipeline pipelines/gopla-offline.yaml --scene /nonexistent/scene --object mug --instruction "
+      "'left of the "
       "mug' --out /dev/null");
   EXPECT_EQ(missing.status, 2) << missing.out;
   EXPECT_NE(missing.out.find("/nonexistent/scene"), std::string::npos) << missing.out;
   const RenderedScene scene = render_scene("cli-desk", kDesk);
-  const Outcome unknown = gopla("place --pipeline pipelines/gopla-offline.yaml --scene '" + scene.dir.string() +
-                                "' --object unicorn --instruction 'put it left of the bowl' --out /dev/null");
+  const Outcome unknown =
+      gopla("place --pipeline pipelines/gopla-offline.yaml --scene '" + scene.dir.string() +
+            "' --object unicorn --instruction 'put it left of the bowl' --out /dev/null");
   EXPECT_EQ(unknown.status, 2) << unknown.out;
   EXPECT_NE(unknown.out.find("unicorn"), std::string::npos) << unknown.out;
-  const Outcome no_instruction =
-      gopla("place --pipeline pipelines/gopla-offline.yaml --scene '" + scene.dir.string() + "' --object mug");
+  const Outcome no_instruction = gopla("place --pipeline pipelines/gopla-offline.yaml --scene '" +
+                                       scene.dir.string() + "' --object mug");
   EXPECT_EQ(no_instruction.status, 2) << no_instruction.out;
 }
 
@@ -106,8 +109,8 @@ TEST(PlaceCommand, DoneCriterionOnTheRealFrame) {
   const Outcome o = gopla("place --pipeline pipelines/gopla-offline.yaml --scene '" +
                           (data / "real/mosd/test62.pcd").string() + "' --object '" +
                           (data / "meshes/ycb/mug/mesh.obj").string() +
-                          "' --instruction 'put the mug in front of the bowl' --out '" + (d / "62.json").string() +
-                          "' --viz '" + (d / "62.png").string() + "'");
+                          "' --instruction 'put the mug in front of the bowl' --out '" +
+                          (d / "62.json").string() + "' --viz '" + (d / "62.png").string() + "'");
   ASSERT_EQ(o.status, 0) << o.out;
   const nlohmann::json r = read_json(d / "62.json");
   EXPECT_EQ(r["plans"]["plans"][0]["anchor"], 15);  // the bowl

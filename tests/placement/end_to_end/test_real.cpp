@@ -53,8 +53,9 @@ class MosdFrame : public testing::TestWithParam<int> {
 TEST_P(MosdFrame, YcbMugNextToANamedInstanceIsCollisionFree) {
   const std::string frame = "test" + std::to_string(GetParam());
   const std::string anchor = unique_class(frame);
-  const gopla::PlaceResult r = place(kMosd / (frame + ".pcd"), (fs::path(GOPLA_SHARED_DATA) / "meshes/ycb/mug/mesh.obj").string(),
-                                     "put the mug next to the " + anchor);
+  const gopla::PlaceResult r =
+      place(kMosd / (frame + ".pcd"), (fs::path(GOPLA_SHARED_DATA) / "meshes/ycb/mug/mesh.obj").string(),
+            "put the mug next to the " + anchor);
   ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status << ": " << r.note;
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
@@ -67,8 +68,12 @@ TEST_P(MosdFrame, ProceduralBookNextToANamedInstanceIsCollisionFree) {
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
 
-INSTANTIATE_TEST_SUITE_P(Real, MosdFrame, testing::Values(44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 57, 59, 60, 61, 62, 63, 64),
-                         [](const testing::TestParamInfo<int>& info) { return "test" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Real, MosdFrame,
+                         testing::Values(44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 57, 59, 60, 61, 62,
+                                         63, 64),
+                         [](const testing::TestParamInfo<int>& info) {
+                           return "test" + std::to_string(info.param);
+                         });
 
 }  // namespace
 }  // namespace gopla_testing

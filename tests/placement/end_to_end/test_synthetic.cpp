@@ -35,14 +35,16 @@ class EveryRelation : public testing::TestWithParam<RelationCase> {};
 
 TEST_P(EveryRelation, PlacesTheMugInTheRelationsSectorWithoutCollision) {
   const RelationCase c = GetParam();
-  const gopla::PlaceResult r = place(sparse().dir, "mug", std::string("put the mug ") + c.phrase + " the red box");
+  const gopla::PlaceResult r =
+      place(sparse().dir, "mug", std::string("put the mug ") + c.phrase + " the red box");
   ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
   ASSERT_NE(r.plans, nullptr);
   ASSERT_EQ(r.plans->items.size(), 1u);
   EXPECT_EQ(r.plans->items[0].anchor_id, 2);
   EXPECT_EQ(r.plans->items[0].relation, c.relation);
   // The paper's accuracy criterion: within +-45 degrees of the relation's direction.
-  EXPECT_LT(direction_error_degrees(r, 2, c.relation), 45.0) << "pose " << r.pose().pose.x << ", " << r.pose().pose.y;
+  EXPECT_LT(direction_error_degrees(r, 2, c.relation), 45.0)
+      << "pose " << r.pose().pose.x << ", " << r.pose().pose.y;
   EXPECT_GT(clearance_to_layout(r, sparse()), 0.0);
   EXPECT_FALSE(collides_with_cloud(r));
   EXPECT_NEAR(r.pose().z, 0.0, 1e-9);

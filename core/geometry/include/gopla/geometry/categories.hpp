@@ -14,12 +14,12 @@
 namespace gopla::geometry {
 
 struct Category {
-  std::string name;      // "cereal box"
-  std::string wordnet;   // "cereal_box.n.01"
+  std::string name;     // "cereal box"
+  std::string wordnet;  // "cereal_box.n.01"
   Eigen::Vector3f size_min = Eigen::Vector3f::Zero();
   Eigen::Vector3f size_max = Eigen::Vector3f::Zero();
-  bool anchor = true;    // may anchor an instruction
-  bool supports = false; // objects may rest on top
+  bool anchor = true;     // may anchor an instruction
+  bool supports = false;  // objects may rest on top
   std::vector<std::string> aliases;
 };
 
@@ -46,7 +46,8 @@ class CategoryTable {
 [[nodiscard]] double wordnet_similarity(const std::string& sense_a, const std::string& sense_b);
 
 // Functional similarity of two categories of the table (1 for the same one).
-[[nodiscard]] double functional_similarity(const CategoryTable& table, const std::string& a, const std::string& b);
+[[nodiscard]] double functional_similarity(const CategoryTable& table, const std::string& a,
+                                           const std::string& b);
 
 // Categories whose similarity to `name` is at least `threshold`, best first.
 [[nodiscard]] std::vector<std::pair<std::string, double>> similar_categories(const CategoryTable& table,

@@ -21,25 +21,25 @@
 namespace gopla::geometry {
 
 struct LayoutObject {
-  int id = 0;                           // instance id, 1..65534
-  std::string category;                 // procedural category ("mug"), see procedural.hpp
+  int id = 0;                                          // instance id, 1..65534
+  std::string category;                                // procedural category ("mug"), see procedural.hpp
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre on the table (m)
-  double yaw = 0;                       // radians about z
+  double yaw = 0;                                      // radians about z
   std::optional<Eigen::Vector3d> size;  // scale the mesh to this box (m); else the category's own
   std::optional<Eigen::Matrix<std::uint8_t, 3, 1>> colour;  // else the mesh's
-  int on = 0;                           // resting on top of this object id (0: on the table)
-  std::uint64_t seed = 0;               // procedural instance
+  int on = 0;              // resting on top of this object id (0: on the table)
+  std::uint64_t seed = 0;  // procedural instance
 };
 
 struct LayoutCamera {
   CameraIntrinsics intrinsics{525.0, 525.0, 319.5, 239.5, 640, 480, 0.001};
-  Eigen::Vector3d eye{0.0, -0.75, 0.65};    // world frame (m)
-  Eigen::Vector3d target{0.0, 0.05, 0.0};   // looked at
+  Eigen::Vector3d eye{0.0, -0.75, 0.65};   // world frame (m)
+  Eigen::Vector3d target{0.0, 0.05, 0.0};  // looked at
 };
 
 struct Layout {
-  std::string source;                        // file it was read from
-  Eigen::Vector2d support_size{1.2, 0.8};    // table top (m), centred at the origin
+  std::string source;                      // file it was read from
+  Eigen::Vector2d support_size{1.2, 0.8};  // table top (m), centred at the origin
   Eigen::Matrix<std::uint8_t, 3, 1> support_colour{176, 140, 100};
   std::vector<LayoutObject> objects;
   LayoutCamera camera;
@@ -52,16 +52,16 @@ struct Layout {
 //   objects:
 //     - { id: 2, class: keyboard, position: [0.0, -0.05], yaw: 0.0, size: [0.40, 0.14, 0.03], colour: blue,
 //         seed: 0, on: 0 }
-// `colour` is a name (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey) or [r, g, b].
-// Throws InputError naming file, line and field.
+// `colour` is a name (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey) or [r, g,
+// b]. Throws InputError naming file, line and field.
 [[nodiscard]] Layout read_layout(const std::filesystem::path& file);
 
 // The named colours of layouts and detections.
 [[nodiscard]] std::optional<Eigen::Matrix<std::uint8_t, 3, 1>> colour_by_name(const std::string& name);
 
 struct RenderedLayout {
-  Scene scene;                          // frame, cloud (instance ids), support fitted; support_instance = the table's
-  std::vector<ObjectModel> models;      // one per layout object, object frame
+  Scene scene;  // frame, cloud (instance ids), support fitted; support_instance = the table's
+  std::vector<ObjectModel> models;                // one per layout object, object frame
   std::vector<Eigen::Isometry3d> T_world_object;  // their poses (world = table frame)
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
 };

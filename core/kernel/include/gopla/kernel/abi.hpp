@@ -21,16 +21,16 @@ enum { GOPLA_ABI_MAGIC = 0x474F504C };  // "GOPL"
 // compiler's own macros; the loader compares it with the kernel's before it
 // calls anything else in the library.
 struct GoplaAbiDescriptor {
-  std::uint32_t magic;          // GOPLA_ABI_MAGIC
-  std::uint32_t struct_size;    // sizeof(GoplaAbiDescriptor)
-  std::uint32_t abi_major;      // GOPLA_ABI_MAJOR the plugin was built against
-  std::uint32_t abi_minor;      // GOPLA_ABI_MINOR the plugin was built against
-  std::uint32_t cxx_standard;   // __cplusplus / 100 (e.g. 2020)
-  std::uint32_t cxx11_string;   // _GLIBCXX_USE_CXX11_ABI (1 = new std::string layout)
-  std::uint32_t debug_stdlib;   // 1 if built with _GLIBCXX_DEBUG (different layouts)
-  char compiler[64];            // e.g. "GNU 12.2.0", "Clang 14.0.6"
-  char stdlib[32];              // "libstdc++ 12" or "libc++ 14000"
-  char cxx_abi[16];             // "itanium" or "msvc"
+  std::uint32_t magic;         // GOPLA_ABI_MAGIC
+  std::uint32_t struct_size;   // sizeof(GoplaAbiDescriptor)
+  std::uint32_t abi_major;     // GOPLA_ABI_MAJOR the plugin was built against
+  std::uint32_t abi_minor;     // GOPLA_ABI_MINOR the plugin was built against
+  std::uint32_t cxx_standard;  // __cplusplus / 100 (e.g. 2020)
+  std::uint32_t cxx11_string;  // _GLIBCXX_USE_CXX11_ABI (1 = new std::string layout)
+  std::uint32_t debug_stdlib;  // 1 if built with _GLIBCXX_DEBUG (different layouts)
+  char compiler[64];           // e.g. "GNU 12.2.0", "Clang 14.0.6"
+  char stdlib[32];             // "libstdc++ 12" or "libc++ 14000"
+  char cxx_abi[16];            // "itanium" or "msvc"
 };
 
 // Buffer into which a failing entry function writes its message.

@@ -74,7 +74,8 @@ class ValidationError : public InputError {
 // "no_free_space", "object_too_large", ...). Exit status 3.
 class InfeasibleError : public Error {
  public:
-  InfeasibleError(std::string reason, const std::string& message) : Error(message), reason_(std::move(reason)) {}
+  InfeasibleError(std::string reason, const std::string& message)
+      : Error(message), reason_(std::move(reason)) {}
   [[nodiscard]] const std::string& reason() const { return reason_; }
 
  private:

@@ -26,13 +26,13 @@ struct Value {
   std::variant<bool, std::int64_t, double, std::string, ValueList> data;
 
   Value() = default;
-  Value(bool v) : data(v) {}                     // NOLINT(google-explicit-constructor)
-  Value(int v) : data(std::int64_t{v}) {}        // NOLINT(google-explicit-constructor)
-  Value(std::int64_t v) : data(v) {}             // NOLINT(google-explicit-constructor)
-  Value(double v) : data(v) {}                   // NOLINT(google-explicit-constructor)
-  Value(const char* v) : data(std::string(v)) {} // NOLINT(google-explicit-constructor)
-  Value(std::string v) : data(std::move(v)) {}   // NOLINT(google-explicit-constructor)
-  Value(ValueList v) : data(std::move(v)) {}     // NOLINT(google-explicit-constructor)
+  Value(bool v) : data(v) {}                      // NOLINT(google-explicit-constructor)
+  Value(int v) : data(std::int64_t{v}) {}         // NOLINT(google-explicit-constructor)
+  Value(std::int64_t v) : data(v) {}              // NOLINT(google-explicit-constructor)
+  Value(double v) : data(v) {}                    // NOLINT(google-explicit-constructor)
+  Value(const char* v) : data(std::string(v)) {}  // NOLINT(google-explicit-constructor)
+  Value(std::string v) : data(std::move(v)) {}    // NOLINT(google-explicit-constructor)
+  Value(ValueList v) : data(std::move(v)) {}      // NOLINT(google-explicit-constructor)
 
   [[nodiscard]] std::string str() const;  // YAML-like rendering for messages and docs
   friend bool operator==(const Value&, const Value&) = default;
@@ -58,11 +58,27 @@ struct ParamSpec {
   static ParamSpec enumeration(std::string name, std::vector<std::string> choices);
   static ParamSpec list(std::string name, ParamType element);
 
-  ParamSpec& def(Value v) { default_value = std::move(v); return *this; }
-  ParamSpec& range(double lo, double hi) { min = lo; max = hi; return *this; }
-  ParamSpec& at_least(double lo) { min = lo; return *this; }
-  ParamSpec& describe(std::string text) { doc = std::move(text); return *this; }
-  ParamSpec& mandatory() { required = true; return *this; }
+  ParamSpec& def(Value v) {
+    default_value = std::move(v);
+    return *this;
+  }
+  ParamSpec& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParamSpec& at_least(double lo) {
+    min = lo;
+    return *this;
+  }
+  ParamSpec& describe(std::string text) {
+    doc = std::move(text);
+    return *this;
+  }
+  ParamSpec& mandatory() {
+    required = true;
+    return *this;
+  }
 
   // "int in [1, 10000]", "enum {a, b}", "list of double" — for messages and docs.
   [[nodiscard]] std::string type_text() const;

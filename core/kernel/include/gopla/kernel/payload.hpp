@@ -18,13 +18,11 @@ namespace gopla {
 template <typename T>
 struct PayloadTraits;  // { static constexpr std::string_view name; static void to_json(...); }
 
-#define GOPLA_PAYLOAD_TYPE(Type, Name)                                         \
-  template <>                                                                  \
-  struct PayloadTraits<Type> {                                                 \
-    static constexpr std::string_view name = Name;                             \
-    static void to_json(const Type& value, nlohmann::json& out) {              \
-      gopla_payload_to_json(value, out);                                       \
-    }                                                                          \
+#define GOPLA_PAYLOAD_TYPE(Type, Name)                                                                 \
+  template <>                                                                                          \
+  struct PayloadTraits<Type> {                                                                         \
+    static constexpr std::string_view name = Name;                                                     \
+    static void to_json(const Type& value, nlohmann::json& out) { gopla_payload_to_json(value, out); } \
   }
 
 class Payload {

@@ -98,7 +98,6 @@ struct Override {
 PipelineSpec parse_pipeline_file(const std::filesystem::path& file, Diagnostics& diagnostics);
 PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& name,
                                    const std::filesystem::path& base_dir, Diagnostics& diagnostics);
-void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
-                     Diagnostics& diagnostics);
+void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides, Diagnostics& diagnostics);
 
 }  // namespace gopla

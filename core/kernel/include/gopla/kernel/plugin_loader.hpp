@@ -17,8 +17,7 @@
 namespace gopla {
 
 // Why an ABI descriptor is refused, or an empty string when it is compatible.
-[[nodiscard]] std::string abi_mismatch(const GoplaAbiDescriptor& kernel,
-                                       const GoplaAbiDescriptor& plugin);
+[[nodiscard]] std::string abi_mismatch(const GoplaAbiDescriptor& kernel, const GoplaAbiDescriptor& plugin);
 
 class PluginLoader {
  public:

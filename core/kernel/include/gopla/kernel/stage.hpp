@@ -30,7 +30,7 @@ class PluginObject {
 
 // A cost term configured under a stage's `costs:`; made by the kernel, owned by the stage.
 struct CostBinding {
-  std::string id;      // `id:` of the entry, default the plugin name
+  std::string id;  // `id:` of the entry, default the plugin name
   std::string plugin;
   double weight = 1.0;
   bool enabled = true;
@@ -39,9 +39,9 @@ struct CostBinding {
 
 // What a stage (or cost term) is constructed with.
 struct StageConfig {
-  std::string id;      // stage id from the YAML
-  std::string plugin;  // plugin name
-  Params params;       // validated, defaults filled in
+  std::string id;                  // stage id from the YAML
+  std::string plugin;              // plugin name
+  Params params;                   // validated, defaults filled in
   std::vector<CostBinding> costs;  // only for plugins that accept costs
 };
 
@@ -104,9 +104,7 @@ class RunContext {
   [[nodiscard]] bool should_stop() const;
   // Throws CancelledError when cancelled or past the deadline. Long loops call it.
   void check() const;
-  [[nodiscard]] std::optional<std::chrono::steady_clock::time_point> deadline() const {
-    return deadline_;
-  }
+  [[nodiscard]] std::optional<std::chrono::steady_clock::time_point> deadline() const { return deadline_; }
   // Extra ports a plugin declared beyond its kind's own.
   [[nodiscard]] StageIO& io() const { return *io_; }
 

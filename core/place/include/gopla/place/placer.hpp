@@ -65,9 +65,10 @@ struct PlaceResult {
 void tune_allocator_for_placement();
 
 struct PlacerOptions {
-  std::vector<std::filesystem::path> plugin_paths;  // searched after the built-in folder and GOPLA_PLUGIN_PATH
-  std::vector<Override> overrides;                  // like --set
-  bool tune_allocator = true;                       // call tune_allocator_for_placement()
+  std::vector<std::filesystem::path>
+      plugin_paths;                 // searched after the built-in folder and GOPLA_PLUGIN_PATH
+  std::vector<Override> overrides;  // like --set
+  bool tune_allocator = true;       // call tune_allocator_for_placement()
 };
 
 // A registry and one loaded pipeline.

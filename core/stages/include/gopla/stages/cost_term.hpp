@@ -19,7 +19,7 @@ namespace gopla {
 struct PlannerInputs {
   const Request& request;
   const Detections& detections;
-  const Plans* plans;              // null if not connected
+  const Plans* plans;                 // null if not connected
   const AffordanceField* affordance;  // null if not connected
 };
 

@@ -11,7 +11,7 @@
 namespace gopla {
 
 struct AffordanceField {
-  Eigen::Matrix3Xd points;               // support frame, metres
+  Eigen::Matrix3Xd points;                // support frame, metres
   std::vector<Eigen::VectorXd> per_plan;  // one map per plan, values in [0, 1]
   Eigen::VectorXd composed;               // the fine composition, used by the guidance costs
   // The coarse map (distance activation to the k-means centres of the

@@ -23,7 +23,7 @@ struct Detection {
   std::string class_name;  // category ("mug")
   std::string colour;      // dominant colour name, if known
   double score = 1.0;
-  Box2D box;               // image box (empty if the scene has no image)
+  Box2D box;  // image box (empty if the scene has no image)
   // Footprint in the support frame: centre (z = height of the centre above the
   // plane), extent along x, y, z, and yaw of the footprint's x axis.
   Eigen::Vector3d center = Eigen::Vector3d::Zero();

@@ -10,10 +10,10 @@
 namespace gopla {
 
 struct Mesh {
-  Eigen::Matrix3Xf vertices;  // metres
-  Eigen::Matrix3Xi faces;     // counter-clockwise seen from outside
+  Eigen::Matrix3Xf vertices;                                  // metres
+  Eigen::Matrix3Xi faces;                                     // counter-clockwise seen from outside
   Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> vertex_rgb;  // empty or one per vertex
-  Eigen::Matrix<std::uint8_t, 3, 1> rgb{200, 200, 200};      // uniform colour otherwise
+  Eigen::Matrix<std::uint8_t, 3, 1> rgb{200, 200, 200};       // uniform colour otherwise
 
   [[nodiscard]] bool empty() const { return faces.cols() == 0; }
   [[nodiscard]] Eigen::AlignedBox3f bounds() const;
@@ -29,10 +29,10 @@ struct Mesh {
 // frame (resting on z = 0, centred in x and y) and surface samples.
 struct ObjectModel {
   std::string category;
-  std::string source;           // mesh file, or "procedural:<category>:<seed>"
+  std::string source;  // mesh file, or "procedural:<category>:<seed>"
   Mesh mesh;
-  Eigen::Matrix3Xf surface;     // area-weighted samples of the mesh surface
-  Eigen::Matrix3Xf normals;     // outward normals at the samples
+  Eigen::Matrix3Xf surface;  // area-weighted samples of the mesh surface
+  Eigen::Matrix3Xf normals;  // outward normals at the samples
   [[nodiscard]] Eigen::Vector3f size() const { return mesh.bounds().sizes(); }
 };
 

@@ -16,7 +16,7 @@ namespace gopla {
 
 struct Candidate {
   Pose2 pose;
-  double cost = 0;  // weighted total
+  double cost = 0;                                        // weighted total
   std::vector<std::pair<std::string, double>> breakdown;  // cost id -> weighted cost
 };
 
@@ -34,8 +34,8 @@ struct CostTermStats {
 // The pose returned: the best candidate that passed the exact collision check.
 struct ChosenPose {
   Pose2 pose;
-  double z = 0;                  // height of the object's frame above the support plane
-  int candidate = 0;             // index into Placement::candidates
+  double z = 0;       // height of the object's frame above the support plane
+  int candidate = 0;  // index into Placement::candidates
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
   Eigen::Matrix4d T_support_object = Eigen::Matrix4d::Identity();
 };

@@ -12,9 +12,9 @@
 namespace gopla {
 
 struct PointCloud {
-  Eigen::Matrix3Xf xyz;                             // metres
-  Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> rgb;  // empty or one column per point
-  Eigen::VectorXi instance;                         // empty or one id per point (0 = none)
+  Eigen::Matrix3Xf xyz;                                         // metres
+  Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> rgb;           // empty or one column per point
+  Eigen::VectorXi instance;                                     // empty or one id per point (0 = none)
   std::vector<std::pair<std::string, Eigen::VectorXf>> fields;  // named scalars, one per point
 
   [[nodiscard]] Eigen::Index size() const { return xyz.cols(); }

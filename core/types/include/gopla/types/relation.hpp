@@ -11,11 +11,19 @@
 namespace gopla {
 
 enum class Relation : std::uint8_t {
-  Left, Right, Front, Behind, LeftFront, LeftBehind, RightFront, RightBehind, On
+  Left,
+  Right,
+  Front,
+  Behind,
+  LeftFront,
+  LeftBehind,
+  RightFront,
+  RightBehind,
+  On
 };
 
 inline constexpr std::array<Relation, 9> kAllRelations{
-    Relation::Left,      Relation::Right,      Relation::Front,       Relation::Behind, Relation::LeftFront,
+    Relation::Left,       Relation::Right,      Relation::Front,       Relation::Behind, Relation::LeftFront,
     Relation::LeftBehind, Relation::RightFront, Relation::RightBehind, Relation::On};
 
 // "left", "right", "front", "behind", "left-front", ..., "on".

@@ -15,9 +15,9 @@ namespace gopla {
 struct ObjectModel;
 
 struct Request {
-  std::string instruction;          // free-form English
-  std::filesystem::path scene;      // scene directory, PCD file or scene YAML
-  std::string object;               // mesh file or category name of the object to place
+  std::string instruction;      // free-form English
+  std::filesystem::path scene;  // scene directory, PCD file or scene YAML
+  std::string object;           // mesh file or category name of the object to place
   // Class names of the scene's instances (objects.yaml layout, DESIGN §5)
   // instead of those found beside the scene; empty = the scene's own.
   std::filesystem::path objects;

@@ -18,9 +18,9 @@ namespace gopla {
 
 struct Frame {
   CameraIntrinsics camera;
-  RgbImage rgb;                 // may be empty (depth-only sensors)
+  RgbImage rgb;  // may be empty (depth-only sensors)
   DepthImage depth;
-  InstanceImage instances;      // may be empty
+  InstanceImage instances;             // may be empty
   std::map<int, std::string> classes;  // instance id -> class name
   std::optional<Eigen::Isometry3d> T_world_camera;
 };
@@ -29,18 +29,18 @@ struct Frame {
 // camera side), y along the viewing direction projected on the plane, x to the right.
 struct SupportFrame {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // camera frame, unit, towards the camera
-  double offset = 0;                                 // plane: normal · p + offset = 0 (camera frame)
+  double offset = 0;                                  // plane: normal · p + offset = 0 (camera frame)
   Eigen::Isometry3d T_camera_support = Eigen::Isometry3d::Identity();
   long inliers = 0;
   [[nodiscard]] bool valid() const { return inliers > 0; }
 };
 
 struct Scene {
-  std::string source;       // what it was read from
+  std::string source;  // what it was read from
   Frame frame;
-  PointCloud cloud;         // camera frame; instance ids where known
-  int support_instance = 0; // instance id of the support surface in `cloud`, 0 = unknown
-  SupportFrame support;     // filled by fit_support_plane (geometry layer)
+  PointCloud cloud;          // camera frame; instance ids where known
+  int support_instance = 0;  // instance id of the support surface in `cloud`, 0 = unknown
+  SupportFrame support;      // filled by fit_support_plane (geometry layer)
 };
 
 void gopla_payload_to_json(const Scene& scene, nlohmann::json& out);

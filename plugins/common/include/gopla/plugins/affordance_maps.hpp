@@ -22,8 +22,9 @@ namespace gopla::plugins {
 [[nodiscard]] double half_extent_along(const Detection& d, const Eigen::Vector2d& direction);
 
 struct TargetOptions {
-  double gap = 0.03;        // metres of free space between the anchor and the object
-  double gap_scale = 0.10;  // plus this fraction of the anchor's footprint diagonal (big anchors, wider berth)
+  double gap = 0.03;  // metres of free space between the anchor and the object
+  double gap_scale =
+      0.10;  // plus this fraction of the anchor's footprint diagonal (big anchors, wider berth)
 };
 
 // Where the object's origin should go for `relation` to `anchor` (support
@@ -31,23 +32,24 @@ struct TargetOptions {
 // from the anchor's footprint in the relation's direction by the anchor's and
 // the object's half extents plus the gap. `object_size` is the object's (x, y, z).
 [[nodiscard]] Eigen::Vector3d relation_target(const Detection& anchor, Relation relation,
-                                              const Eigen::Vector3d& object_size, const TargetOptions& options = {});
+                                              const Eigen::Vector3d& object_size,
+                                              const TargetOptions& options = {});
 
 // Fine composition (paper §IV inference): the mean of the maps, combined (averaged)
 // with each map, then the maximum over maps; a single map is returned as it is.
 [[nodiscard]] Eigen::VectorXd compose_fine(const std::vector<Eigen::VectorXd>& maps);
 
 struct CoarseOptions {
-  int clusters = 2;           // k of k-means (paper: 2)
-  int top_k = 2;              // cluster centres kept, by their mean fine affordance
-  double high_fraction = 0.8; // points with fine >= high_fraction * max are "high"
-  double radius = 0.10;       // metres: R of the distance activation around the centres
+  int clusters = 2;            // k of k-means (paper: 2)
+  int top_k = 2;               // cluster centres kept, by their mean fine affordance
+  double high_fraction = 0.8;  // points with fine >= high_fraction * max are "high"
+  double radius = 0.10;        // metres: R of the distance activation around the centres
   std::uint64_t seed = 0;
 };
 
 struct CoarseMap {
-  Eigen::VectorXd values;   // one per point, in [0, 1]
-  Eigen::Matrix3Xd centers; // kept cluster centres (support frame)
+  Eigen::VectorXd values;    // one per point, in [0, 1]
+  Eigen::Matrix3Xd centers;  // kept cluster centres (support frame)
 };
 
 // Coarse map: k-means (OpenCV, k-means++ seeding, deterministic from `seed`)

@@ -34,14 +34,16 @@ struct HypothesisOptions {
 // on (within `tolerance` of its resting height there: the plane, or the top of
 // an `on` anchor), 0 elsewhere: hypotheses are not centred on top of other
 // objects. Unchanged when no point qualifies.
-[[nodiscard]] Eigen::VectorXd on_resting_surface(const AffordanceField& field, const Eigen::VectorXd& activation,
+[[nodiscard]] Eigen::VectorXd on_resting_surface(const AffordanceField& field,
+                                                 const Eigen::VectorXd& activation,
                                                  const Detections& detections, const Plans* plans,
                                                  double tolerance = 0.015);
 
 struct RefineOptions {
   std::string algorithm = "lbfgs";  // lbfgs, mma, slsqp (gradient) or bobyqa, sbplx (derivative-free)
   int max_evaluations = 60;         // batch evaluations of the cost set
-  Eigen::Vector2d lower = Eigen::Vector2d::Constant(-10), upper = Eigen::Vector2d::Constant(10);  // x, y bounds
+  Eigen::Vector2d lower = Eigen::Vector2d::Constant(-10),
+                  upper = Eigen::Vector2d::Constant(10);  // x, y bounds
 };
 
 struct RefineReport {
@@ -52,6 +54,7 @@ struct RefineReport {
 // Refines every pose of `poses` in place: one NLopt problem over all of them
 // (the summed cost is separable), each pose keeping the best value it reached,
 // so a failed line search loses nothing. `total` receives each pose's cost.
-RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions& options, Eigen::ArrayXd& total);
+RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions& options,
+                          Eigen::ArrayXd& total);
 
 }  // namespace gopla::plugins

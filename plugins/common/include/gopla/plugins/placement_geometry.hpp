@@ -21,8 +21,8 @@ namespace gopla::plugins {
 
 // The anchor whose top the pose (x, y) rests on: the anchor of an `on` plan
 // whose footprint (oriented box, grown by `margin`) holds the point; null if none.
-[[nodiscard]] const Detection* on_anchor_at(const Detections& detections, const Plans* plans, double x, double y,
-                                            double margin = 0.0);
+[[nodiscard]] const Detection* on_anchor_at(const Detections& detections, const Plans* plans, double x,
+                                            double y, double margin = 0.0);
 
 // Height of the object frame above the support plane for every pose: the top of
 // the `on` anchor under it, else 0 (the plane).
@@ -47,7 +47,7 @@ namespace gopla::plugins {
 // Deterministic from `seed`. Throws InputError when no point is left.
 [[nodiscard]] Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections,
                                                 Eigen::Index count = 2048, double margin = 0.05,
-                                                double below = 0.02, double above = 0.6, std::uint64_t seed = 0,
-                                                int stride = 4);
+                                                double below = 0.02, double above = 0.6,
+                                                std::uint64_t seed = 0, int stride = 4);
 
 }  // namespace gopla::plugins

@@ -13,8 +13,10 @@
 
 namespace gopla::plugins {
 
-// A placement that cannot start: "object_too_large" when the object's smaller
-// footprint side exceeds the support's larger one (or the `on` anchor's top).
+// A placement that cannot start: "object_too_large" when the object's
+// footprint fits the support's extent (or the `on` anchor's top) in no
+// orientation: its narrow side wider than the room's narrow side, or its long
+// side longer than the room's diagonal.
 [[nodiscard]] std::optional<Placement> infeasible_before_search(const PlannerInputs& in);
 
 // Candidates (x, y, yaw, total cost, breakdown) sorted by total cost, best first;
@@ -24,6 +26,7 @@ namespace gopla::plugins {
 
 // Validates best first (choose_first_valid) and trims the list to `keep`,
 // keeping the chosen candidate in it.
-void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options, int keep);
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
+                      int keep);
 
 }  // namespace gopla::plugins

@@ -15,24 +15,25 @@
 namespace gopla::plugins {
 
 struct ValidationOptions {
-  double tolerance = 0.01;          // metres: any object point this close to a scene point collides
-  double support_clearance = 0.01;  // metres: scene points this low above the plane are the support
+  double tolerance = 0.01;             // metres: any object point this close to a scene point collides
+  double support_clearance = 0.01;     // metres: scene points this low above the plane are the support
   Eigen::Index object_samples = 2048;  // at least; more on large objects (one per (tolerance/2)^2 of surface)
-  bool require_on_support = true;   // the footprint's corners inside the support's extent
-  int max_checked = 1000;           // candidates checked, best first
+  bool require_on_support = true;      // the footprint's corners inside the support's extent
+  int max_checked = 1000;              // candidates checked, best first
 };
 
 class PoseValidator {
  public:
-  PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections, const Plans* plans,
-                const ValidationOptions& options = {});
+  PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
+                const Plans* plans, const ValidationOptions& options = {});
   ~PoseValidator();
   PoseValidator(PoseValidator&&) noexcept;
   PoseValidator& operator=(PoseValidator&&) noexcept;
 
   // Why each pose fails, or an empty string when it passes: "collision",
   // "off_support". `z` is the resting height (resting_heights).
-  [[nodiscard]] std::vector<std::string> check(const std::vector<Pose2>& poses, const std::vector<double>& z) const;
+  [[nodiscard]] std::vector<std::string> check(const std::vector<Pose2>& poses,
+                                               const std::vector<double>& z) const;
 
  private:
   struct Impl;
@@ -43,6 +44,7 @@ class PoseValidator {
 // passes the chosen pose (T_CO, T_SO, z); when none does, leaves it infeasible
 // with reason "no_free_space" and a note counting the failures.
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
-                        const Detections& detections, const Plans* plans, const ValidationOptions& options = {});
+                        const Detections& detections, const Plans* plans,
+                        const ValidationOptions& options = {});
 
 }  // namespace gopla::plugins
