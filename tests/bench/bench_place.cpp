@@ -2,6 +2,7 @@
 // on the crowded desk (data/demo/crowded-desk.yaml: 640x480, 12 objects),
 // 80 hypotheses. Target: p50 < 100 ms on 2 cores. Reports the per-stage split
 // as counters (ms, mean over the iterations). Run: build/bin/gopla-bench-place
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,6 +32,8 @@ void run_place(benchmark::State& state, const std::string& instruction,
                const std::vector<gopla::Override>& sets) {
   gopla::PlacerOptions options;
   options.overrides = sets;
+  // GOPLA_BENCH_UNTUNED=1 measures the glibc allocator as it comes (docs/performance.md).
+  options.tune_allocator = std::getenv("GOPLA_BENCH_UNTUNED") == nullptr;
   gopla::Placer placer(fs::path(GOPLA_SOURCE_DIR) / "pipelines/gopla-offline.yaml", options);
   gopla::Request request;
   request.scene = scene_dir();

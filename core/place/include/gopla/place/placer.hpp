@@ -60,7 +60,7 @@ struct PlaceResult {
 // the kernel (glibc mallopt: mmap threshold 256 MB, trim threshold 1 GB, top
 // pad 256 MB). Each placement allocates and frees tens of MB (clouds, images,
 // volumes); on the 2-core VM the page faults of fresh memory cost half the
-// run: gopla-bench-place went from 164 to 78 ms. Process-wide; the gopla
+// run: gopla-bench-place takes 54-57 ms with it, 105-110 ms without. Process-wide; the gopla
 // command calls it, Placer does unless told not to. No-op without glibc.
 void tune_allocator_for_placement();
 
