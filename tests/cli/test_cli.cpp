@@ -16,16 +16,14 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "run_shell.hpp"
 #include "yaml_to_json.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
+using Outcome = gopla_testing::ShellOutcome;
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p);
@@ -36,19 +34,8 @@ std::string read_file(const fs::path& p) {
 
 // Runs `gopla ARGS` from the source tree with no GOPLA_PLUGIN_PATH.
 Outcome gopla(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("gopla-cli-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = "cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args +
-                          " 2>'" + err.string() + "'";
-  Outcome o;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) o.out.append(buf.data(), n);
-  const int raw = ::pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  o.err = read_file(err);
-  fs::remove(err);
-  return o;
+  return gopla_testing::run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " +
+                                  args);
 }
 
 std::vector<fs::path> pipeline_files() {

@@ -10,6 +10,39 @@
 
 namespace gopla::plugins {
 
+PluginDescriptor with_drawing_params(PluginDescriptor d) {
+  return d
+      .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+      .param(ParamSpec::real("sharpness")
+                 .def(2.0)
+                 .range(0.0, 50.0)
+                 .describe("hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
+      .param(
+          ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
+      .param(ParamSpec::real("tolerance")
+                 .def(0.01)
+                 .range(0.0, 0.1)
+                 .describe("exact check: object points this close to the scene collide (m)"))
+      .param(ParamSpec::integer("max_checked")
+                 .def(1000)
+                 .range(1, 100000)
+                 .describe("candidates checked exactly, best first"))
+      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+      .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
+}
+
+DrawingParams drawing_params(const Params& params) {
+  DrawingParams out;
+  out.hypotheses.count = params.get<int>("hypotheses");
+  out.hypotheses.sharpness = params.get<double>("sharpness");
+  out.hypotheses.jitter = params.get<double>("jitter");
+  out.hypotheses.seed = static_cast<std::uint64_t>(params.get<int>("seed"));
+  out.validation.tolerance = params.get<double>("tolerance");
+  out.validation.max_checked = params.get<int>("max_checked");
+  out.keep = params.get<int>("keep");
+  return out;
+}
+
 std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
   const Eigen::Vector3f size = object_model_for(in.request)->size();
   const double object_side = std::min(size.x(), size.y());
@@ -28,7 +61,8 @@ std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
   // Too large when the object's narrow side exceeds the room's narrow side, or
   // its long side the room's diagonal: it fits in no orientation.
   const double object_long = std::max(size.x(), size.y());
-  if ((room.array() <= 0).any() || (object_side <= room.minCoeff() && object_long <= room.norm())) return std::nullopt;
+  if ((room.array() <= 0).any() || (object_side <= room.minCoeff() && object_long <= room.norm()))
+    return std::nullopt;
   Placement placement;
   placement.reason = "object_too_large";
   std::ostringstream note;

@@ -21,36 +21,17 @@ namespace gopla::plugins {
 
 class AffordanceSamplerPlanner final : public Planner {
  public:
-  explicit AffordanceSamplerPlanner(const StageConfig& config)
-      : Planner(config), keep_(config.params.get<int>("keep")) {
-    hypotheses_.count = config.params.get<int>("hypotheses");
-    hypotheses_.sharpness = config.params.get<double>("sharpness");
-    hypotheses_.jitter = config.params.get<double>("jitter");
-    hypotheses_.seed = static_cast<std::uint64_t>(config.params.get<int>("seed"));
-    validation_.tolerance = config.params.get<double>("tolerance");
-    validation_.max_checked = config.params.get<int>("max_checked");
+  explicit AffordanceSamplerPlanner(const StageConfig& config) : Planner(config) {
+    const DrawingParams drawing = drawing_params(config.params);
+    hypotheses_ = drawing.hypotheses;
+    validation_ = drawing.validation;
+    keep_ = drawing.keep;
   }
 
   static PluginDescriptor describe() {
-    return describe_kind("affordance_sampler", "1.0.0",
-                         "poses drawn from the coarse map, ranked by it, no optimisation (ablation V3)")
-        .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
-        .param(ParamSpec::real("sharpness")
-                   .def(2.0)
-                   .range(0.0, 50.0)
-                   .describe("drawn with probability ∝ coarse^sharpness"))
-        .param(
-            ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
-        .param(ParamSpec::real("tolerance")
-                   .def(0.01)
-                   .range(0.0, 0.1)
-                   .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked")
-                   .def(1000)
-                   .range(1, 100000)
-                   .describe("candidates checked exactly, best first"))
-        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
-        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
+    return with_drawing_params(
+        describe_kind("affordance_sampler", "1.0.0",
+                      "poses drawn from the coarse map, ranked by it, no optimisation (ablation V3)"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
@@ -78,7 +59,7 @@ class AffordanceSamplerPlanner final : public Planner {
   }
 
  private:
-  int keep_;
+  int keep_ = 10;
   HypothesisOptions hypotheses_;
   ValidationOptions validation_;
 };

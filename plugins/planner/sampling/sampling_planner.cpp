@@ -28,24 +28,21 @@ class SamplingPlanner final : public Planner {
       : Planner(config),
         refine_(config.params.get<int>("refine")),
         rounds_(config.params.get<int>("rounds")),
-        keep_(config.params.get<int>("keep")),
         relaxed_radius_(config.params.get<double>("relaxed_radius")),
         margin_(config.params.get<double>("bounds_margin")) {
-    hypotheses_.count = config.params.get<int>("hypotheses");
-    hypotheses_.sharpness = config.params.get<double>("sharpness");
-    hypotheses_.jitter = config.params.get<double>("jitter");
-    hypotheses_.seed = static_cast<std::uint64_t>(config.params.get<int>("seed"));
+    const DrawingParams drawing = drawing_params(config.params);
+    hypotheses_ = drawing.hypotheses;
+    validation_ = drawing.validation;
+    keep_ = drawing.keep;
     refinement_.algorithm = config.params.get<std::string>("optimizer");
     refinement_.max_evaluations = config.params.get<int>("max_evaluations");
-    validation_.tolerance = config.params.get<double>("tolerance");
-    validation_.max_checked = config.params.get<int>("max_checked");
   }
 
   static PluginDescriptor describe() {
-    return describe_kind(
-               "sampling", "1.0.0",
-               "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation")
-        .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+    return with_drawing_params(
+               describe_kind(
+                   "sampling", "1.0.0",
+                   "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation"))
         .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
             "best hypotheses refined by NLopt"))
         .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
@@ -61,26 +58,10 @@ class SamplingPlanner final : public Planner {
                    .def(0.4)
                    .range(0.01, 5.0)
                    .describe("R of the relaxed map of rounds 3 and later (m)"))
-        .param(ParamSpec::real("sharpness")
-                   .def(2.0)
-                   .range(0.0, 50.0)
-                   .describe("hypotheses drawn with probability ∝ coarse^sharpness"))
-        .param(
-            ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
         .param(ParamSpec::real("bounds_margin")
                    .def(0.05)
                    .range(0.0, 2.0)
-                   .describe("poses kept within the support's extent grown by this (m)"))
-        .param(ParamSpec::real("tolerance")
-                   .def(0.01)
-                   .range(0.0, 0.1)
-                   .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked")
-                   .def(1000)
-                   .range(1, 100000)
-                   .describe("candidates checked exactly, best first"))
-        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
-        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
+                   .describe("poses kept within the support's extent grown by this (m)"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {
@@ -109,7 +90,7 @@ class SamplingPlanner final : public Planner {
       HypothesisOptions options = hypotheses_;
       options.seed = hypotheses_.seed + 7919ULL * static_cast<std::uint64_t>(round);
       options.jitter = hypotheses_.jitter * std::min(1 << (2 * round), 16);  // 1, 4, 16, 16 x
-      options.sharpness = hypotheses_.sharpness / (1 << round);  // flatter
+      options.sharpness = hypotheses_.sharpness / (1 << round);              // flatter
       PoseBatch drawn = draw_hypotheses(field, activation, options, nullptr);
       refine_best(drawn, costs, in);
       ctx.check();
@@ -165,7 +146,7 @@ class SamplingPlanner final : public Planner {
     for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
   }
 
-  int refine_, rounds_, keep_;
+  int refine_, rounds_, keep_ = 10;
   double relaxed_radius_, margin_;
   HypothesisOptions hypotheses_;
   RefineOptions refinement_;

@@ -16,3 +16,4 @@ add_dependencies(gopla-test-placement-e2e gopla gopla_plugin_gt_instances gopla_
 set_property(DIRECTORY APPEND PROPERTY LABELS placement end_to_end)
 gtest_discover_tests(gopla-test-placement-e2e TEST_PREFIX "placement.e2e." DISCOVERY_MODE PRE_TEST
   PROPERTIES TIMEOUT 300)
+target_include_directories(gopla-test-placement-e2e PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

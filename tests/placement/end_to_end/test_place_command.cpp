@@ -1,35 +1,26 @@
 // `gopla place` as a user runs it: the result JSON, the picture and the cloud,
 // and the exit statuses 0 (placed), 3 (infeasible, result still written), 2 (bad input).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "e2e_support.hpp"
+#include "run_shell.hpp"
 
 namespace gopla_testing {
 namespace {
 
 struct Outcome {
   int status = -1;
-  std::string out;
+  std::string out;  // standard output and error together
 };
 
 Outcome gopla(const std::string& args) {
-  const std::string cmd =
-      "cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) o.out.append(buf.data(), n);
-  const int raw = ::pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
-  return o;
+  const ShellOutcome o =
+      run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH '" GOPLA_BIN "' " + args);
+  return {o.status, o.out + o.err};
 }
 
 nlohmann::json read_json(const fs::path& p) {

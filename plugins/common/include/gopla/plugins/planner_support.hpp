@@ -6,12 +6,25 @@
 #include <optional>
 #include <string>
 
+#include "gopla/kernel/param.hpp"
+#include "gopla/plugins/hypotheses.hpp"
 #include "gopla/plugins/pose_validation.hpp"
 #include "gopla/stages/cost_set.hpp"
 #include "gopla/stages/cost_term.hpp"
 #include "gopla/types/placement.hpp"
 
 namespace gopla::plugins {
+
+// The parameters both bundled planners have: the draw (hypotheses,
+// sharpness, jitter, seed), the exact check (tolerance, max_checked) and keep.
+[[nodiscard]] PluginDescriptor with_drawing_params(PluginDescriptor descriptor);
+
+struct DrawingParams {
+  HypothesisOptions hypotheses;
+  ValidationOptions validation;
+  int keep = 10;
+};
+[[nodiscard]] DrawingParams drawing_params(const Params& params);
 
 // A placement that cannot start: "object_too_large" when the object's
 // footprint fits the support's extent (or the `on` anchor's top) in no
