@@ -1,0 +1,40 @@
+// Rng: platform-independent draws from mt19937_64's raw output.
+#include "gopla/datagen/rng.hpp"
+
+#include <stdexcept>
+
+namespace gopla::datagen {
+
+double Rng::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
+
+double Rng::uniform(double lo, double hi) {
+  const double u = uniform();
+  if (!(hi > lo)) return lo;
+  const double x = lo + (hi - lo) * u;
+  return x > hi ? hi : x;  // rounding
+}
+
+std::uint64_t Rng::below(std::uint64_t n) {
+  if (n == 0) throw std::invalid_argument("Rng::below(0)");
+  // 2^64 mod n, computed in 64 bits: (2^64 - n) mod n.
+  const std::uint64_t threshold = (0 - n) % n;
+  for (;;) {
+    const std::uint64_t r = next();
+    if (r >= threshold) return r % n;
+  }
+}
+
+bool Rng::bernoulli(double p) {
+  return uniform() < p;
+}
+
+std::uint64_t Rng::derive(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace gopla::datagen
