@@ -4,6 +4,7 @@
 #   fuzz/     libFuzzer target for the YAML loader + validator (GOPLA_FUZZ)
 #   geometry/ the geometry layer: analytic answers and the real data in ../shared/data
 #   cli/      tests of the gopla command, pipelines/, schemas/
+#   datagen/  the data generator: demonstration scenes, scene graphs, crossover, mutation
 #   placement/ the placement plugins alone (single-stage runner) and the offline pipeline end to end
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
@@ -14,6 +15,7 @@ if(GOPLA_BUILD_TESTS)
   add_subdirectory(kernel)
   if(GOPLA_BUILD_GEOMETRY)
     add_subdirectory(geometry)
+    add_subdirectory(datagen)
   endif()
   if(GOPLA_BUILD_APPS)
     add_subdirectory(cli)
