@@ -10,7 +10,9 @@ set_target_properties(gopla_datagen PROPERTIES EXPORT_NAME datagen
 target_include_directories(gopla_datagen PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gopla_datagen PUBLIC gopla::geometry)
+# NLopt: the collision refinement's gradient steps (refinement.cpp).
+find_package(NLopt REQUIRED)
+target_link_libraries(gopla_datagen PUBLIC gopla::geometry PRIVATE NLopt::nlopt)
 
 install(TARGETS gopla_datagen EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
