@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -125,7 +126,8 @@ RefineReport refine_poses(PoseBatch& poses, CostSet& costs, const RefineOptions&
                           Eigen::ArrayXd& total) {
   RefineReport report;
   const Eigen::Index count = poses.size();
-  Problem p{&costs, poses, {}, {}, poses, Eigen::ArrayXd::Constant(count, INFINITY)};
+  Problem p{&costs, poses, {},
+            {},     poses, Eigen::ArrayXd::Constant(count, std::numeric_limits<double>::infinity())};
   if (count == 0 || options.max_evaluations <= 0) {
     costs.evaluate(poses, total);
     return report;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -80,8 +81,8 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
   std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    const double ta = std::isfinite(total(a)) ? total(a) : INFINITY;
-    const double tb = std::isfinite(total(b)) ? total(b) : INFINITY;
+    const double ta = std::isfinite(total(a)) ? total(a) : std::numeric_limits<double>::infinity();
+    const double tb = std::isfinite(total(b)) ? total(b) : std::numeric_limits<double>::infinity();
     return ta < tb;
   });
   std::vector<Candidate> out;

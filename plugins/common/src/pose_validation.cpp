@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "gopla/geometry/collision.hpp"
@@ -92,7 +93,8 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
   // Only obstacles that some pose can reach go into the k-d tree: building it
   // over the whole cloud cost more than the queries.
   const double reach = m.object_points.topRows<2>().colwise().norm().maxCoeff() + m.options.tolerance;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
   for (const Pose2& p : poses) {
     lo = lo.cwiseMin(Eigen::Vector2d(p.x, p.y));
     hi = hi.cwiseMax(Eigen::Vector2d(p.x, p.y));
