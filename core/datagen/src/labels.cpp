@@ -1,0 +1,364 @@
+// Ground-truth labels of a generated sample: the object dropped from the
+// layout, the plans its pose satisfies, the affordance labels, the clouds and
+// the instructions.
+#include "gopla/datagen/labels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "gopla/datagen/rng.hpp"
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/mesh_io.hpp"
+#include "gopla/geometry/procedural.hpp"
+#include "gopla/geometry/sampling.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+
+namespace gopla::datagen {
+namespace {
+
+// As render_layout: scaled to the box, then rested on the ground.
+Mesh scaled_to(Mesh mesh, const Eigen::Vector3d& size) {
+  const Eigen::Vector3f have = mesh.bounds().sizes();
+  const Eigen::Vector3f scale = size.cast<float>().cwiseQuotient(have.cwiseMax(1e-6f));
+  mesh.vertices = scale.asDiagonal() * mesh.vertices;
+  return geometry::rest_on_ground(std::move(mesh));
+}
+
+int index_of(const geometry::Layout& layout, int id) {
+  for (std::size_t i = 0; i < layout.objects.size(); ++i)
+    if (layout.objects[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+bool supports_others(const geometry::Layout& layout, int id) {
+  return std::any_of(layout.objects.begin(), layout.objects.end(),
+                     [&](const geometry::LayoutObject& o) { return o.on == id; });
+}
+
+void check_placeable(const geometry::Layout& layout, int id) {
+  if (index_of(layout, id) < 0)
+    throw InputError(layout.source + ": object " + std::to_string(id) + " to place is not in the layout");
+  if (supports_others(layout, id))
+    throw InputError(layout.source + ": object " + std::to_string(id) +
+                     " cannot be placed: other objects rest on it");
+}
+
+geometry::Footprint footprint_of_model(const ObjectModel& model, const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3Xd v = T * model.mesh.vertices.cast<double>();
+  return geometry::footprint_of(v);
+}
+
+// Placeable objects in the order the seed tries them: those with plans first
+// (shuffled), then the others (shuffled).
+std::vector<int> placement_order(const geometry::Layout& layout, const LayoutPoses& poses, std::uint64_t seed,
+                                 const LabelOptions& options) {
+  if (options.object_id) {
+    check_placeable(layout, *options.object_id);
+    return {*options.object_id};
+  }
+  std::vector<int> with, without;
+  for (int id : placeable_objects(layout))
+    (consistent_plans(layout, poses, id, options.gap_limit).empty() ? without : with).push_back(id);
+  if (with.empty() && without.empty())
+    throw InputError(layout.source + ": no object can be placed (the layout is empty)");
+  Rng rng(Rng::derive(seed, 1));
+  auto shuffle = [&](std::vector<int>& v) {
+    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
+  };
+  shuffle(with);
+  shuffle(without);
+  with.insert(with.end(), without.begin(), without.end());
+  return with;
+}
+
+Removal removal_from(const geometry::Layout& layout, const LayoutPoses& poses, int id) {
+  check_placeable(layout, id);
+  const auto i = static_cast<std::size_t>(index_of(layout, id));
+  Removal r;
+  r.layout = layout;
+  r.layout.objects.erase(r.layout.objects.begin() + static_cast<std::ptrdiff_t>(i));
+  r.object = layout.objects[i];
+  r.model = poses.models[i];
+  r.T_world_object = poses.T_world_object[i];
+  r.T_world_camera = poses.T_world_camera;
+  r.T_CO = r.T_world_camera.inverse() * r.T_world_object;
+  return r;
+}
+
+double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
+
+std::vector<PlanSubset> sample_subsets(const std::vector<Plan>& plans, const LabelOptions& options,
+                                       std::uint64_t seed) {
+  std::vector<PlanSubset> out;
+  const std::size_t n = plans.size();
+  if (n == 0 || options.subset_count <= 0) return out;
+  const std::size_t max_size = std::min<std::size_t>(n, static_cast<std::size_t>(std::clamp(options.max_subset_size, 1, 3)));
+  Rng rng(seed);
+  std::vector<std::pair<std::size_t, std::size_t>> opposite_pairs;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      if (opposite(plans[a].relation, plans[b].relation)) opposite_pairs.emplace_back(a, b);
+  std::set<std::vector<std::size_t>> taken;
+  for (int k = 0; k < options.subset_count; ++k) {
+    std::vector<std::size_t> chosen;
+    // The last subset of several is a "between" pair when the plans hold one.
+    if (k + 1 == options.subset_count && k > 0 && !opposite_pairs.empty() && max_size >= 2) {
+      const auto& p = opposite_pairs[rng.below(opposite_pairs.size())];
+      chosen = {p.first, p.second};
+    }
+    for (int attempt = 0; chosen.empty() || (taken.count(chosen) != 0 && attempt < 8); ++attempt) {
+      const std::size_t size = 1 + rng.below(max_size);
+      std::vector<std::size_t> all(n);
+      for (std::size_t i = 0; i < n; ++i) all[i] = i;
+      for (std::size_t i = 0; i < size; ++i) std::swap(all[i], all[i + rng.below(n - i)]);
+      chosen.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(size));
+      std::sort(chosen.begin(), chosen.end());
+    }
+    taken.insert(chosen);
+    PlanSubset s;
+    s.indices = chosen;
+    for (std::size_t i : chosen) s.plans.push_back(plans[i]);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+nlohmann::json plan_json(const Plan& p) {
+  return {{"anchor_id", p.anchor_id}, {"anchor_class", p.anchor_class}, {"relation", std::string(to_string(p.relation))}};
+}
+
+nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c) row.push_back(T.matrix()(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json xyyaw_json(const Eigen::Vector3d& p) { return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.z()}}; }
+
+}  // namespace
+
+Eigen::Isometry3d camera_pose(const geometry::LayoutCamera& camera) {
+  const Eigen::Vector3d z = (camera.target - camera.eye).normalized();  // optical axis
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();  // looking straight down
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);  // image down
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, y, z;
+  T.translation() = camera.eye;
+  return T;
+}
+
+LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_count) {
+  LayoutPoses out;
+  out.models.resize(layout.objects.size());
+  out.T_world_object.resize(layout.objects.size());
+  std::map<int, double> top;  // object id -> height of its top
+  std::vector<std::size_t> pending(layout.objects.size());
+  for (std::size_t i = 0; i < pending.size(); ++i) pending[i] = i;
+  std::stable_sort(pending.begin(), pending.end(), [&](std::size_t a, std::size_t b) {
+    return (layout.objects[a].on != 0) < (layout.objects[b].on != 0);
+  });
+  for (std::size_t i : pending) {
+    const geometry::LayoutObject& o = layout.objects[i];
+    Mesh mesh = geometry::make_procedural_mesh(o.category, o.seed);
+    if (o.size) mesh = scaled_to(std::move(mesh), *o.size);
+    double z = 0;
+    if (o.on != 0) {
+      auto it = top.find(o.on);
+      if (it == top.end())
+        throw InputError(layout.source + ": object " + std::to_string(o.id) + " rests on " +
+                         std::to_string(o.on) + ", which rests on another object or is not in the layout");
+      z = it->second;
+    }
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T.translation() << o.position.x(), o.position.y(), z;
+    top[o.id] = z + mesh.bounds().max().z();
+    out.models[i] = geometry::make_object_model(std::move(mesh), o.category,
+                                                "procedural:" + o.category + ":" + std::to_string(o.seed),
+                                                sample_count, o.seed);
+    if (o.colour) out.models[i].mesh.rgb = *o.colour;
+    out.T_world_object[i] = T;
+  }
+  out.T_world_camera = camera_pose(layout.camera);
+  return out;
+}
+
+std::vector<int> placeable_objects(const geometry::Layout& layout) {
+  std::vector<int> out;
+  for (const auto& o : layout.objects)
+    if (!supports_others(layout, o.id)) out.push_back(o.id);
+  return out;
+}
+
+int choose_object(const geometry::Layout& layout, std::uint64_t seed, const LabelOptions& options) {
+  if (options.object_id) {
+    check_placeable(layout, *options.object_id);
+    return *options.object_id;
+  }
+  return placement_order(layout, layout_poses(layout, 16), seed, options).front();
+}
+
+Removal remove_object(const geometry::Layout& layout, int object_id, Eigen::Index object_points) {
+  check_placeable(layout, object_id);
+  return removal_from(layout, layout_poses(layout, object_points), object_id);
+}
+
+std::vector<Plan> consistent_plans(const geometry::Layout& layout, const LayoutPoses& poses, int object_id,
+                                   double gap_limit) {
+  const int self = index_of(layout, object_id);
+  if (self < 0)
+    throw InputError(layout.source + ": object " + std::to_string(object_id) + " is not in the layout");
+  const geometry::LayoutObject& object = layout.objects[static_cast<std::size_t>(self)];
+  const geometry::Footprint fp = footprint_of_model(poses.models[static_cast<std::size_t>(self)],
+                                                    poses.T_world_object[static_cast<std::size_t>(self)]);
+  std::vector<Plan> plans;
+  for (std::size_t j = 0; j < layout.objects.size(); ++j) {
+    const geometry::LayoutObject& anchor = layout.objects[j];
+    if (static_cast<int>(j) == self || anchor.on == object_id) continue;
+    const geometry::Footprint afp = footprint_of_model(poses.models[j], poses.T_world_object[j]);
+    const geometry::RelationMeasure m = geometry::relation_between(afp, fp);
+    if (m.gap > gap_limit) continue;
+    Relation relation = m.relation;
+    if (object.on == anchor.id) {
+      relation = Relation::On;
+    } else if (m.overlapping) {
+      continue;  // overlapping footprints without stacking: no clear relation
+    }
+    plans.push_back({anchor.id, anchor.category, relation});
+  }
+  std::sort(plans.begin(), plans.end(), [](const Plan& a, const Plan& b) { return a.anchor_id < b.anchor_id; });
+  return plans;
+}
+
+std::vector<Plan> consistent_plans(const geometry::Layout& layout, int object_id, double gap_limit) {
+  return consistent_plans(layout, layout_poses(layout, 16), object_id, gap_limit);
+}
+
+Eigen::VectorXd affordance_label(const Eigen::Matrix3Xf& points, const Eigen::Vector3d& target,
+                                 double radius_mm) {
+  Eigen::VectorXd out(points.cols());
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const double d = (points.col(i).cast<double>() - target).norm() * 1000.0;
+    out[i] = 1.0 - std::min(std::pow(d, 0.95), radius_mm) / radius_mm;
+  }
+  return out;
+}
+
+Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const LabelOptions& options) {
+  const LayoutPoses poses = layout_poses(layout, options.object_points);
+  const std::vector<int> order = placement_order(layout, poses, seed, options);
+  Sample s;
+  s.seed = seed;
+  s.source = layout.source;
+  geometry::RenderedLayout rendered;
+  Removal removal;
+  for (int id : order) {
+    removal = removal_from(layout, poses, id);
+    s.plans = consistent_plans(layout, poses, id, options.gap_limit);
+    if (s.plans.empty()) continue;
+    rendered = geometry::render_layout(removal.layout);
+    if (options.min_anchor_points > 0) {
+      std::map<int, long> count;
+      if (rendered.scene.cloud.has_instance())
+        for (Eigen::Index i = 0; i < rendered.scene.cloud.size(); ++i) ++count[rendered.scene.cloud.instance[i]];
+      std::erase_if(s.plans, [&](const Plan& p) { return count[p.anchor_id] < options.min_anchor_points; });
+    }
+    if (!s.plans.empty()) break;
+  }
+  if (s.plans.empty())
+    throw InputError(layout.source + ": no placeable object has a visible anchor within " +
+                     std::to_string(options.gap_limit) + " m");
+
+  s.object_id = removal.object.id;
+  s.object_category = removal.object.category;
+  s.object_model = removal.model.source;
+  s.object_size = removal.model.size().cast<double>();
+  s.layout = removal.layout;
+  s.T_world_object = removal.T_world_object;
+  s.T_world_camera = rendered.T_world_camera;
+  s.T_CO = s.T_world_camera.inverse() * s.T_world_object;
+  s.pose_table = {s.T_world_object.translation().x(), s.T_world_object.translation().y(), yaw_of(s.T_world_object)};
+
+  const Scene& scene = rendered.scene;
+  if (!scene.support.valid()) throw InputError(layout.source + ": no support plane in the rendering");
+  s.T_support_object = scene.support.T_camera_support.inverse() * s.T_CO;
+  s.pose_support = {s.T_support_object.translation().x(), s.T_support_object.translation().y(),
+                    yaw_of(s.T_support_object)};
+  s.target_support = s.T_support_object.translation();
+
+  // Scene cloud: finite points, farthest-point sampled, in the support frame.
+  std::vector<Eigen::Index> finite;
+  finite.reserve(static_cast<std::size_t>(scene.cloud.size()));
+  for (Eigen::Index i = 0; i < scene.cloud.size(); ++i)
+    if (scene.cloud.xyz.col(i).allFinite()) finite.push_back(i);
+  Eigen::Matrix3Xf xyz(3, static_cast<Eigen::Index>(finite.size()));
+  for (std::size_t k = 0; k < finite.size(); ++k) xyz.col(static_cast<Eigen::Index>(k)) = scene.cloud.xyz.col(finite[k]);
+  const std::vector<Eigen::Index> picked = geometry::farthest_point_sample(xyz, options.scene_points, seed);
+  Eigen::Matrix3Xf chosen(3, static_cast<Eigen::Index>(picked.size()));
+  s.scene_instances.resize(static_cast<Eigen::Index>(picked.size()));
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    chosen.col(c) = xyz.col(picked[k]);
+    s.scene_instances[c] = scene.cloud.has_instance() ? scene.cloud.instance[finite[static_cast<std::size_t>(picked[k])]] : 0;
+  }
+  s.scene_points = geometry::to_support_frame(scene.support, chosen).cast<float>();
+  const Eigen::VectorXd label = affordance_label(s.scene_points, s.target_support, options.radius_mm);
+  s.affordance.assign(s.plans.size(), label);
+  s.object_points = removal.model.surface;
+
+  s.subsets = sample_subsets(s.plans, options, Rng::derive(seed, 2));
+  Appearance appearance;
+  for (std::size_t i = 0; i < layout.objects.size(); ++i)
+    appearance[layout.objects[i].id] = poses.models[i].mesh.rgb;
+  s.instructions = make_instructions(s.layout, s.object_category, s.subsets, options.instructions_per_subset,
+                                     Rng::derive(seed, 3), appearance);
+  s.scene = scene;
+  return s;
+}
+
+nlohmann::json sample_to_json(const Sample& s) {
+  nlohmann::json j;
+  j["seed"] = s.seed;
+  j["source"] = s.source;
+  j["object"] = {{"id", s.object_id},
+                 {"category", s.object_category},
+                 {"model", s.object_model},
+                 {"size", {s.object_size.x(), s.object_size.y(), s.object_size.z()}}};
+  j["pose"] = {{"table", xyyaw_json(s.pose_table)},
+               {"support", xyyaw_json(s.pose_support)},
+               {"T_world_object", matrix_json(s.T_world_object)},
+               {"T_world_camera", matrix_json(s.T_world_camera)},
+               {"T_CO", matrix_json(s.T_CO)},
+               {"T_support_object", matrix_json(s.T_support_object)},
+               {"target_support", {s.target_support.x(), s.target_support.y(), s.target_support.z()}}};
+  nlohmann::json plans = nlohmann::json::array();
+  for (const Plan& p : s.plans) plans.push_back(plan_json(p));
+  j["plans"] = plans;
+  nlohmann::json subsets = nlohmann::json::array();
+  for (const PlanSubset& sub : s.subsets) {
+    nlohmann::json items = nlohmann::json::array();
+    for (const Plan& p : sub.plans) items.push_back(plan_json(p));
+    subsets.push_back({{"indices", sub.indices}, {"plans", items}});
+  }
+  j["subsets"] = subsets;
+  nlohmann::json instructions = nlohmann::json::array();
+  for (const Instruction& in : s.instructions)
+    instructions.push_back({{"text", in.text}, {"subset", in.subset}, {"form", in.form}});
+  j["instructions"] = instructions;
+  j["arrays"] = {{"scene_points", s.scene_points.cols()},
+                 {"object_points", s.object_points.cols()},
+                 {"affordance", s.affordance.size()}};
+  j["label"] = {{"formula", "1 - min(d_mm^0.95, R)/R"}, {"R_mm", 200}, {"centre", "ground-truth object origin"}};
+  return j;
+}
+
+}  // namespace gopla::datagen
