@@ -147,7 +147,6 @@ class Refiner {
       out.layout = layout_;
       return out;
     }
-    prepare_bodies();
     for (int pass = 0; pass < opt_.passes; ++pass) {
       bool any = false;
       for (std::size_t u = 0; u < units_.size(); ++u) {
@@ -202,17 +201,36 @@ class Refiner {
   }
 
  private:
-  void prepare_bodies() {
+  // The field of an object, object frame, built on first use: its mesh with z
+  // stretched by z_stretch and its bottom extended below the table (so that
+  // points near z = 0 read the object's sides, not its bottom, as the nearest
+  // surface: the push is sideways), cut at field_height.
+  const geometry::TsdfVolume& field_of(std::size_t i) {
+    Body& b = bodies_[i];
+    if (b.field) return *b.field;
+    const float s = static_cast<float>(opt_.z_stretch);
+    Mesh m = b.mesh;
+    const float bottom = m.vertices.row(2).minCoeff();
+    for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) {
+      if (m.vertices(2, v) <= bottom + 1e-4f) m.vertices(2, v) = -static_cast<float>(opt_.bottom_extension);
+    }
+    m.vertices.row(2) *= s;
+    Eigen::AlignedBox3f box = m.bounds();
+    box.max().z() = std::min(box.max().z(), s * static_cast<float>(opt_.field_height));
+    box.min().z() = std::max(box.min().z(), -opt_.truncation - opt_.voxel_size);
+    const geometry::TsdfGrid grid =
+        geometry::TsdfGrid::covering(box, opt_.voxel_size, opt_.truncation, opt_.truncation + opt_.voxel_size);
     geometry::FromMeshesOptions fm;
     fm.allow_open_meshes = true;
     fm.threads = 1;
-    for (Body& b : bodies_) {
-      const Eigen::AlignedBox3f box = b.local.cast<float>();
-      const geometry::TsdfGrid grid =
-          geometry::TsdfGrid::covering(box, opt_.voxel_size, opt_.truncation, opt_.truncation + opt_.voxel_size);
-      b.field = geometry::TsdfVolume::from_meshes(grid, {b.mesh}, {Eigen::Isometry3f::Identity()}, fm);
-      b.surface = geometry::sample_surface(b.mesh, opt_.surface_points, b.seed).points;
-    }
+    b.field = geometry::TsdfVolume::from_meshes(grid, {m}, {Eigen::Isometry3f::Identity()}, fm);
+    return *b.field;
+  }
+
+  const Eigen::Matrix3Xf& surface_of(std::size_t i) {
+    Body& b = bodies_[i];
+    if (b.surface.cols() == 0) b.surface = geometry::sample_surface(b.mesh, opt_.surface_points, b.seed).points;
+    return b.surface;
   }
 
   geometry::CollisionMesh& collision_mesh(std::size_t i) {
@@ -345,7 +363,7 @@ class Refiner {
           R0inv * Eigen::AngleAxisf(static_cast<float>(b.yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();
       Eigen::Vector3f t;
       t << (rot2(-yaw0) * (b.pos - p0)).cast<float>(), static_cast<float>(b.z);
-      Eigen::Matrix3Xf pts = (R * b.surface).colwise() + t;
+      Eigen::Matrix3Xf pts = (R * surface_of(m)).colwise() + t;
       parts.push_back(pts);
       count += pts.cols();
       for (const Eigen::Vector2d& c : b.corners()) {
@@ -361,23 +379,30 @@ class Refiner {
       p.points.middleCols(at, part.cols()) = part;
       at += part.cols();
     }
+    const float stretch = static_cast<float>(opt_.z_stretch);
+    p.points.row(2) *= stretch;
+    const float z_top = stretch * static_cast<float>(std::min(height, opt_.field_height));
 
     // The others' field over the region the unit can reach.
     const double reach = radius + opt_.max_translation + opt_.truncation + opt_.voxel_size;
     Eigen::AlignedBox3f region(Eigen::Vector3f(static_cast<float>(p0.x() - reach), static_cast<float>(p0.y() - reach),
                                                -opt_.truncation),
                                Eigen::Vector3f(static_cast<float>(p0.x() + reach), static_cast<float>(p0.y() + reach),
-                                               static_cast<float>(height) + opt_.truncation));
+                                               z_top + opt_.truncation));
     const geometry::TsdfGrid grid = geometry::TsdfGrid::covering(region, opt_.voxel_size, opt_.truncation);
     geometry::TsdfVolume field(grid);
     Eigen::AlignedBox3d region_d = region.cast<double>();
     for (std::size_t j = 0; j < bodies_.size(); ++j) {
       if (!bodies_[j].alive || std::find(members.begin(), members.end(), j) != members.end()) continue;
       Eigen::AlignedBox3d box = bodies_[j].world_box();
+      box.min().z() *= opt_.z_stretch;
+      box.max().z() *= opt_.z_stretch;
       box.min().array() -= opt_.truncation;
       box.max().array() += opt_.truncation;
       if (!box.intersects(region_d)) continue;
-      field.add_volume(*bodies_[j].field, bodies_[j].pose().cast<float>());
+      Eigen::Isometry3f T = bodies_[j].pose().cast<float>();
+      T.translation().z() *= stretch;
+      field.add_volume(field_of(j), T);
     }
     p.field = &field;
 

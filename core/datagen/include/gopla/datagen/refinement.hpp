@@ -44,7 +44,7 @@ namespace gopla::datagen {
 struct RefinementOptions {
   int steps = 10;    // NLopt evaluations per object and pass (paper: ~10 gradient steps)
   int passes = 3;    // passes over the colliding objects
-  double collision_weight = 1.0;       // w_c, of the mean penetration (m)
+  double collision_weight = 30.0;      // w_c, of the mean penetration (m)
   double translation_weight = 0.5;     // w_t (1/m)
   double yaw_weight = 0.005;           // w_r (m / rad^2)
   double support_weight = 100.0;       // w_s (1/m)
@@ -56,6 +56,14 @@ struct RefinementOptions {
   float voxel_size = 0.005f;           // TSDF (m)
   float truncation = 0.04f;            // TSDF (m)
   int surface_points = 384;            // samples per object
+  // The push-out field, not the exact check: z is stretched by this factor
+  // (points and fields alike: inside stays inside) so that the nearest surface
+  // of a point inside a flat object is more often a side than its top; each
+  // object's bottom is extended this far below the table (m) so that no point
+  // near z = 0 is pushed towards the bottom face; fields stop at this height (m).
+  double z_stretch = 3.0;
+  double bottom_extension = 0.05;
+  double field_height = 0.15;
 };
 
 struct RefinementReport {
