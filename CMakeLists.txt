@@ -13,6 +13,7 @@ option(GOPLA_BUILD_TESTS "Build the test suite" ON)
 option(GOPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GOPLA_BUILD_APPS "Build the gopla command and the bundled plugins" ON)
 option(GOPLA_BUILD_GEOMETRY "Build the geometry layer (PCL, OpenCV, FCL, Embree, assimp, WordNet)" ON)
+option(GOPLA_MPI "Build gopla datagen with OpenMPI: mpirun -np N gopla datagen ... shards by rank" ON)
 option(GOPLA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GOPLA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 

@@ -9,9 +9,24 @@ add_executable(gopla
   gopla/cmd_demo.cpp
   gopla/place_report.cpp
   gopla/cmd_mesh.cpp
-  gopla/cmd_scene.cpp)
+  gopla/cmd_scene.cpp
+  gopla/cmd_datagen.cpp
+  gopla/cmd_dataset.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::place gopla::plugin_common
+target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::plugin_common
   opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11 spdlog::spdlog)
 install(TARGETS gopla EXPORT goplaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# mpirun -np N gopla datagen ...: the rank is the shard (apps/gopla/datagen_mpi.hpp).
+if(GOPLA_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(GOPLA_MPI AND MPI_C_FOUND)
+  target_sources(gopla PRIVATE gopla/datagen_mpi.cpp)
+  target_link_libraries(gopla PRIVATE MPI::MPI_C)
+  set(GOPLA_MPI_BUILT ON CACHE INTERNAL "gopla datagen is built with MPI")
+else()
+  target_sources(gopla PRIVATE gopla/datagen_mpi_none.cpp)
+  set(GOPLA_MPI_BUILT OFF CACHE INTERNAL "gopla datagen is built with MPI")
+endif()

@@ -43,5 +43,7 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options);
 Command add_demo_command(CLI::App& app, const GlobalOptions& options);
 Command add_mesh_command(CLI::App& app, const GlobalOptions& options);
 Command add_scene_command(CLI::App& app, const GlobalOptions& options);
+Command add_datagen_command(CLI::App& app, const GlobalOptions& options);
+Command add_dataset_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace gopla::app

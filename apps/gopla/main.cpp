@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   add(&add_demo_command);
   add(&add_mesh_command);
   add(&add_scene_command);
+  add(&add_datagen_command);
+  add(&add_dataset_command);
 
   try {
     app.parse(argc, argv);

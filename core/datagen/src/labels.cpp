@@ -19,14 +19,6 @@
 namespace gopla::datagen {
 namespace {
 
-// As render_layout: scaled to the box, then rested on the ground.
-Mesh scaled_to(Mesh mesh, const Eigen::Vector3d& size) {
-  const Eigen::Vector3f have = mesh.bounds().sizes();
-  const Eigen::Vector3f scale = size.cast<float>().cwiseQuotient(have.cwiseMax(1e-6f));
-  mesh.vertices = scale.asDiagonal() * mesh.vertices;
-  return geometry::rest_on_ground(std::move(mesh));
-}
-
 int index_of(const geometry::Layout& layout, int id) {
   for (std::size_t i = 0; i < layout.objects.size(); ++i)
     if (layout.objects[i].id == id) return static_cast<int>(i);
@@ -49,6 +41,30 @@ void check_placeable(const geometry::Layout& layout, int id) {
 geometry::Footprint footprint_of_model(const ObjectModel& model, const Eigen::Isometry3d& T) {
   const Eigen::Matrix3Xd v = T * model.mesh.vertices.cast<double>();
   return geometry::footprint_of(v);
+}
+
+// The table frame turned about z so that the camera's heading is +y: the
+// frame in which a person behind the camera says left, right, front, behind.
+Eigen::Isometry3d viewer_from_table(const geometry::LayoutCamera& camera) {
+  const Eigen::Vector3d d = camera.target - camera.eye;
+  if (d.head<2>().norm() < 1e-9) return Eigen::Isometry3d::Identity();
+  const double heading = std::atan2(d.y(), d.x()) - std::acos(0.0);
+  return Eigen::Isometry3d(Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()));
+}
+
+LayoutPoses in_frame(LayoutPoses poses, const Eigen::Isometry3d& T) {
+  for (Eigen::Isometry3d& pose : poses.T_world_object) pose = T * pose;
+  poses.T_world_camera = T * poses.T_world_camera;
+  return poses;
+}
+
+geometry::Layout in_frame(geometry::Layout layout, const Eigen::Isometry3d& T) {
+  const double turn = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+  for (geometry::LayoutObject& o : layout.objects) {
+    o.position = (T.linear() * Eigen::Vector3d(o.position.x(), o.position.y(), 0)).head<2>();
+    o.yaw += turn;
+  }
+  return layout;
 }
 
 // Placeable objects in the order the seed tries them: those with plans first
@@ -88,14 +104,17 @@ Removal removal_from(const geometry::Layout& layout, const LayoutPoses& poses, i
   return r;
 }
 
-double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
+double yaw_of(const Eigen::Isometry3d& T) {
+  return std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+}
 
 std::vector<PlanSubset> sample_subsets(const std::vector<Plan>& plans, const LabelOptions& options,
                                        std::uint64_t seed) {
   std::vector<PlanSubset> out;
   const std::size_t n = plans.size();
   if (n == 0 || options.subset_count <= 0) return out;
-  const std::size_t max_size = std::min<std::size_t>(n, static_cast<std::size_t>(std::clamp(options.max_subset_size, 1, 3)));
+  const std::size_t max_size =
+      std::min<std::size_t>(n, static_cast<std::size_t>(std::clamp(options.max_subset_size, 1, 3)));
   Rng rng(seed);
   std::vector<std::pair<std::size_t, std::size_t>> opposite_pairs;
   for (std::size_t a = 0; a < n; ++a)
@@ -127,7 +146,9 @@ std::vector<PlanSubset> sample_subsets(const std::vector<Plan>& plans, const Lab
 }
 
 nlohmann::json plan_json(const Plan& p) {
-  return {{"anchor_id", p.anchor_id}, {"anchor_class", p.anchor_class}, {"relation", std::string(to_string(p.relation))}};
+  return {{"anchor_id", p.anchor_id},
+          {"anchor_class", p.anchor_class},
+          {"relation", std::string(to_string(p.relation))}};
 }
 
 nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
@@ -140,21 +161,11 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
   return rows;
 }
 
-nlohmann::json xyyaw_json(const Eigen::Vector3d& p) { return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.z()}}; }
+nlohmann::json xyyaw_json(const Eigen::Vector3d& p) {
+  return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.z()}};
+}
 
 }  // namespace
-
-Eigen::Isometry3d camera_pose(const geometry::LayoutCamera& camera) {
-  const Eigen::Vector3d z = (camera.target - camera.eye).normalized();  // optical axis
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();  // looking straight down
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);  // image down
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, y, z;
-  T.translation() = camera.eye;
-  return T;
-}
 
 LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_count) {
   LayoutPoses out;
@@ -168,8 +179,7 @@ LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_cou
   });
   for (std::size_t i : pending) {
     const geometry::LayoutObject& o = layout.objects[i];
-    Mesh mesh = geometry::make_procedural_mesh(o.category, o.seed);
-    if (o.size) mesh = scaled_to(std::move(mesh), *o.size);
+    Mesh mesh = geometry::layout_object_mesh(o);
     double z = 0;
     if (o.on != 0) {
       auto it = top.find(o.on);
@@ -183,12 +193,11 @@ LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_cou
     T.translation() << o.position.x(), o.position.y(), z;
     top[o.id] = z + mesh.bounds().max().z();
     out.models[i] = geometry::make_object_model(std::move(mesh), o.category,
-                                                "procedural:" + o.category + ":" + std::to_string(o.seed),
-                                                sample_count, o.seed);
+                                                geometry::layout_object_source(o), sample_count, o.seed);
     if (o.colour) out.models[i].mesh.rgb = *o.colour;
     out.T_world_object[i] = T;
   }
-  out.T_world_camera = camera_pose(layout.camera);
+  out.T_world_camera = geometry::layout_camera_pose(layout.camera);
   return out;
 }
 
@@ -235,7 +244,8 @@ std::vector<Plan> consistent_plans(const geometry::Layout& layout, const LayoutP
     }
     plans.push_back({anchor.id, anchor.category, relation});
   }
-  std::sort(plans.begin(), plans.end(), [](const Plan& a, const Plan& b) { return a.anchor_id < b.anchor_id; });
+  std::sort(plans.begin(), plans.end(),
+            [](const Plan& a, const Plan& b) { return a.anchor_id < b.anchor_id; });
   return plans;
 }
 
@@ -255,7 +265,10 @@ Eigen::VectorXd affordance_label(const Eigen::Matrix3Xf& points, const Eigen::Ve
 
 Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const LabelOptions& options) {
   const LayoutPoses poses = layout_poses(layout, options.object_points);
-  const std::vector<int> order = placement_order(layout, poses, seed, options);
+  const Eigen::Isometry3d viewer =
+      options.viewer_frame ? viewer_from_table(layout.camera) : Eigen::Isometry3d::Identity();
+  const LayoutPoses viewer_poses = in_frame(poses, viewer);  // relations are the viewer's
+  const std::vector<int> order = placement_order(layout, viewer_poses, seed, options);
   Sample s;
   s.seed = seed;
   s.source = layout.source;
@@ -263,13 +276,16 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   Removal removal;
   for (int id : order) {
     removal = removal_from(layout, poses, id);
-    s.plans = consistent_plans(layout, poses, id, options.gap_limit);
+    s.plans = consistent_plans(layout, viewer_poses, id, options.gap_limit);
     if (s.plans.empty()) continue;
-    rendered = geometry::render_layout(removal.layout);
+    geometry::LayoutRenderOptions render = options.render;
+    render.noise_seed = Rng::derive(seed, 4);
+    rendered = geometry::render_layout(removal.layout, render);
     if (options.min_anchor_points > 0) {
       std::map<int, long> count;
       if (rendered.scene.cloud.has_instance())
-        for (Eigen::Index i = 0; i < rendered.scene.cloud.size(); ++i) ++count[rendered.scene.cloud.instance[i]];
+        for (Eigen::Index i = 0; i < rendered.scene.cloud.size(); ++i)
+          ++count[rendered.scene.cloud.instance[i]];
       std::erase_if(s.plans, [&](const Plan& p) { return count[p.anchor_id] < options.min_anchor_points; });
     }
     if (!s.plans.empty()) break;
@@ -286,7 +302,8 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   s.T_world_object = removal.T_world_object;
   s.T_world_camera = rendered.T_world_camera;
   s.T_CO = s.T_world_camera.inverse() * s.T_world_object;
-  s.pose_table = {s.T_world_object.translation().x(), s.T_world_object.translation().y(), yaw_of(s.T_world_object)};
+  s.pose_table = {s.T_world_object.translation().x(), s.T_world_object.translation().y(),
+                  yaw_of(s.T_world_object)};
 
   const Scene& scene = rendered.scene;
   if (!scene.support.valid()) throw InputError(layout.source + ": no support plane in the rendering");
@@ -301,14 +318,16 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   for (Eigen::Index i = 0; i < scene.cloud.size(); ++i)
     if (scene.cloud.xyz.col(i).allFinite()) finite.push_back(i);
   Eigen::Matrix3Xf xyz(3, static_cast<Eigen::Index>(finite.size()));
-  for (std::size_t k = 0; k < finite.size(); ++k) xyz.col(static_cast<Eigen::Index>(k)) = scene.cloud.xyz.col(finite[k]);
+  for (std::size_t k = 0; k < finite.size(); ++k)
+    xyz.col(static_cast<Eigen::Index>(k)) = scene.cloud.xyz.col(finite[k]);
   const std::vector<Eigen::Index> picked = geometry::farthest_point_sample(xyz, options.scene_points, seed);
   Eigen::Matrix3Xf chosen(3, static_cast<Eigen::Index>(picked.size()));
   s.scene_instances.resize(static_cast<Eigen::Index>(picked.size()));
   for (std::size_t k = 0; k < picked.size(); ++k) {
     const auto c = static_cast<Eigen::Index>(k);
     chosen.col(c) = xyz.col(picked[k]);
-    s.scene_instances[c] = scene.cloud.has_instance() ? scene.cloud.instance[finite[static_cast<std::size_t>(picked[k])]] : 0;
+    s.scene_instances[c] =
+        scene.cloud.has_instance() ? scene.cloud.instance[finite[static_cast<std::size_t>(picked[k])]] : 0;
   }
   s.scene_points = geometry::to_support_frame(scene.support, chosen).cast<float>();
   const Eigen::VectorXd label = affordance_label(s.scene_points, s.target_support, options.radius_mm);
@@ -319,8 +338,8 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   Appearance appearance;
   for (std::size_t i = 0; i < layout.objects.size(); ++i)
     appearance[layout.objects[i].id] = poses.models[i].mesh.rgb;
-  s.instructions = make_instructions(s.layout, s.object_category, s.subsets, options.instructions_per_subset,
-                                     Rng::derive(seed, 3), appearance);
+  s.instructions = make_instructions(in_frame(s.layout, viewer), s.object_category, s.subsets,
+                                     options.instructions_per_subset, Rng::derive(seed, 3), appearance);
   s.scene = scene;
   return s;
 }
@@ -357,7 +376,8 @@ nlohmann::json sample_to_json(const Sample& s) {
   j["arrays"] = {{"scene_points", s.scene_points.cols()},
                  {"object_points", s.object_points.cols()},
                  {"affordance", s.affordance.size()}};
-  j["label"] = {{"formula", "1 - min(d_mm^0.95, R)/R"}, {"R_mm", 200}, {"centre", "ground-truth object origin"}};
+  j["label"] = {
+      {"formula", "1 - min(d_mm^0.95, R)/R"}, {"R_mm", 200}, {"centre", "ground-truth object origin"}};
   return j;
 }
 

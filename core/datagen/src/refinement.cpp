@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -29,23 +29,11 @@ namespace {
 using geometry::Layout;
 using geometry::LayoutObject;
 
-// As render_layout builds it (core/geometry/src/layout.cpp).
-Mesh layout_mesh(const LayoutObject& o) {
-  Mesh mesh = geometry::make_procedural_mesh(o.category, o.seed);
-  if (o.size) {
-    const Eigen::Vector3f have = mesh.bounds().sizes();
-    const Eigen::Vector3f scale = o.size->cast<float>().cwiseQuotient(have.cwiseMax(1e-6f));
-    mesh.vertices = scale.asDiagonal() * mesh.vertices;
-    mesh = geometry::rest_on_ground(std::move(mesh));
-  }
-  return mesh;
-}
-
 struct Body {
   int id = 0;
-  int on = 0;            // base id, 0 on the table
-  double z = 0;          // height of its bottom (the base's top)
-  double top = 0;        // height of its top
+  int on = 0;      // base id, 0 on the table
+  double z = 0;    // height of its bottom (the base's top)
+  double top = 0;  // height of its top
   Eigen::Vector2d pos = Eigen::Vector2d::Zero();
   double yaw = 0;
   Mesh mesh;
@@ -100,7 +88,7 @@ class Refiner {
       b.pos = o.position;
       b.yaw = o.yaw;
       b.seed = o.seed;
-      b.mesh = layout_mesh(o);
+      b.mesh = geometry::layout_object_mesh(o);
       b.local = b.mesh.bounds().cast<double>();
       if (o.on != 0) {
         auto it = index.find(o.on);
@@ -122,7 +110,8 @@ class Refiner {
     // Units: one per object on the table, in id order; members = base, then its tops by id.
     std::vector<std::size_t> order(bodies_.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bodies_[a].id < bodies_[b].id; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return bodies_[a].id < bodies_[b].id; });
     for (std::size_t i : order) {
       if (bodies_[i].on == 0) {
         unit_of_.emplace(bodies_[i].id, units_.size());
@@ -165,7 +154,8 @@ class Refiner {
       const Body& base = bodies_[units_[u][0]];
       if (!base.alive) continue;
       bool off = false;
-      for (std::size_t m : units_[u]) off = off || (bodies_[m].alive && off_support_amount(bodies_[m]) > opt_.support_tolerance);
+      for (std::size_t m : units_[u])
+        off = off || (bodies_[m].alive && off_support_amount(bodies_[m]) > opt_.support_tolerance);
       if (off) drop_body(units_[u][0], report);
     }
     std::sort(report.dropped.begin(), report.dropped.end());
@@ -218,8 +208,8 @@ class Refiner {
     Eigen::AlignedBox3f box = m.bounds();
     box.max().z() = std::min(box.max().z(), s * static_cast<float>(opt_.field_height));
     box.min().z() = std::max(box.min().z(), -opt_.truncation - opt_.voxel_size);
-    const geometry::TsdfGrid grid =
-        geometry::TsdfGrid::covering(box, opt_.voxel_size, opt_.truncation, opt_.truncation + opt_.voxel_size);
+    const geometry::TsdfGrid grid = geometry::TsdfGrid::covering(box, opt_.voxel_size, opt_.truncation,
+                                                                 opt_.truncation + opt_.voxel_size);
     geometry::FromMeshesOptions fm;
     fm.allow_open_meshes = true;
     fm.threads = 1;
@@ -229,7 +219,8 @@ class Refiner {
 
   const Eigen::Matrix3Xf& surface_of(std::size_t i) {
     Body& b = bodies_[i];
-    if (b.surface.cols() == 0) b.surface = geometry::sample_surface(b.mesh, opt_.surface_points, b.seed).points;
+    if (b.surface.cols() == 0)
+      b.surface = geometry::sample_surface(b.mesh, opt_.surface_points, b.seed).points;
     return b.surface;
   }
 
@@ -287,8 +278,8 @@ class Refiner {
       if (!bodies_[m].alive) continue;
       if (off_support_amount(bodies_[m]) > opt_.support_tolerance) return true;
       for (std::size_t j = 0; j < bodies_.size(); ++j) {
-        if (j != m && bodies_[j].alive && std::find(units_[u].begin(), units_[u].end(), j) == units_[u].end() &&
-            collide(m, j))
+        if (j != m && bodies_[j].alive &&
+            std::find(units_[u].begin(), units_[u].end(), j) == units_[u].end() && collide(m, j))
           return true;
       }
     }
@@ -297,8 +288,8 @@ class Refiner {
 
   struct Problem {
     const geometry::TsdfVolume* field = nullptr;
-    Eigen::Matrix3Xf points;                // base frame (tops included, at their heights)
-    std::vector<Eigen::Vector2d> corners;   // base frame footprint corners of every member
+    Eigen::Matrix3Xf points;                          // base frame (tops included, at their heights)
+    std::vector<Eigen::Vector2d> corners;             // base frame footprint corners of every member
     Eigen::Vector3d start = Eigen::Vector3d::Zero();  // x, y, yaw at the pass's start
     const RefinementOptions* opt = nullptr;
     Eigen::Vector2d half = Eigen::Vector2d::Zero();  // table half sizes
@@ -385,10 +376,10 @@ class Refiner {
 
     // The others' field over the region the unit can reach.
     const double reach = radius + opt_.max_translation + opt_.truncation + opt_.voxel_size;
-    Eigen::AlignedBox3f region(Eigen::Vector3f(static_cast<float>(p0.x() - reach), static_cast<float>(p0.y() - reach),
-                                               -opt_.truncation),
-                               Eigen::Vector3f(static_cast<float>(p0.x() + reach), static_cast<float>(p0.y() + reach),
-                                               z_top + opt_.truncation));
+    Eigen::AlignedBox3f region(Eigen::Vector3f(static_cast<float>(p0.x() - reach),
+                                               static_cast<float>(p0.y() - reach), -opt_.truncation),
+                               Eigen::Vector3f(static_cast<float>(p0.x() + reach),
+                                               static_cast<float>(p0.y() + reach), z_top + opt_.truncation));
     const geometry::TsdfGrid grid = geometry::TsdfGrid::covering(region, opt_.voxel_size, opt_.truncation);
     geometry::TsdfVolume field(grid);
     Eigen::AlignedBox3d region_d = region.cast<double>();
@@ -461,8 +452,10 @@ class Refiner {
     }
     for (int axis = 0; axis < 2; ++axis) {
       const double over = hi(axis) - p.half(axis), under = -p.half(axis) - lo(axis);
-      if (over > 0 && under <= 0) p1(axis) -= std::min(over + 1e-6, -under);
-      else if (under > 0 && over <= 0) p1(axis) += std::min(under + 1e-6, -over);
+      if (over > 0 && under <= 0)
+        p1(axis) -= std::min(over + 1e-6, -under);
+      else if (under > 0 && over <= 0)
+        p1(axis) += std::min(under + 1e-6, -over);
     }
     const double dyaw = yaw1 - yaw0;
     const Eigen::Matrix2d dR = rot2(dyaw);

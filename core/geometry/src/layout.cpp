@@ -117,11 +117,11 @@ Layout read_layout(const std::filesystem::path& file) {
     }
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
-      static const std::set<std::string> kKeys{"id",   "class",  "position", "yaw",
-                                               "size", "colour", "on",       "seed"};
+      static const std::set<std::string> kKeys{"id",     "class", "position", "yaw", "size",
+                                               "colour", "on",    "seed",     "mesh"};
       if (kKeys.count(key) == 0) {
         throw InputError(r.at(kv.first) + "unknown object field '" + key +
-                         "' (expected id, class, position, yaw, size, colour, on, seed)");
+                         "' (expected id, class, position, yaw, size, colour, on, seed, mesh)");
       }
     }
     LayoutObject o;
@@ -139,6 +139,12 @@ Layout read_layout(const std::filesystem::path& file) {
     if (node["colour"]) o.colour = r.colour(node["colour"]);
     if (node["on"]) o.on = r.scalar<int>(node["on"], "on");
     if (node["seed"]) o.seed = r.scalar<std::uint64_t>(node["seed"], "seed");
+    if (node["mesh"]) {
+      o.mesh = r.scalar<std::string>(node["mesh"], "mesh");
+      if (o.mesh.is_relative()) o.mesh = file.parent_path() / o.mesh;
+      if (!std::filesystem::exists(o.mesh))
+        throw InputError(r.at(node["mesh"]) + "mesh file '" + o.mesh.string() + "' does not exist");
+    }
     layout.objects.push_back(std::move(o));
   }
   layout.support_id = ids.count(1) == 0 ? 1 : *ids.rbegin() + 1;
@@ -151,30 +157,7 @@ Layout read_layout(const std::filesystem::path& file) {
   return layout;
 }
 
-namespace {
-
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();  // optical axis
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();  // looking straight down
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);  // image down
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, y, z;
-  T.translation() = eye;
-  return T;
-}
-
-Mesh scaled_to(Mesh mesh, const Eigen::Vector3d& size) {
-  const Eigen::Vector3f have = mesh.bounds().sizes();
-  const Eigen::Vector3f scale = size.cast<float>().cwiseQuotient(have.cwiseMax(1e-6f));
-  mesh.vertices = scale.asDiagonal() * mesh.vertices;
-  return rest_on_ground(std::move(mesh));
-}
-
-}  // namespace
-
-RenderedLayout render_layout(const Layout& layout) {
+RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& options) {
   RenderedLayout out;
   Renderer renderer;
   // The table: a 3 cm slab whose top is z = 0.
@@ -195,8 +178,7 @@ RenderedLayout render_layout(const Layout& layout) {
   out.models.resize(layout.objects.size());
   out.T_world_object.resize(layout.objects.size());
   for (const LayoutObject* o : pending) {
-    Mesh mesh = make_procedural_mesh(o->category, o->seed);
-    if (o->size) mesh = scaled_to(std::move(mesh), *o->size);
+    Mesh mesh = layout_object_mesh(*o);
     const auto index = static_cast<std::size_t>(o - layout.objects.data());
     double z = 0;
     if (o->on != 0) {
@@ -213,15 +195,18 @@ RenderedLayout render_layout(const Layout& layout) {
     renderer.add_instance(renderer.add_asset(mesh, BvhBuild::Fast), T, static_cast<std::uint16_t>(o->id),
                           o->category, o->colour);
     out.models[index] =
-        make_object_model(std::move(mesh), o->category,
-                          "procedural:" + o->category + ":" + std::to_string(o->seed), 512, o->seed);
+        make_object_model(std::move(mesh), o->category, layout_object_source(*o), 512, o->seed);
     if (o->colour) out.models[index].mesh.rgb = *o->colour;
     out.T_world_object[index] = T;
   }
-  out.T_world_camera = look_at(layout.camera.eye, layout.camera.target);
+  out.T_world_camera = layout_camera_pose(layout.camera);
   Scene& scene = out.scene;
   scene.source = layout.source.empty() ? "<layout>" : layout.source;
-  scene.frame = renderer.render(layout.camera.intrinsics, out.T_world_camera);
+  RenderOptions render_options;
+  render_options.threads = options.threads;
+  scene.frame = renderer.render(layout.camera.intrinsics, out.T_world_camera, render_options);
+  if (options.depth_noise)
+    add_depth_noise(scene.frame.depth, layout.camera.intrinsics, *options.depth_noise, options.noise_seed);
   scene.frame.T_world_camera = out.T_world_camera;
   scene.support_instance = layout.support_id;
   scene.cloud = backproject(scene.frame);

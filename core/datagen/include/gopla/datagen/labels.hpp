@@ -14,9 +14,13 @@
 //                   Its axes match the table's up to the fit and the camera's
 //                   heading, its origin is the inliers' centroid, not the
 //                   table's centre.
-// Relations are measured in the table frame (as the scene graph does); the
-// scene points, the affordance labels and Sample::pose_support are in the
-// support frame.
+// Relations (plans, and the "leftmost"/"front" of instructions) are measured
+// in the VIEWER frame: the table frame turned about z so that the camera's
+// heading is +y (LabelOptions::viewer_frame; the table frame itself when the
+// camera looks along +y, as in the demonstrations) -- what a person behind the
+// camera means by left and front, and what the fitted support frame shows the
+// model. The scene points, the affordance labels and Sample::pose_support are
+// in the support frame.
 //
 // Affordance label (DESIGN §7): for a scene point at 3D distance d (mm) from
 // the ground-truth position, 1 − min(d^0.95, R)/R with R = 200 mm. The
@@ -53,9 +57,6 @@ struct LayoutPoses {
 };
 [[nodiscard]] LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_count = 512);
 
-// The camera pose render_layout uses for `camera` (looking at its target, image x level).
-[[nodiscard]] Eigen::Isometry3d camera_pose(const geometry::LayoutCamera& camera);
-
 // Ids of the objects that may be placed: those no other object rests on, in layout order.
 [[nodiscard]] std::vector<int> placeable_objects(const geometry::Layout& layout);
 
@@ -71,6 +72,10 @@ struct LabelOptions {
   Eigen::Index scene_points = 2048;  // farthest-point sampled
   Eigen::Index object_points = 512;  // surface samples of the object's mesh
   double radius_mm = 200;            // R of the label
+  bool viewer_frame = true;          // relations in the camera's heading frame (else the table frame)
+  // How the scene is rendered: depth noise (its seed is derived from the
+  // sample's seed, not taken from here) and render threads.
+  geometry::LayoutRenderOptions render;
 };
 
 // The object to place: options.object_id when set (InputError when it is not
@@ -84,7 +89,7 @@ struct LabelOptions {
 struct Removal {
   geometry::Layout layout;  // without the object (support id and the other ids unchanged)
   geometry::LayoutObject object;
-  ObjectModel model;                // object frame, with options' object_points surface samples
+  ObjectModel model;  // object frame, with options' object_points surface samples
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();  // table frame
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_CO = Eigen::Isometry3d::Identity();  // inverse(T_world_camera) * T_world_object
@@ -112,20 +117,20 @@ struct Removal {
 
 struct Sample {
   std::uint64_t seed = 0;
-  std::string source;              // the layout's source
-  geometry::Layout layout;         // the scene shown: the layout without the object
-  Scene scene;                     // its rendering (support fitted)
+  std::string source;       // the layout's source
+  geometry::Layout layout;  // the scene shown: the layout without the object
+  Scene scene;              // its rendering (support fitted)
   int object_id = 0;
   std::string object_category;
-  std::string object_model;        // ObjectModel::source, "procedural:<category>:<seed>"
+  std::string object_model;  // ObjectModel::source, "procedural:<category>:<seed>"
   Eigen::Vector3d object_size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();  // table frame
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d T_CO = Eigen::Isometry3d::Identity();            // camera frame
+  Eigen::Isometry3d T_CO = Eigen::Isometry3d::Identity();              // camera frame
   Eigen::Isometry3d T_support_object = Eigen::Isometry3d::Identity();  // fitted support frame
-  Eigen::Vector3d pose_table = Eigen::Vector3d::Zero();    // x, y (m), yaw (rad), table frame
-  Eigen::Vector3d pose_support = Eigen::Vector3d::Zero();  // x, y, yaw in the support frame
-  Eigen::Vector3d target_support = Eigen::Vector3d::Zero();  // the label's centre (support frame)
+  Eigen::Vector3d pose_table = Eigen::Vector3d::Zero();                // x, y (m), yaw (rad), table frame
+  Eigen::Vector3d pose_support = Eigen::Vector3d::Zero();              // x, y, yaw in the support frame
+  Eigen::Vector3d target_support = Eigen::Vector3d::Zero();            // the label's centre (support frame)
   std::vector<Plan> plans;          // all consistent plans (consistent_plans, visible anchors)
   std::vector<PlanSubset> subsets;  // the structured-plan inputs
   // Scene cloud: scene_points FPS points of the rendering, support frame,
@@ -133,7 +138,7 @@ struct Sample {
   Eigen::Matrix3Xf scene_points;
   Eigen::VectorXi scene_instances;
   std::vector<Eigen::VectorXd> affordance;  // one per plan of `plans`: the GT-centred label
-  Eigen::Matrix3Xf object_points;          // object frame
+  Eigen::Matrix3Xf object_points;           // object frame
   std::vector<Instruction> instructions;
 };
 

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "gopla/geometry/depth_noise.hpp"
 #include "gopla/types/camera.hpp"
 #include "gopla/types/mesh.hpp"
 #include "gopla/types/scene.hpp"
@@ -29,6 +30,8 @@ struct LayoutObject {
   std::optional<Eigen::Matrix<std::uint8_t, 3, 1>> colour;  // else the mesh's
   int on = 0;              // resting on top of this object id (0: on the table)
   std::uint64_t seed = 0;  // procedural instance
+  // A mesh file (OBJ/PLY/STL, z up) instead of the procedural mesh of `category`.
+  std::filesystem::path mesh;
 };
 
 struct LayoutCamera {
@@ -51,13 +54,38 @@ struct Layout {
 //   camera: { eye: [0, -0.75, 0.65], target: [0, 0.05, 0], width: 640, height: 480, fx: 525 }   # optional
 //   objects:
 //     - { id: 2, class: keyboard, position: [0.0, -0.05], yaw: 0.0, size: [0.40, 0.14, 0.03], colour: blue,
-//         seed: 0, on: 0 }
+//         seed: 0, on: 0, mesh: meshes/keyboard.obj }
+// A relative `mesh` path is taken from the layout file's folder.
 // `colour` is a name (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey) or [r, g,
 // b]. Throws InputError naming file, line and field.
 [[nodiscard]] Layout read_layout(const std::filesystem::path& file);
 
 // The named colours of layouts and detections.
 [[nodiscard]] std::optional<Eigen::Matrix<std::uint8_t, 3, 1>> colour_by_name(const std::string& name);
+
+// Writes a layout as YAML that read_layout reads back to the same values
+// (numbers with 17 significant digits, fields in a fixed order): the same
+// layout always gives the same bytes. A relative `mesh` is written as it is.
+[[nodiscard]] std::string layout_to_yaml(const Layout& layout);
+void write_layout(const Layout& layout, const std::filesystem::path& file);
+
+// The mesh of a layout object as render_layout places it, in its object frame
+// (z up, resting on z = 0, centred in x and y): the procedural mesh of its
+// category and seed, or its mesh file (loaded once per process and path), scaled
+// to `size` when given. Throws InputError for an unknown category or a bad file.
+[[nodiscard]] Mesh layout_object_mesh(const LayoutObject& object);
+// "procedural:<category>:<seed>", or "file:<path>" for a mesh file.
+[[nodiscard]] std::string layout_object_source(const LayoutObject& object);
+// The camera pose of a layout camera in the table frame: at `eye`, looking at
+// `target`, the image x axis level (OpenCV camera axes).
+[[nodiscard]] Eigen::Isometry3d layout_camera_pose(const LayoutCamera& camera);
+
+struct LayoutRenderOptions {
+  // Kinect-class depth noise on the rendered depth (before back-projection); none when empty.
+  std::optional<DepthNoiseOptions> depth_noise;
+  std::uint64_t noise_seed = 0;
+  int threads = 2;  // render threads
+};
 
 struct RenderedLayout {
   Scene scene;  // frame, cloud (instance ids), support fitted; support_instance = the table's
@@ -69,6 +97,6 @@ struct RenderedLayout {
 // Builds the meshes (the table a 3 cm slab), renders RGB, depth and
 // instances, back-projects the cloud and fits the support plane. Throws
 // InputError for an unknown category, a bad `on` id, or an empty view.
-[[nodiscard]] RenderedLayout render_layout(const Layout& layout);
+[[nodiscard]] RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& options = {});
 
 }  // namespace gopla::geometry

@@ -1,0 +1,179 @@
+// gopla datagen --pipeline P --out DIR --samples N --seed S [--jobs J] [--shard I/N] [--set ...]:
+// runs a data-generation pipeline (pipelines/datagen/*.yaml) into a data set
+// folder (core/datagen/include/gopla/datagen/dataset.hpp), with a progress
+// bar on a terminal and plain progress lines otherwise. Under mpirun (the
+// GOPLA_MPI build) the shard is the rank and rank 0 merges the index.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app.hpp"
+#include "datagen_mpi.hpp"
+#include "gopla/datagen/dataset.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/plugin_loader.hpp"
+
+namespace gopla::app {
+namespace {
+
+struct DatagenArgs {
+  std::string pipeline, out, shard;
+  std::uint64_t samples = 0, seed = 0;
+  int jobs = 1;
+  int max_attempts = 8;
+  std::vector<std::string> sets;
+  bool json = false;
+};
+
+std::string duration_text(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e7) return "--";
+  const auto s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, s / 60 % 60)
+                   : fmt::format("{}m{:02}s", s / 60, s % 60);
+}
+
+// One line per call on a terminal (redrawn in place); elsewhere a line at each
+// tenth of the run and at most every 10 s, so logs stay short.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+
+  void operator()(const datagen::DatasetProgress& p) {
+    const double made = static_cast<double>(p.done - p.skipped);
+    const double rate = p.seconds > 0 ? made / p.seconds : 0;
+    const double left = static_cast<double>(p.total - p.done);
+    const std::string eta = rate > 0 ? duration_text(left / rate) : "--";
+    const double fraction = p.total > 0 ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1;
+    if (tty_) {
+      const int width = 30;
+      const int full = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r%s [%s%s] %llu/%llu  %.1f samples/s  ETA %s%s", label_.c_str(),
+                   std::string(static_cast<std::size_t>(full), '#').c_str(),
+                   std::string(static_cast<std::size_t>(width - full), '.').c_str(),
+                   static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total), rate,
+                   eta.c_str(), p.failed > 0 ? fmt::format("  failed {}", p.failed).c_str() : "");
+      if (p.done == p.total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+      return;
+    }
+    const int tenth = static_cast<int>(fraction * 10);
+    if (p.done != p.total && tenth == last_tenth_ && p.seconds - last_seconds_ < 10) return;
+    last_tenth_ = tenth;
+    last_seconds_ = p.seconds;
+    std::fprintf(
+        stderr,
+        "%s: %llu/%llu samples (%llu written, %llu already there, %llu failed), %.1f samples/s, ETA %s\n",
+        label_.c_str(), static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total),
+        static_cast<unsigned long long>(p.written), static_cast<unsigned long long>(p.skipped),
+        static_cast<unsigned long long>(p.failed), rate, eta.c_str());
+  }
+
+ private:
+  std::string label_;
+  bool tty_;
+  int last_tenth_ = -1;
+  double last_seconds_ = -1e9;
+};
+
+nlohmann::json report_json(const datagen::DatasetReport& r) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [id, ms] : r.stage_milliseconds)
+    stages[id] = r.written > 0 ? ms / static_cast<double>(r.written) : 0.0;
+  return {
+      {"samples", r.total},
+      {"written", r.written},
+      {"skipped", r.skipped},
+      {"failed", r.failed},
+      {"retries", r.retries},
+      {"seconds", r.seconds},
+      {"samples_per_second", r.seconds > 0 ? static_cast<double>(r.written) / r.seconds : 0.0},
+      {"ms_per_sample_by_stage", stages},
+      {"ms_per_sample_writing", r.written > 0 ? r.write_milliseconds / static_cast<double>(r.written) : 0.0},
+      {"index", r.index.string()}};
+}
+
+int run_datagen(const DatagenArgs& args, const GlobalOptions& global) {
+  datagen::DatasetOptions options;
+  options.pipeline = args.pipeline;
+  options.out = args.out;
+  options.samples = args.samples;
+  options.seed = args.seed;
+  options.jobs = args.jobs;
+  options.max_attempts = args.max_attempts;
+  options.overrides = overrides_from(args.sets);
+  if (!args.shard.empty()) options.shard = datagen::Shard::parse(args.shard);
+
+  const MpiSession mpi;
+  if (mpi.size() > 1) {
+    if (!args.shard.empty())
+      throw InputError("--shard cannot be combined with mpirun: the rank is the shard");
+    options.shard = {static_cast<std::uint64_t>(mpi.rank()), static_cast<std::uint64_t>(mpi.size())};
+  }
+  Registry registry;
+  load_plugins(registry, global);
+  std::string label = "datagen";
+  if (options.shard.count > 1) label += fmt::format(" {}/{}", options.shard.index, options.shard.count);
+  ProgressPrinter printer(label);
+  std::function<void(const datagen::DatasetProgress&)> progress;
+  if (!global.quiet) progress = std::ref(printer);
+  datagen::DatasetReport report;
+  try {
+    report = datagen::generate_dataset(registry, options, progress);
+  } catch (...) {
+    mpi.abort_others();
+    throw;
+  }
+  if (mpi.size() > 1) {
+    mpi.barrier();
+    if (mpi.rank() == 0) report.index = datagen::merge_shard_indexes(options.out);
+  }
+  if (mpi.rank() != 0) return kOk;
+  const nlohmann::json summary = report_json(report);
+  if (args.json) {
+    std::cout << summary.dump(2) << '\n';
+  } else if (!global.quiet) {
+    std::cout << fmt::format(
+        "{} samples written, {} already there, {} failed ({} retries) in {:.1f} s: "
+        "{:.1f} samples/s; index {}\n",
+        report.written, report.skipped, report.failed, report.retries, report.seconds,
+        summary["samples_per_second"].get<double>(), report.index.string());
+    std::string split;
+    for (const auto& [id, ms] : summary["ms_per_sample_by_stage"].items())
+      split += fmt::format("{}{} {:.1f}", split.empty() ? "" : ", ", id, ms.get<double>());
+    std::cout << "ms per sample (one job's time): " << split
+              << fmt::format(", write {:.1f}\n", summary["ms_per_sample_writing"].get<double>());
+  }
+  return report.failed > 0 && report.written + report.skipped == 0 ? kInfeasible : kOk;
+}
+
+}  // namespace
+
+Command add_datagen_command(CLI::App& app, const GlobalOptions& options) {
+  auto args = std::make_shared<DatagenArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("datagen", "generate a synthetic placement data set with a data pipeline");
+  cmd->add_option("--pipeline", args->pipeline, "data-generation pipeline YAML (pipelines/datagen/*.yaml)")
+      ->required();
+  cmd->add_option("--out", args->out, "data set folder (created; a rerun resumes)")->required();
+  cmd->add_option("--samples", args->samples, "number of samples")->required();
+  cmd->add_option("--seed", args->seed, "data set seed (same seed and arguments: same bytes)")
+      ->default_val(0);
+  cmd->add_option("--jobs,-j", args->jobs, "samples made in parallel")
+      ->default_val(1)
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--shard", args->shard, "make only shard I of N (I/N, from 0): sample i with i mod N == I");
+  cmd->add_option("--max-attempts", args->max_attempts, "tries per sample before it is listed as failed")
+      ->default_val(8)
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--set", args->sets, "override STAGE.PARAM=VALUE (repeatable)");
+  cmd->add_flag("--json", args->json, "print the run's summary as JSON");
+  return [args, &options] { return run_datagen(*args, options); };
+}
+
+}  // namespace gopla::app

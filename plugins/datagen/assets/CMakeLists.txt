@@ -1,0 +1,1 @@
+gopla_add_plugin(assets SOURCES assets.cpp LIBS gopla::datagen)

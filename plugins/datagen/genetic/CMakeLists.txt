@@ -1,0 +1,1 @@
+gopla_add_plugin(genetic SOURCES genetic.cpp LIBS gopla::datagen)

@@ -1,0 +1,92 @@
+// Augmenter `genetic`: the paper's crossover and mutation of scene graphs
+// (§III-C). The scene's graph is crossed with each donor's in turn (a
+// category-matched edge pair swaps subtrees with probability p_c; the child
+// that keeps the scene's table is kept), then each object mutates with
+// probability p_m into a functionally similar category (s_f > tau_p),
+// its size resampled. Objects pushed off the table or into each other are the
+// refiner's to fix.
+//
+//   - id: augment
+//     kind: augmenter
+//     plugin: genetic
+//     params: { crossover_probability: 0.5, mutation_probability: 0.1, tau_p: 0.75 }
+#include "gopla/datagen/crossover.hpp"
+#include "gopla/datagen/mutation.hpp"
+#include "gopla/datagen/scene_graph.hpp"
+#include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/plugin.hpp"
+
+namespace gopla::datagen {
+
+class GeneticAugmenter final : public SceneTransform {
+ public:
+  explicit GeneticAugmenter(const StageConfig& config)
+      : id_(config.id), table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())) {
+    crossover_.probability = config.params.get<double>("crossover_probability");
+    crossover_.keep_receiving_offset = config.params.get<bool>("keep_receiving_offset");
+    mutation_.probability = config.params.get<double>("mutation_probability");
+    mutation_.tau_p = config.params.get<double>("tau_p");
+    mutation_.library = config.params.get<std::vector<std::string>>("library");
+    for (const std::string& name : mutation_.library)
+      if (table_.find(name) == nullptr)
+        throw InputError(id_ + ": library category '" + name + "' is not in " +
+                         geometry::CategoryTable::default_file().filename().string());
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind(
+               kinds::kAugmenter, "genetic", "1.0.0",
+               "crossover of category-matched scene-graph subtrees, mutation by functional similarity")
+        .param(ParamSpec::real("crossover_probability").def(0.5).range(0, 1).describe("p_c per donor"))
+        .param(ParamSpec::boolean("keep_receiving_offset")
+                   .def(false)
+                   .describe("the received subtree sits where the replaced one was"))
+        .param(ParamSpec::real("mutation_probability").def(0.1).range(0, 1).describe("p_m per object"))
+        .param(ParamSpec::real("tau_p").def(0.75).range(0, 1).describe(
+            "functional similarity a mutation must exceed (WordNet Wu-Palmer)"))
+        .param(ParamSpec::list("library", ParamType::String)
+                   .def(ValueList{})
+                   .describe("categories objects may mutate into; empty: every category"));
+  }
+
+  GeneratedScene transform(const GenerationJob& job, GeneratedScene scene, RunContext& /*ctx*/) override {
+    Rng rng(job.stream(salt_of(id_)));
+    SceneGraph graph = build_scene_graph(scene.layout);
+    nlohmann::json swaps = nlohmann::json::array();
+    for (const geometry::Layout& donor : scene.donors) {
+      const CrossoverResult result = crossover(graph, build_scene_graph(donor), rng, crossover_);
+      if (!result.swap) continue;
+      graph = result.first;
+      swaps.push_back({{"donor", std::filesystem::path(donor.source).filename().string()},
+                       {"edge", result.swap->parent_category + " -> " + result.swap->child_category},
+                       {"given", result.swap->moved_from_first.size()},
+                       {"received", result.swap->moved_from_second.size()}});
+    }
+    const std::vector<MutationRecord> mutations = mutate(graph, table_, rng, mutation_);
+    nlohmann::json mutated = nlohmann::json::array();
+    for (const MutationRecord& m : mutations)
+      mutated.push_back({{"id", m.id}, {"from", m.from}, {"to", m.to}, {"similarity", m.similarity}});
+    const std::string source = scene.layout.source;
+    scene.layout = layout_from_graph(graph);
+    scene.layout.source = source;
+    scene.donors.clear();
+    scene.history.push_back({{"stage", id_},
+                             {"plugin", "genetic"},
+                             {"crossovers", swaps},
+                             {"mutations", mutated},
+                             {"objects", scene.layout.objects.size()}});
+    return scene;
+  }
+
+ private:
+  std::string id_;
+  geometry::CategoryTable table_;
+  CrossoverOptions crossover_;
+  MutationOptions mutation_;
+};
+
+}  // namespace gopla::datagen
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::datagen::GeneticAugmenter>();
+}

@@ -1,0 +1,103 @@
+// Labeller `placement_labels`: one object of the scene becomes the one to
+// place; the scene is rendered without it (Embree, Kinect-class depth noise),
+// and its pose gives the plans, the 1-3-plan subsets, the per-point affordance
+// labels on the 2048-point cloud, the 512-point object cloud and the
+// instructions (datagen/labels.hpp). A scene with nothing placeable that has a
+// visible anchor is rejected (InfeasibleError: the job is retried).
+//
+//   - id: label
+//     kind: labeller
+//     plugin: placement_labels
+//     params: { gap_limit: 0.25, subsets: 3, depth_noise: true }
+#include "gopla/datagen/labels.hpp"
+#include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/plugin.hpp"
+
+namespace gopla::datagen {
+
+class PlacementLabeller final : public Labeller {
+ public:
+  explicit PlacementLabeller(const StageConfig& config) : id_(config.id) {
+    const Params& p = config.params;
+    options_.gap_limit = p.get<double>("gap_limit");
+    options_.min_anchor_points = p.get<int>("min_anchor_points");
+    options_.subset_count = p.get<int>("subsets");
+    options_.max_subset_size = p.get<int>("max_subset_size");
+    options_.instructions_per_subset = p.get<int>("instructions_per_subset");
+    options_.scene_points = p.get<int>("scene_points");
+    options_.object_points = p.get<int>("object_points");
+    options_.viewer_frame = p.get<bool>("viewer_frame");
+    if (p.get<bool>("depth_noise")) options_.render.depth_noise = geometry::DepthNoiseOptions{};
+    options_.render.threads = p.get<int>("render_threads");
+  }
+
+  static PluginDescriptor describe() {
+    const LabelOptions d;
+    return describe_kind("placement_labels", "1.0.0",
+                         "object to place, RGB-D rendering, plans, affordance labels, clouds, instructions")
+        .param(ParamSpec::real("gap_limit")
+                   .def(d.gap_limit)
+                   .range(0.01, 2)
+                   .describe("anchors at most this far from the object's footprint (m)"))
+        .param(ParamSpec::integer("min_anchor_points")
+                   .def(static_cast<int>(d.min_anchor_points))
+                   .range(0, 100000)
+                   .describe("anchors with fewer rendered points give no plan"))
+        .param(ParamSpec::integer("subsets")
+                   .def(d.subset_count)
+                   .range(1, 20)
+                   .describe("plan subsets per sample"))
+        .param(ParamSpec::integer("max_subset_size")
+                   .def(d.max_subset_size)
+                   .range(1, 3)
+                   .describe("plans per subset"))
+        .param(ParamSpec::integer("instructions_per_subset")
+                   .def(d.instructions_per_subset)
+                   .range(0, 10)
+                   .describe("natural-language instructions per subset"))
+        .param(ParamSpec::integer("scene_points")
+                   .def(static_cast<int>(d.scene_points))
+                   .range(64, 65536)
+                   .describe("farthest-point sampled scene points"))
+        .param(ParamSpec::integer("object_points")
+                   .def(static_cast<int>(d.object_points))
+                   .range(16, 65536)
+                   .describe("object surface samples"))
+        .param(ParamSpec::boolean("viewer_frame")
+                   .def(d.viewer_frame)
+                   .describe("relations as seen from the camera (else in the table frame)"))
+        .param(
+            ParamSpec::boolean("depth_noise").def(true).describe("Kinect-class depth noise on the rendering"))
+        .param(ParamSpec::integer("render_threads")
+                   .def(1)
+                   .range(1, 64)
+                   .describe("threads of one rendering (gopla datagen --jobs runs samples in parallel)"));
+  }
+
+  GeneratedSample label(const GenerationJob& job, const GeneratedScene& scene, RunContext& /*ctx*/) override {
+    GeneratedSample out;
+    try {
+      out.sample = make_sample(scene.layout, job.stream(salt_of(id_)), options_);
+    } catch (const InputError& e) {
+      throw InfeasibleError("no_sample", e.what());
+    }
+    out.full_layout = scene.layout;
+    out.history = scene.history;
+    out.history.push_back({{"stage", id_},
+                           {"plugin", "placement_labels"},
+                           {"object", out.sample.object_id},
+                           {"plans", out.sample.plans.size()}});
+    out.refinement = scene.refinement;
+    return out;
+  }
+
+ private:
+  std::string id_;
+  LabelOptions options_;
+};
+
+}  // namespace gopla::datagen
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::datagen::PlacementLabeller>();
+}

@@ -1,0 +1,157 @@
+// Layout source `random_clutter` (the paper's ablation D2, ClutterGen-like):
+// a table of random size with objects of random categories, sizes and yaws
+// dropped at random places, each kept only when its footprint is on the
+// table and `clearance` away from every other -- collision-free, but with
+// none of the habits of a human arrangement.
+//
+//   - id: source
+//     kind: layout_source
+//     plugin: random_clutter
+//     params: { objects: [5, 12], support_x: [0.8, 1.6], support_y: [0.5, 0.9] }
+#include <array>
+#include <cmath>
+
+#include "gopla/datagen/mutation.hpp"
+#include "gopla/datagen/rng.hpp"
+#include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/plugin.hpp"
+
+namespace gopla::datagen {
+
+namespace {
+
+// The four corners of a footprint rectangle (centre, half sizes, yaw).
+std::array<Eigen::Vector2d, 4> corners(const Eigen::Vector2d& c, const Eigen::Vector2d& half, double yaw) {
+  const Eigen::Rotation2Dd R(yaw);
+  return {c + R * Eigen::Vector2d(half.x(), half.y()), c + R * Eigen::Vector2d(-half.x(), half.y()),
+          c + R * Eigen::Vector2d(-half.x(), -half.y()), c + R * Eigen::Vector2d(half.x(), -half.y())};
+}
+
+struct Footprint {
+  std::array<Eigen::Vector2d, 4> corner;
+};
+
+// Separating-axis test of two rectangles grown by `gap`.
+bool overlap(const Footprint& a, const Footprint& b, double gap) {
+  for (const Footprint* f : {&a, &b}) {
+    for (int e = 0; e < 2; ++e) {
+      const Eigen::Vector2d axis = (f->corner[e + 1] - f->corner[e]).normalized();
+      double amin = 1e9, amax = -1e9, bmin = 1e9, bmax = -1e9;
+      for (const auto& p : a.corner) amin = std::min(amin, axis.dot(p)), amax = std::max(amax, axis.dot(p));
+      for (const auto& p : b.corner) bmin = std::min(bmin, axis.dot(p)), bmax = std::max(bmax, axis.dot(p));
+      if (amax + gap < bmin || bmax + gap < amin) return false;
+    }
+  }
+  return true;
+}
+
+std::pair<double, double> range_of(const Params& p, const std::string& name) {
+  const std::vector<double> v = p.get<std::vector<double>>(name);
+  if (v.size() != 2 || v[0] > v[1]) throw InputError("random_clutter: '" + name + "' must be [min, max]");
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+class RandomClutterSource final : public LayoutSource {
+ public:
+  explicit RandomClutterSource(const StageConfig& config)
+      : id_(config.id),
+        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        support_x_(range_of(config.params, "support_x")),
+        support_y_(range_of(config.params, "support_y")),
+        clearance_(config.params.get<double>("clearance")),
+        tries_(config.params.get<int>("tries")) {
+    const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");
+    if (n.size() != 2 || n[0] > n[1] || n[0] < 1)
+      throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
+    count_ = {static_cast<int>(n[0]), static_cast<int>(n[1])};
+    categories_ = config.params.get<std::vector<std::string>>("categories");
+    if (categories_.empty()) categories_ = table_.names();
+    for (const std::string& c : categories_)
+      if (table_.find(c) == nullptr) throw InputError("random_clutter: unknown category '" + c + "'");
+    std::erase_if(categories_, [](const std::string& c) { return !geometry::is_procedural_category(c); });
+    if (categories_.empty()) throw InputError("random_clutter: none of the categories has a procedural mesh");
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("random_clutter", "1.0.0",
+                         "random collision-free clutter, no semantics (ablation D2)")
+        .param(
+            ParamSpec::list("objects", ParamType::Int).def(ValueList{5, 12}).describe("[min, max] objects"))
+        .param(ParamSpec::list("support_x", ParamType::Double)
+                   .def(ValueList{0.8, 1.6})
+                   .describe("[min, max] table width (m)"))
+        .param(ParamSpec::list("support_y", ParamType::Double)
+                   .def(ValueList{0.5, 0.9})
+                   .describe("[min, max] table depth (m)"))
+        .param(ParamSpec::list("categories", ParamType::String)
+                   .def(ValueList{})
+                   .describe("categories to draw from; empty: every procedural category"))
+        .param(
+            ParamSpec::real("clearance").def(0.01).range(0, 0.5).describe("least gap between footprints (m)"))
+        .param(ParamSpec::integer("tries").def(50).range(1, 10000).describe("placement tries per object"));
+  }
+
+  GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
+    Rng rng(job.stream(salt_of(id_)));
+    GeneratedScene scene;
+    geometry::Layout& layout = scene.layout;
+    layout.source = "random_clutter";
+    layout.support_size = {rng.uniform(support_x_.first, support_x_.second),
+                           rng.uniform(support_y_.first, support_y_.second)};
+    const int wanted =
+        count_.first +
+        static_cast<int>(rng.below(static_cast<std::uint64_t>(count_.second - count_.first + 1)));
+    std::vector<Footprint> placed;
+    for (int k = 0; k < wanted; ++k) {
+      geometry::LayoutObject o;
+      o.id = k + 2;  // 1 is the table
+      o.category = categories_[rng.below(categories_.size())];
+      const geometry::SizeRange range = mutation_size_range(table_, o.category);
+      Eigen::Vector3d size;
+      for (int a = 0; a < 3; ++a) size[a] = rng.uniform(range.min[a], range.max[a]);
+      o.size = size;
+      o.seed = rng.below(1000);
+      const Eigen::Vector2d half = 0.5 * size.head<2>();
+      for (int t = 0; t < tries_; ++t) {
+        const double yaw = rng.uniform(-3.14159265358979323846, 3.14159265358979323846);
+        const Eigen::Vector2d limit = 0.5 * layout.support_size;
+        const Eigen::Vector2d c(rng.uniform(-limit.x(), limit.x()), rng.uniform(-limit.y(), limit.y()));
+        const Footprint f{corners(c, half, yaw)};
+        bool ok = true;
+        for (const auto& p : f.corner)
+          ok = ok && std::abs(p.x()) <= limit.x() && std::abs(p.y()) <= limit.y();
+        for (const Footprint& other : placed) ok = ok && !overlap(f, other, clearance_);
+        if (!ok) continue;
+        o.position = c;
+        o.yaw = yaw;
+        placed.push_back(f);
+        layout.objects.push_back(o);
+        break;
+      }
+    }
+    layout.support_id = 1;
+    scene.history.push_back({{"stage", id_},
+                             {"plugin", "random_clutter"},
+                             {"support", {layout.support_size.x(), layout.support_size.y()}},
+                             {"wanted", wanted},
+                             {"objects", layout.objects.size()}});
+    return scene;
+  }
+
+ private:
+  std::string id_;
+  geometry::CategoryTable table_;
+  std::pair<double, double> support_x_, support_y_;
+  std::pair<int, int> count_;
+  std::vector<std::string> categories_;
+  double clearance_;
+  int tries_;
+};
+
+}  // namespace gopla::datagen
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::datagen::RandomClutterSource>();
+}

@@ -1,0 +1,103 @@
+// Refiner `refine_collisions`: the paper's collision refinement (§III-C).
+// Each object in collision is pushed out of the others' TSDF by a few NLopt
+// gradient steps with the others fixed, a regulariser keeping it near where it
+// was; objects still colliding by the exact FCL check are dropped
+// (datagen/refinement.hpp). What it found and did goes into the sample.
+//
+//   - id: refine
+//     kind: refiner
+//     plugin: refine_collisions
+//     params: { steps: 10, passes: 3 }
+#include "gopla/datagen/refinement.hpp"
+#include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/plugin.hpp"
+
+namespace gopla::datagen {
+
+class CollisionRefiner final : public SceneTransform {
+ public:
+  explicit CollisionRefiner(const StageConfig& config) : id_(config.id) {
+    const Params& p = config.params;
+    options_.steps = p.get<int>("steps");
+    options_.passes = p.get<int>("passes");
+    options_.margin = p.get<double>("margin");
+    options_.clearance = p.get<double>("clearance");
+    options_.translation_weight = p.get<double>("translation_weight");
+    options_.max_translation = p.get<double>("max_translation");
+    options_.max_yaw = p.get<double>("max_yaw");
+    options_.voxel_size = p.get<float>("voxel_size");
+    min_objects_ = p.get<int>("min_objects");
+  }
+
+  static PluginDescriptor describe() {
+    const RefinementOptions d;
+    return describe_kind(kinds::kRefiner, "refine_collisions", "1.0.0",
+                         "TSDF push-out of colliding objects (NLopt), exact FCL check, drops")
+        .param(ParamSpec::integer("steps").def(d.steps).range(1, 200).describe(
+            "NLopt steps per object and pass"))
+        .param(
+            ParamSpec::integer("passes").def(d.passes).range(1, 20).describe("passes over colliding objects"))
+        .param(
+            ParamSpec::real("margin").def(d.margin).range(0, 0.05).describe("points pushed this far out (m)"))
+        .param(ParamSpec::real("clearance")
+                   .def(d.clearance)
+                   .range(0, 0.05)
+                   .describe("exact check: objects closer than this collide (m)"))
+        .param(ParamSpec::real("translation_weight")
+                   .def(d.translation_weight)
+                   .at_least(0)
+                   .describe("regulariser towards the initial position (1/m)"))
+        .param(ParamSpec::real("max_translation")
+                   .def(d.max_translation)
+                   .range(0, 1)
+                   .describe("largest move per pass (m)"))
+        .param(
+            ParamSpec::real("max_yaw").def(d.max_yaw).range(0, 3.2).describe("largest turn per pass (rad)"))
+        .param(ParamSpec::real("voxel_size")
+                   .def(static_cast<double>(d.voxel_size))
+                   .range(0.001, 0.05)
+                   .describe("TSDF voxel (m)"))
+        .param(ParamSpec::integer("min_objects")
+                   .def(3)
+                   .range(1, 100)
+                   .describe("a scene left with fewer objects is rejected (the sample is retried)"));
+  }
+
+  GeneratedScene transform(const GenerationJob& /*job*/, GeneratedScene scene, RunContext& /*ctx*/) override {
+    const RefinementResult result = refine_collisions(scene.layout, options_);
+    const RefinementReport& r = result.report;
+    scene.refinement = {{"objects_before", scene.layout.objects.size()},
+                        {"objects_after", result.layout.objects.size()},
+                        {"colliding_before", r.colliding_before},
+                        {"off_support_before", r.off_support_before},
+                        {"colliding_after_passes", r.colliding_after},
+                        {"moved", r.moved},
+                        {"dropped", r.dropped},
+                        {"optimisations", r.optimisations},
+                        {"iterations", r.iterations},
+                        {"passes", r.passes}};
+    scene.history.push_back({{"stage", id_},
+                             {"plugin", "refine_collisions"},
+                             {"colliding_before", r.colliding_before.size()},
+                             {"moved", r.moved.size()},
+                             {"dropped", r.dropped.size()}});
+    if (static_cast<int>(result.layout.objects.size()) < min_objects_)
+      throw InfeasibleError("too_few_objects", id_ + ": only " +
+                                                   std::to_string(result.layout.objects.size()) +
+                                                   " objects left after refinement (min_objects " +
+                                                   std::to_string(min_objects_) + ")");
+    scene.layout = result.layout;
+    return scene;
+  }
+
+ private:
+  std::string id_;
+  RefinementOptions options_;
+  int min_objects_ = 3;
+};
+
+}  // namespace gopla::datagen
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::datagen::CollisionRefiner>();
+}
