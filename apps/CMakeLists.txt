@@ -11,7 +11,11 @@ add_executable(gopla
   gopla/cmd_mesh.cpp
   gopla/cmd_scene.cpp
   gopla/cmd_datagen.cpp
-  gopla/cmd_dataset.cpp)
+  gopla/cmd_dataset.cpp
+  gopla/dataset_folder.cpp
+  gopla/dataset_stats.cpp
+  gopla/dataset_drawing.cpp
+  gopla/dataset_sheet.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::plugin_common
