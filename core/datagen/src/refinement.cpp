@@ -6,9 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -39,7 +41,8 @@ struct Body {
   Mesh mesh;
   Eigen::AlignedBox3d local;  // mesh bounds, object frame
   std::optional<geometry::CollisionMesh> collision;
-  std::optional<geometry::TsdfVolume> field;  // object frame
+  std::shared_ptr<const geometry::TsdfVolume> field;  // object frame
+  std::string mesh_key;                               // what the mesh is made from (field cache)
   Eigen::Matrix3Xf surface;
   std::uint64_t seed = 0;  // of its surface samples
   bool alive = true;
@@ -63,6 +66,41 @@ struct Body {
             Eigen::Vector2d(lo.x(), hi.y())};
   }
 };
+
+// Objects' push-out fields by what their meshes are made of, shared by every
+// refinement of the process: generated scenes reuse the same assets (a data
+// set of 200 samples built each of them about ten times). Bounded: the
+// oldest entries go first.
+class FieldCache {
+ public:
+  std::shared_ptr<const geometry::TsdfVolume> find(const std::string& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = fields_.find(key);
+    return it == fields_.end() ? nullptr : it->second;
+  }
+  std::shared_ptr<const geometry::TsdfVolume> insert(const std::string& key,
+                                                     std::shared_ptr<const geometry::TsdfVolume> field) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = fields_.find(key); it != fields_.end()) return it->second;
+    if (order_.size() >= kCapacity) {
+      fields_.erase(order_.front());
+      order_.pop_front();
+    }
+    order_.push_back(key);
+    return fields_.emplace(key, std::move(field)).first->second;
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 128;  // about 80 MB of 5 mm fields
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const geometry::TsdfVolume>> fields_;
+  std::deque<std::string> order_;
+};
+
+FieldCache& field_cache() {
+  static FieldCache cache;
+  return cache;
+}
 
 Eigen::Matrix2d rot2(double a) {
   Eigen::Matrix2d R;
@@ -89,6 +127,10 @@ class Refiner {
       b.yaw = o.yaw;
       b.seed = o.seed;
       b.mesh = geometry::layout_object_mesh(o);
+      b.mesh_key = geometry::layout_object_source(o);
+      if (o.size)
+        b.mesh_key += ":" + std::to_string(o.size->x()) + "," + std::to_string(o.size->y()) + "," +
+                      std::to_string(o.size->z());
       b.local = b.mesh.bounds().cast<double>();
       if (o.on != 0) {
         auto it = index.find(o.on);
@@ -198,6 +240,11 @@ class Refiner {
   const geometry::TsdfVolume& field_of(std::size_t i) {
     Body& b = bodies_[i];
     if (b.field) return *b.field;
+    const std::string key = b.mesh_key + "|" + std::to_string(opt_.voxel_size) + "," +
+                            std::to_string(opt_.truncation) + "," + std::to_string(opt_.z_stretch) + "," +
+                            std::to_string(opt_.bottom_extension) + "," + std::to_string(opt_.field_height);
+    b.field = field_cache().find(key);
+    if (b.field) return *b.field;
     const float s = static_cast<float>(opt_.z_stretch);
     Mesh m = b.mesh;
     const float bottom = m.vertices.row(2).minCoeff();
@@ -213,7 +260,9 @@ class Refiner {
     geometry::FromMeshesOptions fm;
     fm.allow_open_meshes = true;
     fm.threads = 1;
-    b.field = geometry::TsdfVolume::from_meshes(grid, {m}, {Eigen::Isometry3f::Identity()}, fm);
+    b.field = field_cache().insert(
+        key, std::make_shared<const geometry::TsdfVolume>(
+                 geometry::TsdfVolume::from_meshes(grid, {m}, {Eigen::Isometry3f::Identity()}, fm)));
     return *b.field;
   }
 

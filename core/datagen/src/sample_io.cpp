@@ -3,6 +3,7 @@
 #include "gopla/datagen/sample_io.hpp"
 
 #include <fstream>
+#include <set>
 
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/scene_io.hpp"
@@ -35,7 +36,12 @@ void write_sample(const GeneratedSample& generated, const GenerationJob& job, co
                   const std::filesystem::path& directory) {
   const Sample& s = generated.sample;
   std::filesystem::create_directories(directory);
-  geometry::write_scene(s.scene, directory);
+  // objects.yaml names the objects the camera sees; one hidden behind another
+  // or out of view stays in layout.yaml only.
+  Scene scene = s.scene;
+  std::set<int> seen(scene.frame.instances.data.begin(), scene.frame.instances.data.end());
+  std::erase_if(scene.frame.classes, [&](const auto& entry) { return seen.count(entry.first) == 0; });
+  geometry::write_scene(scene, directory);
   geometry::write_layout(generated.full_layout, directory / "layout.yaml");
 
   PointCloud points;

@@ -2,13 +2,51 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "gopla/kernel/error.hpp"
-#include "procedural_random.hpp"
 
 namespace gopla::geometry {
+
+namespace {
+
+// Counter-based draws: pixel p's 64 random bits are SplitMix64 of (seed, p),
+// so a pixel's noise depends on the seed and its position only, and costs one
+// hash instead of seven Mersenne-Twister draws with a log and a cosine each
+// (the noise was a fifth of a generated sample's time).
+std::uint64_t pixel_bits(std::uint64_t seed, std::uint64_t pixel) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (pixel + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// Standard normal deviates from 12 random bits: the inverse normal CDF at the
+// 4096 cell centres (|z| <= 3.5; the variance is 0.994 of the true one).
+class NormalTable {
+ public:
+  NormalTable() {
+    for (int i = 0; i < kSize; ++i) values_[i] = inverse_cdf((i + 0.5) / kSize);
+  }
+  [[nodiscard]] double operator()(std::uint64_t bits12) const { return values_[bits12 & (kSize - 1)]; }
+
+ private:
+  static constexpr int kSize = 4096;
+  // Inverse of the standard normal CDF by bisection on erfc (once, at start-up).
+  static double inverse_cdf(double p) {
+    double lo = -10, hi = 10;
+    for (int k = 0; k < 80; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  double values_[kSize];
+};
+
+}  // namespace
 
 double axial_sigma(const DepthNoiseOptions& options, double z) {
   const double dz = z - options.axial_z0;
@@ -35,7 +73,7 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
   const std::vector<std::uint16_t> clean = depth.data;
   auto at = [&](int u, int v) { return clean[static_cast<std::size_t>(v) * w + u]; };
   const double scale = camera.depth_scale;
-  detail::RandomDraw draw(seed);
+  static const NormalTable normal;
 
   // Edge drop-out on the clean image: a jump to a neighbour, or an invalid neighbour.
   auto on_edge = [&](int u, int v) {
@@ -56,14 +94,14 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       std::uint16_t& out = depth.data[static_cast<std::size_t>(v) * w + u];
-      // Every pixel consumes the same draws, valid or not, so that the noise
-      // of a pixel does not depend on the rest of the image.
-      const double edge_draw = draw.unit();
-      const double axial_draw = draw.normal();
+      // 64 bits per pixel: 12 for each of three normals, 28 for the edge draw.
+      const std::uint64_t bits = pixel_bits(seed, static_cast<std::uint64_t>(v) * w + u);
+      const double axial_draw = normal(bits);
+      const double edge_draw = static_cast<double>(bits >> 36) * 0x1.0p-28;
       int su = u, sv = v;
       if (lateral > 0) {
-        su = std::clamp(u + static_cast<int>(std::lround(lateral * draw.normal())), 0, w - 1);
-        sv = std::clamp(v + static_cast<int>(std::lround(lateral * draw.normal())), 0, h - 1);
+        su = std::clamp(u + static_cast<int>(std::lround(lateral * normal(bits >> 12))), 0, w - 1);
+        sv = std::clamp(v + static_cast<int>(std::lround(lateral * normal(bits >> 24))), 0, h - 1);
       }
       if (at(su, sv) == 0) {
         out = 0;

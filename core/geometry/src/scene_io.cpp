@@ -47,7 +47,9 @@ SupportFrame fit_scene_support(const Scene& scene) {
 void write_image(const fs::path& file, const cv::Mat& image) {
   bool ok = false;
   try {
-    ok = cv::imwrite(file.string(), image);
+    // PNG level 1: a third of the default's time for files about 10 % larger
+    // (scene writes were a fifth of a generated sample's time).
+    ok = cv::imwrite(file.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 1});
   } catch (const cv::Exception& e) {
     throw Error(file.string() + ": cannot write the image: " + e.what());
   }

@@ -1,7 +1,7 @@
 // Asset sampler `assets`: which mesh and colour each object of a scene gets.
-// Every object gets a new procedural instance (its `seed`: another shape of
-// the same category, e.g. a mug with another handle) unless `vary_shapes` is
-// off; where `mesh_dir` holds meshes for its category -- files
+// Every object gets one of `shapes` procedural instances of its category (its
+// `seed`: another shape, e.g. a mug with another handle; a bounded set, so
+// that the refiner's per-asset fields are reused); where `mesh_dir` holds meshes for its category -- files
 // `<category>*.obj|ply|stl` or any mesh in a folder `<category>/` (spaces in
 // names as `_` too) -- one of them is drawn instead. Its colour (the layout's,
 // else the mesh's) is varied in HSV by up to `hue`, `saturation` and `value`.
@@ -111,7 +111,7 @@ class AssetSampler final : public SceneTransform {
  public:
   explicit AssetSampler(const StageConfig& config)
       : id_(config.id),
-        vary_shapes_(config.params.get<bool>("vary_shapes")),
+        shapes_(config.params.get<int>("shapes")),
         hue_(config.params.get<double>("hue")),
         saturation_(config.params.get<double>("saturation")),
         value_(config.params.get<double>("value")) {
@@ -126,7 +126,10 @@ class AssetSampler final : public SceneTransform {
         .param(ParamSpec::path("mesh_dir")
                    .describe("folder of user meshes: <category>*.obj|ply|stl or <category>/...; unset: "
                              "procedural only"))
-        .param(ParamSpec::boolean("vary_shapes").def(true).describe("a new procedural instance per object"))
+        .param(ParamSpec::integer("shapes")
+                   .def(16)
+                   .range(1, 1000000)
+                   .describe("procedural instances per category to draw from (1: keep each object's)"))
         .param(ParamSpec::real("hue").def(0.04).range(0, 0.5).describe("hue shift, at most (turns)"))
         .param(ParamSpec::real("saturation").def(0.15).range(0, 1).describe("saturation change, at most"))
         .param(
@@ -145,8 +148,8 @@ class AssetSampler final : public SceneTransform {
       if (auto it = meshes_.find(o.category); it != meshes_.end()) {
         o.mesh = it->second[shape % it->second.size()];
         ++from_files;
-      } else if (vary_shapes_) {
-        o.seed = shape % 1000;
+      } else if (shapes_ > 1) {
+        o.seed = shape % static_cast<std::uint64_t>(shapes_);
       }
       const Rgb8 base = o.colour ? *o.colour : geometry::layout_object_mesh(o).rgb;
       Eigen::Vector3d hsv = rgb_to_hsv(base);
@@ -161,7 +164,7 @@ class AssetSampler final : public SceneTransform {
 
  private:
   std::string id_;
-  bool vary_shapes_;
+  int shapes_;
   double hue_, saturation_, value_;
   std::map<std::string, std::vector<std::filesystem::path>> meshes_;
 };

@@ -26,6 +26,7 @@ class CollisionRefiner final : public SceneTransform {
     options_.max_translation = p.get<double>("max_translation");
     options_.max_yaw = p.get<double>("max_yaw");
     options_.voxel_size = p.get<float>("voxel_size");
+    options_.truncation = p.get<float>("truncation");
     min_objects_ = p.get<int>("min_objects");
   }
 
@@ -57,6 +58,10 @@ class CollisionRefiner final : public SceneTransform {
                    .def(static_cast<double>(d.voxel_size))
                    .range(0.001, 0.05)
                    .describe("TSDF voxel (m)"))
+        .param(ParamSpec::real("truncation")
+                   .def(static_cast<double>(d.truncation))
+                   .range(0.005, 0.2)
+                   .describe("TSDF truncation (m): the push-out field's reach"))
         .param(ParamSpec::integer("min_objects")
                    .def(3)
                    .range(1, 100)

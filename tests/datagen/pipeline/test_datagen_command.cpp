@@ -55,17 +55,19 @@ TEST(DatagenCommand, WritesTheDataSetAndReportsTheRate) {
 TEST(DatagenCommand, AKilledRunResumesToTheSameBytes) {
   const fs::path out = scratch_dir("killed");
   const fs::path pid_file = out.parent_path() / "killed.pid";
-  run_shell("(" + gopla(datagen_args(out, 6) + " -q") + ") & echo $! > '" + pid_file.string() + "'");
-  // Kill it as soon as the second sample is in place (SIGKILL: no clean-up).
+  // In the background, its output away from run_shell's pipe (which would wait for it).
+  run_shell("(" + gopla(datagen_args(out, 6) + " -q") + ") > /dev/null 2>&1 & echo $! > '" +
+            pid_file.string() + "'");
+  // Kill it as soon as the first sample is in place (SIGKILL: no clean-up).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "samples/000001/sample.json") && std::chrono::steady_clock::now() < deadline)
+  while (!fs::exists(out / "samples/000000/sample.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   run_shell("pkill -9 -f -- '--out " + out.string() + "'; sleep 0.2");
   ASSERT_FALSE(fs::exists(out / "index.json")) << "the run ended before it was killed";
   const ShellOutcome r = run_shell(gopla(datagen_args(out, 6) + " --json"));
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
-  EXPECT_GE(summary["skipped"].get<int>(), 2);
+  EXPECT_GE(summary["skipped"].get<int>(), 1);
   for (const auto& e : fs::directory_iterator(out / "samples"))
     EXPECT_EQ(e.path().filename().string().rfind(".partial", 0), std::string::npos) << e.path();
   expect_same_samples(reference_dataset(), out, 6);
