@@ -6,6 +6,7 @@ find_package(NLopt REQUIRED)
 find_package(nanoflann REQUIRED)
 add_subdirectory(examples)
 add_subdirectory(common)
+add_subdirectory(http)  # the HTTP client of the model-server plugins
 file(GLOB GOPLA_PLUGIN_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true
      ${CMAKE_CURRENT_SOURCE_DIR}/detector/* ${CMAKE_CURRENT_SOURCE_DIR}/translator/*
      ${CMAKE_CURRENT_SOURCE_DIR}/mapper/* ${CMAKE_CURRENT_SOURCE_DIR}/planner/*

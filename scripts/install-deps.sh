@@ -16,6 +16,8 @@ packages=(
   wordnet-base wordnet-dev
   # Placement stages: local pose refinement, nearest-neighbour queries.
   libnlopt-cxx-dev libnanoflann-dev
+  # HTTP plugins (LLM translator, open-vocabulary detector) and their loopback test server.
+  libcurl4-openssl-dev libcpp-httplib-dev
   # Learned stages need OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
   libopenblas0-pthread
 )

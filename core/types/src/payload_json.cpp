@@ -57,6 +57,7 @@ void gopla_payload_to_json(const Plans& plans, nlohmann::json& out) {
   out["plans"] = items;
   out["translator"] = plans.translator;
   if (!plans.rationale.empty()) out["rationale"] = plans.rationale;
+  if (!plans.notes.empty()) out["notes"] = plans.notes;
 }
 
 void gopla_payload_to_json(const AffordanceField& field, nlohmann::json& out) {

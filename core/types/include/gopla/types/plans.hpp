@@ -21,6 +21,9 @@ struct Plans {
   std::vector<Plan> items;
   std::string translator;  // which plugin made them
   std::string rationale;   // short human-readable reason, if any
+  // What happened on the way, for the result: retries, a repaired reply, a
+  // fallback and why (translators that call a model).
+  std::vector<std::string> notes;
 };
 
 void gopla_payload_to_json(const Plans& plans, nlohmann::json& out);

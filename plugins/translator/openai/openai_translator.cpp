@@ -1,0 +1,222 @@
+#include "openai_translator.hpp"
+
+#include <cstdlib>
+
+#include "gopla/http/encoding.hpp"
+#include "gopla/http/redact.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/types/scene.hpp"
+#include "prompt.hpp"
+#include "reply.hpp"
+#include "rule_based_translator.hpp"
+#include "set_of_mark.hpp"
+
+namespace gopla::openai {
+
+namespace {
+
+constexpr const char* kName = "openai";
+
+// The model answered, but twice not as asked.
+class InvalidReply : public Error {
+ public:
+  using Error::Error;
+};
+
+// The fallback's StageConfig: its descriptor's defaults, as the validator would fill them.
+StageConfig default_config(const PluginDescriptor& descriptor, const std::string& id) {
+  StageConfig config;
+  config.id = id;
+  config.plugin = descriptor.name;
+  for (const ParamSpec& p : descriptor.params) {
+    if (p.default_value) config.params.set(p.name, *p.default_value);
+  }
+  return config;
+}
+
+std::unique_ptr<Translator> make_fallback(const std::string& name, const std::string& stage_id) {
+  if (name == "rule_based")
+    return std::make_unique<rule_based::RuleBasedTranslator>(
+        default_config(rule_based::RuleBasedTranslator::describe(), stage_id));
+  return nullptr;
+}
+
+std::string key_from_environment(const std::string& variable) {
+  if (variable.empty()) return {};
+  const char* value = std::getenv(variable.c_str());
+  return value == nullptr ? std::string() : std::string(value);
+}
+
+}  // namespace
+
+OpenAiTranslator::OpenAiTranslator(const StageConfig& config)
+    : max_plans_(config.params.get<int>("max_plans")),
+      json_schema_(config.params.get<bool>("json_schema")),
+      send_image_(config.params.get<bool>("send_image")),
+      image_max_side_(config.params.get<int>("image_max_side")),
+      fallback_name_(config.params.get<std::string>("fallback")) {
+  chat_.base_url = config.params.get<std::string>("base_url");
+  chat_.model = config.params.get<std::string>("model");
+  chat_.api_key_env = config.params.get<std::string>("api_key_env");
+  chat_.api_key = key_from_environment(chat_.api_key_env);
+  chat_.timeout_s = config.params.get<double>("timeout_s");
+  chat_.retry.max_retries = config.params.get<int>("max_retries");
+  chat_.retry.backoff_s = config.params.get<double>("backoff_s");
+  chat_.retry.max_retry_after_s = config.params.get<double>("max_retry_after_s");
+  chat_.temperature = config.params.get<double>("temperature");
+  chat_.max_tokens = config.params.get<int>("max_tokens");
+  if (chat_.base_url.rfind("http://", 0) != 0 && chat_.base_url.rfind("https://", 0) != 0)
+    throw InputError("openai: base_url must start with http:// or https:// (got '" +
+                     http::redact(chat_.base_url, chat_.api_key) + "')");
+  if (chat_.model.empty()) throw InputError("openai: model is empty");
+  fallback_ = make_fallback(fallback_name_, config.id);
+}
+
+OpenAiTranslator::~OpenAiTranslator() = default;
+
+PluginDescriptor OpenAiTranslator::describe() {
+  return describe_kind(kName, "1.0.0",
+                       "instruction + set-of-mark image -> plans by an OpenAI-compatible multimodal LLM "
+                       "(hosted, Ollama, vLLM, llama.cpp), with a fallback translator")
+      .param(
+          ParamSpec::string("base_url")
+              .def("https://api.openai.com/v1")
+              .describe("server root; POST {base_url}/chat/completions (Ollama: http://127.0.0.1:11434/v1)"))
+      .param(ParamSpec::string("model").def("gpt-4o").describe("model name as the server knows it"))
+      .param(ParamSpec::string("api_key_env")
+                 .def("OPENAI_API_KEY")
+                 .describe("NAME of the environment variable holding the API key (never the key itself); "
+                           "unset or empty: no Authorization header (local servers)"))
+      .param(ParamSpec::real("timeout_s")
+                 .def(60.0)
+                 .range(0.05, 3600.0)
+                 .describe("s: limit of one HTTP exchange, connection included"))
+      .param(ParamSpec::integer("max_retries")
+                 .def(2)
+                 .range(0, 10)
+                 .describe("retries after 429, 5xx, a timeout or a refused connection (401/403: none)"))
+      .param(ParamSpec::real("backoff_s")
+                 .def(1.0)
+                 .range(0.0, 600.0)
+                 .describe(
+                     "s: first wait before a retry, doubled each time (a Retry-After header overrides it)"))
+      .param(ParamSpec::real("max_retry_after_s")
+                 .def(30.0)
+                 .range(0.0, 3600.0)
+                 .describe("s: a longer Retry-After is cut to this"))
+      .param(ParamSpec::real("temperature").def(0.0).range(0.0, 2.0).describe("sampling temperature"))
+      .param(
+          ParamSpec::integer("max_tokens").def(512).range(16, 65536).describe("limit of the reply's length"))
+      .param(ParamSpec::integer("max_plans")
+                 .def(3)
+                 .range(1, 16)
+                 .describe("a reply may hold 1 to this many plans"))
+      .param(ParamSpec::boolean("json_schema")
+                 .def(true)
+                 .describe("ask for response_format json_schema (OpenAI, vLLM, Ollama, llama.cpp); false: "
+                           "the schema goes into the prompt"))
+      .param(ParamSpec::boolean("send_image")
+                 .def(true)
+                 .describe("send the set-of-mark image (false for text-only models: the object list only)"))
+      .param(ParamSpec::integer("image_max_side")
+                 .def(1024)
+                 .range(64, 8192)
+                 .describe("px: the image is scaled down to at most this on its longer side"))
+      .param(ParamSpec::enumeration("fallback", {"rule_based", "none"})
+                 .def("rule_based")
+                 .describe("translator used when the model fails (the failure goes into the plans' notes); "
+                           "none: the stage fails"));
+}
+
+Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {
+  const Detections& detections = in.detections;
+  const RgbImage* rgb =
+      detections.scene && !detections.scene->frame.rgb.empty() ? &detections.scene->frame.rgb : nullptr;
+  const bool with_image = send_image_ && rgb != nullptr;
+  std::vector<std::string> notes;
+  if (send_image_ && rgb == nullptr)
+    notes.push_back("openai: no image sent (the detections carry no RGB frame)");
+
+  nlohmann::json user;
+  if (with_image) {
+    const std::string url = http::png_data_url(set_of_mark_image(*rgb, detections, image_max_side_));
+    user = nlohmann::json::array({{{"type", "text"}, {"text", user_text(in.request, detections, true)}},
+                                  {{"type", "image_url"}, {"image_url", {{"url", url}}}}});
+  } else {
+    user = user_text(in.request, detections, false);
+  }
+  nlohmann::json messages = nlohmann::json::array(
+      {{{"role", "system"}, {"content", system_prompt(detections, max_plans_, !json_schema_)}},
+       {{"role", "user"}, {"content", user}}});
+  nlohmann::json format;
+  if (json_schema_) {
+    format = {{"type", "json_schema"},
+              {"json_schema",
+               {{"name", "placement_plans"},
+                {"strict", true},
+                {"schema", plans_schema(detections, max_plans_, true)}}}};
+  }
+  const auto should_stop = [&ctx] { return ctx.should_stop(); };
+
+  ChatReply reply = chat(chat_, messages, format, should_stop);
+  if (const std::string r = describe_retries(reply.attempts); !r.empty()) notes.push_back("openai: " + r);
+  ReplyCheck check = read_reply(reply.content, detections, max_plans_);
+  if (!check.ok()) {
+    // One repair request, quoting the problem; the conversation so far goes with it.
+    const std::string first_error = check.error;
+    messages.push_back({{"role", "assistant"}, {"content", reply.content}});
+    messages.push_back({{"role", "user"}, {"content", repair_text(first_error)}});
+    ctx.check();
+    reply = chat(chat_, messages, format, should_stop);
+    if (const std::string r = describe_retries(reply.attempts); !r.empty())
+      notes.push_back("openai: repair request: " + r);
+    check = read_reply(reply.content, detections, max_plans_);
+    if (!check.ok())
+      throw InvalidReply("the model's reply was invalid (" + first_error + ") and so was its repair (" +
+                         check.error + ")");
+    notes.push_back("openai: the first reply was invalid (" + first_error + "); the repair request fixed it");
+  }
+  Plans plans = std::move(check.plans);
+  plans.translator = kName;
+  plans.notes = std::move(notes);
+  return plans;
+}
+
+Plans OpenAiTranslator::fall_back(const TranslatorInputs& in, RunContext& ctx, const std::string& failure) {
+  const std::string why = "openai: model " + chat_.model + " failed: " + failure;
+  try {
+    Plans plans = fallback_->translate(in, ctx);
+    plans.notes.insert(plans.notes.begin(), why + "; plans from the fallback translator " + fallback_name_);
+    return plans;
+  } catch (const CancelledError&) {
+    throw;
+  } catch (const InfeasibleError& e) {
+    throw InfeasibleError(e.reason(), why + "; the fallback " + fallback_name_ + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(why + "; the fallback " + fallback_name_ + ": " + e.what());
+  }
+}
+
+Plans OpenAiTranslator::translate(const TranslatorInputs& in, RunContext& ctx) {
+  if (in.detections.items.empty())
+    throw InfeasibleError("anchor_not_found",
+                          "openai: the scene has no detected objects to anchor a plan to");
+  std::string failure;
+  bool auth = false;
+  try {
+    return ask_model(in, ctx);
+  } catch (const ChatFailure& e) {
+    failure = http::redact(e.what(), chat_.api_key);
+    auth = e.auth();
+  } catch (const InvalidReply& e) {
+    failure = http::redact(e.what(), chat_.api_key);
+  }
+  ctx.check();  // a cancelled run ends here, not in the fallback
+  if (!fallback_) {
+    if (auth) throw InputError("openai: " + failure);
+    throw Error("openai: model " + chat_.model + " failed: " + failure);
+  }
+  return fall_back(in, ctx, failure);
+}
+
+}  // namespace gopla::openai
