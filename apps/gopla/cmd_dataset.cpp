@@ -49,8 +49,9 @@ int run_show(const DatasetArgs& args, const GlobalOptions& options) {
   if (!options.quiet) {
     std::cout << fmt::format("wrote {} ({} x {})", out.string(), sheet.image.cols, sheet.image.rows);
     if (sheet.projected > 0)
-      std::cout << fmt::format("; {} of {} scene points project onto their own instance",
-                               sheet.on_own_instance, sheet.projected);
+      std::cout << fmt::format(
+          "; {} of {} scene points project onto their own instance ({} of {} object points)",
+          sheet.on_own_instance, sheet.projected, sheet.object_on_own_instance, sheet.object_projected);
     std::cout << '\n';
   }
   return kOk;

@@ -377,10 +377,14 @@ cv::Mat projected_panel(const SampleView& v, Sheet& sheet_out) {
   for (const Eigen::Index i : by_affordance(v.affordance)) {
     cv::Point px;
     if (!project(v.T_camera_support * v.points.xyz.col(i).cast<double>(), px)) continue;
+    const bool object = v.points.has_instance() && v.points.instance[i] != 0 &&
+                        v.points.instance[i] != v.scene.support_instance;
+    const bool own = v.points.has_instance() && !ids.empty() && px.x < ids.width && px.y < ids.height &&
+                     ids.at(px.x, px.y) == v.points.instance[i];
     ++sheet_out.projected;
-    if (v.points.has_instance() && !ids.empty() && px.x < ids.width && px.y < ids.height &&
-        ids.at(px.x, px.y) == v.points.instance[i])
-      ++sheet_out.on_own_instance;
+    sheet_out.on_own_instance += own ? 1 : 0;
+    sheet_out.object_projected += object ? 1 : 0;
+    sheet_out.object_on_own_instance += object && own ? 1 : 0;
     cv::circle(image, px, 3, sheet::map_colour(v.affordance[i], 0, 1, kAffordanceMap), cv::FILLED,
                cv::LINE_AA);
   }

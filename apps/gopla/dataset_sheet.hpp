@@ -26,6 +26,9 @@ struct Sheet {
   // a pixel of their own instance in instances.png: a check that the support
   // frame, the camera pose and the labels agree.
   long projected = 0, on_own_instance = 0;
+  // The same over the points of objects only (not the support): a small
+  // shift of the transform keeps table points on the table, not these.
+  long object_projected = 0, object_on_own_instance = 0;
 };
 
 inline constexpr int kSheetWidth = 1920;
