@@ -1,14 +1,15 @@
 # The HTTP plugins (translator openai, detector http_open_vocab) against a
 # loopback server inside the test (cpp-httplib) that speaks Chat Completions
 # and the detector protocol; plugins loaded by path and run alone through the
-# single-stage runner. ctest names: placement.llm.<Suite>.<Test>.
+# single-stage runner; the shared HTTP client (plugins/http) directly.
+# ctest names: placement.llm.<Suite>.<Test>.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(Threads REQUIRED)
 # Debian's cpp-httplib is a compiled library: its pkg-config file gives the
 # library and the feature macros it was built with (they shape its classes).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_executable(gopla-test-placement-llm test_openai.cpp test_http_open_vocab.cpp)
+add_executable(gopla-test-placement-llm test_openai.cpp test_http_open_vocab.cpp test_http_client.cpp)
 target_link_libraries(gopla-test-placement-llm PRIVATE gopla::http_client gopla::geometry gopla::stages
   opencv_core opencv_imgcodecs PkgConfig::CPP_HTTPLIB Threads::Threads GTest::gtest_main)
 target_compile_options(gopla-test-placement-llm PRIVATE -Wall -Wextra)

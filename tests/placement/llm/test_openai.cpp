@@ -72,6 +72,7 @@ struct Outcome {
   std::string result_json;  // the plans as the result file renders them
   std::string error;        // what the stage threw, if it did
   bool input_error = false;
+  bool cancelled = false;
   std::string logs;  // stderr and stdout during the run
   double seconds = 0;
 };
@@ -94,7 +95,8 @@ class OpenAi : public ::testing::Test {
   }
 
   static Outcome translate(const std::string& params,
-                           const std::string& instruction = "put the pen to the left of the mug") {
+                           const std::string& instruction = "put the pen to the left of the mug",
+                           const RunOptions& options = {}) {
     Request request;
     request.instruction = instruction;
     request.object = "pen";
@@ -104,8 +106,8 @@ class OpenAi : public ::testing::Test {
     ::testing::internal::CaptureStdout();
     const auto start = std::chrono::steady_clock::now();
     try {
-      const RunResult result =
-          run_single_stage(llm_registry(), "kind: translator\nplugin: openai\nparams: " + params, inputs);
+      const RunResult result = run_single_stage(
+          llm_registry(), "kind: translator\nplugin: openai\nparams: " + params, inputs, options);
       out.plans = result.find("stage.plans")->get<Plans>();
       json j;
       gopla_payload_to_json(*out.plans, j);
@@ -113,6 +115,9 @@ class OpenAi : public ::testing::Test {
     } catch (const InputError& e) {
       out.error = e.what();
       out.input_error = true;
+    } catch (const CancelledError& e) {
+      out.error = e.what();
+      out.cancelled = true;
     } catch (const std::exception& e) {
       out.error = e.what();
     }
@@ -346,6 +351,16 @@ TEST_F(OpenAi, PersistentServerErrorStopsAfterMaxRetries) {
   EXPECT_NE(out.error.find("HTTP 503"), std::string::npos) << out.error;
   EXPECT_NE(out.error.find("3 attempts"), std::string::npos) << out.error;
   EXPECT_NE(out.error.find("overloaded"), std::string::npos) << out.error;
+}
+
+TEST_F(OpenAi, DeadlineCancelsInsteadOfFallingBack) {
+  server_.script("/v1/chat/completions", {ScriptedReply{200, completion(kLeftOfMug), {}, 2.0}});
+  RunOptions options;
+  options.timeout = std::chrono::milliseconds(300);
+  const Outcome out = translate(params({{"timeout_s", "10"}}), "put the pen to the left of the mug", options);
+  EXPECT_FALSE(out.plans);
+  EXPECT_TRUE(out.cancelled) << out.error;
+  EXPECT_LT(out.seconds, 1.5);  // the transfer was cut, not waited out
 }
 
 TEST_F(OpenAi, BadBaseUrlIsAnInputError) {
