@@ -385,7 +385,7 @@ cv::Mat projected_panel(const SampleView& v, Sheet& sheet_out) {
     sheet_out.on_own_instance += own ? 1 : 0;
     sheet_out.object_projected += object ? 1 : 0;
     sheet_out.object_on_own_instance += object && own ? 1 : 0;
-    cv::circle(image, px, 3, sheet::map_colour(v.affordance[i], 0, 1, kAffordanceMap), cv::FILLED,
+    cv::circle(image, px, 2, sheet::map_colour(v.affordance[i], 0, 1, kAffordanceMap), cv::FILLED,
                cv::LINE_AA);
   }
   // The object to place, where the ground truth puts it (it is not in the rendering).

@@ -232,7 +232,7 @@ std::string stats_to_text(const DatasetStats& stats) {
   std::uint64_t first_try = 0;
   for (const auto& [attempt, n] : stats.attempts)
     if (attempt == 0) first_try = n;
-  TextTable overview({"", "value"}, 2);
+  TextTable overview({"summary", ""}, 2);
   overview.add({"samples written", fmt::format("{} of {} requested", stats.samples, stats.requested)});
   overview.add({"samples failed", std::to_string(stats.failures.size())});
   overview.add(
