@@ -44,6 +44,7 @@ bench: build
 	$(BUILD)/bin/gopla-bench-kernel
 	$(BUILD)/bin/gopla-bench-geometry
 	$(BUILD)/bin/gopla-bench-place
+	$(BUILD)/bin/gopla-bench-datagen
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -27,3 +27,15 @@ if(GOPLA_BUILD_APPS)
            --benchmark_filter=BM_PlaceOffline/)
   set_tests_properties(bench_place_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+
+# Data generation end to end: samples per second and peak memory (issue 4's target).
+if(GOPLA_BUILD_APPS)
+  add_executable(gopla-bench-datagen bench_datagen.cpp)
+  target_link_libraries(gopla-bench-datagen PRIVATE gopla::datagen benchmark::benchmark)
+  target_compile_definitions(gopla-bench-datagen PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(gopla-bench-datagen gopla_plugin_demonstrations gopla_plugin_genetic gopla_plugin_assets
+    gopla_plugin_refine_collisions gopla_plugin_orbit_camera gopla_plugin_placement_labels)
+  add_test(NAME bench_datagen_smoke COMMAND gopla-bench-datagen --benchmark_filter=BM_Datagen/1
+           --benchmark_min_time=0.01)
+  set_tests_properties(bench_datagen_smoke PROPERTIES LABELS bench TIMEOUT 300)
+endif()
