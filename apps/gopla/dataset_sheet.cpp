@@ -293,8 +293,10 @@ cv::Mat top_down_panel(const SampleView& v) {
         static_cast<int>(std::lround(area.x + area.width / 2.0 + (x - cx) * scale)),
         static_cast<int>(std::lround(area.y + area.height / 2.0 - (y - cy) * scale)));  // y away = up
   };
-  // Grid every 10 cm (20 cm for large scenes), labelled.
-  const double step = (x1 - x0) > 1.6 || (y1 - y0) > 1.6 ? 0.2 : 0.1;
+  // Grid every 10 cm, or 20 / 50 cm when the labels would crowd (under 40 pixels apart).
+  double step = 0.1;
+  for (const double wider : {0.2, 0.5})
+    if (step * scale < 40) step = wider;
   const double gx0 = cx - area.width / 2.0 / scale, gx1 = cx + area.width / 2.0 / scale;
   const double gy0 = cy - area.height / 2.0 / scale, gy1 = cy + area.height / 2.0 / scale;
   for (double x = std::ceil(gx0 / step) * step; x <= gx1; x += step) {
