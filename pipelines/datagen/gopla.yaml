@@ -10,7 +10,8 @@ stages:
   - id: source
     kind: layout_source
     plugin: demonstrations
-    params: { index: ../../data/demos/index.yaml, split: train, donors: 1 }
+    # 4 donors: a category-matched edge pair is rare between two scenes (1 donor: 6 % of samples crossed, 4: 16 %)
+    params: { index: ../../data/demos/index.yaml, split: train, donors: 4 }
   - id: augment
     kind: augmenter
     plugin: genetic
