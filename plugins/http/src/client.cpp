@@ -116,7 +116,8 @@ Response send(const Request& request) {
 
   std::unique_ptr<curl_slist, SlistDeleter> headers;
   for (const auto& [name, value] : request.headers) {
-    const std::string line = name + ": " + value;
+    std::string line = name;
+    line.append(": ").append(value);
     curl_slist* appended = curl_slist_append(headers.get(), line.c_str());
     if (appended == nullptr)
       throw TransportError(TransportError::Kind::Other, "out of memory (HTTP headers)");

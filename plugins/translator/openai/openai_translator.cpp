@@ -135,7 +135,7 @@ Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {
   const bool with_image = send_image_ && rgb != nullptr;
   std::vector<std::string> notes;
   if (send_image_ && rgb == nullptr)
-    notes.push_back("openai: no image sent (the detections carry no RGB frame)");
+    notes.emplace_back("openai: no image sent (the detections carry no RGB frame)");
 
   nlohmann::json user;
   if (with_image) {

@@ -81,7 +81,7 @@ ReplyCheck read_reply(std::string_view content, const Detections& detections, in
     return check;
   }
   std::vector<std::string> errors;
-  if (plans->empty()) errors.push_back("\"plans\" is empty: give at least one plan");
+  if (plans->empty()) errors.emplace_back("\"plans\" is empty: give at least one plan");
   if (static_cast<int>(plans->size()) > max_plans)
     errors.push_back(std::to_string(plans->size()) + " plans given, at most " + std::to_string(max_plans) +
                      " allowed");

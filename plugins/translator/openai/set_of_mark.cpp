@@ -26,7 +26,7 @@ RgbImage set_of_mark_image(const RgbImage& rgb, const Detections& detections, in
   for (std::size_t k = 0; k < detections.items.size(); ++k) {
     const Detection& d = detections.items[k];
     if (d.box.width <= 0 || d.box.height <= 0) continue;
-    const cv::Scalar colour = palette[k % palette.size()];
+    const cv::Scalar& colour = palette[k % palette.size()];
     const cv::Rect box(static_cast<int>(d.box.x * scale), static_cast<int>(d.box.y * scale),
                        std::max(1, static_cast<int>(d.box.width * scale)),
                        std::max(1, static_cast<int>(d.box.height * scale)));
