@@ -6,6 +6,8 @@ add_executable(gopla
   gopla/cmd_validate.cpp
   gopla/cmd_run.cpp
   gopla/cmd_place.cpp
+  gopla/cmd_arrange.cpp
+  gopla/arrange_report.cpp
   gopla/cmd_demo.cpp
   gopla/place_report.cpp
   gopla/cmd_mesh.cpp

@@ -40,6 +40,7 @@ Command add_schema_command(CLI::App& app, const GlobalOptions& options);
 Command add_validate_command(CLI::App& app, const GlobalOptions& options);
 Command add_run_command(CLI::App& app, const GlobalOptions& options);
 Command add_place_command(CLI::App& app, const GlobalOptions& options);
+Command add_arrange_command(CLI::App& app, const GlobalOptions& options);
 Command add_demo_command(CLI::App& app, const GlobalOptions& options);
 Command add_mesh_command(CLI::App& app, const GlobalOptions& options);
 Command add_scene_command(CLI::App& app, const GlobalOptions& options);

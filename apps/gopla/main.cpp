@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(&add_validate_command);
   add(&add_run_command);
   add(&add_place_command);
+  add(&add_arrange_command);
   add(&add_demo_command);
   add(&add_mesh_command);
   add(&add_scene_command);

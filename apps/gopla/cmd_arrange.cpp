@@ -1,0 +1,105 @@
+// gopla arrange --pipeline P --scene DIR|PCD --plan arrange.yaml [--out DIR] [--viz PNG]
+//               [--objects FILE] [--set ...] [--timeout-ms MS]
+// Places the plan's objects one after another, each inserted into the scene
+// before the next (gopla/place/arrange.hpp). With --out DIR: DIR/arrangement.json,
+// DIR/steps/NN-ID/{result.json, scene/} and DIR/final-scene/; without it the
+// arrangement JSON goes to standard output and the scenes to a temporary folder.
+// Exit status: 0 every step placed, 3 some step not placed, 2 bad input, 1 failure.
+#include <fstream>
+#include <iostream>
+#include <random>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app.hpp"
+#include "arrange_report.hpp"
+#include "gopla/place/arrange.hpp"
+
+namespace gopla::app {
+
+namespace {
+
+struct ArrangeArgs {
+  std::string pipeline, scene, plan, out, viz, objects;
+  std::vector<std::string> sets;
+  long timeout_ms = 0;
+};
+
+void write_json(const nlohmann::json& j, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  out << j.dump(2) << "\n";
+  if (!out) throw Error(file.string() + ": cannot write");
+}
+
+// Removes the temporary scenes of a run without --out, whatever happens.
+struct TemporaryFolder {
+  std::filesystem::path path;
+  TemporaryFolder() {
+    std::random_device seed;
+    path = std::filesystem::temp_directory_path() / ("gopla-arrange-" + std::to_string(seed()));
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+};
+
+}  // namespace
+
+Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
+  auto* cmd = app.add_subcommand(
+      "arrange", "place several objects one after another (each inserted into the scene before the next)");
+  auto args = std::make_shared<ArrangeArgs>();
+  cmd->add_option("--pipeline", args->pipeline, "pipeline YAML (e.g. pipelines/gopla-offline.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scene", args->scene, "scene directory or organized PCD file")->required();
+  cmd->add_option("--plan", args->plan, "arrangement YAML: steps of {object, instruction, id}")->required();
+  cmd->add_option("--out", args->out,
+                  "folder for arrangement.json, each step's result.json and scene, and the final scene");
+  cmd->add_option("--viz", args->viz,
+                  "draw the final arrangement (objects outlined and numbered) into a PNG");
+  cmd->add_option("--objects", args->objects, "class names of the scene's instances (objects.yaml layout)");
+  cmd->add_option("--set", args->sets,
+                  "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
+  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel a step after this many milliseconds")
+      ->check(CLI::NonNegativeNumber);
+  return [&options, args]() {
+    const ArrangePlan plan = read_arrange_plan(args->plan);
+    Registry registry;
+    load_plugins(registry, options);
+    LoadOptions load;
+    load.overrides = overrides_from(args->sets);
+    Pipeline pipeline = Pipeline::load_file(registry, args->pipeline, load);
+
+    std::optional<TemporaryFolder> temporary;
+    ArrangeOptions arrange_options;
+    if (args->out.empty()) {
+      temporary.emplace();
+      arrange_options.work_dir = temporary->path;
+    } else {
+      arrange_options.work_dir = args->out;
+    }
+    arrange_options.objects = args->objects;
+    if (args->timeout_ms > 0) arrange_options.run.timeout = std::chrono::milliseconds(args->timeout_ms);
+    const ArrangeResult result = arrange(pipeline, args->scene, plan, arrange_options);
+
+    if (args->out.empty()) {
+      std::cout << result.to_json().dump(2) << "\n";
+    } else {
+      for (const ArrangedStep& s : result.steps) {
+        std::filesystem::create_directories(s.folder);
+        write_json(s.result.to_json(), s.folder / "result.json");
+      }
+      write_json(result.to_json(), std::filesystem::path(args->out) / "arrangement.json");
+    }
+    if (!args->viz.empty()) write_arrangement_image(result, args->viz);
+    if (!options.quiet) print_arrangement_summary(result);
+    return result.complete() ? kOk : kInfeasible;
+  };
+}
+
+}  // namespace gopla::app

@@ -1,0 +1,176 @@
+// Sequential arrangement (gopla/place/arrange.hpp): place, insert, repeat.
+#include "gopla/place/arrange.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "gopla/geometry/mesh_io.hpp"
+#include "gopla/geometry/procedural.hpp"
+#include "gopla/geometry/scene_insertion.hpp"
+#include "gopla/geometry/scene_io.hpp"
+
+namespace gopla {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The same test as the placement plugins' object source, so that both read
+// the same object from the same string.
+bool names_a_file(const std::string& object) {
+  const fs::path p(object);
+  std::error_code ec;
+  if (fs::exists(p, ec)) return true;
+  const std::string ext = p.extension().string();
+  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".glb" ||
+         ext == ".gltf" || ext == ".dae" || ext == ".fbx";
+}
+
+// "03-fork": the step's number and its id, safe as a folder name.
+std::string step_folder(std::size_t number, const std::string& id) {
+  char prefix[16];
+  std::snprintf(prefix, sizeof prefix, "%02zu-", number);
+  std::string name = prefix;
+  for (const char c : id) name += std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '-';
+  return name;
+}
+
+nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+nlohmann::json step_json(const ArrangeStep& s) {
+  return {{"id", s.id}, {"object", s.object}, {"class", s.class_name}, {"instruction", s.instruction}};
+}
+
+}  // namespace
+
+std::shared_ptr<const ObjectModel> arrange_object_model(const std::string& object) {
+  if (object.empty()) throw InputError("no object to place (a mesh file or a category)");
+  if (names_a_file(object)) {
+    if (!fs::is_regular_file(object)) throw InputError(object + ": no such mesh file");
+    Mesh mesh = geometry::load_mesh(object);
+    const std::string category = fs::path(object).parent_path().filename().string();
+    return std::make_shared<ObjectModel>(
+        geometry::make_object_model(std::move(mesh), category, object, 512, 0));
+  }
+  Mesh mesh = geometry::make_procedural_mesh(object, 0);  // throws listing the categories
+  return std::make_shared<ObjectModel>(
+      geometry::make_object_model(std::move(mesh), object, "procedural:" + object + ":0", 512, 0));
+}
+
+std::size_t ArrangeResult::placed_count() const {
+  std::size_t n = 0;
+  for (const ArrangedStep& s : steps) n += s.placed() ? 1 : 0;
+  return n;
+}
+
+nlohmann::json ArrangeResult::to_json() const {
+  nlohmann::json j;
+  j["plan"] = source;
+  j["complete"] = complete();
+  j["placed"] = placed_count();
+  j["T_CS"] = matrix_json(T_camera_support);
+  j["final_scene"] = final_scene.string();
+  nlohmann::json list = nlohmann::json::array();
+  for (const ArrangedStep& s : steps) {
+    nlohmann::json e = step_json(s.step);
+    e["status"] = s.result.status;
+    e["placed"] = s.placed();
+    if (!s.result.note.empty()) e["note"] = s.result.note;
+    e["scene"] = s.scene.string();
+    if (s.placed()) {
+      e["instance_id"] = s.instance_id;
+      e["visible_pixels"] = s.visible_pixels;
+      e["pose"] = {
+          {"x", s.x}, {"y", s.y}, {"yaw", s.yaw}, {"z", s.z}, {"T_CO", matrix_json(s.T_camera_object)}};
+    }
+    if (s.result.plans != nullptr) {
+      nlohmann::json plans;
+      gopla_payload_to_json(*s.result.plans, plans);
+      e["plans"] = plans;
+    }
+    e["total_ms"] = s.result.run.total_milliseconds;
+    list.push_back(e);
+  }
+  j["steps"] = list;
+  nlohmann::json skipped_steps = nlohmann::json::array();
+  for (const ArrangeStep& s : skipped) skipped_steps.push_back(step_json(s));
+  j["skipped"] = skipped_steps;
+  return j;
+}
+
+ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const ArrangePlan& plan,
+                      const ArrangeOptions& options) {
+  if (options.work_dir.empty()) throw InputError("arrange: no work folder for the scenes of the steps");
+  if (plan.steps.empty()) throw InputError(plan.source + ": the arrangement has no steps");
+  // Every object first: a typo in step 4 should not cost three placements.
+  std::vector<std::shared_ptr<const ObjectModel>> models;
+  for (const ArrangeStep& step : plan.steps) {
+    try {
+      models.push_back(arrange_object_model(step.object));
+    } catch (const InputError& e) {
+      throw InputError(step.where.str() + ": error: step '" + step.id + "': " + e.what());
+    }
+  }
+  geometry::SceneReadOptions read;
+  read.objects_file = options.objects;
+  Scene scene = geometry::read_scene(scene_path, read);
+
+  ArrangeResult result;
+  result.source = plan.source;
+  result.T_camera_support = scene.support.T_camera_support.matrix();
+  const Eigen::Isometry3d T_support_camera = scene.support.T_camera_support.inverse();
+  fs::path current = scene_path;
+  fs::path objects = options.objects;  // the first scene's names; later scenes carry their own
+  bool stopped = false;
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const ArrangeStep& step = plan.steps[k];
+    if (stopped) {
+      result.skipped.push_back(step);
+      continue;
+    }
+    Request request;
+    request.scene = current;
+    request.objects = objects;
+    request.object = step.object;
+    request.instruction = step.instruction;
+    request.object_model = models[k];
+    ArrangedStep done;
+    done.step = step;
+    done.scene = current;
+    done.model = models[k];
+    done.folder = options.work_dir / "steps" / step_folder(k + 1, step.id);
+    done.result = place(pipeline, request, options.run);
+    if (done.placed()) {
+      const Eigen::Isometry3d T_CO(done.result.pose().T_camera_object);
+      const geometry::InsertedObject inserted = geometry::insert_object(
+          scene, models[k]->mesh, T_CO, geometry::next_instance_id(scene), step.class_name);
+      done.instance_id = inserted.instance_id;
+      done.visible_pixels = inserted.pixels;
+      done.T_camera_object = T_CO.matrix();
+      const Eigen::Isometry3d T_SO = T_support_camera * T_CO;
+      done.x = T_SO.translation().x();
+      done.y = T_SO.translation().y();
+      done.z = T_SO.translation().z();
+      done.yaw = std::atan2(T_SO.linear()(1, 0), T_SO.linear()(0, 0));
+      current = done.folder / "scene";
+      geometry::write_scene(scene, current);
+      objects.clear();
+    } else if (plan.on_infeasible == OnInfeasible::Stop) {
+      stopped = true;
+    }
+    result.steps.push_back(std::move(done));
+  }
+  result.final_scene = options.work_dir / "final-scene";
+  geometry::write_scene(scene, result.final_scene);
+  result.scene = std::move(scene);
+  return result;
+}
+
+}  // namespace gopla
