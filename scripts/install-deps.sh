@@ -12,8 +12,10 @@ packages=(
   clang clang-format clang-tidy libclang-rt-14-dev
   # Geometry layer: scenes and clouds, images, collision, ray casting, meshes,
   # category similarity. libopenmpi-dev: Debian's VTK (pulled in by PCL) needs MPI::MPI_C.
-  libpcl-dev libopenmpi-dev libopencv-dev libfcl-dev libembree-dev libassimp-dev
+  libpcl-dev libopenmpi-dev libopencv-dev libpng-dev libfcl-dev libembree-dev libassimp-dev
   wordnet-base wordnet-dev
+  # Data generation across processes: mpirun -np N gopla datagen (GOPLA_MPI).
+  openmpi-bin
   # Placement stages: local pose refinement, nearest-neighbour queries.
   libnlopt-cxx-dev libnanoflann-dev
   # HTTP plugins (LLM translator, open-vocabulary detector) and their loopback test server.

@@ -5,8 +5,10 @@
 // GOPLA_MPI build) the shard is the rank and rank 0 merges the index.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -25,7 +27,7 @@ namespace {
 struct DatagenArgs {
   std::string pipeline, out, shard;
   std::uint64_t samples = 0, seed = 0;
-  int jobs = 1;
+  int jobs = 0;
   int max_attempts = 8;
   std::vector<std::string> sets;
   bool json = false;
@@ -104,7 +106,8 @@ int run_datagen(const DatagenArgs& args, const GlobalOptions& global) {
   options.out = args.out;
   options.samples = args.samples;
   options.seed = args.seed;
-  options.jobs = args.jobs;
+  options.jobs =
+      args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.max_attempts = args.max_attempts;
   options.overrides = overrides_from(args.sets);
   if (!args.shard.empty()) options.shard = datagen::Shard::parse(args.shard);
@@ -164,9 +167,9 @@ Command add_datagen_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--samples", args->samples, "number of samples")->required();
   cmd->add_option("--seed", args->seed, "data set seed (same seed and arguments: same bytes)")
       ->default_val(0);
-  cmd->add_option("--jobs,-j", args->jobs, "samples made in parallel")
-      ->default_val(1)
-      ->check(CLI::Range(1, 256));
+  cmd->add_option("--jobs,-j", args->jobs, "samples made in parallel; 0: one per core (the output is the same)")
+      ->default_val(0)
+      ->check(CLI::Range(0, 256));
   cmd->add_option("--shard", args->shard, "make only shard I of N (I/N, from 0): sample i with i mod N == I");
   cmd->add_option("--max-attempts", args->max_attempts, "tries per sample before it is listed as failed")
       ->default_val(8)

@@ -15,6 +15,8 @@ find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 
 file(GLOB GOPLA_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# libpng directly for the scene writer (src/png_writer.hpp: twice as fast as cv::imwrite).
+find_package(PNG REQUIRED)
 add_library(gopla_geometry SHARED ${GOPLA_GEOMETRY_SOURCES})
 add_library(gopla::geometry ALIAS gopla_geometry)
 set_target_properties(gopla_geometry PROPERTIES EXPORT_NAME geometry
@@ -27,7 +29,7 @@ target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
   GOPLA_WORDNET_DICT="/usr/share/wordnet" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gopla_geometry
   PUBLIC gopla::types
-  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs fcl embree assimp::assimp
+  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs PNG::PNG fcl embree assimp::assimp
           ${WORDNET_LIBRARY} yaml-cpp)
 
 install(TARGETS gopla_geometry EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -6,6 +6,7 @@
 gopla: 1
 name: datagen-gopla
 description: demonstrations + crossover + mutation + refinement + orbit camera + labels
+sources: { job: gopla.datagen.Job }   # gopla datagen hands each run one sample's job
 stages:
   - id: source
     kind: layout_source
@@ -23,8 +24,10 @@ stages:
   - id: refine
     kind: refiner
     plugin: refine_collisions
-    # truncation 0.02 (library default 0.04): 5x faster fields, the same fixes on 40 samples (7 of 7 objects freed, none dropped)
-    params: { steps: 10, passes: 3, truncation: 0.02, min_objects: 3 }
+    # Coarser fields than the library's defaults (voxel 5 mm, truncation 0.04), measured on seed 3:
+    # truncation 0.02: 5x faster, the same fixes (40 samples: 7 of 7 objects freed, none dropped);
+    # voxel 6 mm: refine 50 -> 33 ms per sample, 11 drops instead of 13 (100 samples, 61 objects colliding).
+    params: { steps: 10, passes: 3, truncation: 0.02, voxel_size: 0.006, min_objects: 3 }
   - id: camera
     kind: camera_sampler
     plugin: orbit_camera

@@ -17,7 +17,7 @@ endfunction()
 
 gopla_kernel_test(gopla-test-validation test_validation.cpp)
 gopla_kernel_test(gopla-test-extends test_extends.cpp test_overrides.cpp)
-gopla_kernel_test(gopla-test-executor test_executor.cpp test_cost_set.cpp test_stage_runner.cpp)
+gopla_kernel_test(gopla-test-executor test_executor.cpp test_cost_set.cpp test_stage_runner.cpp test_sources.cpp)
 gopla_kernel_test(gopla-test-params test_params.cpp)
 gopla_kernel_test(gopla-test-schema test_schema.cpp)
 gopla_kernel_test(gopla-test-loader test_loader.cpp test_lifetime.cpp)

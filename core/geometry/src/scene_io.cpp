@@ -13,6 +13,7 @@
 #include "gopla/geometry/backproject.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "png_writer.hpp"
 #include "scene_readers.hpp"
 
 namespace gopla::geometry {
@@ -42,18 +43,6 @@ SupportFrame fit_scene_support(const Scene& scene) {
   } catch (const InputError& e) {
     throw InputError(scene.source + ": " + e.what());
   }
-}
-
-void write_image(const fs::path& file, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    // PNG level 1: a third of the default's time for files about 10 % larger
-    // (scene writes were a fifth of a generated sample's time).
-    ok = cv::imwrite(file.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 1});
-  } catch (const cv::Exception& e) {
-    throw Error(file.string() + ": cannot write the image: " + e.what());
-  }
-  if (!ok) throw Error(file.string() + ": cannot write the image");
 }
 
 void write_text(const fs::path& file, const std::string& text) {
@@ -119,17 +108,9 @@ void write_scene(const Scene& scene, const fs::path& directory) {
   fs::create_directories(directory, ec);
   if (ec) throw Error(directory.string() + ": cannot create the directory: " + ec.message());
 
-  cv::Mat depth(cam.height, cam.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth.data.data()));
-  write_image(directory / "depth.png", depth);
+  detail::write_png_16(directory / "depth.png", frame.depth.data.data(), cam.width, cam.height);
   if (!frame.rgb.empty()) {
-    cv::Mat bgr(cam.height, cam.width, CV_8UC3);
-    for (int v = 0; v < cam.height; ++v) {
-      for (int u = 0; u < cam.width; ++u) {
-        auto& px = bgr.at<cv::Vec3b>(v, u);
-        for (int c = 0; c < 3; ++c) px[2 - c] = frame.rgb.at(u, v, c);
-      }
-    }
-    write_image(directory / "rgb.png", bgr);
+    detail::write_png_8(directory / "rgb.png", frame.rgb.data.data(), cam.width, cam.height, 3);
   } else {
     fs::remove(directory / "rgb.png", ec);  // no stale colour from an earlier write
   }
@@ -152,8 +133,7 @@ void write_scene(const Scene& scene, const fs::path& directory) {
   write_text(directory / "camera.yaml", std::string(camera.c_str()) + "\n");
 
   if (!frame.instances.empty()) {
-    cv::Mat ids(cam.height, cam.width, CV_16UC1, const_cast<std::uint16_t*>(frame.instances.data.data()));
-    write_image(directory / "instances.png", ids);
+    detail::write_png_16(directory / "instances.png", frame.instances.data.data(), cam.width, cam.height);
     std::vector<char> seen(65536, 0);
     for (const std::uint16_t id : frame.instances.data) seen[id] = 1;
     YAML::Emitter objects;

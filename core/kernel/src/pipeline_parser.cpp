@@ -376,32 +376,47 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   bool has_stages = false;
   YAML::Node extends, stages;
   SourceLocation extends_at;
-  p.for_each_key(root, {"gopla", "name", "description", "extends", "stages"}, "a pipeline",
-                 [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
-                   if (key == "gopla") {
-                     has_version = true;
-                     int version = 0;
-                     if (!v.IsScalar() || !YAML::convert<int>::decode(v, version)) {
-                       diag.error(p.value_at(k, v), "'gopla' must be the integer format version " +
-                                                        std::to_string(kFormatVersion));
-                     } else if (version != kFormatVersion) {
-                       p.error(v, "unsupported format version " + std::to_string(version) +
-                                      "; this gopla reads version " + std::to_string(kFormatVersion));
-                     }
-                     spec.version = version;
-                   } else if (key == "name") {
-                     p.scalar(v, key, spec.name, p.value_at(k, v));
-                   } else if (key == "description") {
-                     p.scalar(v, key, spec.description, p.value_at(k, v));
-                   } else if (key == "extends") {
-                     has_extends = true;
-                     extends = v;
-                     extends_at = p.value_at(k, v);
-                   } else if (key == "stages") {
-                     has_stages = true;
-                     stages = v;
-                   }
-                 });
+  p.for_each_key(
+      root, {"gopla", "name", "description", "sources", "extends", "stages"}, "a pipeline",
+      [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+        if (key == "gopla") {
+          has_version = true;
+          int version = 0;
+          if (!v.IsScalar() || !YAML::convert<int>::decode(v, version)) {
+            diag.error(p.value_at(k, v),
+                       "'gopla' must be the integer format version " + std::to_string(kFormatVersion));
+          } else if (version != kFormatVersion) {
+            p.error(v, "unsupported format version " + std::to_string(version) +
+                           "; this gopla reads version " + std::to_string(kFormatVersion));
+          }
+          spec.version = version;
+        } else if (key == "name") {
+          p.scalar(v, key, spec.name, p.value_at(k, v));
+        } else if (key == "description") {
+          p.scalar(v, key, spec.description, p.value_at(k, v));
+        } else if (key == "sources") {
+          spec.has_sources = true;
+          if (!v.IsMap() || v.size() == 0) {
+            diag.error(p.value_at(k, v),
+                       "'sources' must be a map of NAME: PAYLOAD_TYPE, e.g. { job: gopla.datagen.Job }");
+          } else {
+            for (const auto& entry : v) {
+              SourceSpec source;
+              source.where = p.at(entry.first);
+              if (p.scalar(entry.first, "sources", source.name, source.where) &&
+                  p.scalar(entry.second, "sources." + source.name, source.type, p.at(entry.second)))
+                spec.sources.push_back(std::move(source));
+            }
+          }
+        } else if (key == "extends") {
+          has_extends = true;
+          extends = v;
+          extends_at = p.value_at(k, v);
+        } else if (key == "stages") {
+          has_stages = true;
+          stages = v;
+        }
+      });
   if (!has_version) {
     diag.error({file, 1, 1}, "missing 'gopla: " + std::to_string(kFormatVersion) +
                                  "' (the pipeline format version) at the top of the file");
@@ -433,6 +448,10 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   // only add errors that are consequences of the first ones.
   if (diag.error_count() > errors_before) return spec;
   spec.stages = std::move(base.stages);
+  if (!spec.has_sources) {
+    spec.has_sources = base.has_sources;
+    spec.sources = std::move(base.sources);
+  }
   if (spec.name.empty()) spec.name = base.name;
   if (spec.description.empty()) spec.description = base.description;
   for (const StageSpec& s : own) {

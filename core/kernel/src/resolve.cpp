@@ -294,6 +294,11 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
   out.name = spec.name.empty() ? spec.file.stem().string() : spec.name;
   out.file = spec.file.string();
   out.sources = sources;
+  if (spec.has_sources) {
+    out.sources.clear();
+    for (const SourceSpec& s : spec.sources)
+      out.sources.push_back({s.name, s.type, true, "declared by the pipeline's 'sources'"});
+  }
 
   // Pass 1: ids, plugins, parameters, costs (file order).
   std::vector<ResolvedStage> stages;
@@ -359,7 +364,7 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
     return join(outs);
   };
   auto find_source = [&](const PortSpec& in, Wire& w) {
-    for (const auto& src : sources) {
+    for (const auto& src : out.sources) {
       if (src.type == in.type && (src.name == in.name || w.producer_port.empty())) {
         w.producer = -1;
         w.producer_port = src.name;

@@ -212,6 +212,12 @@ json pipeline_schema(const Registry& registry) {
        {{"gopla", {{"const", 1}, {"description", "format major version"}}},
         {"name", {{"type", "string"}}},
         {"description", {{"type", "string"}}},
+        {"sources",
+         {{"type", "object"},
+          {"minProperties", 1},
+          {"additionalProperties", {{"type", "string"}}},
+          {"description",
+           "values the caller hands to run(), NAME: PAYLOAD_TYPE; default {request: gopla.Request}"}}},
         {"extends", {{"type", "string"}, {"description", "base pipeline, relative to this file"}}},
         {"stages", {{"type", "array"}, {"items", {{"$ref", "#/definitions/stage"}}}}}}},
       // Without `extends`, every stage must name its kind and plugin.

@@ -78,10 +78,21 @@ struct StageSpec {
   bool remove = false;
 };
 
+// `sources:` entry: a value the caller hands to run() (NAME: PAYLOAD_TYPE).
+struct SourceSpec {
+  std::string name, type;
+  SourceLocation where;
+};
+
 struct PipelineSpec {
   std::filesystem::path file;
   int version = 0;
   std::string name, description;
+  // The graph's sources when the file declares them (`sources: {job:
+  // gopla.datagen.Job}`); otherwise the caller's (LoadOptions::sources, by
+  // default the placement request). Inherited through `extends`.
+  bool has_sources = false;
+  std::vector<SourceSpec> sources;
   std::vector<StageSpec> stages;
 };
 
