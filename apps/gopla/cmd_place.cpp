@@ -1,6 +1,9 @@
 // gopla place --pipeline P --scene DIR|PCD --object MESH|CATEGORY --instruction TEXT
 //             [--objects FILE] [--out result.json] [--viz viz.png] [--ply scene.ply] [--set ...]
+//             [--reference REF_SCENE]   (plans from a reference arrangement instead of the instruction)
 // Exit status: 0 placed, 3 no feasible placement (the result says why), 2 bad input, 1 failure.
+#include <filesystem>
+
 #include <CLI/CLI.hpp>
 
 #include "app.hpp"
@@ -12,10 +15,25 @@ namespace gopla::app {
 namespace {
 
 struct PlaceArgs {
-  std::string pipeline, request_file, scene, object, instruction, objects, out, viz, ply;
+  std::string pipeline, request_file, scene, object, instruction, objects, out, viz, ply, reference;
   std::vector<std::string> sets;
   long timeout_ms = 0;
 };
+
+// --reference: the pipeline's translator stage becomes the `reference`
+// translator reading REF (its id found by loading the pipeline once as it is).
+void add_reference_overrides(Registry& registry, const PlaceArgs& args, LoadOptions& load) {
+  const Pipeline plain = Pipeline::load_file(registry, args.pipeline, load);
+  std::string stage;
+  for (const StageSummary& s : plain.stages())
+    if (s.kind == "translator") stage = s.id;
+  if (stage.empty())
+    throw InputError(args.pipeline + ": --reference needs a pipeline with a translator stage");
+  const std::string where = std::filesystem::absolute(args.reference).lexically_normal().string();
+  const auto index = static_cast<int>(load.overrides.size());
+  load.overrides.push_back({stage + ".plugin=reference", index + 1});
+  load.overrides.push_back({stage + ".scene=" + where, index + 2});
+}
 
 }  // namespace
 
@@ -41,6 +59,11 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   cmd->add_option("--timeout-ms", args->timeout_ms, "cancel after this many milliseconds")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option(
+         "--reference", args->reference,
+         "copy the arrangement of a reference scene (a generated sample folder, a folder with "
+         "layout.yaml, or a layout YAML): its relations of the object replace the instruction's plans")
+      ->check(CLI::ExistingPath);
   return [&options, args]() {
     Request request;
     if (!args->request_file.empty()) request = read_request(args->request_file);
@@ -50,12 +73,14 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
     if (!args->objects.empty()) request.objects = args->objects;
     if (request.scene.empty()) throw InputError("place: no scene (--scene DIR|PCD)");
     if (request.object.empty()) throw InputError("place: no object (--object MESH|CATEGORY)");
-    if (request.instruction.empty()) throw InputError("place: no instruction (--instruction TEXT)");
+    if (request.instruction.empty() && args->reference.empty())
+      throw InputError("place: no instruction (--instruction TEXT, or --reference REF_SCENE)");
 
     Registry registry;
     load_plugins(registry, options);
     LoadOptions load;
     load.overrides = overrides_from(args->sets);
+    if (!args->reference.empty()) add_reference_overrides(registry, *args, load);
     Pipeline pipeline = Pipeline::load_file(registry, args->pipeline, load);
     RunOptions run;
     if (args->timeout_ms > 0) run.timeout = std::chrono::milliseconds(args->timeout_ms);
