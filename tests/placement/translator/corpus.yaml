@@ -302,6 +302,11 @@ cases:
   - {scene: kitchen, object: spoon, instruction: "put it in the cup", expect: [[11, on]]}
   - {scene: kitchen, object: spoon, instruction: "Put it behind the glass on the right", expect: [[7, behind]]}
   - {scene: kitchen, object: bowl, instruction: "Put the bowl to the left of the spoons", expect: [[5, left]]}
+  # sequential arrangement (gopla arrange): the anchor is an object placed in an earlier step
+  - {scene: kitchen, object: fork, instruction: "the fork goes left of the plate I just put down", expect: [[1, left]]}
+  - {scene: kitchen, object: knife, instruction: "put the knife right of the plate I placed", expect: [[1, right]]}
+  - {scene: kitchen, object: cup, instruction: "the cup goes behind and to the right of the plate I've just set down", expect: [[1, right-behind]]}
+  - {scene: kitchen, object: spoon, instruction: "put it in front of the bowl that I put there a moment ago", expect: [[2, front]]}
   - {scene: study, object: pen, instruction: "I'm a lefty; the pen goes next to the notebook", expect: [[2, left]]}
   - {scene: study, object: pen, instruction: "Could you put the pen next to the laptop, on its left side?", expect: [[1, left]]}
   - {scene: study, object: pen, instruction: "place it in front of the pencil and to the left of the phone", expect: [[5, front], [8, left]]}
