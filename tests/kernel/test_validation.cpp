@@ -94,7 +94,7 @@ stages:
 )"));
   EXPECT_TRUE(OnlyError(d, "p.yaml:2:1",
                         "unknown field 'author' in a pipeline (expected one of: description, "
-                        "extends, gopla, name, stages)"));
+                        "extends, gopla, name, sources, stages)"));
 }
 
 TEST_F(Validation, MissingStages) {
