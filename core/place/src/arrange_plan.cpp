@@ -71,9 +71,12 @@ class PlanReader {
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
       if (key != "object" && key != "instruction" && key != "id" && key != "class")
-        fail(kv.first, which + ": unknown field '" + key + "' (expected object, instruction, id, class)");
+        fail(kv.first, std::string(which)
+                           .append(": unknown field '")
+                           .append(key)
+                           .append("' (expected object, instruction, id, class)"));
       if (!kv.second.IsScalar() || kv.second.Scalar().empty())
-        fail(kv.second, which + ": '" + key + "' must be a non-empty string");
+        fail(kv.second, std::string(which).append(": '").append(key).append("' must be a non-empty string"));
       const std::string value = kv.second.Scalar();
       if (key == "object") s.object = object_path(value);
       if (key == "instruction") s.instruction = value;
