@@ -1,7 +1,7 @@
 # Sequential arrangement (gopla::arrange, gopla arrange) and reference-scene
 # goals (translator `reference`, gopla place --reference) on rendered layouts.
 add_executable(gopla-test-placement-arrange test_arrange.cpp test_reference.cpp test_arrange_command.cpp
-  arrange_support.cpp)
+  test_scene_insertion.cpp arrange_support.cpp)
 target_link_libraries(gopla-test-placement-arrange PRIVATE gopla::place gopla::geometry gopla::datagen
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(gopla-test-placement-arrange PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
