@@ -1,34 +1,26 @@
 // The data-generation stage kinds: their descriptors (ports) and the typed run() glue.
 #include "gopla/datagen/stages.hpp"
 
+#include "gopla/kernel/error.hpp"
+
 namespace gopla::datagen {
 
-namespace {
-
-PluginDescriptor base(std::string kind, std::string name, std::string version, std::string doc) {
-  PluginDescriptor d;
-  d.kind = std::move(kind);
-  d.name = std::move(name);
-  d.version = std::move(version);
-  d.doc = std::move(doc);
-  return d;
+std::pair<double, double> range_param(const StageConfig& config, const std::string& name) {
+  const std::vector<double> v = config.params.get<std::vector<double>>(name);
+  if (v.size() != 2 || !(v[0] <= v[1]))
+    throw InputError("stage '" + config.id + "' (" + config.plugin + "): '" + name +
+                     "' must be [min, max] with min <= max");
+  return {v[0], v[1]};
 }
-
-template <typename T>
-PortSpec port(const char* name, const char* doc) {
-  return PortSpec{name, std::string(PayloadTraits<T>::name), true, doc};
-}
-
-}  // namespace
 
 LayoutSource::~LayoutSource() = default;
 SceneTransform::~SceneTransform() = default;
 Labeller::~Labeller() = default;
 
 PluginDescriptor LayoutSource::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kLayoutSource, std::move(name), std::move(version), std::move(doc))
-      .input(port<GenerationJob>("job", "the sample to make: index and seed"))
-      .output(port<GeneratedScene>("scene", "the scene's layout (and crossover donors)"));
+  return describe_plugin(kinds::kLayoutSource, std::move(name), std::move(version), std::move(doc))
+      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .output(typed_port<GeneratedScene>("scene", "the scene's layout (and crossover donors)"));
 }
 
 void LayoutSource::run(StageIO& io, RunContext& ctx) {
@@ -37,10 +29,10 @@ void LayoutSource::run(StageIO& io, RunContext& ctx) {
 
 PluginDescriptor SceneTransform::describe_kind(std::string kind, std::string name, std::string version,
                                                std::string doc) {
-  return base(std::move(kind), std::move(name), std::move(version), std::move(doc))
-      .input(port<GenerationJob>("job", "the sample to make: index and seed"))
-      .input(port<GeneratedScene>("scene", "the scene so far"))
-      .output(port<GeneratedScene>("scene", "the changed scene"));
+  return describe_plugin(std::move(kind), std::move(name), std::move(version), std::move(doc))
+      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .input(typed_port<GeneratedScene>("scene", "the scene so far"))
+      .output(typed_port<GeneratedScene>("scene", "the changed scene"));
 }
 
 void SceneTransform::run(StageIO& io, RunContext& ctx) {
@@ -48,10 +40,10 @@ void SceneTransform::run(StageIO& io, RunContext& ctx) {
 }
 
 PluginDescriptor Labeller::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kLabeller, std::move(name), std::move(version), std::move(doc))
-      .input(port<GenerationJob>("job", "the sample to make: index and seed"))
-      .input(port<GeneratedScene>("scene", "the final scene"))
-      .output(port<GeneratedSample>("sample", "the labelled sample"));
+  return describe_plugin(kinds::kLabeller, std::move(name), std::move(version), std::move(doc))
+      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .input(typed_port<GeneratedScene>("scene", "the final scene"))
+      .output(typed_port<GeneratedSample>("sample", "the labelled sample"));
 }
 
 void Labeller::run(StageIO& io, RunContext& ctx) {

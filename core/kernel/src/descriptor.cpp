@@ -31,4 +31,13 @@ const PortSpec* PluginDescriptor::find_output(const std::string& port_name) cons
   return find_named(outputs, port_name);
 }
 
+PluginDescriptor describe_plugin(std::string kind, std::string name, std::string version, std::string doc) {
+  PluginDescriptor d;
+  d.kind = std::move(kind);
+  d.name = std::move(name);
+  d.version = std::move(version);
+  d.doc = std::move(doc);
+  return d;
+}
+
 }  // namespace gopla

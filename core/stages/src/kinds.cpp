@@ -12,20 +12,6 @@ namespace {
 
 constexpr const char* kRequestType = "gopla.Request";
 
-PluginDescriptor base(std::string kind, std::string name, std::string version, std::string doc) {
-  PluginDescriptor d;
-  d.kind = std::move(kind);
-  d.name = std::move(name);
-  d.version = std::move(version);
-  d.doc = std::move(doc);
-  return d;
-}
-
-template <typename T>
-PortSpec port(const char* name, const char* doc) {
-  return PortSpec{name, std::string(PayloadTraits<T>::name), true, doc};
-}
-
 }  // namespace
 
 Detector::~Detector() = default;
@@ -35,9 +21,9 @@ Planner::~Planner() = default;
 CostTerm::~CostTerm() = default;
 
 PluginDescriptor Detector::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kDetector, std::move(name), std::move(version), std::move(doc))
+  return describe_plugin(kinds::kDetector, std::move(name), std::move(version), std::move(doc))
       .input({"request", kRequestType, true, "the placement request (scene, object, instruction)"})
-      .output(port<Detections>("detections", "anchor proposals"));
+      .output(typed_port<Detections>("detections", "anchor proposals"));
 }
 
 void Detector::run(StageIO& io, RunContext& ctx) {
@@ -45,10 +31,10 @@ void Detector::run(StageIO& io, RunContext& ctx) {
 }
 
 PluginDescriptor Translator::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kTranslator, std::move(name), std::move(version), std::move(doc))
+  return describe_plugin(kinds::kTranslator, std::move(name), std::move(version), std::move(doc))
       .input({"request", kRequestType, true, "the placement request"})
-      .input(port<Detections>("detections", "objects the plans may anchor to"))
-      .output(port<Plans>("plans", "(anchor, relation) pairs"));
+      .input(typed_port<Detections>("detections", "objects the plans may anchor to"))
+      .output(typed_port<Plans>("plans", "(anchor, relation) pairs"));
 }
 
 void Translator::run(StageIO& io, RunContext& ctx) {
@@ -58,11 +44,11 @@ void Translator::run(StageIO& io, RunContext& ctx) {
 }
 
 PluginDescriptor Mapper::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kMapper, std::move(name), std::move(version), std::move(doc))
+  return describe_plugin(kinds::kMapper, std::move(name), std::move(version), std::move(doc))
       .input({"request", kRequestType, true, "the placement request"})
-      .input(port<Detections>("detections", "scene objects"))
-      .input(port<Plans>("plans", "plans to map"))
-      .output(port<AffordanceField>("affordance", "per-point affordance"));
+      .input(typed_port<Detections>("detections", "scene objects"))
+      .input(typed_port<Plans>("plans", "plans to map"))
+      .output(typed_port<AffordanceField>("affordance", "per-point affordance"));
 }
 
 void Mapper::run(StageIO& io, RunContext& ctx) {
@@ -72,12 +58,12 @@ void Mapper::run(StageIO& io, RunContext& ctx) {
 }
 
 PluginDescriptor Planner::describe_kind(std::string name, std::string version, std::string doc) {
-  PluginDescriptor d = base(kinds::kPlanner, std::move(name), std::move(version), std::move(doc))
+  PluginDescriptor d = describe_plugin(kinds::kPlanner, std::move(name), std::move(version), std::move(doc))
                            .input({"request", kRequestType, true, "the placement request"})
-                           .input(port<Detections>("detections", "scene objects"))
-                           .input(port<Plans>("plans", "plans"))
-                           .input(port<AffordanceField>("affordance", "composed affordance map"))
-                           .output(port<Placement>("placement", "ranked poses"));
+                           .input(typed_port<Detections>("detections", "scene objects"))
+                           .input(typed_port<Plans>("plans", "plans"))
+                           .input(typed_port<AffordanceField>("affordance", "composed affordance map"))
+                           .output(typed_port<Placement>("placement", "ranked poses"));
   d.accepts_costs = true;
   return d;
 }
@@ -92,7 +78,7 @@ void Planner::run(StageIO& io, RunContext& ctx) {
 }
 
 PluginDescriptor CostTerm::describe_kind(std::string name, std::string version, std::string doc) {
-  return base(kinds::kCost, std::move(name), std::move(version), std::move(doc));
+  return describe_plugin(kinds::kCost, std::move(name), std::move(version), std::move(doc));
 }
 
 void CostTerm::prepare(const PlannerInputs& /*in*/, RunContext& /*ctx*/) {}

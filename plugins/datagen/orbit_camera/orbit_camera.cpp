@@ -22,22 +22,15 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-std::pair<double, double> range_of(const Params& p, const std::string& name) {
-  const std::vector<double> v = p.get<std::vector<double>>(name);
-  if (v.size() != 2 || v[0] > v[1])
-    throw InputError("orbit_camera: '" + name + "' must be [min, max] with min <= max");
-  return {v[0], v[1]};
-}
-
 }  // namespace
 
 class OrbitCamera final : public SceneTransform {
  public:
   explicit OrbitCamera(const StageConfig& config)
       : id_(config.id),
-        distance_(range_of(config.params, "distance")),
-        elevation_(range_of(config.params, "elevation_deg")),
-        azimuth_(range_of(config.params, "azimuth_deg")),
+        distance_(range_param(config, "distance")),
+        elevation_(range_param(config, "elevation_deg")),
+        azimuth_(range_param(config, "azimuth_deg")),
         jitter_(config.params.get<double>("target_jitter")),
         fit_(config.params.get<bool>("fit")) {
     auto& k = intrinsics_;

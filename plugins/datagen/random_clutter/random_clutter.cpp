@@ -45,12 +45,6 @@ bool overlap(const Footprint& a, const Footprint& b, double gap) {
   return true;
 }
 
-std::pair<double, double> range_of(const Params& p, const std::string& name) {
-  const std::vector<double> v = p.get<std::vector<double>>(name);
-  if (v.size() != 2 || v[0] > v[1]) throw InputError("random_clutter: '" + name + "' must be [min, max]");
-  return {v[0], v[1]};
-}
-
 }  // namespace
 
 class RandomClutterSource final : public LayoutSource {
@@ -58,8 +52,8 @@ class RandomClutterSource final : public LayoutSource {
   explicit RandomClutterSource(const StageConfig& config)
       : id_(config.id),
         table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
-        support_x_(range_of(config.params, "support_x")),
-        support_y_(range_of(config.params, "support_y")),
+        support_x_(range_param(config, "support_x")),
+        support_y_(range_param(config, "support_y")),
         clearance_(config.params.get<double>("clearance")),
         tries_(config.params.get<int>("tries")) {
     const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "gopla/datagen/generation.hpp"
 #include "gopla/kernel/stage.hpp"
@@ -73,5 +74,9 @@ class Labeller : public Stage {
  private:
   void run(StageIO& io, RunContext& ctx) final;
 };
+
+// A `[min, max]` list parameter of a data stage (distances, angles, sizes);
+// InputError naming the stage and parameter unless it has two numbers, min <= max.
+[[nodiscard]] std::pair<double, double> range_param(const StageConfig& config, const std::string& name);
 
 }  // namespace gopla::datagen

@@ -51,4 +51,8 @@ struct PluginDescriptor {
   [[nodiscard]] const PortSpec* find_output(const std::string& port_name) const;
 };
 
+// A descriptor with its identity filled in; kind interfaces add their ports.
+[[nodiscard]] PluginDescriptor describe_plugin(std::string kind, std::string name, std::string version,
+                                               std::string doc);
+
 }  // namespace gopla

@@ -18,6 +18,12 @@ namespace gopla {
 
 class Logger;
 
+// A required port carrying payload type T (its registered name), for descriptors.
+template <typename T>
+[[nodiscard]] PortSpec typed_port(const char* name, const char* doc) {
+  return PortSpec{name, std::string(PayloadTraits<T>::name), true, doc};
+}
+
 // Base of every object a plugin factory makes: stages and cost terms. The
 // destructor is defined in the kernel so that RTTI has one home.
 class PluginObject {
