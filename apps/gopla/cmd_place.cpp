@@ -20,17 +20,26 @@ struct PlaceArgs {
   long timeout_ms = 0;
 };
 
-// --reference: the pipeline's translator stage becomes the `reference`
-// translator reading REF (its id found by loading the pipeline once as it is).
+// --reference: plans from a reference arrangement. A pipeline whose
+// translator is the LLM (`openai`) sends the reference picture to the model;
+// any other translator stage becomes the offline `reference` translator
+// reading REF's layout (the stage id found by loading the pipeline once as it is).
 void add_reference_overrides(Registry& registry, const PlaceArgs& args, LoadOptions& load) {
   const Pipeline plain = Pipeline::load_file(registry, args.pipeline, load);
-  std::string stage;
+  std::string stage, plugin;
   for (const StageSummary& s : plain.stages())
-    if (s.kind == "translator") stage = s.id;
+    if (s.kind == "translator") {
+      stage = s.id;
+      plugin = s.plugin;
+    }
   if (stage.empty())
     throw InputError(args.pipeline + ": --reference needs a pipeline with a translator stage");
   const std::string where = std::filesystem::absolute(args.reference).lexically_normal().string();
   const auto index = static_cast<int>(load.overrides.size());
+  if (plugin == "openai") {
+    load.overrides.push_back({stage + ".reference=" + where, index + 1});
+    return;
+  }
   load.overrides.push_back({stage + ".plugin=reference", index + 1});
   load.overrides.push_back({stage + ".scene=" + where, index + 2});
 }

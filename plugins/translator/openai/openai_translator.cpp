@@ -7,6 +7,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/types/scene.hpp"
 #include "prompt.hpp"
+#include "reference_image.hpp"
 #include "reply.hpp"
 #include "rule_based_translator.hpp"
 #include "set_of_mark.hpp"
@@ -55,6 +56,8 @@ OpenAiTranslator::OpenAiTranslator(const StageConfig& config)
       send_image_(config.params.get<bool>("send_image")),
       image_max_side_(config.params.get<int>("image_max_side")),
       fallback_name_(config.params.get<std::string>("fallback")) {
+  if (config.params.has("reference"))
+    reference_ = load_reference_image(config.params.get<std::filesystem::path>("reference"), image_max_side_);
   chat_.base_url = config.params.get<std::string>("base_url");
   chat_.model = config.params.get<std::string>("model");
   chat_.api_key_env = config.params.get<std::string>("api_key_env");
@@ -122,6 +125,10 @@ PluginDescriptor OpenAiTranslator::describe() {
                  .def(1024)
                  .range(64, 8192)
                  .describe("px: the image is scaled down to at most this on its longer side"))
+      .param(ParamSpec::path("reference")
+                 .describe("a reference arrangement to copy (image file, or scene folder with rgb.png): sent "
+                           "as a second "
+                           "picture; the instruction may then be empty"))
       .param(ParamSpec::enumeration("fallback", {"rule_based", "none"})
                  .def("rule_based")
                  .describe("translator used when the model fails (the failure goes into the plans' notes); "
@@ -144,6 +151,12 @@ Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {
                                   {{"type", "image_url"}, {"image_url", {{"url", url}}}}});
   } else {
     user = user_text(in.request, detections, false);
+  }
+  if (reference_) {
+    if (!user.is_array())
+      user = nlohmann::json::array({{{"type", "text"}, {"text", user.get<std::string>()}}});
+    user.push_back({{"type", "text"}, {"text", reference_text()}});
+    user.push_back({{"type", "image_url"}, {"image_url", {{"url", http::png_data_url(*reference_)}}}});
   }
   nlohmann::json messages = nlohmann::json::array(
       {{{"role", "system"}, {"content", system_prompt(detections, max_plans_, !json_schema_)}},

@@ -21,10 +21,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "chat.hpp"
 #include "gopla/stages/translator.hpp"
+#include "gopla/types/image.hpp"
 
 namespace gopla::openai {
 
@@ -47,6 +49,7 @@ class OpenAiTranslator final : public Translator {
   bool json_schema_;
   bool send_image_;
   int image_max_side_;
+  std::optional<RgbImage> reference_;  // the arrangement to copy, when `reference` is set
   std::string fallback_name_;
   std::unique_ptr<Translator> fallback_;
 };

@@ -64,7 +64,10 @@ std::string system_prompt(const Detections& detections, int max_plans, bool sche
 }
 
 std::string user_text(const Request& request, const Detections& detections, bool with_image) {
-  std::string s = "Instruction: " + request.instruction + "\n";
+  std::string s = "Instruction: " +
+                  (request.instruction.empty() ? std::string("(none: copy the reference arrangement below)")
+                                               : request.instruction) +
+                  "\n";
   if (!request.object.empty() && request.object.find('/') == std::string::npos)
     s += "Object to place: " + request.object + "\n";
   s += with_image
@@ -78,6 +81,12 @@ std::string user_text(const Request& request, const Detections& detections, bool
          " x " + fixed(d.size.y()) + " x " + fixed(d.size.z()) + "\n";
   }
   return s;
+}
+
+std::string reference_text() {
+  return "Reference arrangement: the next picture shows how the objects should stand. Give the plans that "
+         "put the object to place where it stands in the reference, relative to the marked objects of the "
+         "scene that also appear there.";
 }
 
 std::string repair_text(const std::string& error) {

@@ -28,4 +28,7 @@ namespace gopla::openai {
 // The follow-up after an invalid reply, quoting what was wrong.
 [[nodiscard]] std::string repair_text(const std::string& error);
 
+// The words that go with a reference picture: copy its arrangement.
+[[nodiscard]] std::string reference_text();
+
 }  // namespace gopla::openai

@@ -2,7 +2,10 @@
 // answer, replies that break the schema (and their repair), timeouts, refused
 // connections, 401, 429 with Retry-After, 500 then success; the plans, the
 // retries, the fallback, the notes, and the planted key nowhere but the header.
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -189,6 +192,38 @@ TEST_F(OpenAi, ValidAnswerGivesTheModelsPlans) {
   const cv::Vec3b edge = image.at<cv::Vec3b>(70, 50);
   EXPECT_NE(edge, cv::Vec3b(128, 128, 128));
   EXPECT_EQ(image.at<cv::Vec3b>(110, 5), cv::Vec3b(128, 128, 128));  // far from every box
+}
+
+// The paper's multi-modal goal: a reference arrangement goes to the model as a
+// second picture after the scene's, and the instruction may be empty.
+TEST_F(OpenAi, ReferencePictureIsSentAfterTheScene) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gopla-openai-reference-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  cv::imwrite((dir / "rgb.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(10, 200, 30)));
+  server_.script("/v1/chat/completions", {ok(kLeftOfMug)});
+  const Outcome out =
+      translate(params({{"reference", "'" + dir.string() + "'"}, {"image_max_side", "320"}}), "");
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(out.plans) << out.error;
+  const json body = json::parse(chat_requests().at(0).body);
+  const json& user = body["messages"][1]["content"];
+  ASSERT_EQ(user.size(), 4U) << user.dump().substr(0, 400);
+  EXPECT_NE(user[0]["text"].get<std::string>().find("copy the reference arrangement"), std::string::npos);
+  EXPECT_NE(user[2]["text"].get<std::string>().find("Reference arrangement"), std::string::npos);
+  const std::string url = user[3]["image_url"]["url"];
+  const std::string prefix = "data:image/png;base64,";
+  ASSERT_EQ(url.rfind(prefix, 0), 0U);
+  const cv::Mat image = cv::imdecode(http::base64_decode(url.substr(prefix.size())), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 320);
+  EXPECT_EQ(image.at<cv::Vec3b>(100, 100), cv::Vec3b(10, 200, 30));
+}
+
+TEST_F(OpenAi, AnUnreadableReferenceIsAnInputError) {
+  const Outcome out = translate(params({{"reference", "/nonexistent/reference.png"}}));
+  EXPECT_TRUE(out.input_error) << out.error;
+  EXPECT_NE(out.error.find("/nonexistent/reference.png"), std::string::npos) << out.error;
 }
 
 TEST_F(OpenAi, SchemaInThePromptWhenJsonSchemaIsOff) {
