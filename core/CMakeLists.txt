@@ -1,11 +1,12 @@
 # The kernel knows nothing about placement; types are the shared vocabulary;
-# stages are the kind interfaces plugins implement; place is the embedding API.
+# stages are the kind interfaces plugins implement; place is the embedding API
+# (it inserts placed objects into scenes for `arrange`, so it needs geometry).
 add_subdirectory(kernel)
 add_subdirectory(types)
 add_subdirectory(stages)
-add_subdirectory(place)
-# datagen: the synthetic data generator's scene graphs, crossover, mutation.
+# datagen: the synthetic data generator (scene graphs, refinement, labels, data sets).
 if(GOPLA_BUILD_GEOMETRY)
   add_subdirectory(geometry)
   add_subdirectory(datagen)
+  add_subdirectory(place)
 endif()
