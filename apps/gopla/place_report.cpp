@@ -255,6 +255,8 @@ void print_placement_summary(const PlaceResult& result) {
       std::cerr << "plan: " << relation_phrase(p.relation) << " " << p.anchor_id << " " << p.anchor_class
                 << "\n";
     }
+    // What the translator met on the way (an LLM's retries, a repaired reply, a fallback and why).
+    for (const std::string& note : result.plans->notes) std::cerr << "note: " << note << "\n";
   }
   if (result.placed()) {
     const ChosenPose& c = result.pose();
