@@ -25,6 +25,7 @@
 
 #include "clustering.hpp"
 #include "gopla/detectors/detections_from_scene.hpp"
+#include "gopla/detectors/height_band.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
@@ -59,9 +60,7 @@ std::string scene_name(const std::filesystem::path& scene) {
 class EuclideanClustersDetector final : public Detector {
  public:
   explicit EuclideanClustersDetector(const StageConfig& config)
-      : distance_threshold_(config.params.get<double>("distance_threshold")),
-        min_height_(config.params.get<double>("min_height")),
-        max_height_(config.params.get<double>("max_height")),
+      : band_(detectors::height_band_from(config.params, "euclidean_clusters")),
         edge_margin_(config.params.get<double>("edge_margin")),
         hints_(config.params.get_or<std::filesystem::path>("hints", {})) {
     clusters_.tolerance = config.params.get<double>("cluster_tolerance");
@@ -72,27 +71,16 @@ class EuclideanClustersDetector final : public Detector {
     matching_.pixels = config.params.get<double>("hint_pixels");
     options_.min_points = clusters_.min_points;
     options_.below = config.params.get<double>("below");
-    if (max_height_ <= min_height_) throw InputError("euclidean_clusters: max_height must exceed min_height");
     if (clusters_.max_points < clusters_.min_points)
       throw InputError("euclidean_clusters: max_points must be at least min_points");
   }
 
   static PluginDescriptor describe() {
-    return describe_kind(
-               "euclidean_clusters", "1.0.0",
-               "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)")
-        .param(ParamSpec::real("distance_threshold")
-                   .def(0.01)
-                   .range(0.001, 0.1)
-                   .describe("m: points this close to the fitted plane are the support (instance 1)"))
-        .param(ParamSpec::real("min_height")
-                   .def(0.01)
-                   .range(0.0, 0.5)
-                   .describe("m: object points lie at least this high above the plane"))
-        .param(ParamSpec::real("max_height")
-                   .def(1.0)
-                   .range(0.01, 5.0)
-                   .describe("m: object points lie at most this high above the plane"))
+    PluginDescriptor d = describe_kind(
+        "euclidean_clusters", "1.0.0",
+        "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)");
+    detectors::add_height_band_params(d);
+    return d
         .param(ParamSpec::real("edge_margin")
                    .def(0.02)
                    .range(0.0, 0.5)
@@ -140,7 +128,7 @@ class EuclideanClustersDetector final : public Detector {
     scene.frame.classes.clear();
     scene.support_instance = kSupportId;
     geometry::PlaneFitOptions plane;
-    plane.distance_threshold = distance_threshold_;
+    plane.distance_threshold = band_.distance_threshold;
     try {
       scene.support = geometry::fit_support_plane(scene.cloud, plane);
     } catch (const InputError& e) {
@@ -162,7 +150,7 @@ class EuclideanClustersDetector final : public Detector {
     cloud.instance = Eigen::VectorXi::Zero(cloud.size());
     std::vector<Eigen::Vector2d> support_xy;
     for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      if (std::abs(s(2, i)) <= distance_threshold_) {
+      if (std::abs(s(2, i)) <= band_.distance_threshold) {
         cloud.instance(i) = kSupportId;
         support_xy.emplace_back(s(0, i), s(1, i));
       }
@@ -171,7 +159,8 @@ class EuclideanClustersDetector final : public Detector {
     std::vector<Eigen::Index> candidates;
     for (Eigen::Index i = 0; i < cloud.size(); ++i) {
       const double h = s(2, i);
-      if (h >= min_height_ && h <= max_height_ && near_polygon(hull, s.col(i).head<2>(), edge_margin_))
+      if (h >= band_.min_height && h <= band_.max_height &&
+          near_polygon(hull, s.col(i).head<2>(), edge_margin_))
         candidates.push_back(i);
     }
     Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(candidates.size()));
@@ -195,7 +184,8 @@ class EuclideanClustersDetector final : public Detector {
     scene.frame.instances = std::move(mask);
   }
 
-  double distance_threshold_, min_height_, max_height_, edge_margin_;
+  detectors::HeightBand band_;
+  double edge_margin_;
   std::filesystem::path hints_;
   ClusterOptions clusters_;
   HintMatching matching_;

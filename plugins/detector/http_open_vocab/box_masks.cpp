@@ -32,11 +32,11 @@ void label_boxes(Scene& scene, const std::vector<BoxDetection>& boxes, const Mas
     const Eigen::Vector2d uv = cam.project(cloud.xyz.col(i).cast<double>());
     const long u = std::lround(uv.x()), v = std::lround(uv.y());
     if (u >= 0 && v >= 0 && u < cam.width && v < cam.height) pixel[i] = Eigen::Vector2i(u, v);
-    if (std::abs(h) <= options.distance_threshold) {
+    if (std::abs(h) <= options.band.distance_threshold) {
       cloud.instance(i) = kSupportId;
       continue;
     }
-    if (h < options.min_height || h > options.max_height) continue;
+    if (h < options.band.min_height || h > options.band.max_height) continue;
     std::vector<int> in;
     for (std::size_t k = 0; k < boxes.size(); ++k) {
       if (boxes[k].contains(uv.x(), uv.y())) in.push_back(static_cast<int>(k));

@@ -27,6 +27,7 @@
 #include "box_masks.hpp"
 #include "categories.hpp"
 #include "gopla/detectors/detections_from_scene.hpp"
+#include "gopla/detectors/height_band.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/http/redact.hpp"
@@ -74,9 +75,7 @@ class HttpOpenVocabDetector final : public Detector {
     retry_.max_retries = config.params.get<int>("max_retries");
     retry_.backoff_s = config.params.get<double>("backoff_s");
     retry_.max_retry_after_s = config.params.get<double>("max_retry_after_s");
-    masks_.distance_threshold = config.params.get<double>("distance_threshold");
-    masks_.min_height = config.params.get<double>("min_height");
-    masks_.max_height = config.params.get<double>("max_height");
+    masks_.band = detectors::height_band_from(config.params, "http_open_vocab");
     masks_.depth_range = config.params.get<double>("depth_range");
     options_.min_points = config.params.get<std::int64_t>("min_points");
     options_.below = config.params.get<double>("below");
@@ -84,8 +83,6 @@ class HttpOpenVocabDetector final : public Detector {
     if (url_.rfind("http://", 0) != 0 && url_.rfind("https://", 0) != 0)
       throw InputError("http_open_vocab: url must start with http:// or https:// (got '" +
                        http::redact(url_, api_key_) + "')");
-    if (masks_.max_height <= masks_.min_height)
-      throw InputError("http_open_vocab: max_height must exceed min_height");
     if (from_instruction_) table_ = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
   }
 
@@ -94,61 +91,55 @@ class HttpOpenVocabDetector final : public Detector {
     for (const char* c : {"mug", "cup", "bowl", "plate", "bottle", "glass", "keyboard", "mouse", "laptop",
                           "monitor", "phone", "book", "pen", "box"})
       common.emplace_back(std::string(c));
-    return describe_kind("http_open_vocab", "1.0.0",
-                         "objects of an RGB-D scene from an open-vocabulary detector server over HTTP "
-                         "(docs/detector-protocol.md)")
-        .param(ParamSpec::string("url")
-                   .def("http://127.0.0.1:8000/detect")
-                   .describe("the detector server's endpoint (POST, JSON)"))
-        .param(ParamSpec::list("categories", ParamType::String)
-                   .def(common)
-                   .describe("categories always asked for (the instruction's are added)"))
-        .param(
-            ParamSpec::boolean("from_instruction")
-                .def(true)
-                .describe("also ask for the categories the instruction names (the project's category table)"))
-        .param(ParamSpec::real("box_threshold")
-                   .def(0.35)
-                   .range(0.0, 1.0)
-                   .describe("boxes scoring lower are dropped (sent to the server too)"))
-        .param(ParamSpec::real("text_threshold")
-                   .def(0.25)
-                   .range(0.0, 1.0)
-                   .describe("sent to the server; boxes whose text_score is lower are dropped"))
-        .param(ParamSpec::real("nms_iou").def(0.8).range(0.0, 1.0).describe(
-            "a box overlapping a better one of the same label by more than this IoU is a duplicate"))
-        .param(ParamSpec::string("api_key_env")
-                   .def("")
-                   .describe(
-                       "NAME of an environment variable holding a bearer token for the server; empty: none"))
-        .param(ParamSpec::real("timeout_s")
-                   .def(30.0)
-                   .range(0.05, 3600.0)
-                   .describe("s: limit of one HTTP exchange"))
-        .param(ParamSpec::integer("max_retries")
-                   .def(2)
-                   .range(0, 10)
-                   .describe("retries after 429, 5xx, a timeout or a refused connection"))
-        .param(ParamSpec::real("backoff_s")
-                   .def(0.5)
-                   .range(0.0, 600.0)
-                   .describe("s: first wait before a retry, doubled each time (Retry-After overrides it)"))
-        .param(ParamSpec::real("max_retry_after_s")
-                   .def(30.0)
-                   .range(0.0, 3600.0)
-                   .describe("s: a longer Retry-After is cut to this"))
-        .param(ParamSpec::real("distance_threshold")
-                   .def(0.01)
-                   .range(0.001, 0.1)
-                   .describe("m: points this close to the fitted plane are the support"))
-        .param(ParamSpec::real("min_height")
-                   .def(0.01)
-                   .range(0.0, 0.5)
-                   .describe("m: object points lie at least this high above the plane"))
-        .param(ParamSpec::real("max_height")
-                   .def(1.0)
-                   .range(0.01, 5.0)
-                   .describe("m: object points lie at most this high above the plane"))
+    PluginDescriptor d =
+        describe_kind("http_open_vocab", "1.0.0",
+                      "objects of an RGB-D scene from an open-vocabulary detector server over HTTP "
+                      "(docs/detector-protocol.md)")
+            .param(ParamSpec::string("url")
+                       .def("http://127.0.0.1:8000/detect")
+                       .describe("the detector server's endpoint (POST, JSON)"))
+            .param(ParamSpec::list("categories", ParamType::String)
+                       .def(common)
+                       .describe("categories always asked for (the instruction's are added)"))
+            .param(
+                ParamSpec::boolean("from_instruction")
+                    .def(true)
+                    .describe(
+                        "also ask for the categories the instruction names (the project's category table)"))
+            .param(ParamSpec::real("box_threshold")
+                       .def(0.35)
+                       .range(0.0, 1.0)
+                       .describe("boxes scoring lower are dropped (sent to the server too)"))
+            .param(ParamSpec::real("text_threshold")
+                       .def(0.25)
+                       .range(0.0, 1.0)
+                       .describe("sent to the server; boxes whose text_score is lower are dropped"))
+            .param(ParamSpec::real("nms_iou").def(0.8).range(0.0, 1.0).describe(
+                "a box overlapping a better one of the same label by more than this IoU is a duplicate"))
+            .param(
+                ParamSpec::string("api_key_env")
+                    .def("")
+                    .describe(
+                        "NAME of an environment variable holding a bearer token for the server; empty: none"))
+            .param(ParamSpec::real("timeout_s")
+                       .def(30.0)
+                       .range(0.05, 3600.0)
+                       .describe("s: limit of one HTTP exchange"))
+            .param(ParamSpec::integer("max_retries")
+                       .def(2)
+                       .range(0, 10)
+                       .describe("retries after 429, 5xx, a timeout or a refused connection"))
+            .param(
+                ParamSpec::real("backoff_s")
+                    .def(0.5)
+                    .range(0.0, 600.0)
+                    .describe("s: first wait before a retry, doubled each time (Retry-After overrides it)"))
+            .param(ParamSpec::real("max_retry_after_s")
+                       .def(30.0)
+                       .range(0.0, 3600.0)
+                       .describe("s: a longer Retry-After is cut to this"));
+    detectors::add_height_band_params(d);
+    return d
         .param(
             ParamSpec::real("depth_range")
                 .def(0.3)
@@ -175,7 +166,7 @@ class HttpOpenVocabDetector final : public Detector {
     scene.frame.instances = {};
     scene.frame.classes.clear();
     geometry::PlaneFitOptions plane;
-    plane.distance_threshold = masks_.distance_threshold;
+    plane.distance_threshold = masks_.band.distance_threshold;
     try {
       scene.support = geometry::fit_support_plane(scene.cloud, plane);
     } catch (const InputError& e) {
