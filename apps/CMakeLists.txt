@@ -10,6 +10,7 @@ add_executable(gopla
   gopla/arrange_report.cpp
   gopla/cmd_demo.cpp
   gopla/place_report.cpp
+  gopla/frame_image.cpp
   gopla/cmd_mesh.cpp
   gopla/cmd_scene.cpp
   gopla/cmd_datagen.cpp

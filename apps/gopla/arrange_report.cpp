@@ -8,23 +8,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "frame_image.hpp"
+
 namespace gopla::app {
 
 namespace {
-
-cv::Mat scene_image(const Frame& f) {
-  if (!f.rgb.empty() && f.rgb.channels == 3) {
-    cv::Mat rgb(f.rgb.height, f.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    return bgr;
-  }
-  cv::Mat depth(f.depth.height, f.depth.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth.data.data()));
-  cv::Mat grey, bgr;
-  depth.convertTo(grey, CV_8UC1, 255.0 / 3000.0);
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
-}
 
 // Distinct, bright outline colours (BGR), one per step.
 cv::Scalar step_colour(std::size_t k) {
@@ -43,7 +31,7 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar
 
 void write_arrangement_image(const ArrangeResult& result, const std::filesystem::path& file) {
   const Frame& f = result.scene.frame;
-  cv::Mat img = scene_image(f);
+  cv::Mat img = frame_image_bgr(f);
   const bool has_instances = f.instances.width == img.cols && f.instances.height == img.rows;
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const ArrangedStep& s = result.steps[k];

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "frame_image.hpp"
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/sampling.hpp"
@@ -34,21 +35,6 @@ const Scene& scene_in(const PlaceResult& result) {
         "detector reads none)");
   }
   return *result.detections->scene;
-}
-
-cv::Mat base_image(const Scene& scene) {
-  const Frame& f = scene.frame;
-  if (!f.rgb.empty()) {
-    cv::Mat rgb(f.rgb.height, f.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    return bgr;
-  }
-  cv::Mat depth(f.depth.height, f.depth.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth.data.data()));
-  cv::Mat grey, bgr;
-  depth.convertTo(grey, CV_8U, 255.0 / 3000.0);  // 0..3 m
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
 }
 
 // Support-frame point -> pixel; false when behind the camera.
@@ -117,7 +103,7 @@ std::string fixed(double v, int digits = 2) {
 
 void write_placement_image(const PlaceResult& result, const std::filesystem::path& file) {
   const Scene& scene = scene_in(result);
-  cv::Mat img = base_image(scene);
+  cv::Mat img = frame_image_bgr(scene.frame);
   // Affordance heat map, blended over the image.
   if (result.affordance != nullptr && result.affordance->composed.size() == result.affordance->size()) {
     cv::Mat overlay = img.clone();
