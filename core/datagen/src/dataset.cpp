@@ -198,10 +198,10 @@ DatasetReport generate_dataset(const Registry& registry, const DatasetOptions& o
           const auto& sample = out->get<GeneratedSample>();
           const auto w0 = std::chrono::steady_clock::now();
           const fs::path partial = options.out / "samples" / (".partial-" + name);
-          write_sample(sample, job, pipeline_name, partial);
+          const nlohmann::json labels = write_sample(sample, job, pipeline_name, partial);
           fs::rename(partial, options.out / "samples" / name);
           write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
-          entry = index_entry(sample_json(sample, job, pipeline_name), name);
+          entry = index_entry(labels, name);
         }
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);

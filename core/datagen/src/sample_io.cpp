@@ -3,7 +3,6 @@
 #include "gopla/datagen/sample_io.hpp"
 
 #include <fstream>
-#include <set>
 
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/scene_io.hpp"
@@ -32,16 +31,11 @@ nlohmann::json sample_json(const GeneratedSample& sample, const GenerationJob& j
   return j;
 }
 
-void write_sample(const GeneratedSample& generated, const GenerationJob& job, const std::string& pipeline,
-                  const std::filesystem::path& directory) {
+nlohmann::json write_sample(const GeneratedSample& generated, const GenerationJob& job,
+                            const std::string& pipeline, const std::filesystem::path& directory) {
   const Sample& s = generated.sample;
   std::filesystem::create_directories(directory);
-  // objects.yaml names the objects the camera sees; one hidden behind another
-  // or out of view stays in layout.yaml only.
-  Scene scene = s.scene;
-  std::set<int> seen(scene.frame.instances.data.begin(), scene.frame.instances.data.end());
-  std::erase_if(scene.frame.classes, [&](const auto& entry) { return seen.count(entry.first) == 0; });
-  geometry::write_scene(scene, directory);
+  geometry::write_scene(s.scene, directory);
   geometry::write_layout(generated.full_layout, directory / "layout.yaml");
 
   PointCloud points;
@@ -56,8 +50,10 @@ void write_sample(const GeneratedSample& generated, const GenerationJob& job, co
 
   // sample.json last: a folder with it is complete (the generator also renames the folder into place).
   std::ofstream out(directory / "sample.json", std::ios::binary);
-  out << sample_json(generated, job, pipeline).dump(1) << '\n';
+  nlohmann::json labels = sample_json(generated, job, pipeline);
+  out << labels.dump(1) << '\n';
   if (!out) throw Error("cannot write " + (directory / "sample.json").string());
+  return labels;
 }
 
 nlohmann::json read_sample_json(const std::filesystem::path& directory) {

@@ -207,6 +207,14 @@ RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& op
   scene.frame = renderer.render(layout.camera.intrinsics, out.T_world_camera, render_options);
   if (options.depth_noise)
     add_depth_noise(scene.frame.depth, layout.camera.intrinsics, *options.depth_noise, options.noise_seed);
+  // The scene names the objects the camera sees: one hidden behind another or
+  // out of view keeps its mesh and pose in `models`, not a class without pixels.
+  if (!scene.frame.instances.empty()) {
+    std::vector<char> seen(65536, 0);
+    for (const std::uint16_t id : scene.frame.instances.data) seen[id] = 1;
+    std::erase_if(scene.frame.classes,
+                  [&](const auto& entry) { return seen[static_cast<std::uint16_t>(entry.first)] == 0; });
+  }
   scene.frame.T_world_camera = out.T_world_camera;
   scene.support_instance = layout.support_id;
   scene.cloud = backproject(scene.frame);

@@ -24,9 +24,10 @@ namespace gopla::datagen {
 [[nodiscard]] nlohmann::json sample_json(const GeneratedSample& sample, const GenerationJob& job,
                                          const std::string& pipeline);
 
-// Writes every file of the sample into `directory` (created; existing files replaced).
-void write_sample(const GeneratedSample& sample, const GenerationJob& job, const std::string& pipeline,
-                  const std::filesystem::path& directory);
+// Writes every file of the sample into `directory` (created; existing files
+// replaced); returns the sample.json it wrote.
+nlohmann::json write_sample(const GeneratedSample& sample, const GenerationJob& job,
+                            const std::string& pipeline, const std::filesystem::path& directory);
 
 // sample.json of a sample folder. Throws InputError naming the file.
 [[nodiscard]] nlohmann::json read_sample_json(const std::filesystem::path& directory);

@@ -95,8 +95,10 @@ struct RenderedLayout {
 };
 
 // Builds the meshes (the table a 3 cm slab), renders RGB, depth and
-// instances, back-projects the cloud and fits the support plane. Throws
-// InputError for an unknown category, a bad `on` id, or an empty view.
+// instances, back-projects the cloud and fits the support plane. The frame's
+// classes name the instances with pixels only (a hidden object has its model
+// and pose, no class). Throws InputError for an unknown category, a bad `on`
+// id, or an empty view.
 [[nodiscard]] RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& options = {});
 
 }  // namespace gopla::geometry
