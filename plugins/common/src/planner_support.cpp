@@ -24,6 +24,10 @@ PluginDescriptor with_drawing_params(PluginDescriptor d) {
                  .def(0.01)
                  .range(0.0, 0.1)
                  .describe("exact check: object points this close to the scene collide (m)"))
+      .param(ParamSpec::boolean("exact_check")
+                 .def(true)
+                 .describe("validate candidates best first with the exact check; false: the best-ranked "
+                           "candidate is chosen unchecked (the paper's planner has no such check)"))
       .param(ParamSpec::integer("max_checked")
                  .def(1000)
                  .range(1, 100000)
@@ -41,6 +45,7 @@ DrawingParams drawing_params(const Params& params) {
   out.validation.tolerance = params.get<double>("tolerance");
   out.validation.max_checked = params.get<int>("max_checked");
   out.keep = params.get<int>("keep");
+  out.exact_check = params.get<bool>("exact_check");
   return out;
 }
 
@@ -92,9 +97,13 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
 }
 
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
-                      int keep) {
-  const Scene& scene = scene_of(in.detections, "the pose validation");
-  choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
+                      int keep, bool exact_check) {
+  if (exact_check) {
+    const Scene& scene = scene_of(in.detections, "the pose validation");
+    choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
+  } else {
+    choose_unchecked(placement, in, 0);
+  }
   const auto limit = static_cast<std::size_t>(std::max(keep, 1));
   if (placement.chosen && static_cast<std::size_t>(placement.chosen->candidate) >= limit) {
     // Keep the chosen one visible: it replaces the last kept candidate.
@@ -103,6 +112,32 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
     placement.chosen->candidate = static_cast<int>(limit - 1);
   }
   if (placement.candidates.size() > limit) placement.candidates.resize(limit);
+}
+
+void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {
+  placement.chosen.reset();
+  placement.feasible = false;
+  if (in.detections.scene != nullptr)
+    placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
+  if (index >= placement.candidates.size()) {
+    placement.reason = "no_free_space";
+    placement.note = "the planner produced no candidate";
+    return;
+  }
+  const Pose2& pose = placement.candidates[index].pose;
+  PoseBatch batch;
+  batch.poses.resize(1, 3);
+  batch.poses << pose.x, pose.y, pose.yaw;
+  ChosenPose chosen;
+  chosen.pose = pose;
+  chosen.z = resting_heights(batch, in.detections, in.plans)(0);
+  chosen.candidate = static_cast<int>(index);
+  chosen.T_support_object = support_T_object(pose, chosen.z).matrix();
+  chosen.T_camera_object = placement.T_camera_support * chosen.T_support_object;
+  placement.chosen = chosen;
+  placement.feasible = true;
+  placement.reason.clear();
+  placement.note.clear();
 }
 
 }  // namespace gopla::plugins

@@ -2,7 +2,8 @@
 // affordance map and ranked by the map's activation where they were drawn, no
 // optimisation (the paper's ablation V3: no planner). Cost terms, when
 // configured, are evaluated for the report only. The first candidate that
-// passes the exact collision check is returned.
+// passes the exact collision check is returned (with `exact_check: false`,
+// the first candidate, unchecked, as in the paper's ablation).
 //
 //   - id: plan
 //     kind: planner
@@ -26,6 +27,7 @@ class AffordanceSamplerPlanner final : public Planner {
     hypotheses_ = drawing.hypotheses;
     validation_ = drawing.validation;
     keep_ = drawing.keep;
+    exact_check_ = drawing.exact_check;
   }
 
   static PluginDescriptor describe() {
@@ -54,12 +56,13 @@ class AffordanceSamplerPlanner final : public Planner {
     Placement placement;
     for (const Eigen::Index i : order)
       placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
-    finish_placement(placement, in, validation_, keep_);
+    finish_placement(placement, in, validation_, keep_, exact_check_);
     return placement;
   }
 
  private:
   int keep_ = 10;
+  bool exact_check_ = true;
   HypothesisOptions hypotheses_;
   ValidationOptions validation_;
 };

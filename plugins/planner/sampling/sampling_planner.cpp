@@ -1,7 +1,8 @@
 // Planner `sampling`: the offline low level. Pose hypotheses (x, y, yaw) are
 // drawn from the coarse affordance map, scored by the weighted cost terms, the
 // best of them refined by NLopt on the same costs, all ranked by total cost;
-// the first candidate that passes the exact collision check is returned.
+// the first candidate that passes the exact collision check is returned
+// (with `exact_check: false`, the best-ranked one, unchecked).
 //
 //   - id: plan
 //     kind: planner
@@ -34,6 +35,7 @@ class SamplingPlanner final : public Planner {
     hypotheses_ = drawing.hypotheses;
     validation_ = drawing.validation;
     keep_ = drawing.keep;
+    exact_check_ = drawing.exact_check;
     refinement_.algorithm = config.params.get<std::string>("optimizer");
     refinement_.max_evaluations = config.params.get<int>("max_evaluations");
   }
@@ -102,7 +104,7 @@ class SamplingPlanner final : public Planner {
       costs.evaluate(pool, total);  // one batch: totals and breakdowns of every candidate so far
       placement = Placement();
       placement.candidates = ranked_candidates(pool, total, costs);
-      finish_placement(placement, in, validation_, keep_);
+      finish_placement(placement, in, validation_, keep_, exact_check_);
       if (placement.feasible || placement.reason != "no_free_space") break;
     }
     return placement;
@@ -147,6 +149,7 @@ class SamplingPlanner final : public Planner {
   }
 
   int refine_, rounds_, keep_ = 10;
+  bool exact_check_ = true;
   double relaxed_radius_, margin_;
   HypothesisOptions hypotheses_;
   RefineOptions refinement_;

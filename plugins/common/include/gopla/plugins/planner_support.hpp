@@ -3,6 +3,7 @@
 // exact validation that picks the returned pose.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -16,13 +17,15 @@
 namespace gopla::plugins {
 
 // The parameters both bundled planners have: the draw (hypotheses,
-// sharpness, jitter, seed), the exact check (tolerance, max_checked) and keep.
+// sharpness, jitter, seed), the exact check (exact_check, tolerance,
+// max_checked) and keep.
 [[nodiscard]] PluginDescriptor with_drawing_params(PluginDescriptor descriptor);
 
 struct DrawingParams {
   HypothesisOptions hypotheses;
   ValidationOptions validation;
   int keep = 10;
+  bool exact_check = true;  // false: the best-ranked candidate is chosen unchecked (the paper's planner)
 };
 [[nodiscard]] DrawingParams drawing_params(const Params& params);
 
@@ -38,8 +41,16 @@ struct DrawingParams {
                                                        const CostSet& costs);
 
 // Validates best first (choose_first_valid) and trims the list to `keep`,
-// keeping the chosen candidate in it.
+// keeping the chosen candidate in it. Without `exact_check` the first
+// candidate is chosen unchecked (choose_unchecked).
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
-                      int keep);
+                      int keep, bool exact_check = true);
+
+// Makes candidate `index` the chosen pose without any collision or support
+// check: z its resting height (resting_heights: the plane, or the top of the
+// `on` anchor under it), T_support_object, T_camera_object from the
+// detections' scene (identity without one). `feasible` is set: a pose is
+// returned. With no candidate (or `index` out of range): "no_free_space".
+void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index = 0);
 
 }  // namespace gopla::plugins
