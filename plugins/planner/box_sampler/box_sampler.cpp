@@ -1,0 +1,122 @@
+// Planner `box_sampler`: the paper's MLLM-box baseline, without the network.
+// There the model answers a bounding box for the object and five points are
+// drawn at random inside it; no geometry, no collision reasoning. Here the
+// box is where the plans point: each plan's point is its anchor's footprint
+// centre moved along the relation's direction by the footprint's half extent
+// in that direction plus `margin` (the centre itself for `on`); the box is
+// axis-aligned in the support frame, `box_size` wide, centred on the mean of
+// those points (on the support's centre without plans). `points` poses are
+// drawn uniformly in it, each with a random yaw, deterministic from `seed`;
+// candidates stay in draw order and the first is returned, unchecked. Cost
+// terms, when configured, are evaluated for the report only.
+//
+//   - id: plan
+//     kind: planner
+//     plugin: box_sampler
+//     params: { points: 5, box_size: 0.2, margin: 0.1 }
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/planner_support.hpp"
+#include "gopla/stages/planner.hpp"
+#include "gopla/types/relation.hpp"
+
+namespace gopla::plugins {
+
+namespace {
+
+// Where one plan points, in the support frame; empty when its anchor is not detected.
+std::optional<Eigen::Vector2d> plan_point(const Plan& plan, const Detections& detections, double margin) {
+  const Detection* anchor = detections.find(plan.anchor_id);
+  if (anchor == nullptr) return std::nullopt;
+  const Eigen::Vector2d centre = anchor->center.head<2>();
+  const std::optional<double> angle = relation_angle(plan.relation);
+  if (!angle) return centre;  // on: the anchor's centre
+  const Eigen::Vector2d d(std::cos(*angle), std::sin(*angle));
+  // Half extent of the anchor's footprint (oriented box) projected on d.
+  const Eigen::Vector2d u(std::cos(anchor->yaw), std::sin(anchor->yaw)), v(-u.y(), u.x());
+  const double half = 0.5 * (anchor->size.x() * std::abs(d.dot(u)) + anchor->size.y() * std::abs(d.dot(v)));
+  return centre + (half + margin) * d;
+}
+
+}  // namespace
+
+class BoxSamplerPlanner final : public Planner {
+ public:
+  explicit BoxSamplerPlanner(const StageConfig& config)
+      : Planner(config),
+        points_(config.params.get<int>("points")),
+        box_size_(config.params.get<double>("box_size")),
+        margin_(config.params.get<double>("margin")),
+        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {}
+
+  static PluginDescriptor describe() {
+    return describe_kind("box_sampler", "1.0.0",
+                         "baseline (the paper's MLLM box): random poses in an axis-aligned box around where "
+                         "the plans point; no geometry, no collision check")
+        .param(ParamSpec::integer("points").def(5).range(1, 10000).describe(
+            "poses drawn in the box (paper: 5); the first is returned"))
+        .param(ParamSpec::real("box_size")
+                   .def(0.2)
+                   .range(0.01, 10.0)
+                   .describe("side of the square box, axis-aligned in the support frame (m)"))
+        .param(ParamSpec::real("margin").def(0.1).range(0.0, 2.0).describe(
+            "a plan's point lies this far beyond its anchor's footprint along the relation (m)"))
+        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the draw"));
+  }
+
+  Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
+    const Eigen::Vector2d centre = box_centre(in);
+    std::mt19937_64 rng(seed_);
+    std::uniform_real_distribution<double> offset(-0.5 * box_size_, 0.5 * box_size_);
+    std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+    PoseBatch poses;
+    poses.poses.resize(points_, 3);
+    for (int k = 0; k < points_; ++k) {
+      const double x = centre.x() + offset(rng);
+      const double y = centre.y() + offset(rng);
+      const double a = yaw(rng);
+      poses.poses.row(k) << x, y, a;
+    }
+    Eigen::ArrayXd report_costs;
+    costs.evaluate(poses, report_costs);  // zeros without cost terms
+    Placement placement;
+    for (Eigen::Index i = 0; i < poses.size(); ++i)
+      placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+    choose_unchecked(placement, in, 0);
+    return placement;
+  }
+
+ private:
+  // The mean of the plans' points; the support extent's centre without any.
+  [[nodiscard]] Eigen::Vector2d box_centre(const PlannerInputs& in) const {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int n = 0;
+    if (in.plans != nullptr) {
+      for (const Plan& p : in.plans->items) {
+        if (const auto point = plan_point(p, in.detections, margin_)) {
+          sum += *point;
+          ++n;
+        }
+      }
+    }
+    if (n > 0) return sum / n;
+    return 0.5 * (in.detections.support_min + in.detections.support_max);
+  }
+
+  int points_;
+  double box_size_, margin_;
+  std::uint64_t seed_;
+};
+
+}  // namespace gopla::plugins
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::BoxSamplerPlanner>();
+}
