@@ -1,7 +1,8 @@
 # The offline placement pipeline: no network, no trained weights.
 #   build/bin/gopla place --pipeline pipelines/gopla-offline.yaml \
 #     --scene SCENE_DIR_OR_PCD --object MESH_OR_CATEGORY --instruction "put the mug in front of the bowl"
-# Ablations extend this file and swap stages by id (pipelines/ablations/offline_*.yaml).
+# Ablations and baselines extend this file and swap stages by id (pipelines/ablations/*.yaml,
+# pipelines/baselines/*.yaml).
 gopla: 1
 name: gopla-offline
 description: ground-truth instances, rule-based translator, analytic relation field, sampling + NLopt planner
