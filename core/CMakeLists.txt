@@ -9,4 +9,5 @@ if(GOPLA_BUILD_GEOMETRY)
   add_subdirectory(geometry)
   add_subdirectory(datagen)
   add_subdirectory(place)
+  add_subdirectory(evaluation)  # the benchmark: splits, metrics, runner, report
 endif()

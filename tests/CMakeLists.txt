@@ -6,6 +6,7 @@
 #   cli/      tests of the gopla command, pipelines/, schemas/
 #   datagen/  the data generator: demonstration scenes, scene graphs, crossover, mutation
 #   placement/ the placement plugins alone (single-stage runner) and the offline pipeline end to end
+#   evaluation/ the benchmark: metrics, ground truth, rates, `gopla bench` on a few cases
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
 if(GOPLA_BUILD_TESTS)
@@ -21,6 +22,7 @@ if(GOPLA_BUILD_TESTS)
     add_subdirectory(cli)
     add_subdirectory(install)
     add_subdirectory(placement)
+    add_subdirectory(evaluation)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
     add_subdirectory(bench)

@@ -43,15 +43,6 @@ geometry::Footprint footprint_of_model(const ObjectModel& model, const Eigen::Is
   return geometry::footprint_of(v);
 }
 
-// The table frame turned about z so that the camera's heading is +y: the
-// frame in which a person behind the camera says left, right, front, behind.
-Eigen::Isometry3d viewer_from_table(const geometry::LayoutCamera& camera) {
-  const Eigen::Vector3d d = camera.target - camera.eye;
-  if (d.head<2>().norm() < 1e-9) return Eigen::Isometry3d::Identity();
-  const double heading = std::atan2(d.y(), d.x()) - std::acos(0.0);
-  return Eigen::Isometry3d(Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()));
-}
-
 LayoutPoses in_frame(LayoutPoses poses, const Eigen::Isometry3d& T) {
   for (Eigen::Isometry3d& pose : poses.T_world_object) pose = T * pose;
   poses.T_world_camera = T * poses.T_world_camera;
@@ -166,6 +157,13 @@ nlohmann::json xyyaw_json(const Eigen::Vector3d& p) {
 }
 
 }  // namespace
+
+Eigen::Isometry3d viewer_from_table(const geometry::LayoutCamera& camera) {
+  const Eigen::Vector3d d = camera.target - camera.eye;
+  if (d.head<2>().norm() < 1e-9) return Eigen::Isometry3d::Identity();
+  const double heading = std::atan2(d.y(), d.x()) - std::acos(0.0);
+  return Eigen::Isometry3d(Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()));
+}
 
 LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_count) {
   LayoutPoses out;

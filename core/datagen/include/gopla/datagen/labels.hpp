@@ -57,6 +57,11 @@ struct LayoutPoses {
 };
 [[nodiscard]] LayoutPoses layout_poses(const geometry::Layout& layout, Eigen::Index sample_count = 512);
 
+// The viewer frame of a layout's camera, from the table frame: the table frame
+// turned about z so that the camera's heading is +y -- where a person behind
+// the camera says left, right, front and behind (relations are measured in it).
+[[nodiscard]] Eigen::Isometry3d viewer_from_table(const geometry::LayoutCamera& camera);
+
 // Ids of the objects that may be placed: those no other object rests on, in layout order.
 [[nodiscard]] std::vector<int> placeable_objects(const geometry::Layout& layout);
 

@@ -1,0 +1,54 @@
+// The benchmark's metrics (paper §IV-A; defined in docs/benchmark.md), on
+// footprints and poses that the caller has put in one evaluation frame: the
+// support frame of DESIGN §6 as the viewer sees it (x right, y away, z up, the
+// support surface at z = 0).
+//
+//   PA  placement accuracy: every plan of the case holds for the placed object;
+//   PP  physical plausibility: the object collides with nothing but its
+//       receptacle and stands over the support;
+//   SR  success: PA and PP together.
+//
+// The collision judges live in plausibility.hpp; this file is pure geometry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/types/plans.hpp"
+
+namespace gopla::evaluation {
+
+struct AccuracyOptions {
+  double half_width_deg = 45;  // the relation's sector: ±45° around its direction (the authors' width)
+  double max_gap = 0.20;       // m: the most the two footprints may lie apart
+  double on_tolerance = 0.02;  // m: `on` -- the object's base this close to the anchor's top
+};
+
+// One plan judged against the placed object.
+struct PlanCheck {
+  Plan plan;
+  bool holds = false;
+  double angle_error_deg = 0;  // between (object − anchor centre) and the relation's direction; 0 for `on`
+  double gap = 0;              // m, between the footprints (0 when they touch or overlap)
+  std::string why;             // empty when it holds: "direction", "gap", "not_over_anchor", "not_on_top"
+};
+
+// Whether `object` (the placed object's footprint) stands in `relation` to
+// `anchor`. Directions: the angle from the anchor's footprint centre to the
+// object's within half_width_deg of the relation's direction (inclusive), and
+// the footprints at most max_gap apart (inclusive). `on`: the object's centre
+// over the anchor's hull (its edge included) and its lowest point within
+// on_tolerance of the anchor's top.
+[[nodiscard]] PlanCheck check_plan(const geometry::Footprint& anchor, const geometry::Footprint& object,
+                                   const Plan& plan, const AccuracyOptions& options = {});
+
+// Whether point `p` lies inside the convex counter-clockwise polygon `hull`
+// or on its boundary (within `tolerance` m).
+[[nodiscard]] bool inside_convex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p,
+                                 double tolerance = 1e-9);
+
+// The angle between two directions in degrees, in [0, 180].
+[[nodiscard]] double angle_between_deg(double a_radians, double b_radians);
+
+}  // namespace gopla::evaluation

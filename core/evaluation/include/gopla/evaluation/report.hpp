@@ -1,0 +1,57 @@
+// What a benchmark run says: rates per pipeline and split (PA / PP / SR in
+// percent, infeasible answers and errors counted as failures), latency
+// percentiles per stage, the table in the paper's layout and the JSON report
+// with every case's outcome.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "gopla/evaluation/runner.hpp"
+
+namespace gopla::evaluation {
+
+struct Rates {
+  std::size_t cases = 0, placed = 0, accurate = 0, plausible = 0, success = 0;
+  std::size_t infeasible = 0, errors = 0;
+  [[nodiscard]] double pa() const { return percent(accurate); }
+  [[nodiscard]] double pp() const { return percent(plausible); }
+  [[nodiscard]] double sr() const { return percent(success); }
+
+ private:
+  [[nodiscard]] double percent(std::size_t n) const { return cases == 0 ? 0.0 : 100.0 * double(n) / double(cases); }
+};
+
+// The outcomes of `split` (all when empty).
+[[nodiscard]] Rates rates_of(const std::vector<CaseOutcome>& outcomes, const std::string& split = {});
+
+struct StageLatency {
+  std::string stage;  // a stage id, or "total"
+  std::size_t runs = 0;
+  double p50 = 0, p90 = 0;  // milliseconds
+};
+// Per stage id in first-seen order, then "total".
+[[nodiscard]] std::vector<StageLatency> latency_of(const std::vector<CaseOutcome>& outcomes);
+
+// The p-th percentile (0..100) by linear interpolation between order statistics; 0 when empty.
+[[nodiscard]] double percentile(std::vector<double> values, double p);
+
+// Rows = pipelines, columns = PA / PP / SR for each split (GitHub markdown).
+[[nodiscard]] std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vector<std::string>& splits);
+
+struct ReportInfo {
+  std::vector<std::string> splits;
+  std::uint64_t seed = 0;
+  std::size_t cases_requested = 0;
+  std::string command;  // how it was made
+};
+
+// {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
+//  rates: {split: {...}}, latency_ms: [...], cases: [{id, split, status, success, accurate,
+//  plausible, failure, plans: [...], colliding, pose, predicted, stage_ms, total_ms}]}]}
+// Timings aside, the same cases and deterministic pipelines give the same report.
+[[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
+
+}  // namespace gopla::evaluation

@@ -1,0 +1,153 @@
+#include "gopla/evaluation/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace gopla::evaluation {
+
+Rates rates_of(const std::vector<CaseOutcome>& outcomes, const std::string& split) {
+  Rates r;
+  for (const CaseOutcome& o : outcomes) {
+    if (!split.empty() && o.split != split) continue;
+    ++r.cases;
+    r.placed += o.placed() ? 1 : 0;
+    r.accurate += o.accurate() ? 1 : 0;
+    r.plausible += o.plausible() ? 1 : 0;
+    r.success += o.success() ? 1 : 0;
+    r.errors += o.status == "error" ? 1 : 0;
+    r.infeasible += (!o.placed() && o.status != "error") ? 1 : 0;
+  }
+  return r;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * double(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (rank - double(lo)) * (values[hi] - values[lo]);
+}
+
+std::vector<StageLatency> latency_of(const std::vector<CaseOutcome>& outcomes) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> samples;
+  std::vector<double> totals;
+  for (const CaseOutcome& o : outcomes) {
+    if (o.status == "error" && o.stage_ms.empty()) continue;
+    for (const auto& [stage, ms] : o.stage_ms) {
+      if (!samples.count(stage)) order.push_back(stage);
+      samples[stage].push_back(ms);
+    }
+    totals.push_back(o.total_ms);
+  }
+  std::vector<StageLatency> out;
+  for (const std::string& stage : order)
+    out.push_back({stage, samples[stage].size(), percentile(samples[stage], 50), percentile(samples[stage], 90)});
+  out.push_back({"total", totals.size(), percentile(totals, 50), percentile(totals, 90)});
+  return out;
+}
+
+std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vector<std::string>& splits) {
+  std::string head = "| pipeline |", rule = "|---|";
+  for (const std::string& s : splits) {
+    head += fmt::format(" {0} PA | {0} PP | {0} SR |", s);
+    rule += "---:|---:|---:|";
+  }
+  std::string out = head + "\n" + rule + "\n";
+  for (const PipelineRun& run : runs) {
+    out += "| " + run.name + " |";
+    for (const std::string& s : splits) {
+      const Rates r = rates_of(run.outcomes, s);
+      out += fmt::format(" {:.2f} | {:.2f} | {:.2f} |", r.pa(), r.pp(), r.sr());
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::json rates_json(const Rates& r) {
+  return {{"cases", r.cases},           {"placed", r.placed},         {"accurate", r.accurate},
+          {"plausible", r.plausible},   {"success", r.success},       {"infeasible", r.infeasible},
+          {"errors", r.errors},         {"PA", r.pa()},               {"PP", r.pp()},
+          {"SR", r.sr()}};
+}
+
+nlohmann::json plan_json(const Plan& p) {
+  return {{"anchor_id", p.anchor_id}, {"relation", std::string(to_string(p.relation))}};
+}
+
+nlohmann::json outcome_json(const CaseOutcome& o) {
+  nlohmann::json j = {{"id", o.case_id},          {"split", o.split},        {"status", o.status},
+                      {"success", o.success()},   {"accurate", o.accurate()}, {"plausible", o.plausible()},
+                      {"failure", o.failure()}};
+  if (!o.note.empty()) j["note"] = o.note;
+  nlohmann::json predicted = nlohmann::json::array();
+  for (const Plan& p : o.predicted) predicted.push_back(plan_json(p));
+  j["predicted"] = predicted;
+  if (o.placed()) {
+    nlohmann::json plans = nlohmann::json::array();
+    for (const PlanCheck& c : o.verdict.plans) {
+      nlohmann::json pc = plan_json(c.plan);
+      pc["holds"] = c.holds;
+      pc["angle_error_deg"] = c.angle_error_deg;
+      pc["gap"] = c.gap;
+      if (!c.why.empty()) pc["why"] = c.why;
+      plans.push_back(pc);
+    }
+    j["plans"] = plans;
+    j["colliding"] = o.verdict.plausibility.colliding;
+    j["supported"] = o.verdict.plausibility.supported;
+    j["pose"] = {{"x", o.verdict.pose.x()}, {"y", o.verdict.pose.y()}, {"yaw", o.verdict.pose.z()}};
+    std::vector<double> T;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) T.push_back(o.T_camera_object(r, c));
+    j["T_CO"] = T;
+  }
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [stage, ms] : o.stage_ms) stages[stage] = ms;
+  j["stage_ms"] = stages;
+  j["total_ms"] = o.total_ms;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info) {
+  nlohmann::json pipelines = nlohmann::json::array();
+  for (const PipelineRun& run : runs) {
+    nlohmann::json rates = nlohmann::json::object();
+    for (const std::string& s : info.splits) rates[s] = rates_json(rates_of(run.outcomes, s));
+    nlohmann::json latency = nlohmann::json::array();
+    for (const StageLatency& l : latency_of(run.outcomes))
+      latency.push_back({{"stage", l.stage}, {"runs", l.runs}, {"p50", l.p50}, {"p90", l.p90}});
+    nlohmann::json cases = nlohmann::json::array();
+    for (const CaseOutcome& o : run.outcomes) cases.push_back(outcome_json(o));
+    pipelines.push_back({{"name", run.name},
+                         {"file", run.file.generic_string()},
+                         {"rates", rates},
+                         {"latency_ms", latency},
+                         {"cases", cases}});
+  }
+  return {{"gopla_bench", 1},
+          {"splits", info.splits},
+          {"seed", info.seed},
+          {"cases_requested", info.cases_requested},
+          {"command", info.command},
+          {"metrics",
+           {{"PA", "every plan holds: direction within ±45° of the relation, footprints at most 0.20 m apart; "
+                   "on: centre over the anchor, base on its top (2 cm)"},
+            {"PP", "no collision but with the receptacle, centre over the support (synthetic: exact meshes, "
+                   "0.5 mm contact tolerance; real: no object point within 1 cm of a non-table cloud point)"},
+            {"SR", "PA and PP; infeasible answers and errors count as failures"},
+            {"definition", "docs/benchmark.md"}}},
+          {"pipelines", pipelines}};
+}
+
+}  // namespace gopla::evaluation

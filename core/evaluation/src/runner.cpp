@@ -1,0 +1,117 @@
+#include "gopla/evaluation/runner.hpp"
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "gopla/kernel/error.hpp"
+#include "gopla/place/placer.hpp"
+
+namespace gopla::evaluation {
+
+std::string CaseOutcome::failure() const {
+  if (!placed()) return status;
+  for (const PlanCheck& c : verdict.plans)
+    if (!c.holds) return "plan " + std::string(to_string(c.plan.relation)) + ": " + c.why;
+  if (!verdict.plausible()) return verdict.plausibility.why;
+  return "";
+}
+
+namespace {
+
+CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const GroundTruth& truth) {
+  CaseOutcome out;
+  out.case_id = bench_case.id;
+  out.split = bench_case.split;
+  try {
+    const PlaceResult result = placer.place(bench_case.request());
+    for (const StageTiming& t : result.run.timings) out.stage_ms.emplace_back(t.id, t.milliseconds);
+    out.total_ms = result.run.total_milliseconds;
+    if (result.plans != nullptr) out.predicted = result.plans->items;
+    out.status = result.status;
+    out.note = result.note;
+    if (result.placed()) {
+      out.T_camera_object = result.pose().T_camera_object;
+      out.verdict = truth.judge(bench_case.model->mesh, out.T_camera_object, bench_case.plans);
+    }
+  } catch (const std::exception& e) {
+    out.status = "error";
+    out.note = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
+                                   const std::vector<std::filesystem::path>& pipelines,
+                                   const RunBenchOptions& options,
+                                   const std::function<void(const BenchProgress&)>& progress) {
+  for (const BenchCase& c : cases)
+    if (c.model == nullptr) throw InputError("benchmark case " + c.id + " has no object model");
+  std::vector<PipelineRun> runs(pipelines.size());
+  {
+    // Loaded once up front: a bad pipeline file stops the run before any work.
+    PlacerOptions placer_options;
+    for (std::size_t p = 0; p < pipelines.size(); ++p) {
+      Placer probe(pipelines[p], placer_options);
+      runs[p].name = probe.pipeline().name();
+      runs[p].file = pipelines[p];
+      runs[p].outcomes.resize(cases.size());
+    }
+  }
+  // Ground truth once per case, shared by the pipelines; real frames once per file.
+  std::vector<std::shared_ptr<const GroundTruth>> truths(cases.size());
+  std::map<std::filesystem::path, std::shared_ptr<const GroundTruth>> frames;
+  std::mutex truth_mutex;
+  auto truth_of = [&](std::size_t i) -> std::shared_ptr<const GroundTruth> {
+    if (!cases[i].layout) {
+      const std::lock_guard<std::mutex> lock(truth_mutex);
+      auto& slot = frames[cases[i].scene];
+      if (slot == nullptr) slot = std::make_shared<const GroundTruth>(GroundTruth::for_case(cases[i], options.judge));
+      return slot;
+    }
+    return std::make_shared<const GroundTruth>(GroundTruth::for_case(cases[i], options.judge));
+  };
+
+  const std::size_t total = cases.size() * pipelines.size();
+  std::atomic<std::size_t> next_case{0};
+  std::mutex report_mutex;
+  BenchProgress state;
+  state.total = total;
+  std::exception_ptr failure;
+  auto worker = [&]() {
+    try {
+      std::vector<std::unique_ptr<Placer>> placers;
+      PlacerOptions placer_options;
+      placer_options.tune_allocator = false;  // the command tunes it once
+      for (const auto& file : pipelines) placers.push_back(std::make_unique<Placer>(file, placer_options));
+      for (std::size_t i = next_case++; i < cases.size(); i = next_case++) {
+        const std::shared_ptr<const GroundTruth> truth = truth_of(i);
+        for (std::size_t p = 0; p < pipelines.size(); ++p) {
+          CaseOutcome outcome = place_case(*placers[p], cases[i], *truth);
+          const std::lock_guard<std::mutex> lock(report_mutex);
+          state.successes += outcome.success() ? 1 : 0;
+          runs[p].outcomes[i] = std::move(outcome);
+          ++state.done;
+          if (progress) progress(state);
+        }
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(report_mutex);
+      if (!failure) failure = std::current_exception();
+      next_case = cases.size();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(cases.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return runs;
+}
+
+}  // namespace gopla::evaluation

@@ -1,0 +1,235 @@
+#include "gopla/evaluation/splits.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "gopla/datagen/dataset.hpp"
+#include "gopla/datagen/rng.hpp"
+#include "gopla/datagen/sample_io.hpp"
+#include "gopla/geometry/mesh_io.hpp"
+#include "gopla/geometry/procedural.hpp"
+#include "gopla/kernel/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace gopla::evaluation {
+
+namespace {
+
+fs::path source_tree() {
+#ifdef GOPLA_SOURCE_DIR
+  return fs::path(GOPLA_SOURCE_DIR);
+#else
+  return fs::current_path();
+#endif
+}
+
+std::shared_ptr<const ObjectModel> model_of(Mesh mesh, const std::string& category, const std::string& source) {
+  return std::make_shared<ObjectModel>(geometry::make_object_model(std::move(mesh), category, source, 512, 0));
+}
+
+std::string at(const fs::path& file, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": error: ";
+}
+
+std::string scalar(const fs::path& file, const YAML::Node& parent, const char* key) {
+  const YAML::Node n = parent[key];
+  if (!n || !n.IsScalar() || n.Scalar().empty())
+    throw InputError(at(file, parent) + "a case needs '" + key + "' (a non-empty string)");
+  return n.Scalar();
+}
+
+// "ycb/<name>": the YCB scan in data/meshes/ycb/<name>/mesh.obj; else a procedural category.
+void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, const fs::path& data) {
+  if (c.object.rfind("ycb/", 0) == 0) {
+    const std::string name = c.object.substr(4);
+    const fs::path mesh = data / "meshes" / "ycb" / name / "mesh.obj";
+    if (!fs::is_regular_file(mesh))
+      throw InputError(at(file, node["object"]) + "no YCB mesh '" + name + "' (looked for " + mesh.string() + ")");
+    c.model = model_of(geometry::load_mesh(mesh, [](const std::string&) {}), name, mesh.string());
+    return;
+  }
+  try {
+    c.model = model_of(geometry::make_procedural_mesh(c.object, 0), c.object, "procedural:" + c.object + ":0");
+  } catch (const InputError& e) {
+    throw InputError(at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " + e.what());
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& split_names() {
+  static const std::vector<std::string> names{"syn-easy", "syn-hard", "real"};
+  return names;
+}
+
+fs::path default_data_root() {
+  if (const char* env = std::getenv("GOPLA_SHARED_DATA"); env != nullptr && *env != 0) return env;
+  return (source_tree() / ".." / "shared" / "data").lexically_normal();
+}
+
+fs::path default_cache_root() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != 0)
+    return fs::path(xdg) / "gopla" / "bench";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != 0)
+    return fs::path(home) / ".cache" / "gopla" / "bench";
+  return fs::temp_directory_path() / "gopla-bench";
+}
+
+Request BenchCase::request() const {
+  Request r;
+  r.scene = scene;
+  r.objects = objects;
+  r.instruction = instruction;
+  r.object = model != nullptr ? model->category : object;
+  // A mesh file is named as a user would name it (its path); the model rides along.
+  if (model != nullptr && fs::is_regular_file(model->source)) r.object = model->source;
+  r.object_model = model;
+  return r;
+}
+
+std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::string& split, std::size_t limit) {
+  const nlohmann::json index = datagen::read_dataset_index(dataset);
+  std::vector<BenchCase> cases;
+  for (const nlohmann::json& entry : index.at("entries")) {
+    if (limit > 0 && cases.size() >= limit) break;
+    const fs::path dir = dataset / entry.at("dir").get<std::string>();
+    const nlohmann::json sample = datagen::read_sample_json(dir);
+    BenchCase c;
+    c.split = split;
+    c.id = split + "/" + dir.filename().string();
+    c.scene = dir;
+    const nlohmann::json& instructions = sample.at("instructions");
+    if (instructions.empty()) throw InputError((dir / "sample.json").string() + ": the sample has no instruction");
+    c.instruction = instructions.at(0).at("text").get<std::string>();
+    const nlohmann::json& subset = sample.at("subsets").at(instructions.at(0).at("subset").get<std::size_t>());
+    for (const nlohmann::json& p : subset.at("plans")) {
+      Plan plan;
+      plan.anchor_id = p.at("anchor_id").get<int>();
+      plan.anchor_class = p.value("anchor_class", "");
+      const auto relation = parse_relation(p.at("relation").get<std::string>());
+      if (!relation) throw InputError((dir / "sample.json").string() + ": unknown relation " + p.at("relation").dump());
+      plan.relation = *relation;
+      c.plans.push_back(plan);
+    }
+    const int object_id = sample.at("object").at("id").get<int>();
+    geometry::Layout layout = geometry::read_layout(dir / "layout.yaml");
+    const auto it = std::find_if(layout.objects.begin(), layout.objects.end(),
+                                 [&](const geometry::LayoutObject& o) { return o.id == object_id; });
+    if (it == layout.objects.end())
+      throw InputError((dir / "layout.yaml").string() + ": the object to place (id " + std::to_string(object_id) +
+                       ") is not in the layout");
+    c.object = geometry::layout_object_source(*it);
+    c.model = model_of(geometry::layout_object_mesh(*it), it->category, c.object);
+    layout.objects.erase(it);
+    c.layout = std::move(layout);
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& data) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string() + ": cannot read the cases file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": error: invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap() || !root["gopla_bench_cases"] || !root["cases"] || !root["cases"].IsSequence())
+    throw InputError(file.string() + ":1:1: error: a cases file needs 'gopla_bench_cases: 1' and 'cases' (a list)");
+  if (root["gopla_bench_cases"].as<std::string>() != "1")
+    throw InputError(at(file, root["gopla_bench_cases"]) + "unsupported cases format version " +
+                     root["gopla_bench_cases"].as<std::string>() + " (this build reads 1)");
+  const fs::path mosd = data / "real" / "mosd";
+  if (!fs::is_directory(mosd))
+    throw InputError("the real split needs the mOSD frames in " + mosd.string() +
+                     " (set GOPLA_SHARED_DATA or --data to the shared data folder)");
+  std::vector<BenchCase> cases;
+  std::set<std::string> ids;
+  for (const YAML::Node& node : root["cases"]) {
+    if (!node.IsMap()) throw InputError(at(file, node) + "each case is a map (id, frame, object, instruction, plans)");
+    BenchCase c;
+    c.split = "real";
+    const std::string id = scalar(file, node, "id");
+    if (!ids.insert(id).second) throw InputError(at(file, node["id"]) + "case id '" + id + "' is used twice");
+    c.id = "real/" + id;
+    const std::string frame = scalar(file, node, "frame");
+    c.scene = mosd / (frame + ".pcd");
+    if (!fs::is_regular_file(c.scene))
+      throw InputError(at(file, node["frame"]) + "no frame '" + frame + "' (" + c.scene.string() + ")");
+    c.objects = mosd / "objects.yaml";
+    c.object = scalar(file, node, "object");
+    c.instruction = scalar(file, node, "instruction");
+    const YAML::Node plans = node["plans"];
+    if (!plans || !plans.IsSequence() || plans.size() == 0)
+      throw InputError(at(file, node) + "a case needs 'plans': a list of {anchor: ID, relation: NAME}");
+    for (const YAML::Node& p : plans) {
+      Plan plan;
+      if (!p.IsMap() || !p["anchor"] || !p["relation"])
+        throw InputError(at(file, p) + "a plan is {anchor: ID, relation: NAME}");
+      try {
+        plan.anchor_id = p["anchor"].as<int>();
+      } catch (const YAML::Exception&) {
+        throw InputError(at(file, p["anchor"]) + "'anchor' must be an instance id (an integer)");
+      }
+      const auto relation = parse_relation(p["relation"].as<std::string>());
+      if (!relation)
+        throw InputError(at(file, p["relation"]) + "unknown relation '" + p["relation"].as<std::string>() +
+                         "' (left, right, front, behind, left-front, left-behind, right-front, right-behind, on)");
+      plan.relation = *relation;
+      c.plans.push_back(plan);
+    }
+    resolve_object(c, file, node, data);
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+std::vector<BenchCase> load_split(const Registry& registry, const std::string& split, const SplitOptions& options,
+                                  const std::function<void(const SplitProgress&)>& progress) {
+  if (std::find(split_names().begin(), split_names().end(), split) == split_names().end())
+    throw InputError("unknown split '" + split + "' (syn-easy, syn-hard, real)");
+  if (split == "real") {
+    const fs::path file = options.real_cases.empty() ? source_tree() / "data" / "bench" / "real.yaml" : options.real_cases;
+    std::vector<BenchCase> cases = read_real_cases(file, options.data.empty() ? default_data_root() : options.data);
+    if (options.cases > 0 && options.cases < cases.size()) {
+      // A seeded choice, kept in file order: the same seed gives the same cases.
+      std::vector<std::size_t> order(cases.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      datagen::Rng rng(options.seed);
+      for (std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.below(i + 1)]);
+      order.resize(options.cases);
+      std::sort(order.begin(), order.end());
+      std::vector<BenchCase> chosen;
+      for (const std::size_t i : order) chosen.push_back(std::move(cases[i]));
+      cases = std::move(chosen);
+    }
+    return cases;
+  }
+  const std::size_t count = options.cases > 0 ? options.cases : 100;
+  datagen::DatasetOptions generate;
+  generate.pipeline =
+      (options.pipelines.empty() ? source_tree() / "pipelines" / "bench" : options.pipelines) / (split + ".yaml");
+  if (!fs::is_regular_file(generate.pipeline))
+    throw InputError("no generator pipeline for split '" + split + "': " + generate.pipeline.string());
+  generate.out = (options.cache.empty() ? default_cache_root() : options.cache) /
+                 (split + "-seed" + std::to_string(options.seed));
+  generate.samples = count;
+  generate.seed = options.seed;
+  generate.jobs = std::max(1, options.jobs);
+  datagen::generate_dataset(registry, generate, [&](const datagen::DatasetProgress& p) {
+    if (progress) progress({p.done, p.total});
+  });
+  return read_generated_cases(generate.out, split, count);
+}
+
+}  // namespace gopla::evaluation

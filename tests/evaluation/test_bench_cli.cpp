@@ -1,0 +1,122 @@
+// `gopla bench` as a user runs it, on a few cases per split: the table and the
+// report, the same report again from the same seed (and other --jobs), a
+// gallery, and bad input refused with exit status 2 and a message naming it.
+// The real split runs where the shared data is present (GOPLA_SHARED_DATA).
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_shell.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gopla_testing::run_shell;
+using gopla_testing::ShellOutcome;
+
+ShellOutcome gopla(const std::string& args) {
+  return run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH GOPLA_SHARED_DATA='" GOPLA_SHARED_DATA
+                   "' '" GOPLA_BIN "' " + args);
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+bool have_real_data() { return fs::is_directory(fs::path(GOPLA_SHARED_DATA) / "real" / "mosd"); }
+
+// The outcomes without timings: what must not change between runs.
+nlohmann::json verdicts(const nlohmann::json& report) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : report.at("pipelines"))
+    for (auto c : p.at("cases")) {
+      c.erase("stage_ms");
+      c.erase("total_ms");
+      out.push_back(c);
+    }
+  return out;
+}
+
+class BenchCli : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("gopla-bench-cli-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    splits_ = "--split syn-easy --split syn-hard";
+    if (have_real_data()) splits_ += " --split real";
+    first_ = gopla("bench " + splits_ +
+                   " --pipeline pipelines/gopla-offline.yaml --pipeline pipelines/baselines/box_sampler.yaml"
+                   " --cases 2 --seed 3 --jobs 2 --cache '" + (root_ / "cache").string() + "' --out '" +
+                   (root_ / "a.json").string() + "' --markdown '" + (root_ / "t.md").string() + "' --gallery '" +
+                   (root_ / "gallery").string() + "' --gallery-size 1");
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static fs::path root_;
+  static std::string splits_;
+  static ShellOutcome first_;
+};
+fs::path BenchCli::root_;
+std::string BenchCli::splits_;
+ShellOutcome BenchCli::first_;
+
+TEST_F(BenchCli, PrintsTheTableAndWritesTheReport) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  EXPECT_NE(first_.out.find("| gopla-offline |"), std::string::npos) << first_.out;
+  EXPECT_NE(first_.out.find("syn-hard PA"), std::string::npos) << first_.out;
+  const nlohmann::json report = read_json(root_ / "a.json");
+  EXPECT_EQ(report.at("gopla_bench"), 1);
+  ASSERT_EQ(report.at("pipelines").size(), 2u);
+  const std::size_t splits = have_real_data() ? 3 : 2;
+  for (const auto& p : report.at("pipelines")) {
+    EXPECT_EQ(p.at("cases").size(), 2 * splits);
+    for (const auto& [split, rates] : p.at("rates").items()) {
+      EXPECT_EQ(rates.at("cases"), 2);
+      EXPECT_LE(rates.at("SR").get<double>(), rates.at("PA").get<double>());
+      EXPECT_LE(rates.at("SR").get<double>(), rates.at("PP").get<double>());
+    }
+    EXPECT_FALSE(p.at("latency_ms").empty());
+    for (const auto& c : p.at("cases")) {
+      EXPECT_TRUE(c.contains("status"));
+      if (c.at("status") == "placed") EXPECT_TRUE(c.contains("plans"));
+      EXPECT_EQ(c.at("success").get<bool>(), c.at("failure").get<std::string>().empty()) << c.dump();
+    }
+  }
+  std::ifstream table(root_ / "t.md");
+  std::string line;
+  std::getline(table, line);
+  EXPECT_NE(line.find("syn-easy PA"), std::string::npos);
+  EXPECT_TRUE(fs::exists(root_ / "gallery" / "index.md"));
+}
+
+TEST_F(BenchCli, TheSameSeedGivesTheSameReportWhateverTheJobs) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const ShellOutcome again = gopla("bench " + splits_ +
+                                   " --pipeline pipelines/gopla-offline.yaml --pipeline "
+                                   "pipelines/baselines/box_sampler.yaml --cases 2 --seed 3 --jobs 1 --cache '" +
+                                   (root_ / "cache").string() + "' --out '" + (root_ / "b.json").string() + "'");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(verdicts(read_json(root_ / "a.json")), verdicts(read_json(root_ / "b.json")));
+}
+
+TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
+  const ShellOutcome split = gopla("bench --split syn-medium --pipeline pipelines/gopla-offline.yaml");
+  EXPECT_EQ(split.status, 2);
+  EXPECT_NE((split.out + split.err).find("syn-medium"), std::string::npos) << split.err;
+  const ShellOutcome pipeline = gopla("bench --split syn-easy --pipeline no/such.yaml");
+  EXPECT_EQ(pipeline.status, 2);
+  EXPECT_NE((pipeline.out + pipeline.err).find("no/such.yaml"), std::string::npos) << pipeline.err;
+  const fs::path cases = root_ / "bad-cases.yaml";
+  std::ofstream(cases) << "gopla_bench_cases: 1\ncases:\n  - id: x\n    frame: test44\n";
+  const ShellOutcome file = gopla("bench --split real --pipeline pipelines/gopla-offline.yaml --cases-file '" +
+                                  cases.string() + "' --data '" + root_.string() + "'");
+  EXPECT_EQ(file.status, 2);
+  EXPECT_NE(file.err.find("bad-cases.yaml"), std::string::npos) << file.err;
+}
+
+}  // namespace
