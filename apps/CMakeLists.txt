@@ -18,10 +18,12 @@ add_executable(gopla
   gopla/dataset_folder.cpp
   gopla/dataset_stats.cpp
   gopla/dataset_drawing.cpp
-  gopla/dataset_sheet.cpp)
+  gopla/dataset_sheet.cpp
+  gopla/cmd_bench.cpp
+  gopla/bench_gallery.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::plugin_common
+target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::plugin_common
   opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11 spdlog::spdlog)
 install(TARGETS gopla EXPORT goplaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -46,5 +46,6 @@ Command add_mesh_command(CLI::App& app, const GlobalOptions& options);
 Command add_scene_command(CLI::App& app, const GlobalOptions& options);
 Command add_datagen_command(CLI::App& app, const GlobalOptions& options);
 Command add_dataset_command(CLI::App& app, const GlobalOptions& options);
+Command add_bench_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace gopla::app

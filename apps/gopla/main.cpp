@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add(&add_scene_command);
   add(&add_datagen_command);
   add(&add_dataset_command);
+  add(&add_bench_command);
 
   try {
     app.parse(argc, argv);

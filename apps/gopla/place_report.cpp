@@ -101,7 +101,8 @@ std::string fixed(double v, int digits = 2) {
 
 }  // namespace
 
-void write_placement_image(const PlaceResult& result, const std::filesystem::path& file) {
+void write_placement_image(const PlaceResult& result, const std::filesystem::path& file,
+                           const std::vector<std::string>& footer) {
   const Scene& scene = scene_in(result);
   cv::Mat img = frame_image_bgr(scene.frame);
   // Affordance heat map, blended over the image.
@@ -162,6 +163,11 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
           cv::Point(6, y), cv::Scalar(0, 255, 0), 0.5);
   } else {
     label(img, "not placed: " + result.status, cv::Point(6, y), cv::Scalar(0, 0, 255), 0.5);
+  }
+  int bottom = img.rows - 8 - 18 * static_cast<int>(footer.size() > 0 ? footer.size() - 1 : 0);
+  for (const std::string& line : footer) {
+    label(img, line, cv::Point(6, bottom), cv::Scalar(80, 220, 255), 0.5);
+    bottom += 18;
   }
   if (!cv::imwrite(file.string(), img)) throw Error(file.string() + ": cannot write the image");
 }

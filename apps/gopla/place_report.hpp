@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "gopla/place/placer.hpp"
 
@@ -11,9 +12,11 @@ namespace gopla::app {
 
 // Draws the detections (boxes, ids, classes), the plans, the affordance heat
 // map, the k-means centres, the candidates' footprints and the chosen pose's
-// box over the scene's RGB image (grey depth where it has none). Throws
-// InputError when the result holds no scene, Error when the file cannot be written.
-void write_placement_image(const PlaceResult& result, const std::filesystem::path& file);
+// box over the scene's RGB image (grey depth where it has none); `footer`
+// lines (a benchmark's verdict) at the bottom. Throws InputError when the
+// result holds no scene, Error when the file cannot be written.
+void write_placement_image(const PlaceResult& result, const std::filesystem::path& file,
+                           const std::vector<std::string>& footer = {});
 
 // Writes a PLY point cloud in the camera frame: the scene (its colours), the
 // affordance points (heat colours, `affordance` field) and the placed object's

@@ -1,0 +1,171 @@
+// gopla bench --split syn-easy|syn-hard|real [--split ...] --pipeline P [--pipeline Q ...]
+//   [--cases N] [--seed S] [--jobs J] [--out report.json] [--markdown table.md] [--gallery DIR]:
+// places every case of the splits with every pipeline and judges each pose
+// (PA / PP / SR, docs/benchmark.md); prints the table in the paper's layout,
+// the infeasible answers and the latency per stage.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app.hpp"
+#include "bench_gallery.hpp"
+#include "gopla/evaluation/report.hpp"
+#include "gopla/evaluation/runner.hpp"
+#include "gopla/evaluation/splits.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/plugin_loader.hpp"
+#include "gopla/place/placer.hpp"
+
+namespace gopla::app {
+namespace {
+
+struct BenchArgs {
+  std::vector<std::string> splits, pipelines;
+  std::size_t cases = 0;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  std::string out, markdown, gallery, cache, data, cases_file;
+  std::size_t gallery_size = 12;
+  std::string command_line;
+};
+
+// A bar redrawn in place on a terminal; a line per tenth elsewhere.
+class BenchProgressPrinter {
+ public:
+  explicit BenchProgressPrinter(std::string label)
+      : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+
+  void show(std::size_t done, std::size_t total, const std::string& unit, std::size_t successes = 0,
+            bool with_successes = false) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fraction = total > 0 ? double(done) / double(total) : 1;
+    const std::string tail = with_successes ? fmt::format("  SR so far {:.1f}%", done > 0 ? 100.0 * double(successes) / double(done) : 0.0) : "";
+    if (tty_) {
+      const int full = static_cast<int>(fraction * 30);
+      std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %s  %.0fs%s", label_.c_str(), std::string(std::size_t(full), '#').c_str(),
+                   std::string(std::size_t(30 - full), '.').c_str(), done, total, unit.c_str(), seconds, tail.c_str());
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+      return;
+    }
+    const int tenth = static_cast<int>(fraction * 10);
+    if (done != total && tenth == last_tenth_) return;
+    last_tenth_ = tenth;
+    std::fprintf(stderr, "%s: %zu/%zu %s, %.0f s%s\n", label_.c_str(), done, total, unit.c_str(), seconds, tail.c_str());
+  }
+
+ private:
+  std::string label_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_;
+  int last_tenth_ = -1;
+};
+
+void write_text(const std::string& file, const std::string& text) {
+  std::ofstream out(file);
+  if (!out || !(out << text)) throw Error(file + ": cannot write");
+}
+
+int run_bench(const BenchArgs& args, const GlobalOptions& global) {
+  if (args.pipelines.empty()) throw InputError("gopla bench needs at least one --pipeline");
+  tune_allocator_for_placement();
+  const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  evaluation::SplitOptions split_options;
+  split_options.cases = args.cases;
+  split_options.seed = args.seed;
+  split_options.jobs = jobs;
+  split_options.cache = args.cache;
+  split_options.data = args.data;
+  split_options.real_cases = args.cases_file;
+
+  Registry registry;
+  load_plugins(registry, global);
+  std::vector<evaluation::BenchCase> cases;
+  for (const std::string& split : args.splits) {
+    BenchProgressPrinter printer("generating " + split);
+    std::vector<evaluation::BenchCase> more =
+        evaluation::load_split(registry, split, split_options, [&](const evaluation::SplitProgress& p) {
+          if (!global.quiet) printer.show(p.done, p.total, "samples");
+        });
+    if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", split.c_str(), more.size());
+    for (auto& c : more) cases.push_back(std::move(c));
+  }
+  if (cases.empty()) throw InputError("the splits hold no case");
+
+  std::vector<std::filesystem::path> pipelines(args.pipelines.begin(), args.pipelines.end());
+  evaluation::RunBenchOptions run_options;
+  run_options.jobs = jobs;
+  BenchProgressPrinter printer("bench");
+  const std::vector<evaluation::PipelineRun> runs =
+      evaluation::run_bench(cases, pipelines, run_options, [&](const evaluation::BenchProgress& p) {
+        if (!global.quiet) printer.show(p.done, p.total, "placements", p.successes, true);
+      });
+
+  const std::string table = evaluation::markdown_table(runs, args.splits);
+  std::cout << table;
+  for (const evaluation::PipelineRun& run : runs) {
+    const evaluation::Rates all = evaluation::rates_of(run.outcomes);
+    std::string latency;
+    for (const evaluation::StageLatency& l : evaluation::latency_of(run.outcomes))
+      latency += fmt::format("{}{} {:.0f}/{:.0f}", latency.empty() ? "" : ", ", l.stage, l.p50, l.p90);
+    std::cout << fmt::format("\n{}: {} cases, {} placed, {} infeasible, {} errors; ms p50/p90: {}\n", run.name,
+                             all.cases, all.placed, all.infeasible, all.errors, latency);
+    for (const evaluation::CaseOutcome& o : run.outcomes)
+      if (!o.placed()) std::cout << fmt::format("  {} {}: {}\n", o.case_id, o.status, o.note.substr(0, 160));
+  }
+  evaluation::ReportInfo info;
+  info.splits = args.splits;
+  info.seed = args.seed;
+  info.cases_requested = args.cases;
+  info.command = args.command_line;
+  if (!args.out.empty()) write_text(args.out, evaluation::report_json(runs, info).dump(1) + "\n");
+  if (!args.markdown.empty()) write_text(args.markdown, table);
+  if (!args.gallery.empty()) {
+    const std::size_t pictures = write_bench_gallery(cases, runs, args.gallery, args.gallery_size);
+    if (!global.quiet) std::fprintf(stderr, "gallery: %zu pictures in %s\n", pictures, args.gallery.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "score pipelines on the benchmark splits (PA / PP / SR)");
+  cmd->add_option("--split", args->splits, "syn-easy, syn-hard or real (repeatable: one table over several)")
+      ->required()
+      ->check(CLI::IsMember(evaluation::split_names()));
+  cmd->add_option("--pipeline", args->pipelines, "a placement pipeline YAML (repeatable: one row each)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--cases", args->cases, "cases per split (0: synthetic 100, real all of them)")->default_val(0);
+  cmd->add_option("--seed", args->seed, "synthetic splits: the generator's seed; real: which cases when fewer")
+      ->default_val(1);
+  cmd->add_option("--jobs,-j", args->jobs, "cases placed in parallel; 0: one per core")->default_val(0)->check(CLI::Range(0, 256));
+  cmd->add_option("--out", args->out, "write the JSON report (every case's outcome) here");
+  cmd->add_option("--markdown", args->markdown, "write the table (GitHub markdown) here");
+  cmd->add_option("--gallery", args->gallery, "write pictures of the worst failures into this folder");
+  cmd->add_option("--gallery-size", args->gallery_size, "failures pictured per pipeline")->default_val(12);
+  cmd->add_option("--cache", args->cache, "where synthetic splits are generated (default ~/.cache/gopla/bench)");
+  cmd->add_option("--data", args->data, "the shared data folder (real/mosd, meshes/ycb); default $GOPLA_SHARED_DATA or ../shared/data");
+  cmd->add_option("--cases-file", args->cases_file, "the real split's cases (default data/bench/real.yaml)");
+  cmd->callback([args, cmd] {
+    args->command_line = "gopla bench";
+    for (const std::string& s : args->splits) args->command_line += " --split " + s;
+    for (const std::string& p : args->pipelines) args->command_line += " --pipeline " + p;
+    if (args->cases > 0) args->command_line += fmt::format(" --cases {}", args->cases);
+    args->command_line += fmt::format(" --seed {}", args->seed);
+    (void)cmd;
+  });
+  return [args, &options] { return run_bench(*args, options); };
+}
+
+}  // namespace gopla::app
