@@ -1,0 +1,1 @@
+gopla_add_plugin(density SOURCES density.cpp LIBS gopla::datagen)
