@@ -59,9 +59,8 @@ std::string anchor_phrase(const geometry::Layout& shown, int id, const Appearanc
   const geometry::LayoutObject* o = find_object(shown, id);
   if (o == nullptr) throw InputError("instructions: anchor " + std::to_string(id) + " is not in the layout");
   auto colour_of = [&](const geometry::LayoutObject& x) -> std::optional<std::string> {
+    if (auto it = appearance.find(x.id); it != appearance.end() && !it->second.empty()) return it->second;
     if (x.colour) return colour_name(*x.colour);
-    auto it = appearance.find(x.id);
-    if (it != appearance.end()) return colour_name(it->second);
     return std::nullopt;
   };
   std::vector<const geometry::LayoutObject*> same;

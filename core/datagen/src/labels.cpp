@@ -9,6 +9,7 @@
 #include <set>
 
 #include "gopla/datagen/rng.hpp"
+#include "gopla/geometry/colour_names.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/procedural.hpp"
@@ -154,6 +155,27 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
 
 nlohmann::json xyyaw_json(const Eigen::Vector3d& p) {
   return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.z()}};
+}
+
+// The colour name of each instance as a detector sees it: the majority
+// colour of its pixels, relative to the frame's white level (the scene-reading
+// detectors' rule, geometry/colour_names.hpp).
+Appearance rendered_colours(const Scene& scene) {
+  Appearance out;
+  const RgbImage& rgb = scene.frame.rgb;
+  const InstanceImage& ids = scene.frame.instances;
+  if (rgb.channels != 3 || ids.data.size() * 3 != rgb.data.size()) return out;
+  const double white = geometry::white_level(rgb.data);
+  std::map<int, std::vector<std::size_t>> pixels;
+  for (std::size_t p = 0; p < ids.data.size(); ++p)
+    if (ids.data[p] != 0 && ids.data[p] != scene.support_instance) pixels[ids.data[p]].push_back(p);
+  for (const auto& [id, list] : pixels) {
+    Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> colours(3, static_cast<Eigen::Index>(list.size()));
+    for (std::size_t k = 0; k < list.size(); ++k)
+      for (int c = 0; c < 3; ++c) colours(c, static_cast<Eigen::Index>(k)) = rgb.data[list[k] * 3 + std::size_t(c)];
+    out[id] = geometry::dominant_colour(colours, white);
+  }
+  return out;
 }
 
 }  // namespace
@@ -333,9 +355,7 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   s.object_points = removal.model.surface;
 
   s.subsets = sample_subsets(s.plans, options, Rng::derive(seed, 2));
-  Appearance appearance;
-  for (std::size_t i = 0; i < layout.objects.size(); ++i)
-    appearance[layout.objects[i].id] = poses.models[i].mesh.rgb;
+  const Appearance appearance = rendered_colours(scene);
   s.instructions = make_instructions(in_frame(s.layout, viewer), s.object_category, s.subsets,
                                      options.instructions_per_subset, Rng::derive(seed, 3), appearance);
   s.scene = scene;

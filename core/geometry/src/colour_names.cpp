@@ -1,4 +1,4 @@
-#include "gopla/detectors/colour_names.hpp"
+#include "gopla/geometry/colour_names.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace gopla::detectors {
+namespace gopla::geometry {
 
 namespace {
 
@@ -97,4 +97,4 @@ double white_level(const std::vector<std::uint8_t>& rgb) {
   return std::clamp(level / 255.0, 0.25, 1.0);
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::geometry

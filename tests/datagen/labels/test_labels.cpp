@@ -362,7 +362,7 @@ TEST(Instructions, AnchorsColoursAndBetween) {
   EXPECT_EQ(anchor_phrase(bottles, 2), "the leftmost bottle");
   EXPECT_EQ(anchor_phrase(bottles, 3), "the bottle");
   EXPECT_EQ(anchor_phrase(bottles, 4), "the rightmost bottle");
-  const Appearance green{{2, {0, 200, 0}}, {3, {0, 190, 10}}, {4, {250, 0, 0}}};
+  const Appearance green{{2, "green"}, {3, "green"}, {4, "red"}};
   EXPECT_EQ(anchor_phrase(bottles, 2, green), "the leftmost bottle");
   EXPECT_EQ(anchor_phrase(bottles, 4, green), "the red bottle");
   EXPECT_EQ(anchor_phrase(mug_keyboard(), 3, {}, "mug"), "the other mug");

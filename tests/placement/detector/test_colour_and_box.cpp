@@ -7,10 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include "gopla/detectors/colour_names.hpp"
+#include "gopla/geometry/colour_names.hpp"
 #include "gopla/detectors/oriented_box.hpp"
 
 namespace gopla::detectors {
+
+using geometry::colour_name;
+using geometry::dominant_colour;
+using geometry::white_level;
+using geometry::colour_palette;
 namespace {
 
 struct Named {

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "detector_fixture.hpp"
-#include "gopla/detectors/colour_names.hpp"
+#include "gopla/geometry/colour_names.hpp"
 #include "gopla/geometry/scene_io.hpp"
 
 namespace gopla::test {
@@ -33,7 +33,7 @@ TEST_P(GtInstancesMosd, MatchesObjectsYaml) {
   ASSERT_EQ(d.items.size(), expected.size());
   ASSERT_NE(d.scene, nullptr);
   const Scene& scene = *d.scene;
-  const auto& palette = detectors::colour_palette();
+  const auto& palette = geometry::colour_palette();
   for (const Detection& det : d.items) {
     SCOPED_TRACE("instance " + std::to_string(det.id) + " " + det.class_name);
     ASSERT_TRUE(expected.count(det.id));

@@ -9,13 +9,17 @@
 #include <utility>
 #include <vector>
 
-#include "gopla/detectors/colour_names.hpp"
+#include "gopla/geometry/colour_names.hpp"
 #include "gopla/detectors/oriented_box.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::detectors {
+
+using geometry::colour_name;
+using geometry::dominant_colour;
+using geometry::white_level;
 
 namespace {
 

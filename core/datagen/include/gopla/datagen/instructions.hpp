@@ -31,13 +31,17 @@ struct Instruction {
 // The named colour (geometry::colour_by_name's names) nearest to `rgb` in RGB.
 [[nodiscard]] std::string colour_name(const Eigen::Matrix<std::uint8_t, 3, 1>& rgb);
 
-// The colour each object appears in (id -> RGB): its layout colour, else its mesh's.
-using Appearance = std::map<int, Eigen::Matrix<std::uint8_t, 3, 1>>;
+// The colour name each object appears in (id -> name of geometry::colour_palette):
+// what a detector sees in the rendered frame (geometry::dominant_colour of
+// the instance's pixels), so that an instruction's "the red mug" names the
+// mug a detector calls red. Objects without an entry fall back to their
+// layout colour (colour_name).
+using Appearance = std::map<int, std::string>;
 
 // How an instruction names object `id` of `shown` (the scene the sample
 // shows): "the keyboard"; when other objects of its class are in `shown`, its
-// colour name if that tells it from them ("the red mug": the layout colour, or
-// the colour in `appearance`), else its place among them where it is extreme
+// colour name if that tells it from them ("the red mug": the colour in
+// `appearance`, else the layout colour), else its place among them where it is extreme
 // ("the leftmost bottle", "the rightmost", "the front", "the back"), else the
 // bare class. "the other mug" when it is alone of its class in `shown` but of
 // the class of the object to place (`object_class`). InputError when `id` is

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-namespace gopla::detectors {
+namespace gopla::geometry {
 
 // The palette, in a fixed order: red, orange, yellow, green, blue, purple,
 // pink, brown, black, white, grey.
@@ -31,4 +31,4 @@ namespace gopla::detectors {
 // (max of R, G, B) over 255, kept within [0.25, 1]; 1 for no pixels.
 [[nodiscard]] double white_level(const std::vector<std::uint8_t>& rgb_interleaved);
 
-}  // namespace gopla::detectors
+}  // namespace gopla::geometry
