@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "gopla/evaluation/ground_truth.hpp"
+#include "gopla/evaluation/splits.hpp"
 #include "run_shell.hpp"
 
 namespace {
@@ -104,6 +106,27 @@ TEST_F(BenchCli, TheSameSeedGivesTheSameReportWhateverTheJobs) {
   EXPECT_EQ(verdicts(read_json(root_ / "a.json")), verdicts(read_json(root_ / "b.json")));
 }
 
+// The generator's own ground-truth pose of every cached synthetic case passes
+// the judges: the splits and the metrics agree on what a right answer is.
+TEST_F(BenchCli, TheTruthOfEverySyntheticCaseSucceeds) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  std::size_t judged = 0;
+  for (const auto& entry : fs::directory_iterator(root_ / "cache")) {
+    const std::string split = entry.path().filename().string().substr(0, 8);  // syn-easy, syn-hard
+    for (const gopla::evaluation::BenchCase& c : gopla::evaluation::read_generated_cases(entry.path(), split)) {
+      const nlohmann::json sample = read_json(c.scene / "sample.json");
+      Eigen::Matrix4d T;
+      for (int k = 0; k < 16; ++k) T(k / 4, k % 4) = sample.at("pose").at("T_CO").at(k / 4).at(k % 4).get<double>();
+      const auto truth = gopla::evaluation::GroundTruth::for_case(c);
+      const gopla::evaluation::Verdict v = truth.judge(c.model->mesh, T, c.plans);
+      EXPECT_TRUE(v.accurate) << c.id << " " << c.instruction;
+      EXPECT_TRUE(v.plausible()) << c.id << " " << v.plausibility.why;
+      ++judged;
+    }
+  }
+  EXPECT_EQ(judged, 4u);
+}
+
 TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
   const ShellOutcome split = gopla("bench --split syn-medium --pipeline pipelines/gopla-offline.yaml");
   EXPECT_EQ(split.status, 2);
@@ -111,6 +134,8 @@ TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
   const ShellOutcome pipeline = gopla("bench --split syn-easy --pipeline no/such.yaml");
   EXPECT_EQ(pipeline.status, 2);
   EXPECT_NE((pipeline.out + pipeline.err).find("no/such.yaml"), std::string::npos) << pipeline.err;
+  fs::create_directories(root_ / "real" / "mosd");
+  std::ofstream(root_ / "real" / "mosd" / "test44.pcd") << "never read: the cases file is refused first";
   const fs::path cases = root_ / "bad-cases.yaml";
   std::ofstream(cases) << "gopla_bench_cases: 1\ncases:\n  - id: x\n    frame: test44\n";
   const ShellOutcome file = gopla("bench --split real --pipeline pipelines/gopla-offline.yaml --cases-file '" +

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <set>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -60,6 +62,26 @@ void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, 
   } catch (const InputError& e) {
     throw InputError(at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " + e.what());
   }
+}
+
+// FNV-1a of the split's generator pipeline and every file it extends: the
+// cache folder changes when the pipeline does, so that an edited generator
+// never serves stale cases.
+std::uint64_t pipeline_fingerprint(const fs::path& file, int depth = 0) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  if (depth < 16) {
+    try {
+      const YAML::Node root = YAML::Load(text);
+      if (root.IsMap() && root["extends"] && root["extends"].IsScalar())
+        h ^= pipeline_fingerprint(file.parent_path() / root["extends"].Scalar(), depth + 1) * 31;
+    } catch (const YAML::Exception&) {
+      // generate_dataset reports the malformed file with its line.
+    }
+  }
+  return h;
 }
 
 }  // namespace
@@ -222,7 +244,7 @@ std::vector<BenchCase> load_split(const Registry& registry, const std::string& s
   if (!fs::is_regular_file(generate.pipeline))
     throw InputError("no generator pipeline for split '" + split + "': " + generate.pipeline.string());
   generate.out = (options.cache.empty() ? default_cache_root() : options.cache) /
-                 (split + "-seed" + std::to_string(options.seed));
+                 fmt::format("{}-seed{}-{:08x}", split, options.seed, pipeline_fingerprint(generate.pipeline) & 0xffffffffu);
   generate.samples = count;
   generate.seed = options.seed;
   generate.jobs = std::max(1, options.jobs);

@@ -25,7 +25,8 @@ namespace gopla::evaluation {
 struct SplitOptions {
   std::size_t cases = 0;   // at most this many (0: synthetic 100, real all)
   std::uint64_t seed = 1;  // synthetic: the data set's seed; real: which cases when fewer than all
-  // Synthetic: the split's data set is generated into cache/<split>-seed<S>.
+  // Synthetic: the split's data set is generated into cache/<split>-seed<S>-<H>,
+  // H a fingerprint of the generator pipeline and the files it extends.
   std::filesystem::path cache;
   std::filesystem::path pipelines;   // folder of <split>.yaml (default: the source tree's pipelines/bench)
   std::filesystem::path real_cases;  // default: the source tree's data/bench/real.yaml
