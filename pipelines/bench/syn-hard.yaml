@@ -19,7 +19,8 @@ stages:
   - id: refine
     params: { min_objects: 9 }    # drops never leave fewer than 8 objects shown
   - id: label
-    params: { subsets: 1, max_subset_size: 3, instructions_per_subset: 1, gap_limit: 0.20 }   # gap_limit = the PA gap: the truth satisfies every plan
+    params: { subsets: 1, max_subset_size: 3, instructions_per_subset: 1, gap_limit: 0.20, distinct_anchors: true }
+    # gap_limit = the PA gap: the truth satisfies every plan; distinct_anchors: no ambiguous "the glass"
   - id: density                   # appended: wired between augment and assets by `inputs`
     kind: augmenter
     plugin: density

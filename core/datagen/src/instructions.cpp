@@ -82,6 +82,15 @@ std::string anchor_phrase(const geometry::Layout& shown, int id, const Appearanc
   return "the " + o->category;
 }
 
+bool anchor_is_distinct(const geometry::Layout& shown, int id, const Appearance& appearance) {
+  const geometry::LayoutObject* o = find_object(shown, id);
+  if (o == nullptr) return false;
+  const bool alone = std::none_of(shown.objects.begin(), shown.objects.end(), [&](const geometry::LayoutObject& x) {
+    return x.id != id && x.category == o->category;
+  });
+  return alone || anchor_phrase(shown, id, appearance) != "the " + o->category;
+}
+
 std::string relation_phrase(Relation relation, unsigned variant) {
   static const std::array<std::array<const char*, 3>, 9> phrases{{
       {"to the left of", "left of", "on the left side of"},

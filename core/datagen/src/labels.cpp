@@ -308,6 +308,11 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
           ++count[rendered.scene.cloud.instance[i]];
       std::erase_if(s.plans, [&](const Plan& p) { return count[p.anchor_id] < options.min_anchor_points; });
     }
+    if (options.distinct_anchors && !s.plans.empty()) {
+      const geometry::Layout shown = in_frame(removal.layout, viewer);
+      const Appearance seen = rendered_colours(rendered.scene);
+      std::erase_if(s.plans, [&](const Plan& p) { return !anchor_is_distinct(shown, p.anchor_id, seen); });
+    }
     if (!s.plans.empty()) break;
   }
   if (s.plans.empty())

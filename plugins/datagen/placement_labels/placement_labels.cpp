@@ -21,6 +21,7 @@ class PlacementLabeller final : public Labeller {
     const Params& p = config.params;
     options_.gap_limit = p.get<double>("gap_limit");
     options_.min_anchor_points = p.get<int>("min_anchor_points");
+    options_.distinct_anchors = p.get<bool>("distinct_anchors");
     options_.subset_count = p.get<int>("subsets");
     options_.max_subset_size = p.get<int>("max_subset_size");
     options_.instructions_per_subset = p.get<int>("instructions_per_subset");
@@ -43,6 +44,10 @@ class PlacementLabeller final : public Labeller {
                    .def(static_cast<int>(d.min_anchor_points))
                    .range(0, 100000)
                    .describe("anchors with fewer rendered points give no plan"))
+        .param(ParamSpec::boolean("distinct_anchors")
+                   .def(d.distinct_anchors)
+                   .describe("only anchors an instruction can single out (not a bare 'the glass' among look-alike "
+                             "glasses)"))
         .param(ParamSpec::integer("subsets")
                    .def(d.subset_count)
                    .range(1, 20)

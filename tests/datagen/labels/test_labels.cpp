@@ -365,6 +365,12 @@ TEST(Instructions, AnchorsColoursAndBetween) {
   const Appearance green{{2, "green"}, {3, "green"}, {4, "red"}};
   EXPECT_EQ(anchor_phrase(bottles, 2, green), "the leftmost bottle");
   EXPECT_EQ(anchor_phrase(bottles, 4, green), "the red bottle");
+  // Which of them an instruction can single out (the benchmark keeps only those).
+  EXPECT_TRUE(anchor_is_distinct(bottles, 2));
+  EXPECT_FALSE(anchor_is_distinct(bottles, 3));
+  EXPECT_TRUE(anchor_is_distinct(bottles, 3, {{2, "green"}, {3, "red"}, {4, "green"}}));
+  EXPECT_TRUE(anchor_is_distinct(mug_keyboard(), 2));
+  EXPECT_FALSE(anchor_is_distinct(mug_keyboard(), 99));
   EXPECT_EQ(anchor_phrase(mug_keyboard(), 3, {}, "mug"), "the other mug");
   for (const DemoSample& d : demo_samples()) check_instructions(d.sample);
   // The mug-right-of-keyboard sample says so.

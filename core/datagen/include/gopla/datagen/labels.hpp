@@ -71,6 +71,9 @@ struct LabelOptions {
   // Anchors with fewer points than this in the rendered scene (hidden behind
   // others, out of view) give no plan; 0 keeps them all.
   long min_anchor_points = 30;
+  // Only anchors an instruction can single out (anchor_is_distinct): no plan
+  // on "the glass" when three glasses look alike (the benchmark's splits).
+  bool distinct_anchors = false;
   int subset_count = 3;              // sampled plan subsets per sample
   int max_subset_size = 3;           // 1..3 plans each
   int instructions_per_subset = 2;   // natural-language instructions per subset
