@@ -31,7 +31,8 @@ struct CostTermStats {
   double min = 0, max = 0, mean = 0;  // weighted cost per pose
 };
 
-// The pose returned: the best candidate that passed the exact collision check.
+// The pose returned: the best candidate that passed the exact collision check
+// (or, for planners run without it -- exact_check: false, box_sampler -- the best-ranked one).
 struct ChosenPose {
   Pose2 pose;
   double z = 0;       // height of the object's frame above the support plane
@@ -42,7 +43,7 @@ struct ChosenPose {
 
 struct Placement {
   std::vector<Candidate> candidates;  // best first
-  bool feasible = false;              // `chosen` is set and passed the exact check
+  bool feasible = false;              // `chosen` is set (and passed the exact check, where the planner runs it)
   std::string reason;                 // machine-readable, when infeasible ("no_free_space", ...)
   std::string note;                   // why not, in words, when infeasible
   std::optional<ChosenPose> chosen;
