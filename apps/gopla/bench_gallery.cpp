@@ -19,7 +19,8 @@ double severity(const evaluation::CaseOutcome& o) {
   if (o.status == "error") return 5;
   if (!o.placed()) return 4;
   double worst_angle = 0;
-  for (const evaluation::PlanCheck& c : o.verdict.plans) worst_angle = std::max(worst_angle, c.angle_error_deg);
+  for (const evaluation::PlanCheck& c : o.verdict.plans)
+    worst_angle = std::max(worst_angle, c.angle_error_deg);
   const double angle = std::min(worst_angle, 180.0) / 1000.0;  // orders within a class
   if (!o.accurate() && !o.plausible()) return 3 + angle;
   if (!o.plausible()) return 2 + angle;
@@ -94,8 +95,8 @@ std::size_t write_bench_gallery(const std::vector<evaluation::BenchCase>& cases,
     for (const std::size_t i : failures) {
       const evaluation::CaseOutcome& o = run.outcomes[i];
       const std::string name = file_name(o.case_id);
-      index << fmt::format("- `{}` {}: \"{}\" -> [{}]({}/{})\n", o.case_id, o.failure(), cases[i].instruction, name,
-                           run.name, name);
+      index << fmt::format("- `{}` {}: \"{}\" -> [{}]({}/{})\n", o.case_id, o.failure(), cases[i].instruction,
+                           name, run.name, name);
       try {
         const PlaceResult result = placer.place(cases[i].request());
         std::map<int, std::string> classes;

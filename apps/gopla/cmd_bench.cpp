@@ -41,17 +41,24 @@ struct BenchArgs {
 class BenchProgressPrinter {
  public:
   explicit BenchProgressPrinter(std::string label)
-      : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+      : label_(std::move(label)),
+        tty_(isatty(STDERR_FILENO) != 0),
+        start_(std::chrono::steady_clock::now()) {}
 
   void show(std::size_t done, std::size_t total, const std::string& unit, std::size_t successes = 0,
             bool with_successes = false) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double fraction = total > 0 ? double(done) / double(total) : 1;
-    const std::string tail = with_successes ? fmt::format("  SR so far {:.1f}%", done > 0 ? 100.0 * double(successes) / double(done) : 0.0) : "";
+    const std::string tail =
+        with_successes
+            ? fmt::format("  SR so far {:.1f}%", done > 0 ? 100.0 * double(successes) / double(done) : 0.0)
+            : "";
     if (tty_) {
       const int full = static_cast<int>(fraction * 30);
-      std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %s  %.0fs%s", label_.c_str(), std::string(std::size_t(full), '#').c_str(),
-                   std::string(std::size_t(30 - full), '.').c_str(), done, total, unit.c_str(), seconds, tail.c_str());
+      std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %s  %.0fs%s", label_.c_str(),
+                   std::string(std::size_t(full), '#').c_str(),
+                   std::string(std::size_t(30 - full), '.').c_str(), done, total, unit.c_str(), seconds,
+                   tail.c_str());
       if (done == total) std::fprintf(stderr, "\n");
       std::fflush(stderr);
       return;
@@ -59,7 +66,8 @@ class BenchProgressPrinter {
     const int tenth = static_cast<int>(fraction * 10);
     if (done != total && tenth == last_tenth_) return;
     last_tenth_ = tenth;
-    std::fprintf(stderr, "%s: %zu/%zu %s, %.0f s%s\n", label_.c_str(), done, total, unit.c_str(), seconds, tail.c_str());
+    std::fprintf(stderr, "%s: %zu/%zu %s, %.0f s%s\n", label_.c_str(), done, total, unit.c_str(), seconds,
+                 tail.c_str());
   }
 
  private:
@@ -77,7 +85,8 @@ void write_text(const std::string& file, const std::string& text) {
 int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   if (args.pipelines.empty()) throw InputError("gopla bench needs at least one --pipeline");
   tune_allocator_for_placement();
-  const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   evaluation::SplitOptions split_options;
   split_options.cases = args.cases;
   split_options.seed = args.seed;
@@ -116,8 +125,12 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
     std::string latency;
     for (const evaluation::StageLatency& l : evaluation::latency_of(run.outcomes))
       latency += fmt::format("{}{} {:.0f}/{:.0f}", latency.empty() ? "" : ", ", l.stage, l.p50, l.p90);
-    std::cout << fmt::format("\n{}: {} cases, {} placed, {} infeasible, {} errors; ms p50/p90: {}\n", run.name,
-                             all.cases, all.placed, all.infeasible, all.errors, latency);
+    std::cout << fmt::format("\n{}: {} cases, {} placed, {} infeasible, {} errors; ms p50/p90: {}\n",
+                             run.name, all.cases, all.placed, all.infeasible, all.errors, latency);
+    std::string reasons;
+    for (const auto& [reason, n] : evaluation::failure_counts(run.outcomes))
+      reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", reason, n);
+    if (!reasons.empty()) std::cout << "  failures: " << reasons << "\n";
     for (const evaluation::CaseOutcome& o : run.outcomes)
       if (!o.placed()) std::cout << fmt::format("  {} {}: {}\n", o.case_id, o.status, o.note.substr(0, 160));
   }
@@ -146,16 +159,23 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--pipeline", args->pipelines, "a placement pipeline YAML (repeatable: one row each)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--cases", args->cases, "cases per split (0: synthetic 100, real all of them)")->default_val(0);
-  cmd->add_option("--seed", args->seed, "synthetic splits: the generator's seed; real: which cases when fewer")
+  cmd->add_option("--cases", args->cases, "cases per split (0: synthetic 100, real all of them)")
+      ->default_val(0);
+  cmd->add_option("--seed", args->seed,
+                  "synthetic splits: the generator's seed; real: which cases when fewer")
       ->default_val(1);
-  cmd->add_option("--jobs,-j", args->jobs, "cases placed in parallel; 0: one per core")->default_val(0)->check(CLI::Range(0, 256));
+  cmd->add_option("--jobs,-j", args->jobs, "cases placed in parallel; 0: one per core")
+      ->default_val(0)
+      ->check(CLI::Range(0, 256));
   cmd->add_option("--out", args->out, "write the JSON report (every case's outcome) here");
   cmd->add_option("--markdown", args->markdown, "write the table (GitHub markdown) here");
   cmd->add_option("--gallery", args->gallery, "write pictures of the worst failures into this folder");
   cmd->add_option("--gallery-size", args->gallery_size, "failures pictured per pipeline")->default_val(12);
-  cmd->add_option("--cache", args->cache, "where synthetic splits are generated (default ~/.cache/gopla/bench)");
-  cmd->add_option("--data", args->data, "the shared data folder (real/mosd, meshes/ycb); default $GOPLA_SHARED_DATA or ../shared/data");
+  cmd->add_option("--cache", args->cache,
+                  "where synthetic splits are generated (default ~/.cache/gopla/bench)");
+  cmd->add_option(
+      "--data", args->data,
+      "the shared data folder (real/mosd, meshes/ycb); default $GOPLA_SHARED_DATA or ../shared/data");
   cmd->add_option("--cases-file", args->cases_file, "the real split's cases (default data/bench/real.yaml)");
   cmd->callback([args, cmd] {
     args->command_line = "gopla bench";

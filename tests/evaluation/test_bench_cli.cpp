@@ -21,8 +21,10 @@ using gopla_testing::run_shell;
 using gopla_testing::ShellOutcome;
 
 ShellOutcome gopla(const std::string& args) {
-  return run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH GOPLA_SHARED_DATA='" GOPLA_SHARED_DATA
-                   "' '" GOPLA_BIN "' " + args);
+  return run_shell("cd '" GOPLA_SOURCE_DIR
+                   "' && env -u GOPLA_PLUGIN_PATH GOPLA_SHARED_DATA='" GOPLA_SHARED_DATA "' '" GOPLA_BIN
+                   "' " +
+                   args);
 }
 
 nlohmann::json read_json(const fs::path& file) {
@@ -30,7 +32,9 @@ nlohmann::json read_json(const fs::path& file) {
   return nlohmann::json::parse(in);
 }
 
-bool have_real_data() { return fs::is_directory(fs::path(GOPLA_SHARED_DATA) / "real" / "mosd"); }
+bool have_real_data() {
+  return fs::is_directory(fs::path(GOPLA_SHARED_DATA) / "real" / "mosd");
+}
 
 // The outcomes without timings: what must not change between runs.
 nlohmann::json verdicts(const nlohmann::json& report) {
@@ -54,9 +58,10 @@ class BenchCli : public testing::Test {
     if (have_real_data()) splits_ += " --split real";
     first_ = gopla("bench " + splits_ +
                    " --pipeline pipelines/gopla-offline.yaml --pipeline pipelines/baselines/box_sampler.yaml"
-                   " --cases 2 --seed 3 --jobs 2 --cache '" + (root_ / "cache").string() + "' --out '" +
-                   (root_ / "a.json").string() + "' --markdown '" + (root_ / "t.md").string() + "' --gallery '" +
-                   (root_ / "gallery").string() + "' --gallery-size 1");
+                   " --cases 2 --seed 3 --jobs 2 --cache '" +
+                   (root_ / "cache").string() + "' --out '" + (root_ / "a.json").string() + "' --markdown '" +
+                   (root_ / "t.md").string() + "' --gallery '" + (root_ / "gallery").string() +
+                   "' --gallery-size 1");
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   static fs::path root_;
@@ -98,10 +103,11 @@ TEST_F(BenchCli, PrintsTheTableAndWritesTheReport) {
 
 TEST_F(BenchCli, TheSameSeedGivesTheSameReportWhateverTheJobs) {
   ASSERT_EQ(first_.status, 0) << first_.err;
-  const ShellOutcome again = gopla("bench " + splits_ +
-                                   " --pipeline pipelines/gopla-offline.yaml --pipeline "
-                                   "pipelines/baselines/box_sampler.yaml --cases 2 --seed 3 --jobs 1 --cache '" +
-                                   (root_ / "cache").string() + "' --out '" + (root_ / "b.json").string() + "'");
+  const ShellOutcome again =
+      gopla("bench " + splits_ +
+            " --pipeline pipelines/gopla-offline.yaml --pipeline "
+            "pipelines/baselines/box_sampler.yaml --cases 2 --seed 3 --jobs 1 --cache '" +
+            (root_ / "cache").string() + "' --out '" + (root_ / "b.json").string() + "'");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(verdicts(read_json(root_ / "a.json")), verdicts(read_json(root_ / "b.json")));
 }
@@ -113,10 +119,12 @@ TEST_F(BenchCli, TheTruthOfEverySyntheticCaseSucceeds) {
   std::size_t judged = 0;
   for (const auto& entry : fs::directory_iterator(root_ / "cache")) {
     const std::string split = entry.path().filename().string().substr(0, 8);  // syn-easy, syn-hard
-    for (const gopla::evaluation::BenchCase& c : gopla::evaluation::read_generated_cases(entry.path(), split)) {
+    for (const gopla::evaluation::BenchCase& c :
+         gopla::evaluation::read_generated_cases(entry.path(), split)) {
       const nlohmann::json sample = read_json(c.scene / "sample.json");
       Eigen::Matrix4d T;
-      for (int k = 0; k < 16; ++k) T(k / 4, k % 4) = sample.at("pose").at("T_CO").at(k / 4).at(k % 4).get<double>();
+      for (int k = 0; k < 16; ++k)
+        T(k / 4, k % 4) = sample.at("pose").at("T_CO").at(k / 4).at(k % 4).get<double>();
       const auto truth = gopla::evaluation::GroundTruth::for_case(c);
       const gopla::evaluation::Verdict v = truth.judge(c.model->mesh, T, c.plans);
       EXPECT_TRUE(v.accurate) << c.id << " " << c.instruction;
@@ -138,8 +146,9 @@ TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
   std::ofstream(root_ / "real" / "mosd" / "test44.pcd") << "never read: the cases file is refused first";
   const fs::path cases = root_ / "bad-cases.yaml";
   std::ofstream(cases) << "gopla_bench_cases: 1\ncases:\n  - id: x\n    frame: test44\n";
-  const ShellOutcome file = gopla("bench --split real --pipeline pipelines/gopla-offline.yaml --cases-file '" +
-                                  cases.string() + "' --data '" + root_.string() + "'");
+  const ShellOutcome file =
+      gopla("bench --split real --pipeline pipelines/gopla-offline.yaml --cases-file '" + cases.string() +
+            "' --data '" + root_.string() + "'");
   EXPECT_EQ(file.status, 2);
   EXPECT_NE(file.err.find("bad-cases.yaml"), std::string::npos) << file.err;
 }

@@ -148,6 +148,7 @@ TEST(Rates, InfeasibleAnswersAndErrorsAreFailures) {
   outcomes[1].status = "placed";
   outcomes[1].verdict.accurate = true;
   outcomes[1].verdict.plausibility.plausible = false;
+  outcomes[1].verdict.plausibility.why = "collision";
   outcomes[2].status = "no_free_space";
   outcomes[3].status = "error";
   for (auto& o : outcomes) o.split = "syn-hard";
@@ -160,6 +161,9 @@ TEST(Rates, InfeasibleAnswersAndErrorsAreFailures) {
   EXPECT_EQ(r.errors, 1u);
   EXPECT_EQ(outcomes[2].failure(), "no_free_space");
   EXPECT_EQ(rates_of(outcomes, "real").cases, 0u);
+  const auto reasons = failure_counts(outcomes);
+  ASSERT_EQ(reasons.size(), 3u);  // collision, error, no_free_space: one each
+  EXPECT_EQ(reasons[0].second, 1u);
 }
 
 TEST(Latency, PercentilesInterpolate) {
@@ -185,8 +189,9 @@ TEST(RealCases, AMalformedCasesFileNamesItsLine) {
   std::ofstream(file) << "gopla_bench_cases: 1\ncases:\n  - id: a\n    frame: test99\n    object: mug\n"
                          "    instruction: x\n    plans: [{anchor: 2, relation: left}]\n";
   EXPECT_THROW((void)read_real_cases(file, dir), InputError);
-  std::ofstream(file) << "gopla_bench_cases: 1\ncases: [ {id: a, frame: test44, object: unicorn, instruction: x, "
-                         "plans: [{anchor: 2, relation: left}]} ]\n";
+  std::ofstream(file)
+      << "gopla_bench_cases: 1\ncases: [ {id: a, frame: test44, object: unicorn, instruction: x, "
+         "plans: [{anchor: 2, relation: left}]} ]\n";
   EXPECT_THROW((void)read_real_cases(file, dir), InputError);
   std::ofstream(file) << "gopla_bench_cases: 2\ncases: []\n";
   EXPECT_THROW((void)read_real_cases(file, dir), InputError);

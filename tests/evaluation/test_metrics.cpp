@@ -85,8 +85,8 @@ TEST(PlacementAccuracy, OnNeedsTheCentreOverTheAnchorAndTheBaseOnItsTop) {
 }
 
 TEST(PlacementAccuracy, AnglesWrapAroundTheCircle) {
-  EXPECT_NEAR(angle_between_deg(std::numbers::pi - 0.01, -std::numbers::pi + 0.01), 0.02 * 180 / std::numbers::pi,
-              1e-9);
+  EXPECT_NEAR(angle_between_deg(std::numbers::pi - 0.01, -std::numbers::pi + 0.01),
+              0.02 * 180 / std::numbers::pi, 1e-9);
   EXPECT_NEAR(angle_between_deg(0, std::numbers::pi), 180, 1e-9);
 }
 

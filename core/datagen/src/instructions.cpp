@@ -68,7 +68,8 @@ std::string anchor_phrase(const geometry::Layout& shown, int id, const Appearanc
     if (other.id != id && other.category == o->category) same.push_back(&other);
   if (same.empty()) return (o->category == object_class ? "the other " : "the ") + o->category;
   if (const auto mine = colour_of(*o)) {
-    const bool unique = std::none_of(same.begin(), same.end(), [&](const auto* x) { return colour_of(*x) == mine; });
+    const bool unique =
+        std::none_of(same.begin(), same.end(), [&](const auto* x) { return colour_of(*x) == mine; });
     if (unique) return "the " + *mine + " " + o->category;
   }
   auto extreme = [&](int axis, double sign) {
@@ -85,9 +86,9 @@ std::string anchor_phrase(const geometry::Layout& shown, int id, const Appearanc
 bool anchor_is_distinct(const geometry::Layout& shown, int id, const Appearance& appearance) {
   const geometry::LayoutObject* o = find_object(shown, id);
   if (o == nullptr) return false;
-  const bool alone = std::none_of(shown.objects.begin(), shown.objects.end(), [&](const geometry::LayoutObject& x) {
-    return x.id != id && x.category == o->category;
-  });
+  const bool alone =
+      std::none_of(shown.objects.begin(), shown.objects.end(),
+                   [&](const geometry::LayoutObject& x) { return x.id != id && x.category == o->category; });
   return alone || anchor_phrase(shown, id, appearance) != "the " + o->category;
 }
 

@@ -172,7 +172,8 @@ Appearance rendered_colours(const Scene& scene) {
   for (const auto& [id, list] : pixels) {
     Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> colours(3, static_cast<Eigen::Index>(list.size()));
     for (std::size_t k = 0; k < list.size(); ++k)
-      for (int c = 0; c < 3; ++c) colours(c, static_cast<Eigen::Index>(k)) = rgb.data[list[k] * 3 + std::size_t(c)];
+      for (int c = 0; c < 3; ++c)
+        colours(c, static_cast<Eigen::Index>(k)) = rgb.data[list[k] * 3 + std::size_t(c)];
     out[id] = geometry::dominant_colour(colours, white);
   }
   return out;

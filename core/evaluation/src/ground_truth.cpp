@@ -52,12 +52,14 @@ GroundTruth GroundTruth::from_layout(const geometry::Layout& layout, const Judge
 GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& options) {
   if (!scene.support.valid()) throw InputError(scene.source + ": no support plane fitted");
   if (scene.support_instance == 0)
-    throw InputError(scene.source + ": the support's instance is unknown (the cloud judge needs labelled table points)");
+    throw InputError(scene.source +
+                     ": the support's instance is unknown (the cloud judge needs labelled table points)");
   GroundTruth truth;
   Impl& impl = *truth.impl_;
   impl.options = options;
   impl.T_frame_camera = scene.support.T_camera_support.inverse();
-  for (const geometry::InstanceFootprint& f : geometry::instance_footprints(scene)) impl.footprints[f.id] = f.footprint;
+  for (const geometry::InstanceFootprint& f : geometry::instance_footprints(scene))
+    impl.footprints[f.id] = f.footprint;
   PointCloud cloud = scene.cloud;
   cloud.xyz = (impl.T_frame_camera.cast<float>() * cloud.xyz.colwise().homogeneous()).eval();
   std::vector<Eigen::Vector2d> table;
@@ -77,14 +79,18 @@ GroundTruth GroundTruth::for_case(const BenchCase& bench_case, const JudgeOption
   return from_scene(geometry::read_scene(bench_case.scene, read), options);
 }
 
-const Eigen::Isometry3d& GroundTruth::T_frame_camera() const { return impl_->T_frame_camera; }
+const Eigen::Isometry3d& GroundTruth::T_frame_camera() const {
+  return impl_->T_frame_camera;
+}
 
 const geometry::Footprint* GroundTruth::footprint(int id) const {
   const auto it = impl_->footprints.find(id);
   return it == impl_->footprints.end() ? nullptr : &it->second;
 }
 
-const std::vector<Eigen::Vector2d>& GroundTruth::support_hull() const { return impl_->support_hull; }
+const std::vector<Eigen::Vector2d>& GroundTruth::support_hull() const {
+  return impl_->support_hull;
+}
 
 Verdict GroundTruth::judge(const Mesh& object, const Eigen::Matrix4d& T_camera_object,
                            const std::vector<Plan>& plans) const {

@@ -69,7 +69,8 @@ MeshJudge::MeshJudge(const std::vector<SceneMesh>& objects, std::vector<Eigen::V
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->support_hull = std::move(support_hull);
-  for (const SceneMesh& object : objects) impl_->worlds[object.id].add_mesh(object.mesh, object.T_frame_object, object.id);
+  for (const SceneMesh& object : objects)
+    impl_->worlds[object.id].add_mesh(object.mesh, object.T_frame_object, object.id);
 }
 
 MeshJudge::~MeshJudge() = default;
@@ -93,8 +94,8 @@ struct CloudJudge::Impl {
   std::map<int, geometry::CollisionWorld> worlds;  // one per instance id of the non-support points
 };
 
-CloudJudge::CloudJudge(const PointCloud& cloud, int support_instance, std::vector<Eigen::Vector2d> support_hull,
-                       const PlausibilityOptions& options)
+CloudJudge::CloudJudge(const PointCloud& cloud, int support_instance,
+                       std::vector<Eigen::Vector2d> support_hull, const PlausibilityOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->support_hull = std::move(support_hull);
@@ -115,7 +116,8 @@ CloudJudge& CloudJudge::operator=(CloudJudge&&) noexcept = default;
 PlausibilityCheck CloudJudge::check(const Mesh& object, const Eigen::Isometry3d& T_frame_object,
                                     const std::vector<int>& receptacles) const {
   const double spacing = impl_->options.sample_spacing;
-  const auto count = std::max<Eigen::Index>(2048, static_cast<Eigen::Index>(object.surface_area() / (spacing * spacing)));
+  const auto count =
+      std::max<Eigen::Index>(2048, static_cast<Eigen::Index>(object.surface_area() / (spacing * spacing)));
   const geometry::SurfaceSamples samples = geometry::sample_surface(object, count, 0);
   geometry::CloudQuery query;
   query.tolerance = impl_->options.cloud_tolerance;

@@ -47,8 +47,24 @@ std::vector<StageLatency> latency_of(const std::vector<CaseOutcome>& outcomes) {
   }
   std::vector<StageLatency> out;
   for (const std::string& stage : order)
-    out.push_back({stage, samples[stage].size(), percentile(samples[stage], 50), percentile(samples[stage], 90)});
+    out.push_back(
+        {stage, samples[stage].size(), percentile(samples[stage], 50), percentile(samples[stage], 90)});
   out.push_back({"total", totals.size(), percentile(totals, 50), percentile(totals, 90)});
+  return out;
+}
+
+std::vector<std::pair<std::string, std::size_t>> failure_counts(const std::vector<CaseOutcome>& outcomes,
+                                                                const std::string& split) {
+  std::map<std::string, std::size_t> counts;
+  for (const CaseOutcome& o : outcomes) {
+    if ((!split.empty() && o.split != split) || o.success()) continue;
+    std::string reason = o.failure();
+    if (const auto colon = reason.rfind(": "); reason.rfind("plan ", 0) == 0 && colon != std::string::npos)
+      reason = reason.substr(colon + 2);
+    ++counts[reason];
+  }
+  std::vector<std::pair<std::string, std::size_t>> out(counts.begin(), counts.end());
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   return out;
 }
 
@@ -73,10 +89,11 @@ std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vect
 namespace {
 
 nlohmann::json rates_json(const Rates& r) {
-  return {{"cases", r.cases},           {"placed", r.placed},         {"accurate", r.accurate},
-          {"plausible", r.plausible},   {"success", r.success},       {"infeasible", r.infeasible},
-          {"errors", r.errors},         {"PA", r.pa()},               {"PP", r.pp()},
-          {"SR", r.sr()}};
+  return {{"cases", r.cases},       {"placed", r.placed},
+          {"accurate", r.accurate}, {"plausible", r.plausible},
+          {"success", r.success},   {"infeasible", r.infeasible},
+          {"errors", r.errors},     {"PA", r.pa()},
+          {"PP", r.pp()},           {"SR", r.sr()}};
 }
 
 nlohmann::json plan_json(const Plan& p) {
@@ -84,8 +101,8 @@ nlohmann::json plan_json(const Plan& p) {
 }
 
 nlohmann::json outcome_json(const CaseOutcome& o) {
-  nlohmann::json j = {{"id", o.case_id},          {"split", o.split},        {"status", o.status},
-                      {"success", o.success()},   {"accurate", o.accurate()}, {"plausible", o.plausible()},
+  nlohmann::json j = {{"id", o.case_id},        {"split", o.split},         {"status", o.status},
+                      {"success", o.success()}, {"accurate", o.accurate()}, {"plausible", o.plausible()},
                       {"failure", o.failure()}};
   if (!o.note.empty()) j["note"] = o.note;
   nlohmann::json predicted = nlohmann::json::array();
@@ -123,7 +140,12 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
   nlohmann::json pipelines = nlohmann::json::array();
   for (const PipelineRun& run : runs) {
     nlohmann::json rates = nlohmann::json::object();
-    for (const std::string& s : info.splits) rates[s] = rates_json(rates_of(run.outcomes, s));
+    nlohmann::json failures = nlohmann::json::object();
+    for (const std::string& s : info.splits) {
+      rates[s] = rates_json(rates_of(run.outcomes, s));
+      failures[s] = nlohmann::json::object();
+      for (const auto& [reason, n] : failure_counts(run.outcomes, s)) failures[s][reason] = n;
+    }
     nlohmann::json latency = nlohmann::json::array();
     for (const StageLatency& l : latency_of(run.outcomes))
       latency.push_back({{"stage", l.stage}, {"runs", l.runs}, {"p50", l.p50}, {"p90", l.p90}});
@@ -132,6 +154,7 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
     pipelines.push_back({{"name", run.name},
                          {"file", run.file.generic_string()},
                          {"rates", rates},
+                         {"failures", failures},
                          {"latency_ms", latency},
                          {"cases", cases}});
   }
@@ -141,10 +164,12 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
           {"cases_requested", info.cases_requested},
           {"command", info.command},
           {"metrics",
-           {{"PA", "every plan holds: direction within ±45° of the relation, footprints at most 0.20 m apart; "
-                   "on: centre over the anchor, base on its top (2 cm)"},
-            {"PP", "no collision but with the receptacle, centre over the support (synthetic: exact meshes, "
-                   "0.5 mm contact tolerance; real: no object point within 1 cm of a non-table cloud point)"},
+           {{"PA",
+             "every plan holds: direction within ±45° of the relation, footprints at most 0.20 m apart; "
+             "on: centre over the anchor, base on its top (2 cm)"},
+            {"PP",
+             "no collision but with the receptacle, centre over the support (synthetic: exact meshes, "
+             "0.5 mm contact tolerance; real: no object point within 1 cm of a non-table cloud point)"},
             {"SR", "PA and PP; infeasible answers and errors count as failures"},
             {"definition", "docs/benchmark.md"}}},
           {"pipelines", pipelines}};

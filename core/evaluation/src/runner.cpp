@@ -70,7 +70,8 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
     if (!cases[i].layout) {
       const std::lock_guard<std::mutex> lock(truth_mutex);
       auto& slot = frames[cases[i].scene];
-      if (slot == nullptr) slot = std::make_shared<const GroundTruth>(GroundTruth::for_case(cases[i], options.judge));
+      if (slot == nullptr)
+        slot = std::make_shared<const GroundTruth>(GroundTruth::for_case(cases[i], options.judge));
       return slot;
     }
     return std::make_shared<const GroundTruth>(GroundTruth::for_case(cases[i], options.judge));

@@ -7,8 +7,8 @@
 #include <set>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "gopla/datagen/dataset.hpp"
 #include "gopla/datagen/rng.hpp"
@@ -31,8 +31,10 @@ fs::path source_tree() {
 #endif
 }
 
-std::shared_ptr<const ObjectModel> model_of(Mesh mesh, const std::string& category, const std::string& source) {
-  return std::make_shared<ObjectModel>(geometry::make_object_model(std::move(mesh), category, source, 512, 0));
+std::shared_ptr<const ObjectModel> model_of(Mesh mesh, const std::string& category,
+                                            const std::string& source) {
+  return std::make_shared<ObjectModel>(
+      geometry::make_object_model(std::move(mesh), category, source, 512, 0));
 }
 
 std::string at(const fs::path& file, const YAML::Node& n) {
@@ -53,14 +55,17 @@ void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, 
     const std::string name = c.object.substr(4);
     const fs::path mesh = data / "meshes" / "ycb" / name / "mesh.obj";
     if (!fs::is_regular_file(mesh))
-      throw InputError(at(file, node["object"]) + "no YCB mesh '" + name + "' (looked for " + mesh.string() + ")");
+      throw InputError(at(file, node["object"]) + "no YCB mesh '" + name + "' (looked for " + mesh.string() +
+                       ")");
     c.model = model_of(geometry::load_mesh(mesh, [](const std::string&) {}), name, mesh.string());
     return;
   }
   try {
-    c.model = model_of(geometry::make_procedural_mesh(c.object, 0), c.object, "procedural:" + c.object + ":0");
+    c.model =
+        model_of(geometry::make_procedural_mesh(c.object, 0), c.object, "procedural:" + c.object + ":0");
   } catch (const InputError& e) {
-    throw InputError(at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " + e.what());
+    throw InputError(at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " +
+                     e.what());
   }
 }
 
@@ -116,7 +121,8 @@ Request BenchCase::request() const {
   return r;
 }
 
-std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::string& split, std::size_t limit) {
+std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::string& split,
+                                            std::size_t limit) {
   const nlohmann::json index = datagen::read_dataset_index(dataset);
   std::vector<BenchCase> cases;
   for (const nlohmann::json& entry : index.at("entries")) {
@@ -128,15 +134,18 @@ std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::
     c.id = split + "/" + dir.filename().string();
     c.scene = dir;
     const nlohmann::json& instructions = sample.at("instructions");
-    if (instructions.empty()) throw InputError((dir / "sample.json").string() + ": the sample has no instruction");
+    if (instructions.empty())
+      throw InputError((dir / "sample.json").string() + ": the sample has no instruction");
     c.instruction = instructions.at(0).at("text").get<std::string>();
-    const nlohmann::json& subset = sample.at("subsets").at(instructions.at(0).at("subset").get<std::size_t>());
+    const nlohmann::json& subset =
+        sample.at("subsets").at(instructions.at(0).at("subset").get<std::size_t>());
     for (const nlohmann::json& p : subset.at("plans")) {
       Plan plan;
       plan.anchor_id = p.at("anchor_id").get<int>();
       plan.anchor_class = p.value("anchor_class", "");
       const auto relation = parse_relation(p.at("relation").get<std::string>());
-      if (!relation) throw InputError((dir / "sample.json").string() + ": unknown relation " + p.at("relation").dump());
+      if (!relation)
+        throw InputError((dir / "sample.json").string() + ": unknown relation " + p.at("relation").dump());
       plan.relation = *relation;
       c.plans.push_back(plan);
     }
@@ -145,8 +154,8 @@ std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::
     const auto it = std::find_if(layout.objects.begin(), layout.objects.end(),
                                  [&](const geometry::LayoutObject& o) { return o.id == object_id; });
     if (it == layout.objects.end())
-      throw InputError((dir / "layout.yaml").string() + ": the object to place (id " + std::to_string(object_id) +
-                       ") is not in the layout");
+      throw InputError((dir / "layout.yaml").string() + ": the object to place (id " +
+                       std::to_string(object_id) + ") is not in the layout");
     c.object = geometry::layout_object_source(*it);
     c.model = model_of(geometry::layout_object_mesh(*it), it->category, c.object);
     layout.objects.erase(it);
@@ -163,11 +172,12 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
   } catch (const YAML::BadFile&) {
     throw InputError(file.string() + ": cannot read the cases file");
   } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": error: invalid YAML: " + e.msg);
+    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": error: invalid YAML: " + e.msg);
   }
   if (!root.IsMap() || !root["gopla_bench_cases"] || !root["cases"] || !root["cases"].IsSequence())
-    throw InputError(file.string() + ":1:1: error: a cases file needs 'gopla_bench_cases: 1' and 'cases' (a list)");
+    throw InputError(file.string() +
+                     ":1:1: error: a cases file needs 'gopla_bench_cases: 1' and 'cases' (a list)");
   if (root["gopla_bench_cases"].as<std::string>() != "1")
     throw InputError(at(file, root["gopla_bench_cases"]) + "unsupported cases format version " +
                      root["gopla_bench_cases"].as<std::string>() + " (this build reads 1)");
@@ -178,7 +188,8 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
   std::vector<BenchCase> cases;
   std::set<std::string> ids;
   for (const YAML::Node& node : root["cases"]) {
-    if (!node.IsMap()) throw InputError(at(file, node) + "each case is a map (id, frame, object, instruction, plans)");
+    if (!node.IsMap())
+      throw InputError(at(file, node) + "each case is a map (id, frame, object, instruction, plans)");
     BenchCase c;
     c.split = "real";
     const std::string id = scalar(file, node, "id");
@@ -205,8 +216,9 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
       }
       const auto relation = parse_relation(p["relation"].as<std::string>());
       if (!relation)
-        throw InputError(at(file, p["relation"]) + "unknown relation '" + p["relation"].as<std::string>() +
-                         "' (left, right, front, behind, left-front, left-behind, right-front, right-behind, on)");
+        throw InputError(
+            at(file, p["relation"]) + "unknown relation '" + p["relation"].as<std::string>() +
+            "' (left, right, front, behind, left-front, left-behind, right-front, right-behind, on)");
       plan.relation = *relation;
       c.plans.push_back(plan);
     }
@@ -216,13 +228,16 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
   return cases;
 }
 
-std::vector<BenchCase> load_split(const Registry& registry, const std::string& split, const SplitOptions& options,
+std::vector<BenchCase> load_split(const Registry& registry, const std::string& split,
+                                  const SplitOptions& options,
                                   const std::function<void(const SplitProgress&)>& progress) {
   if (std::find(split_names().begin(), split_names().end(), split) == split_names().end())
     throw InputError("unknown split '" + split + "' (syn-easy, syn-hard, real)");
   if (split == "real") {
-    const fs::path file = options.real_cases.empty() ? source_tree() / "data" / "bench" / "real.yaml" : options.real_cases;
-    std::vector<BenchCase> cases = read_real_cases(file, options.data.empty() ? default_data_root() : options.data);
+    const fs::path file =
+        options.real_cases.empty() ? source_tree() / "data" / "bench" / "real.yaml" : options.real_cases;
+    std::vector<BenchCase> cases =
+        read_real_cases(file, options.data.empty() ? default_data_root() : options.data);
     if (options.cases > 0 && options.cases < cases.size()) {
       // A seeded choice, kept in file order: the same seed gives the same cases.
       std::vector<std::size_t> order(cases.size());
@@ -240,11 +255,13 @@ std::vector<BenchCase> load_split(const Registry& registry, const std::string& s
   const std::size_t count = options.cases > 0 ? options.cases : 100;
   datagen::DatasetOptions generate;
   generate.pipeline =
-      (options.pipelines.empty() ? source_tree() / "pipelines" / "bench" : options.pipelines) / (split + ".yaml");
+      (options.pipelines.empty() ? source_tree() / "pipelines" / "bench" : options.pipelines) /
+      (split + ".yaml");
   if (!fs::is_regular_file(generate.pipeline))
     throw InputError("no generator pipeline for split '" + split + "': " + generate.pipeline.string());
   generate.out = (options.cache.empty() ? default_cache_root() : options.cache) /
-                 fmt::format("{}-seed{}-{:08x}", split, options.seed, pipeline_fingerprint(generate.pipeline) & 0xffffffffu);
+                 fmt::format("{}-seed{}-{:08x}", split, options.seed,
+                             pipeline_fingerprint(generate.pipeline) & 0xffffffffu);
   generate.samples = count;
   generate.seed = options.seed;
   generate.jobs = std::max(1, options.jobs);

@@ -81,6 +81,16 @@ std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
   return placement;
 }
 
+std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet& costs) {
+  Eigen::ArrayXd report_costs;
+  costs.evaluate(poses, report_costs);
+  std::vector<Candidate> out;
+  out.reserve(static_cast<std::size_t>(poses.size()));
+  for (Eigen::Index i = 0; i < poses.size(); ++i)
+    out.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+  return out;
+}
+
 std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
                                          const CostSet& costs) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));

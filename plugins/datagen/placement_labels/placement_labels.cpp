@@ -46,8 +46,9 @@ class PlacementLabeller final : public Labeller {
                    .describe("anchors with fewer rendered points give no plan"))
         .param(ParamSpec::boolean("distinct_anchors")
                    .def(d.distinct_anchors)
-                   .describe("only anchors an instruction can single out (not a bare 'the glass' among look-alike "
-                             "glasses)"))
+                   .describe(
+                       "only anchors an instruction can single out (not a bare 'the glass' among look-alike "
+                       "glasses)"))
         .param(ParamSpec::integer("subsets")
                    .def(d.subset_count)
                    .range(1, 20)

@@ -84,11 +84,8 @@ class BoxSamplerPlanner final : public Planner {
       const double a = yaw(rng);
       poses.poses.row(k) << x, y, a;
     }
-    Eigen::ArrayXd report_costs;
-    costs.evaluate(poses, report_costs);  // zeros without cost terms
     Placement placement;
-    for (Eigen::Index i = 0; i < poses.size(); ++i)
-      placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+    placement.candidates = candidates_in_draw_order(poses, costs);
     choose_unchecked(placement, in, 0);
     return placement;
   }

@@ -71,11 +71,8 @@ class RandomFreePlanner final : public Planner {
       const double a = yaw(rng);
       poses.poses.row(k) << px, py, a;
     }
-    Eigen::ArrayXd report_costs;
-    costs.evaluate(poses, report_costs);  // zeros without cost terms
     Placement placement;
-    for (Eigen::Index i = 0; i < poses.size(); ++i)
-      placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+    placement.candidates = candidates_in_draw_order(poses, costs);
     finish_placement(placement, bare, validation_, keep_, /*exact_check=*/true);
     return placement;
   }

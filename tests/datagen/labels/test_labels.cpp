@@ -426,10 +426,12 @@ TEST(Demos, EverySampleIsComplete) {
     total += d.seconds;
     EXPECT_EQ(d.sample.layout.objects.size() + 1, d.layout.objects.size());
     std::printf("%-28s place %-10s (id %2d): %zu plans, %zu subsets, %zu instructions, %.2f s; \"%s\"\n",
-                d.layout.source.substr(d.layout.source.rfind('/') + 1).c_str(), d.sample.object_category.c_str(),
-                d.sample.object_id, d.sample.plans.size(), d.sample.subsets.size(), d.sample.instructions.size(),
-                d.seconds, d.sample.instructions.front().text.c_str());
+                d.layout.source.substr(d.layout.source.rfind('/') + 1).c_str(),
+                d.sample.object_category.c_str(), d.sample.object_id, d.sample.plans.size(),
+                d.sample.subsets.size(), d.sample.instructions.size(), d.seconds,
+                d.sample.instructions.front().text.c_str());
   }
   std::printf("%zu demos: %.2f plans per sample, %.3f s per sample\n", all.size(),
-              static_cast<double>(plans) / static_cast<double>(all.size()), total / static_cast<double>(all.size()));
+              static_cast<double>(plans) / static_cast<double>(all.size()),
+              total / static_cast<double>(all.size()));
 }

@@ -7,15 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include "gopla/geometry/colour_names.hpp"
 #include "gopla/detectors/oriented_box.hpp"
+#include "gopla/geometry/colour_names.hpp"
 
 namespace gopla::detectors {
 
 using geometry::colour_name;
+using geometry::colour_palette;
 using geometry::dominant_colour;
 using geometry::white_level;
-using geometry::colour_palette;
 namespace {
 
 struct Named {

@@ -21,6 +21,7 @@
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/plugins/pose_validation.hpp"
 #include "gopla/types/scene.hpp"
+#include "placement_checks.hpp"
 #include "stage_fixture.hpp"
 
 namespace gopla::test {
@@ -54,33 +55,6 @@ std::vector<std::string> verdicts(const TableScene& scene, const Plans* plans,
 }
 std::string verdict(const TableScene& scene, const Plans* plans, const Pose2& pose) {
   return verdicts(scene, plans, {pose}).front();
-}
-
-// Independently of the planners' validator: fresh surface samples of the
-// placed object against the whole camera-frame cloud less the support.
-bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& T_camera_object, double tolerance) {
-  const Scene& s = *scene.detections.scene;
-  geometry::CollisionWorld world;
-  world.set_cloud(s.cloud, {s.support_instance});
-  const auto model = plugins::object_model_for(scene.request);
-  const Eigen::Matrix3Xf points = geometry::sample_surface(model->mesh, 4096, /*seed=*/99).points;
-  geometry::CloudQuery query;
-  query.tolerance = tolerance;
-  query.ignore_instances = {s.support_instance};
-  return world.cloud_collides(points, {Eigen::Isometry3d(T_camera_object)}, query).front();
-}
-
-bool footprint_on_support(const TableScene& scene, const Eigen::Matrix4d& T_support_object) {
-  const Eigen::Vector3d size = plugins::object_model_for(scene.request)->size().cast<double>();
-  const Eigen::Vector2d lo = scene.detections.support_min, hi = scene.detections.support_max;
-  for (const double sx : {-0.5, 0.5}) {
-    for (const double sy : {-0.5, 0.5}) {
-      const Eigen::Vector4d corner = T_support_object * Eigen::Vector4d(sx * size.x(), sy * size.y(), 0, 1);
-      if ((corner.head<2>().array() < lo.array()).any() || (corner.head<2>().array() > hi.array()).any())
-        return false;
-    }
-  }
-  return true;
 }
 
 // The chosen pose is candidate `index`, its transforms consistent with it.
@@ -199,7 +173,7 @@ TEST(BoxSampler, ChosenIsTheFirstEvenWhenItCollides) {
   expect_chosen_is(p, scene, 0);
   EXPECT_FALSE(verdict(scene, &plans, p.chosen->pose).empty());
   EXPECT_TRUE(collides_with_scene(scene, p.chosen->T_camera_object, 0.011) ||
-              !footprint_on_support(scene, p.chosen->T_support_object));
+              !on_support(scene, p.chosen->T_support_object));
 }
 
 TEST(RandomFree, ChosenPassesTheExactCheck) {
@@ -225,7 +199,7 @@ TEST(RandomFree, ChosenPassesTheExactCheck) {
   EXPECT_TRUE(v.back().empty()) << v.back();
   EXPECT_EQ(p.chosen->z, 0.0);
   EXPECT_FALSE(collides_with_scene(scene, p.chosen->T_camera_object, 0.009));
-  EXPECT_TRUE(footprint_on_support(scene, p.chosen->T_support_object));
+  EXPECT_TRUE(on_support(scene, p.chosen->T_support_object));
   // keep trims the report and keeps the chosen one in it.
   const Placement kept = run_planner(scene, plans, kNoMap, "random_free", "{keep: 1}");
   ASSERT_EQ(kept.candidates.size(), 1u);
@@ -281,7 +255,7 @@ TEST(ExactCheck, OffReturnsTheTopCandidateEvenWhenItCollides) {
     expect_chosen_is(p, scene, 0);
     EXPECT_FALSE(verdict(scene, &plans, p.chosen->pose).empty());
     EXPECT_TRUE(collides_with_scene(scene, p.chosen->T_camera_object, 0.011) ||
-                !footprint_on_support(scene, p.chosen->T_support_object));
+                !on_support(scene, p.chosen->T_support_object));
     if (plugin == "sampling") {
       for (std::size_t i = 1; i < p.candidates.size(); ++i)
         EXPECT_LE(p.candidates[i - 1].cost, p.candidates[i].cost);

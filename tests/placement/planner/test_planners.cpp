@@ -14,6 +14,7 @@
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/types/scene.hpp"
+#include "placement_checks.hpp"
 #include "stage_fixture.hpp"
 
 namespace gopla::test {
@@ -21,41 +22,17 @@ namespace {
 
 // The offline pipeline's cost terms (pipelines/gopla-offline.yaml).
 const std::string kOfflineCosts =
-    "[{plugin: affordance, weight: 500}, {plugin: tsdf_collision, weight: 1000}, {plugin: support, weight: 1000},"
+    "[{plugin: affordance, weight: 500}, {plugin: tsdf_collision, weight: 1000}, {plugin: support, weight: "
+    "1000},"
     " {plugin: workspace, weight: 100}]";
 
-Plans desk_plans() { return make_plans(crowded_desk(), {{3, Relation::Front}}); }
+Plans desk_plans() {
+  return make_plans(crowded_desk(), {{3, Relation::Front}});
+}
 
 const AffordanceField& desk_field() {
   static const AffordanceField field = run_mapper(crowded_desk(), desk_plans());
   return field;
-}
-
-// Does the placed object, sampled anew, come within `tolerance` of a scene
-// point other than the support's? Checked on the whole camera-frame cloud.
-bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& T_camera_object, double tolerance) {
-  const Scene& s = *scene.detections.scene;
-  geometry::CollisionWorld world;
-  world.set_cloud(s.cloud, {s.support_instance});
-  const auto model = plugins::object_model_for(scene.request);
-  const Eigen::Matrix3Xf points = geometry::sample_surface(model->mesh, 4096, /*seed=*/99).points;
-  geometry::CloudQuery query;
-  query.tolerance = tolerance;
-  query.ignore_instances = {s.support_instance};
-  return world.cloud_collides(points, {Eigen::Isometry3d(T_camera_object)}, query).front();
-}
-
-// Are the object's footprint corners within the detected support's extent?
-bool on_support(const TableScene& scene, const Eigen::Matrix4d& T_support_object) {
-  const Eigen::Vector3d size = plugins::object_model_for(scene.request)->size().cast<double>();
-  const Eigen::Vector2d lo = scene.detections.support_min, hi = scene.detections.support_max;
-  for (const double sx : {-0.5, 0.5}) {
-    for (const double sy : {-0.5, 0.5}) {
-      const Eigen::Vector4d corner = T_support_object * Eigen::Vector4d(sx * size.x(), sy * size.y(), 0, 1);
-      if ((corner.head<2>().array() < lo.array()).any() || (corner.head<2>().array() > hi.array()).any()) return false;
-    }
-  }
-  return true;
 }
 
 void expect_chosen_consistent(const Placement& p, const TableScene& scene) {
@@ -72,7 +49,8 @@ void expect_chosen_consistent(const Placement& p, const TableScene& scene) {
   EXPECT_NEAR(c.T_support_object(0, 3), c.pose.x, 1e-12);
   EXPECT_NEAR(c.T_support_object(1, 3), c.pose.y, 1e-12);
   EXPECT_NEAR(c.T_support_object(2, 3), c.z, 1e-12);
-  EXPECT_NEAR(std::atan2(c.T_support_object(1, 0), c.T_support_object(0, 0)), std::remainder(c.pose.yaw, 2 * M_PI), 1e-9);
+  EXPECT_NEAR(std::atan2(c.T_support_object(1, 0), c.T_support_object(0, 0)),
+              std::remainder(c.pose.yaw, 2 * M_PI), 1e-9);
   const Eigen::Matrix4d T_cs = scene.detections.scene->support.T_camera_support.matrix();
   EXPECT_LT((c.T_camera_object - T_cs * c.T_support_object).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((p.T_camera_support - T_cs).cwiseAbs().maxCoeff(), 1e-12);
@@ -90,7 +68,9 @@ void expect_sorted(const Placement& p) {
     ASSERT_LE(p.candidates[i - 1].cost, p.candidates[i].cost) << "candidate " << i;
   }
   if (p.chosen) {
-    for (int i = 0; i < p.chosen->candidate; ++i) ASSERT_LE(p.candidates[static_cast<std::size_t>(i)].cost, p.candidates[static_cast<std::size_t>(p.chosen->candidate)].cost);
+    for (int i = 0; i < p.chosen->candidate; ++i)
+      ASSERT_LE(p.candidates[static_cast<std::size_t>(i)].cost,
+                p.candidates[static_cast<std::size_t>(p.chosen->candidate)].cost);
   }
 }
 
@@ -107,11 +87,14 @@ TEST(SamplingPlanner, RankedValidatedAndInTheRelationsSector) {
     EXPECT_NEAR(c.cost, sum, 1e-9 * std::max(1.0, sum));
   }
   const Detection& keyboard = desk.detection(3);
-  const double angle = std::atan2(p.chosen->pose.y - keyboard.center.y(), p.chosen->pose.x - keyboard.center.x());
+  const double angle =
+      std::atan2(p.chosen->pose.y - keyboard.center.y(), p.chosen->pose.x - keyboard.center.x());
   EXPECT_EQ(relation_for_angle(angle), Relation::Front) << angle * 180 / M_PI << " deg";
   ASSERT_EQ(p.cost_stats.size(), 4u);
-  std::printf("chosen candidate %d, cost %.4g:", p.chosen->candidate, p.candidates[static_cast<std::size_t>(p.chosen->candidate)].cost);
-  for (const auto& [id, value] : p.candidates[static_cast<std::size_t>(p.chosen->candidate)].breakdown) std::printf(" %s %.3g", id.c_str(), value);
+  std::printf("chosen candidate %d, cost %.4g:", p.chosen->candidate,
+              p.candidates[static_cast<std::size_t>(p.chosen->candidate)].cost);
+  for (const auto& [id, value] : p.candidates[static_cast<std::size_t>(p.chosen->candidate)].breakdown)
+    std::printf(" %s %.3g", id.c_str(), value);
   std::printf("\n");
 }
 
@@ -158,8 +141,8 @@ TEST(SamplingPlanner, RefinementNeverMakesTheBestCostWorse) {
   for (const int seed : {0, 1, 2}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const std::string common = "hypotheses: 40, keep: 40, rounds: 1, seed: " + std::to_string(seed);
-    const Placement raw = run_planner(desk, desk_plans(), desk_field(), "sampling", "{refine: 0, " + common + "}",
-                                      kOfflineCosts);
+    const Placement raw = run_planner(desk, desk_plans(), desk_field(), "sampling",
+                                      "{refine: 0, " + common + "}", kOfflineCosts);
     const Placement refined =
         run_planner(desk, desk_plans(), desk_field(), "sampling", "{" + common + "}", kOfflineCosts);
     ASSERT_FALSE(raw.candidates.empty());
@@ -184,8 +167,8 @@ TEST(AffordanceSampler, RanksByTheCoarseMapWithoutCostTerms) {
   const TableScene& desk = crowded_desk();
   const AffordanceField& field = desk_field();
   // No jitter: every candidate sits on the field point it was drawn from.
-  const Placement p =
-      run_planner(desk, desk_plans(), field, "affordance_sampler", "{hypotheses: 60, jitter: 0.0, keep: 60}", "[]");
+  const Placement p = run_planner(desk, desk_plans(), field, "affordance_sampler",
+                                  "{hypotheses: 60, jitter: 0.0, keep: 60}", "[]");
   ASSERT_EQ(p.candidates.size(), 60u);
   expect_chosen_consistent(p, desk);
   double previous = 2;
@@ -193,12 +176,16 @@ TEST(AffordanceSampler, RanksByTheCoarseMapWithoutCostTerms) {
     EXPECT_EQ(c.cost, 0.0);
     EXPECT_TRUE(c.breakdown.empty());
     Eigen::Index nearest = 0;
-    const double d = (field.points.topRows<2>().colwise() - Eigen::Vector2d(c.pose.x, c.pose.y)).colwise().norm().minCoeff(&nearest);
+    const double d = (field.points.topRows<2>().colwise() - Eigen::Vector2d(c.pose.x, c.pose.y))
+                         .colwise()
+                         .norm()
+                         .minCoeff(&nearest);
     ASSERT_LT(d, 1e-9);
     // Points of one (x, y) at several heights: the highest activation among them drew this pose.
     double activation = 0;
     for (Eigen::Index i = 0; i < field.size(); ++i) {
-      if ((field.points.col(i).head<2>() - Eigen::Vector2d(c.pose.x, c.pose.y)).norm() < 1e-9) activation = std::max(activation, field.coarse(i));
+      if ((field.points.col(i).head<2>() - Eigen::Vector2d(c.pose.x, c.pose.y)).norm() < 1e-9)
+        activation = std::max(activation, field.coarse(i));
     }
     EXPECT_LE(activation, previous + 1e-12);
     if (previous > 1) {
@@ -226,12 +213,13 @@ TEST(Planners, ObjectLargerThanTheTableIsTooLarge) {
   ASSERT_LT(room.maxCoeff(), 1.2);
   Request request = desk.request;
   request.object = "slab";
-  request.object_model = std::make_shared<const ObjectModel>(
-      geometry::make_object_model(geometry::make_box_mesh({1.3f, 1.25f, 0.05f}), "slab", "test:slab", 512, 0));
+  request.object_model = std::make_shared<const ObjectModel>(geometry::make_object_model(
+      geometry::make_box_mesh({1.3f, 1.25f, 0.05f}), "slab", "test:slab", 512, 0));
   const AffordanceField field = run_mapper(request, desk.detections, desk_plans());
   for (const std::string plugin : {"sampling", "affordance_sampler"}) {
     SCOPED_TRACE(plugin);
-    const Placement p = run_planner(request, desk.detections, desk_plans(), field, plugin, "{}", kOfflineCosts);
+    const Placement p =
+        run_planner(request, desk.detections, desk_plans(), field, plugin, "{}", kOfflineCosts);
     EXPECT_FALSE(p.feasible);
     EXPECT_FALSE(p.chosen.has_value());
     EXPECT_EQ(p.reason, "object_too_large");
@@ -242,11 +230,12 @@ TEST(Planners, ObjectLargerThanTheTableIsTooLarge) {
 // A 0.3 x 0.3 m table with two boxes on it, side by side, covering it: the spot right of
 // the left box is the right box's.
 TEST(Planners, OnlyFreeSpotTakenIsNoFreeSpace) {
-  const auto scene = render_table_scene("no-room",
-                                        "support: { size: [0.3, 0.3] }\n"
-                                        "objects:\n"
-                                        "  - { id: 2, class: box, position: [-0.075, 0.0], size: [0.13, 0.28, 0.08] }\n"
-                                        "  - { id: 3, class: box, position: [0.075, 0.0], size: [0.13, 0.28, 0.08] }\n");
+  const auto scene =
+      render_table_scene("no-room",
+                         "support: { size: [0.3, 0.3] }\n"
+                         "objects:\n"
+                         "  - { id: 2, class: box, position: [-0.075, 0.0], size: [0.13, 0.28, 0.08] }\n"
+                         "  - { id: 3, class: box, position: [0.075, 0.0], size: [0.13, 0.28, 0.08] }\n");
   ASSERT_NE(scene->detections.find(2), nullptr);
   ASSERT_NE(scene->detections.find(3), nullptr);
   const Plans plans = make_plans(*scene, {{2, Relation::Right}});
@@ -263,7 +252,8 @@ TEST(Planners, OnlyFreeSpotTakenIsNoFreeSpace) {
     const Eigen::Matrix4d T_cs = scene->detections.scene->support.T_camera_support.matrix();
     for (const Candidate& c : p.candidates) {
       Eigen::Matrix4d T_so = Eigen::Matrix4d::Identity();
-      T_so.topLeftCorner<2, 2>() << std::cos(c.pose.yaw), -std::sin(c.pose.yaw), std::sin(c.pose.yaw), std::cos(c.pose.yaw);
+      T_so.topLeftCorner<2, 2>() << std::cos(c.pose.yaw), -std::sin(c.pose.yaw), std::sin(c.pose.yaw),
+          std::cos(c.pose.yaw);
       T_so(0, 3) = c.pose.x;
       T_so(1, 3) = c.pose.y;
       EXPECT_TRUE(!on_support(*scene, T_so) || collides_with_scene(*scene, T_cs * T_so, 0.011))

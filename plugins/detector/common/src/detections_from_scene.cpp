@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "gopla/geometry/colour_names.hpp"
 #include "gopla/detectors/oriented_box.hpp"
+#include "gopla/geometry/colour_names.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"

@@ -46,12 +46,14 @@ using Appearance = std::map<int, std::string>;
 // bare class. "the other mug" when it is alone of its class in `shown` but of
 // the class of the object to place (`object_class`). InputError when `id` is
 // not in `shown`.
-[[nodiscard]] std::string anchor_phrase(const geometry::Layout& shown, int id, const Appearance& appearance = {},
+[[nodiscard]] std::string anchor_phrase(const geometry::Layout& shown, int id,
+                                        const Appearance& appearance = {},
                                         const std::string& object_class = {});
 
 // Whether anchor_phrase singles `id` out: it is alone of its class in
 // `shown`, or told apart by colour or place (not a bare "the glass" among glasses).
-[[nodiscard]] bool anchor_is_distinct(const geometry::Layout& shown, int id, const Appearance& appearance = {});
+[[nodiscard]] bool anchor_is_distinct(const geometry::Layout& shown, int id,
+                                      const Appearance& appearance = {});
 
 // "to the left of", "in front of", "behind", "on top of", ... (`variant` picks among synonyms).
 [[nodiscard]] std::string relation_phrase(Relation relation, unsigned variant = 0);

@@ -18,11 +18,12 @@
 namespace gopla::evaluation {
 
 struct BenchCase {
-  std::string id;     // "syn-hard/000012", "real/test44-01"
-  std::string split;  // syn-easy, syn-hard, real
-  std::filesystem::path scene;    // what the pipeline reads: a scene directory or a PCD file
-  std::filesystem::path objects;  // class names for the request (real: mosd/objects.yaml); empty = the scene's
-  std::string object;             // as given: "procedural:mug:7", "ycb/mug", "mug"
+  std::string id;               // "syn-hard/000012", "real/test44-01"
+  std::string split;            // syn-easy, syn-hard, real
+  std::filesystem::path scene;  // what the pipeline reads: a scene directory or a PCD file
+  std::filesystem::path
+      objects;         // class names for the request (real: mosd/objects.yaml); empty = the scene's
+  std::string object;  // as given: "procedural:mug:7", "ycb/mug", "mug"
   std::shared_ptr<const ObjectModel> model;  // the object, in its own frame (resting on z = 0)
   std::string instruction;
   std::vector<Plan> plans;  // ground truth

@@ -24,7 +24,7 @@ struct Verdict {
   bool accurate = false;  // PA: every plan holds
   PlausibilityCheck plausibility;
   [[nodiscard]] bool plausible() const { return plausibility.plausible; }  // PP
-  [[nodiscard]] bool success() const { return accurate && plausible(); }    // SR
+  [[nodiscard]] bool success() const { return accurate && plausible(); }   // SR
   Eigen::Vector3d pose = Eigen::Vector3d::Zero();  // x, y, yaw of the placed object in the evaluation frame
 };
 

@@ -21,7 +21,9 @@ struct Rates {
   [[nodiscard]] double sr() const { return percent(success); }
 
  private:
-  [[nodiscard]] double percent(std::size_t n) const { return cases == 0 ? 0.0 : 100.0 * double(n) / double(cases); }
+  [[nodiscard]] double percent(std::size_t n) const {
+    return cases == 0 ? 0.0 : 100.0 * double(n) / double(cases);
+  }
 };
 
 // The outcomes of `split` (all when empty).
@@ -38,8 +40,15 @@ struct StageLatency {
 // The p-th percentile (0..100) by linear interpolation between order statistics; 0 when empty.
 [[nodiscard]] double percentile(std::vector<double> values, double p);
 
+// How many outcomes failed for each reason (CaseOutcome::failure() without
+// the plan's relation: "gap", "direction", "collision", "no_free_space", ...),
+// most frequent first; of `split` only when given.
+[[nodiscard]] std::vector<std::pair<std::string, std::size_t>> failure_counts(
+    const std::vector<CaseOutcome>& outcomes, const std::string& split = {});
+
 // Rows = pipelines, columns = PA / PP / SR for each split (GitHub markdown).
-[[nodiscard]] std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vector<std::string>& splits);
+[[nodiscard]] std::string markdown_table(const std::vector<PipelineRun>& runs,
+                                         const std::vector<std::string>& splits);
 
 struct ReportInfo {
   std::vector<std::string> splits;
@@ -49,8 +58,8 @@ struct ReportInfo {
 };
 
 // {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
-//  rates: {split: {...}}, latency_ms: [...], cases: [{id, split, status, success, accurate,
-//  plausible, failure, plans: [...], colliding, pose, predicted, stage_ms, total_ms}]}]}
+//  rates: {split: {...}}, failures: {split: {reason: count}}, latency_ms: [...], cases: [{id, split, status,
+//  success, accurate, plausible, failure, plans: [...], colliding, pose, predicted, stage_ms, total_ms}]}]}
 // Timings aside, the same cases and deterministic pipelines give the same report.
 [[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
 

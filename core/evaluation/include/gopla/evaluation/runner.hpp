@@ -21,8 +21,8 @@ struct CaseOutcome {
   // "placed"; an infeasible answer's reason (exit 3 of `gopla place`:
   // "no_free_space", "anchor_not_found", ...); or "error" (the pipeline threw).
   std::string status;
-  std::string note;  // why not placed, in words
-  Verdict verdict;   // when placed
+  std::string note;             // why not placed, in words
+  Verdict verdict;              // when placed
   std::vector<Plan> predicted;  // the translator's plans, when it ran
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
   std::vector<std::pair<std::string, double>> stage_ms;  // stage id -> milliseconds, in order
@@ -37,7 +37,7 @@ struct CaseOutcome {
 };
 
 struct PipelineRun {
-  std::string name;           // the pipeline's `name:`
+  std::string name;  // the pipeline's `name:`
   std::filesystem::path file;
   std::vector<CaseOutcome> outcomes;  // in case order
 };
@@ -54,9 +54,8 @@ struct BenchProgress {
 
 // Every case by every pipeline. Throws InputError when a pipeline file does
 // not load; a failing placement is an outcome ("error"), not an exception.
-[[nodiscard]] std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
-                                                 const std::vector<std::filesystem::path>& pipelines,
-                                                 const RunBenchOptions& options = {},
-                                                 const std::function<void(const BenchProgress&)>& progress = {});
+[[nodiscard]] std::vector<PipelineRun> run_bench(
+    const std::vector<BenchCase>& cases, const std::vector<std::filesystem::path>& pipelines,
+    const RunBenchOptions& options = {}, const std::function<void(const BenchProgress&)>& progress = {});
 
 }  // namespace gopla::evaluation

@@ -30,8 +30,8 @@ struct SplitOptions {
   std::filesystem::path cache;
   std::filesystem::path pipelines;   // folder of <split>.yaml (default: the source tree's pipelines/bench)
   std::filesystem::path real_cases;  // default: the source tree's data/bench/real.yaml
-  std::filesystem::path data;        // the shared data (real/mosd, meshes/ycb); default: see default_data_root
-  int jobs = 1;                      // generation jobs
+  std::filesystem::path data;  // the shared data (real/mosd, meshes/ycb); default: see default_data_root
+  int jobs = 1;                // generation jobs
 };
 
 // The shared data root: $GOPLA_SHARED_DATA, else ../shared/data beside the source tree.
@@ -46,9 +46,9 @@ struct SplitProgress {
 // The cases of `split`. Throws InputError for an unknown split, a missing or
 // malformed cases file (file:line), absent shared data (naming the folder and
 // GOPLA_SHARED_DATA), or a generator pipeline that fails.
-[[nodiscard]] std::vector<BenchCase> load_split(const Registry& registry, const std::string& split,
-                                                const SplitOptions& options,
-                                                const std::function<void(const SplitProgress&)>& progress = {});
+[[nodiscard]] std::vector<BenchCase> load_split(
+    const Registry& registry, const std::string& split, const SplitOptions& options,
+    const std::function<void(const SplitProgress&)>& progress = {});
 
 // The cases of a generated data set folder (index.json, samples/*): instruction
 // 0 with its subset's plans, the object from layout.yaml; at most `limit` (0: all).

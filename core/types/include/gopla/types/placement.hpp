@@ -43,7 +43,7 @@ struct ChosenPose {
 
 struct Placement {
   std::vector<Candidate> candidates;  // best first
-  bool feasible = false;              // `chosen` is set (and passed the exact check, where the planner runs it)
+  bool feasible = false;              // `chosen` is set (exact check passed, if run)
   std::string reason;                 // machine-readable, when infeasible ("no_free_space", ...)
   std::string note;                   // why not, in words, when infeasible
   std::optional<ChosenPose> chosen;

@@ -35,6 +35,11 @@ struct DrawingParams {
 // side longer than the room's diagonal.
 [[nodiscard]] std::optional<Placement> infeasible_before_search(const PlannerInputs& in);
 
+// Candidates in the order of `poses` (the baselines keep their draw order),
+// each with the configured cost terms' values, for the report only (zeros
+// without cost terms).
+[[nodiscard]] std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet& costs);
+
 // Candidates (x, y, yaw, total cost, breakdown) sorted by total cost, best first;
 // `costs` must have last evaluated exactly `poses`, with `total`.
 [[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
