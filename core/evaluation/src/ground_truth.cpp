@@ -41,9 +41,9 @@ GroundTruth GroundTruth::from_layout(const geometry::Layout& layout, const Judge
   }
   const Eigen::Vector2d h = layout.support_size / 2;
   std::vector<Eigen::Vector2d> corners;
-  for (const Eigen::Vector2d c : {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
-                                  Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())})
-    corners.push_back((viewer * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>());
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
+                                   Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())})
+    corners.emplace_back((viewer * Eigen::Vector3d(c.x(), c.y(), 0)).head<2>());
   impl.support_hull = geometry::convex_hull(corners);
   impl.meshes.emplace(meshes, impl.support_hull, options.plausibility);
   return truth;

@@ -46,6 +46,7 @@ std::vector<StageLatency> latency_of(const std::vector<CaseOutcome>& outcomes) {
     totals.push_back(o.total_ms);
   }
   std::vector<StageLatency> out;
+  out.reserve(order.size() + 1);
   for (const std::string& stage : order)
     out.push_back(
         {stage, samples[stage].size(), percentile(samples[stage], 50), percentile(samples[stage], 90)});

@@ -86,6 +86,7 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
   auto worker = [&]() {
     try {
       std::vector<std::unique_ptr<Placer>> placers;
+      placers.reserve(pipelines.size());
       PlacerOptions placer_options;
       placer_options.tune_allocator = false;  // the command tunes it once
       for (const auto& file : pipelines) placers.push_back(std::make_unique<Placer>(file, placer_options));

@@ -114,10 +114,12 @@ Request BenchCase::request() const {
   r.scene = scene;
   r.objects = objects;
   r.instruction = instruction;
-  r.object = model != nullptr ? model->category : object;
-  // A mesh file is named as a user would name it (its path); the model rides along.
-  if (model != nullptr && fs::is_regular_file(model->source)) r.object = model->source;
-  r.object_model = model;
+  r.object = object;
+  if (model != nullptr) {
+    // A mesh file is named as a user would name it (its path), else the category; the model rides along.
+    r.object = fs::is_regular_file(model->source) ? model->source : model->category;
+    r.object_model = model;
+  }
   return r;
 }
 
@@ -247,6 +249,7 @@ std::vector<BenchCase> load_split(const Registry& registry, const std::string& s
       order.resize(options.cases);
       std::sort(order.begin(), order.end());
       std::vector<BenchCase> chosen;
+      chosen.reserve(order.size());
       for (const std::size_t i : order) chosen.push_back(std::move(cases[i]));
       cases = std::move(chosen);
     }
