@@ -3,8 +3,11 @@
 # `gopla bench` run as a user runs it on a few cases per split.
 # ctest names: evaluation.<Suite>.<Test>.
 set_property(DIRECTORY APPEND PROPERTY LABELS evaluation)
-add_executable(gopla-test-evaluation test_metrics.cpp test_plausibility.cpp test_ground_truth.cpp)
+add_executable(gopla-test-evaluation test_metrics.cpp test_plausibility.cpp test_ground_truth.cpp test_real_cases.cpp)
 target_link_libraries(gopla-test-evaluation PRIVATE gopla::evaluation GTest::gtest_main)
+# test_real_cases: data/bench/real.yaml against the frames in GOPLA_SHARED_DATA.
+target_compile_definitions(gopla-test-evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
 target_compile_options(gopla-test-evaluation PRIVATE -Wall -Wextra)
 gtest_discover_tests(gopla-test-evaluation TEST_PREFIX "evaluation." DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
