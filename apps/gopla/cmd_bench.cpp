@@ -1,4 +1,5 @@
-// gopla bench --split syn-easy|syn-hard|real [--split ...] --pipeline P [--pipeline Q ...]
+// gopla bench --split syn-easy|syn-hard|real [--split ...] [--dataset DIR ...] --pipeline P [--pipeline Q
+// ...]
 //   [--cases N] [--seed S] [--jobs J] [--out report.json] [--markdown table.md] [--gallery DIR]:
 // places every case of the splits with every pipeline and judges each pose
 // (PA / PP / SR, docs/benchmark.md); prints the table in the paper's layout,
@@ -28,7 +29,7 @@ namespace gopla::app {
 namespace {
 
 struct BenchArgs {
-  std::vector<std::string> splits, pipelines;
+  std::vector<std::string> splits, pipelines, datasets;
   std::size_t cases = 0;
   std::uint64_t seed = 1;
   int jobs = 0;
@@ -107,6 +108,17 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
     if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", split.c_str(), more.size());
     for (auto& c : more) cases.push_back(std::move(c));
   }
+  // A user's own generated data set (gopla datagen) is a split named after its folder.
+  std::vector<std::string> columns = args.splits;
+  for (const std::string& dataset : args.datasets) {
+    const std::string name = std::filesystem::path(dataset).lexically_normal().filename().string();
+    std::vector<evaluation::BenchCase> more = evaluation::read_generated_cases(
+        dataset, name.empty() ? dataset : name, args.cases > 0 ? args.cases : 0);
+    if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", dataset.c_str(), more.size());
+    columns.push_back(name.empty() ? dataset : name);
+    for (auto& c : more) cases.push_back(std::move(c));
+  }
+  if (columns.empty()) throw InputError("gopla bench needs a --split or a --dataset");
   if (cases.empty()) throw InputError("the splits hold no case");
 
   std::vector<std::filesystem::path> pipelines(args.pipelines.begin(), args.pipelines.end());
@@ -118,7 +130,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
         if (!global.quiet) printer.show(p.done, p.total, "placements", p.successes, true);
       });
 
-  const std::string table = evaluation::markdown_table(runs, args.splits);
+  const std::string table = evaluation::markdown_table(runs, columns);
   std::cout << table;
   for (const evaluation::PipelineRun& run : runs) {
     const evaluation::Rates all = evaluation::rates_of(run.outcomes);
@@ -135,7 +147,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
       if (!o.placed()) std::cout << fmt::format("  {} {}: {}\n", o.case_id, o.status, o.note.substr(0, 160));
   }
   evaluation::ReportInfo info;
-  info.splits = args.splits;
+  info.splits = columns;
   info.seed = args.seed;
   info.cases_requested = args.cases;
   info.command = args.command_line;
@@ -154,8 +166,10 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "score pipelines on the benchmark splits (PA / PP / SR)");
   cmd->add_option("--split", args->splits, "syn-easy, syn-hard or real (repeatable: one table over several)")
-      ->required()
       ->check(CLI::IsMember(evaluation::split_names()));
+  cmd->add_option("--dataset", args->datasets,
+                  "a data set made by gopla datagen, as one more split named after its folder (repeatable)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--pipeline", args->pipelines, "a placement pipeline YAML (repeatable: one row each)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -180,6 +194,7 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
   cmd->callback([args, cmd] {
     args->command_line = "gopla bench";
     for (const std::string& s : args->splits) args->command_line += " --split " + s;
+    for (const std::string& d : args->datasets) args->command_line += " --dataset " + d;
     for (const std::string& p : args->pipelines) args->command_line += " --pipeline " + p;
     if (args->cases > 0) args->command_line += fmt::format(" --cases {}", args->cases);
     args->command_line += fmt::format(" --seed {}", args->seed);

@@ -135,10 +135,26 @@ TEST_F(BenchCli, TheTruthOfEverySyntheticCaseSucceeds) {
   EXPECT_EQ(judged, 4u);
 }
 
+// A data set of the user's own (here: a cached split) is one more column.
+TEST_F(BenchCli, AGeneratedDataSetIsASplitOfItsOwn) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path dataset = fs::directory_iterator(root_ / "cache")->path();
+  const ShellOutcome run = gopla("bench --dataset '" + dataset.string() +
+                                 "' --pipeline pipelines/gopla-offline.yaml --jobs 1 --out '" +
+                                 (root_ / "own.json").string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find(dataset.filename().string() + " PA"), std::string::npos) << run.out;
+  const nlohmann::json report = read_json(root_ / "own.json");
+  EXPECT_EQ(report.at("pipelines").at(0).at("rates").at(dataset.filename().string()).at("cases"), 2);
+}
+
 TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
   const ShellOutcome split = gopla("bench --split syn-medium --pipeline pipelines/gopla-offline.yaml");
   EXPECT_EQ(split.status, 2);
   EXPECT_NE((split.out + split.err).find("syn-medium"), std::string::npos) << split.err;
+  const ShellOutcome nothing = gopla("bench --pipeline pipelines/gopla-offline.yaml");
+  EXPECT_EQ(nothing.status, 2);
+  EXPECT_NE(nothing.err.find("--split or a --dataset"), std::string::npos) << nothing.err;
   const ShellOutcome pipeline = gopla("bench --split syn-easy --pipeline no/such.yaml");
   EXPECT_EQ(pipeline.status, 2);
   EXPECT_NE((pipeline.out + pipeline.err).find("no/such.yaml"), std::string::npos) << pipeline.err;
