@@ -45,6 +45,7 @@ bench: build
 	$(BUILD)/bin/gopla-bench-geometry
 	$(BUILD)/bin/gopla-bench-place
 	$(BUILD)/bin/gopla-bench-datagen
+	$(BUILD)/bin/gopla-bench-evaluation
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

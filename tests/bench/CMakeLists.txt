@@ -39,3 +39,13 @@ if(GOPLA_BUILD_APPS)
            --benchmark_min_time=0.01)
   set_tests_properties(bench_datagen_smoke PROPERTIES LABELS bench TIMEOUT 300)
 endif()
+
+# The benchmark's judges (core/evaluation): ground truth and one verdict, synthetic and real.
+if(GOPLA_BUILD_APPS)
+  add_executable(gopla-bench-evaluation bench_evaluation.cpp)
+  target_link_libraries(gopla-bench-evaluation PRIVATE gopla::evaluation benchmark::benchmark)
+  target_compile_definitions(gopla-bench-evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
+  add_test(NAME bench_evaluation_smoke COMMAND gopla-bench-evaluation --benchmark_min_time=0.01)
+  set_tests_properties(bench_evaluation_smoke PROPERTIES LABELS bench TIMEOUT 120)
+endif()
