@@ -28,11 +28,11 @@
 //     inputs: { scene: augment }
 //     params: { objects: [9, 13], spread: [0.5, 0.75], near: 0.05, clearance: 0.0 }
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <set>
 
 #include "gopla/datagen/mutation.hpp"
+#include "gopla/datagen/rectangles.hpp"
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
 #include "gopla/geometry/procedural.hpp"
@@ -44,33 +44,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-using Corners = std::array<Eigen::Vector2d, 4>;
-
 // The footprint rectangle of an object: its box's x and y sizes, turned by its yaw.
 Eigen::Vector2d footprint_half(const geometry::LayoutObject& o) {
   if (o.size) return 0.5 * o.size->head<2>();
   const Eigen::AlignedBox3f box = geometry::layout_object_mesh(o).bounds();
   return 0.5 * box.sizes().head<2>().cast<double>();
-}
-
-Corners corners(const Eigen::Vector2d& c, const Eigen::Vector2d& half, double yaw) {
-  const Eigen::Rotation2Dd R(yaw);
-  return {c + R * Eigen::Vector2d(half.x(), half.y()), c + R * Eigen::Vector2d(-half.x(), half.y()),
-          c + R * Eigen::Vector2d(-half.x(), -half.y()), c + R * Eigen::Vector2d(half.x(), -half.y())};
-}
-
-// Separating-axis test of two rectangles grown by `gap` (a negative gap lets them overlap that deep).
-bool overlap(const Corners& a, const Corners& b, double gap) {
-  for (const Corners* f : {&a, &b}) {
-    for (int e = 0; e < 2; ++e) {
-      const Eigen::Vector2d axis = ((*f)[e + 1] - (*f)[e]).normalized();
-      double amin = 1e9, amax = -1e9, bmin = 1e9, bmax = -1e9;
-      for (const auto& p : a) amin = std::min(amin, axis.dot(p)), amax = std::max(amax, axis.dot(p));
-      for (const auto& p : b) bmin = std::min(bmin, axis.dot(p)), bmax = std::max(bmax, axis.dot(p));
-      if (amax + gap < bmin || bmax + gap < amin) return false;
-    }
-  }
-  return true;
 }
 
 // The half extents of a rectangle's axis-aligned bounding box.
@@ -204,9 +182,9 @@ class DensityAugmenter final : public SceneTransform {
     }
 
     // 3. Addition at random free spots.
-    std::vector<Corners> placed;
+    std::vector<RectCorners> placed;
     for (std::size_t k = 0; k < layout.objects.size(); ++k)
-      placed.push_back(corners(layout.objects[k].position, half[k], layout.objects[k].yaw));
+      placed.push_back(rect_corners(layout.objects[k].position, half[k], layout.objects[k].yaw));
     std::vector<std::size_t> bases;  // table objects of the scene before the additions
     for (std::size_t k = 0; k < layout.objects.size(); ++k)
       if (layout.objects[k].on == 0) bases.push_back(k);
@@ -241,9 +219,9 @@ class DensityAugmenter final : public SceneTransform {
         } else {
           o.position = {x * (limit.x() - box.x()), y * (limit.y() - box.y())};
         }
-        const Corners f = corners(o.position, h, o.yaw);
+        const RectCorners f = rect_corners(o.position, h, o.yaw);
         bool free = true;
-        for (const Corners& other : placed) free = free && !overlap(f, other, clearance_);
+        for (const RectCorners& other : placed) free = free && !rects_overlap(f, other, clearance_);
         if (!free) continue;
         o.id = next_id++;
         o.size = size;

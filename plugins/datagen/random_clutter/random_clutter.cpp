@@ -8,44 +8,15 @@
 //     kind: layout_source
 //     plugin: random_clutter
 //     params: { objects: [5, 12], support_x: [0.8, 1.6], support_y: [0.5, 0.9] }
-#include <array>
 #include <cmath>
 
 #include "gopla/datagen/mutation.hpp"
+#include "gopla/datagen/rectangles.hpp"
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
-
-namespace {
-
-// The four corners of a footprint rectangle (centre, half sizes, yaw).
-std::array<Eigen::Vector2d, 4> corners(const Eigen::Vector2d& c, const Eigen::Vector2d& half, double yaw) {
-  const Eigen::Rotation2Dd R(yaw);
-  return {c + R * Eigen::Vector2d(half.x(), half.y()), c + R * Eigen::Vector2d(-half.x(), half.y()),
-          c + R * Eigen::Vector2d(-half.x(), -half.y()), c + R * Eigen::Vector2d(half.x(), -half.y())};
-}
-
-struct Footprint {
-  std::array<Eigen::Vector2d, 4> corner;
-};
-
-// Separating-axis test of two rectangles grown by `gap`.
-bool overlap(const Footprint& a, const Footprint& b, double gap) {
-  for (const Footprint* f : {&a, &b}) {
-    for (int e = 0; e < 2; ++e) {
-      const Eigen::Vector2d axis = (f->corner[e + 1] - f->corner[e]).normalized();
-      double amin = 1e9, amax = -1e9, bmin = 1e9, bmax = -1e9;
-      for (const auto& p : a.corner) amin = std::min(amin, axis.dot(p)), amax = std::max(amax, axis.dot(p));
-      for (const auto& p : b.corner) bmin = std::min(bmin, axis.dot(p)), bmax = std::max(bmax, axis.dot(p));
-      if (amax + gap < bmin || bmax + gap < amin) return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 class RandomClutterSource final : public LayoutSource {
  public:
@@ -97,7 +68,7 @@ class RandomClutterSource final : public LayoutSource {
     const int wanted =
         count_.first +
         static_cast<int>(rng.below(static_cast<std::uint64_t>(count_.second - count_.first + 1)));
-    std::vector<Footprint> placed;
+    std::vector<RectCorners> placed;
     for (int k = 0; k < wanted; ++k) {
       geometry::LayoutObject o;
       o.id = k + 2;  // 1 is the table
@@ -112,11 +83,10 @@ class RandomClutterSource final : public LayoutSource {
         const double yaw = rng.uniform(-3.14159265358979323846, 3.14159265358979323846);
         const Eigen::Vector2d limit = 0.5 * layout.support_size;
         const Eigen::Vector2d c(rng.uniform(-limit.x(), limit.x()), rng.uniform(-limit.y(), limit.y()));
-        const Footprint f{corners(c, half, yaw)};
+        const RectCorners f = rect_corners(c, half, yaw);
         bool ok = true;
-        for (const auto& p : f.corner)
-          ok = ok && std::abs(p.x()) <= limit.x() && std::abs(p.y()) <= limit.y();
-        for (const Footprint& other : placed) ok = ok && !overlap(f, other, clearance_);
+        for (const auto& p : f) ok = ok && std::abs(p.x()) <= limit.x() && std::abs(p.y()) <= limit.y();
+        for (const RectCorners& other : placed) ok = ok && !rects_overlap(f, other, clearance_);
         if (!ok) continue;
         o.position = c;
         o.yaw = yaw;
