@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
 #include "gopla/types/relation.hpp"
@@ -39,10 +40,7 @@ std::optional<Eigen::Vector2d> plan_point(const Plan& plan, const Detections& de
   const std::optional<double> angle = relation_angle(plan.relation);
   if (!angle) return centre;  // on: the anchor's centre
   const Eigen::Vector2d d(std::cos(*angle), std::sin(*angle));
-  // Half extent of the anchor's footprint (oriented box) projected on d.
-  const Eigen::Vector2d u(std::cos(anchor->yaw), std::sin(anchor->yaw)), v(-u.y(), u.x());
-  const double half = 0.5 * (anchor->size.x() * std::abs(d.dot(u)) + anchor->size.y() * std::abs(d.dot(v)));
-  return centre + (half + margin) * d;
+  return centre + (half_extent_along(*anchor, d) + margin) * d;
 }
 
 }  // namespace
