@@ -191,14 +191,13 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
       "--data", args->data,
       "the shared data folder (real/mosd, meshes/ycb); default $GOPLA_SHARED_DATA or ../shared/data");
   cmd->add_option("--cases-file", args->cases_file, "the real split's cases (default data/bench/real.yaml)");
-  cmd->callback([args, cmd] {
+  cmd->callback([args] {
     args->command_line = "gopla bench";
     for (const std::string& s : args->splits) args->command_line += " --split " + s;
     for (const std::string& d : args->datasets) args->command_line += " --dataset " + d;
     for (const std::string& p : args->pipelines) args->command_line += " --pipeline " + p;
     if (args->cases > 0) args->command_line += fmt::format(" --cases {}", args->cases);
     args->command_line += fmt::format(" --seed {}", args->seed);
-    (void)cmd;
   });
   return [args, &options] { return run_bench(*args, options); };
 }

@@ -1,6 +1,7 @@
 #include "gopla/evaluation/runner.hpp"
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -51,19 +52,23 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
                                    const std::function<void(const BenchProgress&)>& progress) {
   for (const BenchCase& c : cases)
     if (c.model == nullptr) throw InputError("benchmark case " + c.id + " has no object model");
+  // One Placer per job and pipeline, all loaded before any work: a bad
+  // pipeline file stops the run at once.
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(cases.size())));
+  PlacerOptions placer_options;
+  placer_options.tune_allocator = false;  // the command tunes it once
+  std::vector<std::vector<std::unique_ptr<Placer>>> placers(static_cast<std::size_t>(jobs));
+  for (auto& job : placers) {
+    job.reserve(pipelines.size());
+    for (const auto& file : pipelines) job.push_back(std::make_unique<Placer>(file, placer_options));
+  }
   std::vector<PipelineRun> runs(pipelines.size());
-  {
-    // Loaded once up front: a bad pipeline file stops the run before any work.
-    PlacerOptions placer_options;
-    for (std::size_t p = 0; p < pipelines.size(); ++p) {
-      Placer probe(pipelines[p], placer_options);
-      runs[p].name = probe.pipeline().name();
-      runs[p].file = pipelines[p];
-      runs[p].outcomes.resize(cases.size());
-    }
+  for (std::size_t p = 0; p < pipelines.size(); ++p) {
+    runs[p].name = placers.front()[p]->pipeline().name();
+    runs[p].file = pipelines[p];
+    runs[p].outcomes.resize(cases.size());
   }
   // Ground truth once per case, shared by the pipelines; real frames once per file.
-  std::vector<std::shared_ptr<const GroundTruth>> truths(cases.size());
   std::map<std::filesystem::path, std::shared_ptr<const GroundTruth>> frames;
   std::mutex truth_mutex;
   auto truth_of = [&](std::size_t i) -> std::shared_ptr<const GroundTruth> {
@@ -83,17 +88,12 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
   BenchProgress state;
   state.total = total;
   std::exception_ptr failure;
-  auto worker = [&]() {
+  auto worker = [&](const std::vector<std::unique_ptr<Placer>>& mine) {
     try {
-      std::vector<std::unique_ptr<Placer>> placers;
-      placers.reserve(pipelines.size());
-      PlacerOptions placer_options;
-      placer_options.tune_allocator = false;  // the command tunes it once
-      for (const auto& file : pipelines) placers.push_back(std::make_unique<Placer>(file, placer_options));
       for (std::size_t i = next_case++; i < cases.size(); i = next_case++) {
         const std::shared_ptr<const GroundTruth> truth = truth_of(i);
         for (std::size_t p = 0; p < pipelines.size(); ++p) {
-          CaseOutcome outcome = place_case(*placers[p], cases[i], *truth);
+          CaseOutcome outcome = place_case(*mine[p], cases[i], *truth);
           const std::lock_guard<std::mutex> lock(report_mutex);
           state.successes += outcome.success() ? 1 : 0;
           runs[p].outcomes[i] = std::move(outcome);
@@ -107,10 +107,9 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
       next_case = cases.size();
     }
   };
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(cases.size())));
   std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
+  for (std::size_t j = 1; j < placers.size(); ++j) threads.emplace_back(worker, std::cref(placers[j]));
+  worker(placers.front());
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   return runs;

@@ -109,20 +109,6 @@ fs::path default_cache_root() {
   return fs::temp_directory_path() / "gopla-bench";
 }
 
-Request BenchCase::request() const {
-  Request r;
-  r.scene = scene;
-  r.objects = objects;
-  r.instruction = instruction;
-  r.object = object;
-  if (model != nullptr) {
-    // A mesh file is named as a user would name it (its path), else the category; the model rides along.
-    r.object = fs::is_regular_file(model->source) ? model->source : model->category;
-    r.object_model = model;
-  }
-  return r;
-}
-
 std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::string& split,
                                             std::size_t limit) {
   const nlohmann::json index = datagen::read_dataset_index(dataset);
