@@ -295,6 +295,7 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   s.source = layout.source;
   geometry::RenderedLayout rendered;
   Removal removal;
+  Appearance appearance;  // colour names of the rendering, as a detector sees them
   for (int id : order) {
     removal = removal_from(layout, poses, id);
     s.plans = consistent_plans(layout, viewer_poses, id, options.gap_limit);
@@ -309,10 +310,11 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
           ++count[rendered.scene.cloud.instance[i]];
       std::erase_if(s.plans, [&](const Plan& p) { return count[p.anchor_id] < options.min_anchor_points; });
     }
+    appearance = rendered_colours(rendered.scene);
     if (options.distinct_anchors && !s.plans.empty()) {
       const geometry::Layout shown = in_frame(removal.layout, viewer);
-      const Appearance seen = rendered_colours(rendered.scene);
-      std::erase_if(s.plans, [&](const Plan& p) { return !anchor_is_distinct(shown, p.anchor_id, seen); });
+      std::erase_if(s.plans,
+                    [&](const Plan& p) { return !anchor_is_distinct(shown, p.anchor_id, appearance); });
     }
     if (!s.plans.empty()) break;
   }
@@ -361,7 +363,6 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
   s.object_points = removal.model.surface;
 
   s.subsets = sample_subsets(s.plans, options, Rng::derive(seed, 2));
-  const Appearance appearance = rendered_colours(scene);
   s.instructions = make_instructions(in_frame(s.layout, viewer), s.object_category, s.subsets,
                                      options.instructions_per_subset, Rng::derive(seed, 3), appearance);
   s.scene = scene;
