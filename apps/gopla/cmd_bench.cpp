@@ -111,11 +111,11 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   // A user's own generated data set (gopla datagen) is a split named after its folder.
   std::vector<std::string> columns = args.splits;
   for (const std::string& dataset : args.datasets) {
-    const std::string name = std::filesystem::path(dataset).lexically_normal().filename().string();
-    std::vector<evaluation::BenchCase> more = evaluation::read_generated_cases(
-        dataset, name.empty() ? dataset : name, args.cases > 0 ? args.cases : 0);
+    const std::string folder = std::filesystem::path(dataset).lexically_normal().filename().string();
+    const std::string column = folder.empty() ? dataset : folder;
+    std::vector<evaluation::BenchCase> more = evaluation::read_generated_cases(dataset, column, args.cases);
     if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", dataset.c_str(), more.size());
-    columns.push_back(name.empty() ? dataset : name);
+    columns.push_back(column);
     for (auto& c : more) cases.push_back(std::move(c));
   }
   if (columns.empty()) throw InputError("gopla bench needs a --split or a --dataset");
