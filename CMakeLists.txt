@@ -14,6 +14,9 @@ option(GOPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GOPLA_BUILD_APPS "Build the gopla command and the bundled plugins" ON)
 option(GOPLA_BUILD_GEOMETRY "Build the geometry layer (PCL, OpenCV, FCL, Embree, assimp, WordNet)" ON)
 option(GOPLA_MPI "Build gopla datagen with OpenMPI: mpirun -np N gopla datagen ... shards by rank" ON)
+set(GOPLA_WITH_TORCH AUTO CACHE STRING
+  "Build the learned stages with libtorch (core/nn, perceiver mapper, diffusion planner, gopla train): ON, OFF or AUTO (when found)")
+set_property(CACHE GOPLA_WITH_TORCH PROPERTY STRINGS AUTO ON OFF)
 option(GOPLA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GOPLA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 

@@ -20,8 +20,10 @@ packages=(
   libnlopt-cxx-dev libnanoflann-dev
   # HTTP plugins (LLM translator, open-vocabulary detector) and their loopback test server.
   libcurl4-openssl-dev libcpp-httplib-dev
-  # Learned stages need OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
-  libopenblas0-pthread
+  # Learned stages (core/nn, the perceiver mapper, the diffusion planner, gopla train):
+  # CPU libtorch; libgloo-dev: the headers of its c10d Gloo backend (multi-process
+  # training); OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
+  libtorch-dev libgloo-dev libopenblas0-pthread
 )
 
 missing=()

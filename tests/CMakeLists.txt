@@ -7,6 +7,7 @@
 #   datagen/  the data generator: demonstration scenes, scene graphs, crossover, mutation
 #   placement/ the placement plugins alone (single-stage runner) and the offline pipeline end to end
 #   evaluation/ the benchmark: metrics, ground truth, rates, `gopla bench` on a few cases
+#   nn/       the learned stages' library: blocks, models, checkpoints, training (with libtorch)
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
 #   bench/    Google Benchmark programs (built, not run, by ctest)
 if(GOPLA_BUILD_TESTS)
@@ -23,6 +24,7 @@ if(GOPLA_BUILD_TESTS)
     add_subdirectory(install)
     add_subdirectory(placement)
     add_subdirectory(evaluation)
+    add_subdirectory(nn)  # only with libtorch (it returns early without)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
     add_subdirectory(bench)

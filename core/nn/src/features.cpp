@@ -1,0 +1,66 @@
+// Feature construction shared by training and inference (features.hpp).
+#include "gopla/nn/features.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gopla/kernel/error.hpp"
+
+namespace gopla::nn {
+
+Eigen::MatrixXf point_features(const Eigen::Matrix3Xf& points, const AnchorQuery& anchor) {
+  Eigen::MatrixXf f(kPointFeatureCount, points.cols());
+  const float c = std::cos(anchor.yaw), s = std::sin(anchor.yaw);
+  const float hx = 0.5F * anchor.size.x() + 0.01F, hy = 0.5F * anchor.size.y() + 0.01F;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector3f p = points.col(i);
+    const float dx = p.x() - anchor.center.x(), dy = p.y() - anchor.center.y();
+    // In the footprint box's own axes: inside when both local coordinates fit.
+    const float lx = c * dx + s * dy, ly = -s * dx + c * dy;
+    const bool inside = std::abs(lx) <= hx && std::abs(ly) <= hy && p.z() > 0.005F;
+    f.col(i) << dx, dy, p.z() - anchor.center.z(), p.z(), inside ? 1.0F : 0.0F;
+  }
+  return f;
+}
+
+Eigen::VectorXf plan_geometry(const AnchorQuery& anchor, const Eigen::Vector3f& object_size) {
+  Eigen::VectorXf g(kPlanGeometryCount);
+  // A box's yaw is defined modulo π: the doubled angle makes yaw and yaw + π one input.
+  g << anchor.center, anchor.size, std::cos(2 * anchor.yaw), std::sin(2 * anchor.yaw), object_size;
+  return g;
+}
+
+namespace {
+
+float percentile(std::vector<float> v, double q) {
+  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+SceneFrame scene_frame(const Eigen::Matrix3Xf& points) {
+  if (points.cols() == 0) throw InputError("scene_frame: no scene points");
+  std::vector<float> xs(points.row(0).begin(), points.row(0).end());
+  std::vector<float> ys(points.row(1).begin(), points.row(1).end());
+  const float x0 = percentile(xs, 0.02), x1 = percentile(xs, 0.98);
+  const float y0 = percentile(ys, 0.02), y1 = percentile(ys, 0.98);
+  SceneFrame frame;
+  frame.center = {0.5F * (x0 + x1), 0.5F * (y0 + y1)};
+  frame.scale = std::max({0.5F * (x1 - x0), 0.5F * (y1 - y0), 0.1F});
+  return frame;
+}
+
+AnchorQuery anchor_from_points(const Eigen::Matrix3Xf& points) {
+  if (points.cols() == 0) throw InputError("anchor_from_points: the anchor has no scene points");
+  const Eigen::Vector3f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+  AnchorQuery a;
+  const float top = std::max(hi.z(), 0.0F);
+  a.center = {0.5F * (lo.x() + hi.x()), 0.5F * (lo.y() + hi.y()), 0.5F * top};
+  a.size = {hi.x() - lo.x(), hi.y() - lo.y(), top};
+  return a;
+}
+
+}  // namespace gopla::nn

@@ -1,0 +1,190 @@
+// The training loop on a tiny generated data set (ctest fixture nn.data):
+// losses fall, files are written, a stop is resumable and resuming gives the
+// run that was never stopped, the same seed gives the same losses, and two
+// processes train one model over c10d Gloo on loopback.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gopla/kernel/error.hpp"
+#include "gopla/nn/affordance_model.hpp"
+#include "gopla/nn/pose_diffusion.hpp"
+#include "gopla/nn/training.hpp"
+
+namespace gopla::nn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const nlohmann::json kSmallMapper = {{"width", 16},      {"latents", 4},   {"heads", 2},
+                                     {"centers1", 64},   {"centers2", 16}, {"neighbours", 8},
+                                     {"relation_dim", 8}};
+const nlohmann::json kSmallPlanner = {
+    {"width", 64}, {"blocks", 1}, {"object_points", 128}, {"object_centers", 16}, {"affordance_points", 16},
+    {"steps", 50}};
+
+class Training : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("gopla-nn-train-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  TrainOptions options(ModelKind model, const std::string& name, int epochs) const {
+    TrainOptions o;
+    o.model = model;
+    o.data = GOPLA_TEST_DATA;
+    o.out = dir_ / name;
+    o.epochs = epochs;
+    o.seed = 3;
+    o.lr = 1e-3;
+    o.threads = 1;  // one thread: bit-identical sums, so runs compare exactly
+    o.config = model == ModelKind::Mapper ? kSmallMapper : kSmallPlanner;
+    o.command = "test";
+    return o;
+  }
+
+  static std::vector<std::vector<double>> csv_rows(const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "epoch,train_loss,val_loss,lr,seconds,samples_per_second");
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream cells(line);
+      std::string cell;
+      while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+      rows.push_back(row);
+    }
+    return rows;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Training, MapperLossFallsAndItsFilesAreWritten) {
+  TrainOptions o = options(ModelKind::Mapper, "mapper.pt", 4);
+  o.batch = 2;
+  std::vector<std::string> notes;
+  int steps = 0;
+  TrainCallbacks callbacks;
+  callbacks.on_note = [&](const std::string& n) { notes.push_back(n); };
+  callbacks.on_step = [&](const StepReport&) { ++steps; };
+  const TrainResult r = train(o, callbacks);
+  EXPECT_EQ(r.epochs_done, 4);
+  EXPECT_FALSE(r.stopped);
+  EXPECT_GT(r.val_samples, 0);
+  EXPECT_GT(steps, 4);
+  ASSERT_TRUE(fs::exists(o.out));
+  ASSERT_TRUE(fs::exists(resume_path(o.out)));
+  const auto rows = csv_rows(log_path(o.out));
+  ASSERT_EQ(rows.size(), 4U);
+  EXPECT_LT(rows.back()[1], rows.front()[1]) << "the training loss did not fall";
+  EXPECT_FALSE(notes.empty());
+  const CheckpointInfo info = read_checkpoint_info(o.out);
+  EXPECT_EQ(info.command, "test");
+  EXPECT_EQ(info.seed, 3U);
+  EXPECT_EQ(info.data_hash.size(), 16U);
+  EXPECT_FALSE(info.resumable);
+  EXPECT_NO_THROW((void)AffordanceModel::load(o.out));
+}
+
+TEST_F(Training, AStoppedRunResumesToTheRunThatNeverStopped) {
+  const TrainOptions whole = options(ModelKind::Mapper, "whole.pt", 2);
+  const TrainResult uninterrupted = train(whole);
+
+  TrainOptions part = options(ModelKind::Mapper, "part.pt", 2);
+  int polls = 0;
+  TrainCallbacks stop_in_epoch_two;
+  stop_in_epoch_two.on_epoch = [&](const EpochReport&) { polls = 1000; };
+  stop_in_epoch_two.stop_requested = [&] { return ++polls > 1002; };  // two steps into epoch 2
+  const TrainResult stopped = train(part, stop_in_epoch_two);
+  ASSERT_TRUE(stopped.stopped);
+  EXPECT_EQ(stopped.epochs_done, 1);
+  EXPECT_EQ(read_checkpoint_info(resume_path(part.out)).epoch, 1);
+
+  part.resume = true;
+  const TrainResult resumed = train(part);
+  EXPECT_EQ(resumed.epochs_done, 2);
+  EXPECT_DOUBLE_EQ(resumed.last_val_loss, uninterrupted.last_val_loss);
+  EXPECT_EQ(csv_rows(log_path(part.out)).size(), 2U);
+}
+
+TEST_F(Training, PlannerTrainsAndItsCheckpointSamples) {
+  TrainOptions o = options(ModelKind::Planner, "planner.pt", 3);
+  o.batch = 4;
+  const TrainResult r = train(o);
+  EXPECT_EQ(r.epochs_done, 3);
+  EXPECT_TRUE(std::isfinite(r.last_val_loss));
+  const auto rows = csv_rows(log_path(o.out));
+  EXPECT_LT(rows.back()[1], rows.front()[1]);
+  const PoseDiffusionModel model = PoseDiffusionModel::load(o.out);
+  PoseCondition c;
+  c.scene_points = Eigen::Matrix3Xf::Random(3, 200);
+  c.scene_points.row(2).setZero();
+  c.fine = c.coarse = Eigen::VectorXf::Constant(200, 0.5F);
+  c.object_points = Eigen::Matrix3Xf::Random(3, 100) * 0.05F;
+  SamplingOptions s;
+  s.hypotheses = 10;
+  EXPECT_EQ(model.sample(c, s).poses.size(), 10);
+}
+
+TEST_F(Training, TheSameSeedGivesTheSameLosses) {
+  const TrainResult a = train(options(ModelKind::Planner, "a.pt", 2));
+  const TrainResult b = train(options(ModelKind::Planner, "b.pt", 2));
+  EXPECT_DOUBLE_EQ(a.last_train_loss, b.last_train_loss);
+  EXPECT_DOUBLE_EQ(a.last_val_loss, b.last_val_loss);
+}
+
+TEST_F(Training, BadOptionsAndDataAreInputErrors) {
+  TrainOptions o = options(ModelKind::Mapper, "x.pt", 1);
+  o.data = dir_ / "nowhere";
+  EXPECT_THROW((void)train(o), InputError);
+  o = options(ModelKind::Mapper, "x.pt", 0);
+  EXPECT_THROW((void)train(o), InputError);
+  o = options(ModelKind::Mapper, "x.pt", 1);
+  o.resume = true;  // nothing to resume
+  EXPECT_THROW((void)train(o), InputError);
+  o = options(ModelKind::Mapper, "x.pt", 1);
+  o.config = {{"width", "wide"}};
+  EXPECT_THROW((void)train(o), InputError);
+}
+
+// Two `gopla train` processes, one model: rank 0 writes the files, both finish.
+TEST_F(Training, TwoProcessesTrainOneModelOverGlooOnLoopback) {
+  const int port = 20000 + static_cast<int>(::getpid() % 20000);
+  const std::string common =
+      std::string(GOPLA_BINARY) + " train mapper --data " + GOPLA_TEST_DATA + " --epochs 2" +
+      " --batch 2 --seed 1 --threads 1 --config width=16 --config latents=4 --config heads=2" +
+      " --config centers1=64 --config centers2=16 --out ";
+  const std::string env = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(port);
+  const fs::path out0 = dir_ / "r0.pt", out1 = dir_ / "r1.pt";
+  const std::string script =
+      "(RANK=1 " + env + " " + common + out1.string() + " > " + (dir_ / "log1").string() +
+      " 2>&1; echo $? > " + (dir_ / "rc1").string() + ") & RANK=0 " + env + " " + common + out0.string() +
+      " > " + (dir_ / "log0").string() + " 2>&1; echo $? > " + (dir_ / "rc0").string() + "; wait";
+  ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
+  auto read = [&](const char* name) {
+    std::ifstream in(dir_ / name);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(read("rc0"), "0\n") << read("log0");
+  EXPECT_EQ(read("rc1"), "0\n") << read("log1");
+  EXPECT_TRUE(fs::exists(out0));
+  EXPECT_FALSE(fs::exists(out1)) << "only rank 0 writes";
+  EXPECT_EQ(csv_rows(log_path(out0)).size(), 2U);
+  EXPECT_EQ(read_checkpoint_info(out0).epoch, 2);
+}
+
+}  // namespace
+}  // namespace gopla::nn
