@@ -40,6 +40,20 @@ find_package(Boost 1.74 REQUIRED)
 
 include(cmake/GoplaPlugin.cmake)
 
+# libtorch for the learned stages, found here so that core/nn, the plugins and
+# the tests all see its targets; without it everything else still builds.
+set(GOPLA_HAVE_TORCH OFF)
+if(GOPLA_BUILD_GEOMETRY AND NOT GOPLA_WITH_TORCH STREQUAL "OFF")
+  find_package(Torch QUIET)
+  if(Torch_FOUND)
+    set(GOPLA_HAVE_TORCH ON)
+  elseif(GOPLA_WITH_TORCH STREQUAL "ON")
+    message(FATAL_ERROR "GOPLA_WITH_TORCH=ON but libtorch was not found (Debian: libtorch-dev)")
+  else()
+    message(STATUS "gopla: libtorch not found, building without the learned stages")
+  endif()
+endif()
+
 if(GOPLA_BUILD_APPS AND NOT GOPLA_BUILD_GEOMETRY)
   message(FATAL_ERROR "GOPLA_BUILD_APPS needs GOPLA_BUILD_GEOMETRY (the gopla command reads scenes and meshes)")
 endif()

@@ -10,15 +10,8 @@ if(GOPLA_BUILD_GEOMETRY)
   add_subdirectory(datagen)
   add_subdirectory(place)
   add_subdirectory(evaluation)  # the benchmark: splits, metrics, runner, report
-  # nn: the learned stages (libtorch), optional: everything else builds without it.
-  if(NOT GOPLA_WITH_TORCH STREQUAL "OFF")
-    find_package(Torch QUIET)
-    if(Torch_FOUND)
-      add_subdirectory(nn)
-    elseif(GOPLA_WITH_TORCH STREQUAL "ON")
-      message(FATAL_ERROR "GOPLA_WITH_TORCH=ON but libtorch was not found (Debian: libtorch-dev)")
-    else()
-      message(STATUS "gopla: libtorch not found, building without the learned stages")
-    endif()
+  # nn: the learned stages (libtorch, found at the top level), optional.
+  if(GOPLA_HAVE_TORCH)
+    add_subdirectory(nn)
   endif()
 endif()

@@ -1,6 +1,8 @@
 // Small synthetic scenes for the nn tests: a table of points with a box on it.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "gopla/nn/affordance_model.hpp"
@@ -40,8 +42,15 @@ inline Eigen::VectorXf label_around(const Eigen::Matrix3Xf& points, const Eigen:
   return v;
 }
 
+// `count` points spread through a cube of edge `side` resting on z = 0 (a
+// fixed pattern: the same points on every call).
 inline Eigen::Matrix3Xf cube_points(float side, int count) {
-  Eigen::Matrix3Xf p = Eigen::Matrix3Xf::Random(3, count) * (side / 2);
+  Eigen::Matrix3Xf p(3, count);
+  for (int i = 0; i < count; ++i) {
+    const auto f = static_cast<float>(i);
+    p.col(i) << std::sin(f * 12.9898F), std::sin(f * 78.233F + 1), std::sin(f * 37.719F + 2);
+  }
+  p *= side / 2;
   p.row(2).array() += side / 2;
   return p;
 }

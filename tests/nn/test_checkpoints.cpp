@@ -107,7 +107,7 @@ TEST_F(Checkpoint, TheWrongModelAndAMismatchedConfigAreRefused) {
   info.config = other.to_json();
   write_checkpoint(dir_ / "mismatch.pt", info, *mapper.impl().net);
   const std::string mismatch = input_error([&] { (void)AffordanceModel::load(dir_ / "mismatch.pt"); });
-  EXPECT_NE(mismatch.find("do not fit"), std::string::npos) << mismatch;
+  EXPECT_NE(mismatch.find("do not fit"), std::string::npos) << "[" << mismatch << "]";
 
   info.format = kCheckpointFormat + 1;
   info.config = testing::small_mapper_config().to_json();

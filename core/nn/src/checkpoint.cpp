@@ -109,15 +109,33 @@ OpenedCheckpoint open_checkpoint(const std::filesystem::path& file, const std::s
 }
 
 void load_weights(OpenedCheckpoint& opened, torch::nn::Module& module, const std::filesystem::path& file) {
+  const std::string why =
+      "the weights do not fit the model its description names (edited, or built by another "
+      "gopla version " +
+      opened.info.gopla_version + ")";
+  // libtorch replaces each tensor by the file's, whatever its shape: check the shapes.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+  for (const auto& item : module.named_parameters())
+    expected.emplace_back(item.key(), item.value().sizes().vec());
   try {
     torch::serialize::InputArchive weights;
     opened.archive.read("model", weights);
     module.load(weights);
   } catch (const c10::Error& e) {
-    throw InputError(file.string() +
-                     ": the weights do not fit the model its description names "
-                     "(edited, or built by another gopla version " +
-                     opened.info.gopla_version + "): " + e.what_without_backtrace());
+    throw InputError(file.string() + ": " + why + ": " + e.what_without_backtrace());
+  }
+  const auto loaded = module.named_parameters();
+  for (const auto& [name, shape] : expected) {
+    const std::vector<int64_t> got = loaded[name].sizes().vec();
+    if (got != shape) {
+      auto text = [](const std::vector<int64_t>& v) {
+        std::string s;
+        for (const int64_t d : v) s += (s.empty() ? "" : "x") + std::to_string(d);
+        return s;
+      };
+      throw InputError(file.string() + ": " + why + ": " + name + " is " + text(got) + ", the model needs " +
+                       text(shape));
+    }
   }
 }
 
