@@ -1,0 +1,8 @@
+# Mapper `perceiver`: the learned affordance model of core/nn. Built only with
+# libtorch (target gopla_nn); without it the tree builds and this plugin is absent.
+if(NOT TARGET gopla_nn)
+  return()
+endif()
+gopla_add_plugin(perceiver SOURCES perceiver_mapper.cpp LIBS gopla::nn gopla::plugin_common)
+# learned_checkpoint.hpp: a relative checkpoint is also looked up in the source tree.
+target_compile_definitions(gopla_plugin_perceiver PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,165 @@
+// Mapper `perceiver`: the learned spatial mapper g_aff of the paper (§III-B,
+// eq. 1; gopla::nn::AffordanceModel). For each plan, the network reads the
+// scene points relative to the plan's anchor (its footprint box, category and
+// the relation) and decodes one affordance in [0, 1] per point; then the same
+// composition as `relation_field`: the fine map (guidance) and the coarse map
+// (k-means centres, hypotheses). The checkpoint is loaded once, when the
+// pipeline is loaded (a missing or wrong one fails there, not in a run).
+//
+//   - id: map
+//     kind: mapper
+//     plugin: perceiver
+//     params: { checkpoint: models/mapper.pt, points: 2048, clusters: 2 }
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/nn/affordance_model.hpp"
+#include "gopla/nn/features.hpp"
+#include "gopla/plugins/affordance_maps.hpp"
+#include "gopla/plugins/object_source.hpp"
+#include "gopla/plugins/placement_geometry.hpp"
+#include "gopla/stages/mapper.hpp"
+#include "gopla/types/scene.hpp"
+#include "learned_checkpoint.hpp"
+
+namespace gopla::plugins {
+
+namespace {
+
+nn::AffordanceModel load_mapper(const std::string& checkpoint) {
+  const std::filesystem::path file = resolve_checkpoint(checkpoint, "perceiver", "mapper");
+  try {
+    return nn::AffordanceModel::load(file);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError("perceiver: cannot load the checkpoint " + file.string() + ": " + e.what());
+  }
+}
+
+nn::AnchorQuery anchor_query(const Detection& anchor, Relation relation) {
+  nn::AnchorQuery q;
+  q.center = anchor.center.cast<float>();
+  q.size = anchor.size.cast<float>();
+  q.yaw = static_cast<float>(anchor.yaw);
+  q.category = anchor.class_name;
+  q.relation = relation;
+  return q;
+}
+
+}  // namespace
+
+class PerceiverMapper final : public Mapper {
+ public:
+  explicit PerceiverMapper(const StageConfig& config)
+      : model_(load_mapper(config.params.get<std::string>("checkpoint"))),
+        points_(config.params.get<int>("points")),
+        stride_(config.params.get<int>("stride")),
+        max_plans_(config.params.get<int>("max_plans")),
+        crop_margin_(config.params.get<double>("crop_margin")),
+        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
+    coarse_.clusters = config.params.get<int>("clusters");
+    coarse_.top_k = config.params.get<int>("top_k");
+    coarse_.high_fraction = config.params.get<double>("high_fraction");
+    coarse_.radius = config.params.get<double>("coarse_radius");
+    coarse_.seed = seed_;
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("perceiver", "1.0.0",
+                         "learned affordance (PointNet++ and two Perceivers, paper eq. 1) per plan, composed "
+                         "fine and coarse")
+        .param(ParamSpec::string("checkpoint")
+                   .def(std::string("models/mapper.pt"))
+                   .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
+                             "$GOPLA_MODELS_DIR, then the source tree"))
+        .param(ParamSpec::integer("points")
+                   .def(2048)
+                   .range(16, 1 << 20)
+                   .describe("scene points (farthest-point sampled)"))
+        .param(ParamSpec::integer("max_plans")
+                   .def(0)
+                   .range(0, 1000)
+                   .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)"))
+        .param(
+            ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
+        .param(ParamSpec::integer("top_k").def(2).range(1, 16).describe(
+            "cluster centres kept for the coarse map"))
+        .param(ParamSpec::real("high_fraction")
+                   .def(0.8)
+                   .range(0.0, 1.0)
+                   .describe("points at this fraction of the peak or more are clustered"))
+        .param(ParamSpec::real("coarse_radius")
+                   .def(0.1)
+                   .range(0.005, 2.0)
+                   .describe("R of the coarse activation around the centres (m)"))
+        .param(ParamSpec::real("crop_margin")
+                   .def(0.05)
+                   .range(0.0, 2.0)
+                   .describe("scene points kept this far beyond the support's extent (m)"))
+        .param(ParamSpec::integer("stride").def(4).range(1, 64).describe(
+            "farthest-point sampling over every stride-th scene point (1 = all)"))
+        .param(
+            ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
+  }
+
+  AffordanceField map(const MapperInputs& in, RunContext& ctx) override {
+    if (in.plans == nullptr || in.plans->items.empty()) throw InputError("perceiver: no plan to map");
+    const Scene& scene = scene_of(in.detections, "perceiver");
+    AffordanceField field;
+    field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_, stride_);
+    ctx.check();
+
+    const std::size_t count = max_plans_ > 0
+                                  ? std::min(in.plans->items.size(), static_cast<std::size_t>(max_plans_))
+                                  : in.plans->items.size();
+    nn::AffordanceQuery query;
+    query.points = field.points.cast<float>();
+    query.object_size = object_model_for(in.request)->size();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Plan& plan = in.plans->items[k];
+      const Detection* anchor = in.detections.find(plan.anchor_id);
+      if (anchor == nullptr) {
+        throw InfeasibleError("anchor_not_found", "perceiver: plan anchor " + std::to_string(plan.anchor_id) +
+                                                      " is not detected");
+      }
+      query.plans.push_back(anchor_query(*anchor, plan.relation));
+    }
+    const std::vector<Eigen::VectorXf> maps = model_.predict(query);
+    if (maps.size() != query.plans.size()) {
+      throw Error("perceiver: the model gave " + std::to_string(maps.size()) + " maps for " +
+                  std::to_string(query.plans.size()) + " plans");
+    }
+    ctx.check();
+    for (const Eigen::VectorXf& m : maps) {
+      if (m.size() != field.size()) {
+        throw Error("perceiver: the model gave a map of " + std::to_string(m.size()) + " values for " +
+                    std::to_string(field.size()) + " points");
+      }
+      field.per_plan.emplace_back(m.cast<double>());
+    }
+    field.composed = compose_fine(field.per_plan);
+    CoarseMap coarse = compose_coarse(field.points, field.composed, coarse_);
+    field.coarse = std::move(coarse.values);
+    field.centers = std::move(coarse.centers);
+    return field;
+  }
+
+ private:
+  nn::AffordanceModel model_;
+  int points_, stride_, max_plans_;
+  double crop_margin_;
+  std::uint64_t seed_;
+  CoarseOptions coarse_;
+};
+
+}  // namespace gopla::plugins
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::PerceiverMapper>();
+}

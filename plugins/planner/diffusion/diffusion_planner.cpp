@@ -1,0 +1,157 @@
+// Planner `diffusion`: the learned low level g_act of the paper (§III-D;
+// gopla::nn::PoseDiffusionModel). `hypotheses` poses are denoised together in
+// `steps` strided (DDIM) steps, conditioned on the object's points, points
+// drawn from the coarse affordance map and the fine map; with `guidance`, each
+// step's predicted poses are moved down the gradient of this planner's cost
+// terms (reconstruction guidance, eq. 4: the paper's J = λa·J_afford +
+// λc·J_collide are the `affordance` and `tsdf_collision` entries with their
+// weights). The final poses are scored once more by the cost terms, ranked,
+// and the first that passes the exact collision check is returned (with
+// `exact_check: false`, the best-ranked one, unchecked: the paper's planner).
+//
+//   - id: plan
+//     kind: planner
+//     plugin: diffusion
+//     params: { checkpoint: models/planner.pt, hypotheses: 80, steps: 10, guidance: true }
+//     costs:
+//       - { plugin: affordance, weight: 500 }
+//       - { plugin: tsdf_collision, weight: 1000 }
+#include <exception>
+#include <string>
+
+#include "gopla/kernel/plugin.hpp"
+#include "gopla/nn/pose_diffusion.hpp"
+#include "gopla/plugins/object_source.hpp"
+#include "gopla/plugins/planner_support.hpp"
+#include "gopla/stages/planner.hpp"
+#include "learned_checkpoint.hpp"
+
+namespace gopla::plugins {
+
+namespace {
+
+nn::PoseDiffusionModel load_planner(const std::string& checkpoint) {
+  const std::filesystem::path file = resolve_checkpoint(checkpoint, "diffusion", "planner");
+  try {
+    return nn::PoseDiffusionModel::load(file);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError("diffusion: cannot load the checkpoint " + file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+class DiffusionPlanner final : public Planner {
+ public:
+  explicit DiffusionPlanner(const StageConfig& config)
+      : Planner(config),
+        model_(load_planner(config.params.get<std::string>("checkpoint"))),
+        guidance_(config.params.get<bool>("guidance")),
+        exact_check_(config.params.get<bool>("exact_check")),
+        keep_(config.params.get<int>("keep")),
+        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
+    sampling_.hypotheses = config.params.get<int>("hypotheses");
+    sampling_.steps = config.params.get<int>("steps");
+    sampling_.seed = seed_;
+    sampling_.guidance_scale = config.params.get<double>("guidance_scale");
+    sampling_.max_shift = config.params.get<double>("max_shift");
+    validation_.tolerance = config.params.get<double>("tolerance");
+    validation_.max_checked = config.params.get<int>("max_checked");
+    if (sampling_.steps > model_.config().steps) {
+      throw InputError("diffusion: steps " + std::to_string(sampling_.steps) + " exceeds the " +
+                       std::to_string(model_.config().steps) +
+                       " diffusion steps the checkpoint was trained with");
+    }
+  }
+
+  static PluginDescriptor describe() {
+    return describe_kind("diffusion", "1.0.0",
+                         "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation")
+        .param(ParamSpec::string("checkpoint")
+                   .def(std::string("models/planner.pt"))
+                   .describe("checkpoint of `gopla train planner`; relative: the current directory, "
+                             "$GOPLA_MODELS_DIR, then the source tree"))
+        .param(
+            ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses sampled (paper: 80)"))
+        .param(ParamSpec::integer("steps").def(10).range(1, 10000).describe(
+            "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"))
+        .param(ParamSpec::boolean("guidance")
+                   .def(true)
+                   .describe("steer every step by the cost terms' gradient; false: the ablation V4"))
+        .param(ParamSpec::real("guidance_scale")
+                   .def(1.0)
+                   .range(0.0, 1e6)
+                   .describe("multiplies the step's variance times the cost gradient"))
+        .param(ParamSpec::real("max_shift")
+                   .def(0.05)
+                   .range(0.0, 10.0)
+                   .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
+        .param(ParamSpec::real("tolerance")
+                   .def(0.01)
+                   .range(0.0, 0.1)
+                   .describe("exact check: object points this close to the scene collide (m)"))
+        .param(ParamSpec::boolean("exact_check")
+                   .def(true)
+                   .describe("validate candidates best first with the exact check; false: the best-ranked "
+                             "candidate is chosen unchecked (the paper's planner has no such check)"))
+        .param(ParamSpec::integer("max_checked")
+                   .def(1000)
+                   .range(1, 100000)
+                   .describe("candidates checked exactly, best first"))
+        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+        .param(ParamSpec::integer("seed")
+                   .def(0)
+                   .range(0, 1 << 30)
+                   .describe("seed of the initial noise and of the affordance points drawn"));
+  }
+
+  Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {
+    if (in.affordance == nullptr || in.affordance->size() == 0)
+      throw InputError("diffusion: no affordance map");
+    const AffordanceField& field = *in.affordance;
+    if (field.composed.size() != field.size())
+      throw InputError("diffusion: the affordance field has no fine (composed) map");
+    if (auto early = infeasible_before_search(in)) return *early;
+
+    nn::PoseCondition condition;
+    condition.scene_points = field.points.cast<float>();
+    condition.fine = field.composed.cast<float>();
+    condition.coarse = (field.coarse.size() == field.size() ? field.coarse : field.composed).cast<float>();
+    condition.object_points = object_points(*object_model_for(in.request), model_.config().object_points);
+    condition.seed = seed_;
+
+    nn::PoseGuidance guide;
+    if (guidance_ && !costs.empty()) {
+      guide = [&costs, &ctx](const PoseBatch& poses, Eigen::ArrayXd& cost,
+                             Eigen::Array<double, Eigen::Dynamic, 3>& gradient) {
+        ctx.check();
+        costs.evaluate(poses, cost, &gradient);
+      };
+    }
+    const nn::SampledPoses sampled = model_.sample(condition, sampling_, guide);
+    ctx.check();
+
+    Eigen::ArrayXd total;
+    costs.evaluate(sampled.poses, total);  // zeros without cost terms: the sampling order stays
+    Placement placement;
+    placement.candidates = ranked_candidates(sampled.poses, total, costs);
+    finish_placement(placement, in, validation_, keep_, exact_check_);
+    return placement;
+  }
+
+ private:
+  nn::PoseDiffusionModel model_;
+  bool guidance_, exact_check_;
+  int keep_;
+  std::uint64_t seed_;
+  nn::SamplingOptions sampling_;
+  ValidationOptions validation_;
+};
+
+}  // namespace gopla::plugins
+
+GOPLA_PLUGIN_LIBRARY(registrar) {
+  registrar.add<gopla::plugins::DiffusionPlanner>();
+}

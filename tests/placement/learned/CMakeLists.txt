@@ -1,0 +1,25 @@
+# The learned stages (plugins/mapper/perceiver, plugins/planner/diffusion) run
+# alone through the single-stage runner with small randomly initialised models
+# of core/nn saved by the tests themselves (the shipped checkpoints are not
+# needed), and the learned pipeline and its ablations (pipelines/gopla.yaml,
+# pipelines/ablations/learned_*.yaml). Only with libtorch (target gopla_nn).
+# ctest names: placement.learned.<Suite>.<Test>.
+if(NOT TARGET gopla_nn)
+  return()
+endif()
+file(GLOB GOPLA_LEARNED_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(gopla-test-placement-learned ${GOPLA_LEARNED_TEST_SOURCES} learned_fixture.cpp)
+# The stage fixture of ../mapper; placement_checks.hpp of ../planner; learned_checkpoint.hpp of the mapper.
+target_include_directories(gopla-test-placement-learned PRIVATE ${PROJECT_SOURCE_DIR}/tests/placement/planner
+  ${PROJECT_SOURCE_DIR}/plugins/mapper/perceiver ${PROJECT_SOURCE_DIR}/tests/common)
+target_link_libraries(gopla-test-placement-learned PRIVATE gopla-test-placement-stage-fixture gopla::nn
+  GTest::gtest_main)
+target_compile_options(gopla-test-placement-learned PRIVATE -Wall -Wextra)
+target_compile_definitions(gopla-test-placement-learned PRIVATE GOPLA_BIN="$<TARGET_FILE:gopla>")
+add_dependencies(gopla-test-placement-learned gopla gopla_plugin_perceiver gopla_plugin_diffusion
+  gopla_plugin_rule_based)
+# Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
+# list given in PROPERTIES.
+set_property(DIRECTORY APPEND PROPERTY LABELS placement learned)
+gtest_discover_tests(gopla-test-placement-learned TEST_PREFIX "placement.learned." DISCOVERY_MODE PRE_TEST
+  PROPERTIES TIMEOUT 300)
