@@ -49,3 +49,13 @@ if(GOPLA_BUILD_APPS)
   add_test(NAME bench_evaluation_smoke COMMAND gopla-bench-evaluation --benchmark_min_time=0.01)
   set_tests_properties(bench_evaluation_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+
+# The learned stages (core/nn, libtorch): inference and training steps.
+if(TARGET gopla_nn)
+  add_executable(gopla-bench-nn bench_nn.cpp)
+  target_include_directories(gopla-bench-nn PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/src)
+  target_link_libraries(gopla-bench-nn PRIVATE gopla::nn ${TORCH_LIBRARIES} benchmark::benchmark)
+  target_compile_options(gopla-bench-nn PRIVATE ${TORCH_CXX_FLAGS})
+  add_test(NAME bench_nn_smoke COMMAND gopla-bench-nn --benchmark_min_time=0.01)
+  set_tests_properties(bench_nn_smoke PROPERTIES LABELS bench TIMEOUT 120)
+endif()

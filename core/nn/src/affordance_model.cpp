@@ -23,6 +23,7 @@ void reject_unknown(const nlohmann::json& j, std::initializer_list<const char*> 
 
 nlohmann::json AffordanceModelConfig::to_json() const {
   return {{"points", points},
+          {"query_points", query_points},
           {"centers1", centers1},
           {"centers2", centers2},
           {"neighbours", neighbours},
@@ -39,11 +40,12 @@ nlohmann::json AffordanceModelConfig::to_json() const {
 AffordanceModelConfig AffordanceModelConfig::from_json(const nlohmann::json& j) {
   const std::string what = "mapper config";
   reject_unknown(j,
-                 {"points", "centers1", "centers2", "neighbours", "radius1", "radius2", "width", "latents",
-                  "heads", "relation_dim", "category_dim", "category_basis"},
+                 {"points", "query_points", "centers1", "centers2", "neighbours", "radius1", "radius2",
+                  "width", "latents", "heads", "relation_dim", "category_dim", "category_basis"},
                  what);
   AffordanceModelConfig c = standard();
   read_field(j, "points", c.points, what);
+  read_field(j, "query_points", c.query_points, what);
   read_field(j, "centers1", c.centers1, what);
   read_field(j, "centers2", c.centers2, what);
   read_field(j, "neighbours", c.neighbours, what);

@@ -96,24 +96,29 @@ AffordanceNetImpl::AffordanceNetImpl(const AffordanceModelConfig& c) {
   head_ = register_module("head", Mlp(Widths{w + w + c.relation_dim, w, 1}, false));
 }
 
-torch::Tensor AffordanceNetImpl::forward(const AffordanceBatch& b) {
+torch::Tensor AffordanceNetImpl::forward(const AffordanceBatch& b, const torch::Tensor& queries) {
   torch::Tensor xyz1;
   const torch::Tensor f1 = sa1_->forward(b.xyz, b.features, b.centres1, b.groups1, &xyz1);  // [B, M1, w]
   const torch::Tensor f2 = sa2_->forward(xyz1, f1, b.centres2, b.groups2);                  // [B, M2, 2w]
-  const torch::Tensor g1 = fp2_->forward(f2, b.index2, b.weight2, f1);                      // [B, M1, w]
-  const torch::Tensor scene = fp1_->forward(g1, b.index1, b.weight1, b.features);           // [B, N, w]
+  const torch::Tensor level1 = fp2_->forward(f2, b.index2, b.weight2, f1);                  // [B, M1, w]
 
-  // First Perceiver: latents, shifted by the anchor's token, read the scene.
+  // First Perceiver: latents, shifted by the anchor's token, read the scene
+  // (its level-1 features: 8x fewer tokens than points, the same extent).
   const torch::Tensor anchor =
       anchor_token_->forward(torch::cat({anchor_position_->forward(b.plan), b.category}, -1));
   torch::Tensor latents = latents_.unsqueeze(0).expand({b.xyz.size(0), -1, -1}) + anchor.unsqueeze(1);
-  latents = encode_self_->self_attend(encode_cross_->forward(latents, scene));
+  latents = encode_self_->self_attend(encode_cross_->forward(latents, level1));
 
-  // Second Perceiver: the relation joins, and every point reads the latents back.
+  // Second Perceiver: the relation joins, and every queried point reads the latents back.
   const torch::Tensor relation = relation_->forward(b.relation);  // [B, r]
   latents = decode_self_->self_attend(latents + relation_token_->forward(relation).unsqueeze(1));
-  const torch::Tensor decoded = decode_cross_->forward(scene, latents);  // [B, N, w]
-  const int64_t n = scene.size(1);
+  const bool subset = queries.defined();
+  const torch::Tensor index1 = subset ? batch_gather(b.index1, queries) : b.index1;
+  const torch::Tensor weight1 = subset ? batch_gather(b.weight1, queries) : b.weight1;
+  const torch::Tensor skip = subset ? batch_gather(b.features, queries) : b.features;
+  const torch::Tensor points = fp1_->forward(level1, index1, weight1, skip);  // [B, Q, w]
+  const torch::Tensor decoded = decode_cross_->forward(points, latents);
+  const int64_t n = points.size(1);
   const torch::Tensor joined = torch::cat(
       {decoded, anchor.unsqueeze(1).expand({-1, n, -1}), relation.unsqueeze(1).expand({-1, n, -1})}, -1);
   return head_->forward(joined).squeeze(-1);

@@ -47,8 +47,10 @@ struct AffordanceBatch {
 class AffordanceNetImpl : public torch::nn::Module {
  public:
   explicit AffordanceNetImpl(const AffordanceModelConfig& config);
-  // Per-point affordance logits [B, N].
-  torch::Tensor forward(const AffordanceBatch& batch);
+  // Affordance logits [B, Q] of the points `queries` [B, Q] (int64), or of
+  // every point [B, N] when `queries` is undefined. The scene is encoded from
+  // all points either way; training decodes a random subset (4x cheaper).
+  torch::Tensor forward(const AffordanceBatch& batch, const torch::Tensor& queries = {});
 
  private:
   SetAbstraction sa1_{nullptr}, sa2_{nullptr};

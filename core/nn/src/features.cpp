@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/oriented_box.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::nn {
@@ -55,11 +57,14 @@ SceneFrame scene_frame(const Eigen::Matrix3Xf& points) {
 
 AnchorQuery anchor_from_points(const Eigen::Matrix3Xf& points) {
   if (points.cols() == 0) throw InputError("anchor_from_points: the anchor has no scene points");
-  const Eigen::Vector3f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+  // The box a detector reports (detections_from_scene): the minimum-area
+  // rectangle of the footprint's hull, z over the points' height range.
+  const geometry::Footprint f = geometry::footprint_of(points.cast<double>());
+  const geometry::OrientedRect rect = geometry::min_area_rect(f.hull);
   AnchorQuery a;
-  const float top = std::max(hi.z(), 0.0F);
-  a.center = {0.5F * (lo.x() + hi.x()), 0.5F * (lo.y() + hi.y()), 0.5F * top};
-  a.size = {hi.x() - lo.x(), hi.y() - lo.y(), top};
+  a.center = Eigen::Vector3d(rect.center.x(), rect.center.y(), (f.min_z + f.max_z) / 2).cast<float>();
+  a.size = Eigen::Vector3d(rect.size.x(), rect.size.y(), f.max_z - f.min_z).cast<float>();
+  a.yaw = static_cast<float>(rect.yaw);
   return a;
 }
 

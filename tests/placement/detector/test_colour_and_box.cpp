@@ -7,14 +7,16 @@
 
 #include <gtest/gtest.h>
 
-#include "gopla/detectors/oriented_box.hpp"
 #include "gopla/geometry/colour_names.hpp"
+#include "gopla/geometry/oriented_box.hpp"
 
 namespace gopla::detectors {
 
 using geometry::colour_name;
 using geometry::colour_palette;
 using geometry::dominant_colour;
+using geometry::min_area_rect;
+using geometry::OrientedRect;
 using geometry::white_level;
 namespace {
 

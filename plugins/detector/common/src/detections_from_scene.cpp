@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "gopla/detectors/oriented_box.hpp"
 #include "gopla/geometry/colour_names.hpp"
 #include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/oriented_box.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 
@@ -19,6 +19,8 @@ namespace gopla::detectors {
 
 using geometry::colour_name;
 using geometry::dominant_colour;
+using geometry::min_area_rect;
+using geometry::OrientedRect;
 using geometry::white_level;
 
 namespace {

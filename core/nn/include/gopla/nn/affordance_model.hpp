@@ -21,6 +21,7 @@ namespace gopla::nn {
 
 struct AffordanceModelConfig {
   int points = 2048;                       // scene points per plan
+  int query_points = 512;                  // points decoded per plan in training (all at inference)
   int centers1 = 256, centers2 = 64;       // set-abstraction centres
   int neighbours = 16;                     // ball-query group size
   float radius1 = 0.08F, radius2 = 0.20F;  // ball radii (m)

@@ -45,9 +45,9 @@ struct SceneFrame {
 };
 [[nodiscard]] SceneFrame scene_frame(const Eigen::Matrix3Xf& points);
 
-// The anchor's footprint box from its points (support frame): axis-aligned in
-// x-y, z from the plane to its top. Used at training time, where the detector
-// is replaced by the sample's instance labels.
+// The anchor's footprint box from its points (support frame), made as the
+// detectors make theirs (the minimum-area rectangle, z over the points' height
+// range). Used at training time, where the instance labels stand in for a detector.
 [[nodiscard]] AnchorQuery anchor_from_points(const Eigen::Matrix3Xf& points);
 
 }  // namespace gopla::nn

@@ -1,4 +1,4 @@
-#include "gopla/detectors/oriented_box.hpp"
+#include "gopla/geometry/oriented_box.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace gopla::detectors {
+namespace gopla::geometry {
 
 OrientedRect min_area_rect(const std::vector<Eigen::Vector2d>& points) {
   OrientedRect out;
@@ -37,4 +37,4 @@ OrientedRect min_area_rect(const std::vector<Eigen::Vector2d>& points) {
   return out;
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::geometry

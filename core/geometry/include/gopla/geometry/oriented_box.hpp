@@ -1,11 +1,12 @@
-// The minimum-area rectangle around a footprint on the support plane.
+// The minimum-area rectangle around a footprint on the support plane: the box
+// detectors report, and the anchor box the learned mapper is trained on.
 #pragma once
 
 #include <vector>
 
 #include <Eigen/Core>
 
-namespace gopla::detectors {
+namespace gopla::geometry {
 
 struct OrientedRect {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
@@ -18,4 +19,4 @@ struct OrientedRect {
 // One point gives a zero-size rectangle at it; no points, a zero rectangle.
 [[nodiscard]] OrientedRect min_area_rect(const std::vector<Eigen::Vector2d>& points);
 
-}  // namespace gopla::detectors
+}  // namespace gopla::geometry
