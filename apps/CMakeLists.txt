@@ -39,3 +39,13 @@ else()
   target_sources(gopla PRIVATE gopla/datagen_mpi_none.cpp)
   set(GOPLA_MPI_BUILT OFF CACHE INTERNAL "gopla datagen is built with MPI")
 endif()
+
+# gopla train: the training loop of core/nn (libtorch) when it is built; else a
+# stub that says so (exit 2), so the subcommand and its help always exist.
+if(TARGET gopla_nn)
+  target_sources(gopla PRIVATE gopla/cmd_train.cpp gopla/training_plot.cpp)
+  target_link_libraries(gopla PRIVATE gopla::nn)
+  target_compile_definitions(gopla PRIVATE GOPLA_HAVE_NN=1)
+else()
+  target_sources(gopla PRIVATE gopla/cmd_train_none.cpp)
+endif()

@@ -25,6 +25,7 @@ struct GlobalOptions {
   std::vector<std::string> plugin_paths;  // --plugin-path
   bool verbose = false;
   bool quiet = false;
+  std::vector<std::string> argv;  // the command line as typed (gopla train records it)
 };
 
 // Loads the registry from the search path; warnings go to stderr unless quiet.
@@ -47,5 +48,7 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& options);
 Command add_datagen_command(CLI::App& app, const GlobalOptions& options);
 Command add_dataset_command(CLI::App& app, const GlobalOptions& options);
 Command add_bench_command(CLI::App& app, const GlobalOptions& options);
+// cmd_train.cpp, or cmd_train_none.cpp in a build without libtorch.
+Command add_train_command(CLI::App& app, const GlobalOptions& options);
 
 }  // namespace gopla::app

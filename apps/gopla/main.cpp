@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand
   GlobalOptions options;
+  options.argv.assign(argv, argv + argc);
   app.add_option("--plugin-path", options.plugin_paths,
                  "extra plugin folder or library (after the built-in folder and GOPLA_PLUGIN_PATH)")
       ->type_name("PATH");
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   add(&add_datagen_command);
   add(&add_dataset_command);
   add(&add_bench_command);
+  add(&add_train_command);
 
   try {
     app.parse(argc, argv);
