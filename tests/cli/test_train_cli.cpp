@@ -56,8 +56,20 @@ std::vector<std::string> lines_of(const fs::path& p) {
   return out;
 }
 
+fs::path scratch_root() {
+  return fs::temp_directory_path() / ("gopla-train-cli-" + std::to_string(::getpid()));
+}
+
+// The scratch folders of the tests outside the end-to-end suite, removed at exit.
+class ScratchCleanup : public testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch_root()); }
+};
+[[maybe_unused]] testing::Environment* const kScratchCleanup =
+    testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gopla-train-cli-" + std::to_string(::getpid())) / name;
+  const fs::path dir = scratch_root() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
