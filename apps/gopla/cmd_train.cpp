@@ -328,7 +328,8 @@ Command add_train_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::Range(0.0, 0.9));
   cmd->add_flag("--resume", args->resume, "continue from OUT.resume (after Ctrl-C or to train longer)");
   cmd->add_option("--limit", args->limit, "use only the first N samples")->check(CLI::Range(1, 1 << 30));
-  cmd->add_option("--threads", args->threads, "torch threads; 0: the cores divided by WORLD_SIZE")
+  cmd->add_option("--threads", args->threads,
+                  "torch intra-op threads; 0: one (faster than more on small layers: docs/training.md)")
       ->default_val(0)
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--config", args->configs,

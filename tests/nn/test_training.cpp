@@ -156,6 +156,18 @@ TEST_F(Training, BadOptionsAndDataAreInputErrors) {
   o = options(ModelKind::Mapper, "x.pt", 1);
   o.config = {{"width", "wide"}};
   EXPECT_THROW((void)train(o), InputError);
+  // A resume with another split than the run it continues.
+  o = options(ModelKind::Planner, "y.pt", 1);
+  (void)train(o);
+  o.epochs = 2;
+  o.resume = true;
+  o.val_split = 0.3;
+  try {
+    (void)train(o);
+    ADD_FAILURE() << "a resume with another --val-split was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("other training options"), std::string::npos) << e.what();
+  }
 }
 
 // Two `gopla train` processes, one model: rank 0 writes the files, both finish.

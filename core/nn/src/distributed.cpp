@@ -53,7 +53,16 @@ Distributed Distributed::from_environment() {
     d.group_ = std::make_unique<Group>();
     d.group_->store = c10::make_intrusive<c10d::TCPStore>(host, options);
     auto gloo = c10d::ProcessGroupGloo::Options::create();
-    gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname(host));
+    // Gloo binds each rank to an address of its own machine: the interface in
+    // GLOO_SOCKET_IFNAME when set, else MASTER_ADDR on rank 0 and the address of
+    // the hostname elsewhere (set GLOO_SOCKET_IFNAME where that is 127.0.1.1).
+    const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
+    if (interface != nullptr && *interface != '\0')
+      gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForInterface(interface));
+    else if (d.rank_ == 0)
+      gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname(host));
+    else
+      gloo->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
     gloo->timeout = std::chrono::seconds(300);
     d.group_->group = c10::make_intrusive<c10d::ProcessGroupGloo>(d.group_->store, d.rank_, d.world_, gloo);
   } catch (const std::exception& e) {

@@ -233,7 +233,10 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
   Distributed group = Distributed::from_environment();
   const bool writer = group.rank() == 0;
   const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  torch::set_num_threads(options.threads > 0 ? options.threads : std::max(1, cores / group.world()));
+  // One intra-op thread unless asked: these small layers ran 2.5x slower on two
+  // threads than on one (measured on the 2-core machine, docs/training.md);
+  // use the cores with more processes (WORLD_SIZE) instead.
+  torch::set_num_threads(options.threads > 0 ? options.threads : 1);
 
   const std::string model_name = options.model == ModelKind::Mapper ? "mapper" : "planner";
   std::optional<OpenedCheckpoint> resumed;
@@ -244,6 +247,19 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
   }
 
   const TrainingData data = read_training_data(options.data, options.limit, std::min(cores, 4));
+  // The split, the batches and the schedule follow from these: resuming with
+  // others would silently move samples between training and validation.
+  const nlohmann::json run = {{"seed", options.seed},
+                              {"val_split", options.val_split},
+                              {"limit", options.limit ? *options.limit : 0},
+                              {"lr", options.lr},
+                              {"batch", batch_size},
+                              {"gamma", options.gamma},
+                              {"step_epochs", options.step_epochs}};
+  if (resumed && resumed->state.contains("run") && resumed->state.at("run") != run)
+    throw InputError(resume_path(options.out).string() + ": made with other training options " +
+                     resumed->state.at("run").dump() + " than these " + run.dump() +
+                     ": resume with the same --seed, --val-split, --limit, --lr and --batch");
   if (resumed && resumed->info.data_hash != data.hash)
     throw InputError(resume_path(options.out).string() + ": made on another data set (hash " +
                      resumed->info.data_hash + ", " + options.data.string() + " has " + data.hash + ")");
@@ -322,7 +338,9 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
     r.epoch = epochs_done;
     r.resumable = true;
     r.seconds = spent + seconds_since(start);
-    write_checkpoint(resume_path(options.out), r, module, &optimizer, state_of(rows, best, step, sum, seen));
+    nlohmann::json state = state_of(rows, best, step, sum, seen);
+    state["run"] = run;
+    write_checkpoint(resume_path(options.out), r, module, &optimizer, state);
   };
 
   const std::size_t train_count = trainer->size(false);

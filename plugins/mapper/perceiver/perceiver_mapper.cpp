@@ -20,6 +20,7 @@
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/nn/affordance_model.hpp"
 #include "gopla/nn/features.hpp"
+#include "gopla/nn/threads.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
@@ -63,6 +64,7 @@ class PerceiverMapper final : public Mapper {
         max_plans_(config.params.get<int>("max_plans")),
         crop_margin_(config.params.get<double>("crop_margin")),
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
+    nn::set_torch_threads(config.params.get<int>("threads"));
     coarse_.clusters = config.params.get<int>("clusters");
     coarse_.top_k = config.params.get<int>("top_k");
     coarse_.high_fraction = config.params.get<double>("high_fraction");
@@ -78,6 +80,8 @@ class PerceiverMapper final : public Mapper {
                    .def(std::string("models/mapper.pt"))
                    .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
                              "$GOPLA_MODELS_DIR, then the source tree"))
+        .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
+            "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
         .param(ParamSpec::integer("points")
                    .def(2048)
                    .range(16, 1 << 20)

@@ -21,6 +21,7 @@
 
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
+#include "gopla/nn/threads.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
@@ -52,6 +53,7 @@ class DiffusionPlanner final : public Planner {
         exact_check_(config.params.get<bool>("exact_check")),
         keep_(config.params.get<int>("keep")),
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
+    nn::set_torch_threads(config.params.get<int>("threads"));
     sampling_.hypotheses = config.params.get<int>("hypotheses");
     sampling_.steps = config.params.get<int>("steps");
     sampling_.seed = seed_;
@@ -75,6 +77,8 @@ class DiffusionPlanner final : public Planner {
                              "$GOPLA_MODELS_DIR, then the source tree"))
         .param(
             ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses sampled (paper: 80)"))
+        .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
+            "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
         .param(ParamSpec::integer("steps").def(10).range(1, 10000).describe(
             "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"))
         .param(ParamSpec::boolean("guidance")
