@@ -140,7 +140,11 @@ SampledPoses PoseDiffusionModel::Impl::sample(const PoseCondition& condition, co
     x0 = x0.detach();
     x0.narrow(-1, 0, 2).clamp_(-1.5, 1.5);
     const torch::Tensor eps = (x_t.detach() - std::sqrt(ab) * x0) / std::sqrt(1 - ab);
-    x = std::sqrt(ab_prev) * x0 + std::sqrt(1 - ab_prev) * eps;
+    // DDIM step; with eta > 0 part of the noise is drawn afresh (eta = 1: DDPM's posterior variance).
+    const double sigma =
+        options.eta * std::sqrt((1 - ab_prev) / (1 - ab)) * std::sqrt(std::max(0.0, 1 - ab / ab_prev));
+    x = std::sqrt(ab_prev) * x0 + std::sqrt(std::max(0.0, 1 - ab_prev - sigma * sigma)) * eps;
+    if (sigma > 0) x = x + sigma * gaussian(h, 4, options.seed + 1 + i);
   }
   out.poses = to_poses(x0, frame);
   return out;

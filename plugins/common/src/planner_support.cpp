@@ -106,6 +106,31 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
   return out;
 }
 
+void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
+                 double margin) {
+  Eigen::ArrayXd total;
+  costs.evaluate(poses, total);
+  const int n = static_cast<int>(poses.size());
+  const int r = std::min(count, n);
+  if (r <= 0 || options.max_evaluations <= 0) return;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+  PoseBatch best;
+  best.poses.resize(r, 3);
+  for (int k = 0; k < r; ++k) best.poses.row(k) = poses.poses.row(order[static_cast<std::size_t>(k)]);
+  options.lower = in.detections.support_min.array() - margin;
+  options.upper = in.detections.support_max.array() + margin;
+  if (!((options.upper - options.lower).array() > 0).all()) {
+    options.lower = Eigen::Vector2d::Constant(-10);
+    options.upper = Eigen::Vector2d::Constant(10);
+  }
+  Eigen::ArrayXd refined_total;
+  refine_poses(best, costs, options, refined_total);
+  for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
+}
+
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
                       int keep, bool exact_check) {
   if (exact_check) {

@@ -59,6 +59,10 @@ class DiffusionPlanner final : public Planner {
     sampling_.seed = seed_;
     sampling_.guidance_scale = config.params.get<double>("guidance_scale");
     sampling_.max_shift = config.params.get<double>("max_shift");
+    sampling_.eta = config.params.get<double>("eta");
+    refine_ = config.params.get<int>("refine");
+    refinement_.algorithm = config.params.get<std::string>("optimizer");
+    refinement_.max_evaluations = config.params.get<int>("max_evaluations");
     validation_.tolerance = config.params.get<double>("tolerance");
     validation_.max_checked = config.params.get<int>("max_checked");
     if (sampling_.steps > model_.config().steps) {
@@ -92,6 +96,19 @@ class DiffusionPlanner final : public Planner {
                    .def(0.05)
                    .range(0.0, 10.0)
                    .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
+        .param(ParamSpec::real("eta").def(1.0).range(0.0, 1.0).describe(
+            "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
+            "hypotheses)"))
+        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+            "best sampled poses refined by NLopt on the cost terms afterwards (0: none, the paper's "
+            "planner)"))
+        .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
+                   .def(std::string("lbfgs"))
+                   .describe("NLopt algorithm of the refinement"))
+        .param(ParamSpec::integer("max_evaluations")
+                   .def(40)
+                   .range(0, 100000)
+                   .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
         .param(ParamSpec::real("tolerance")
                    .def(0.01)
                    .range(0.0, 0.1)
@@ -134,8 +151,9 @@ class DiffusionPlanner final : public Planner {
         costs.evaluate(poses, cost, &gradient);
       };
     }
-    const nn::SampledPoses sampled = model_.sample(condition, sampling_, guide);
+    nn::SampledPoses sampled = model_.sample(condition, sampling_, guide);
     ctx.check();
+    if (refine_ > 0 && !costs.empty()) refine_best(sampled.poses, costs, in, refine_, refinement_, 0.05);
 
     Eigen::ArrayXd total;
     costs.evaluate(sampled.poses, total);  // zeros without cost terms: the sampling order stays
@@ -151,6 +169,8 @@ class DiffusionPlanner final : public Planner {
   int keep_;
   std::uint64_t seed_;
   nn::SamplingOptions sampling_;
+  int refine_ = 0;
+  RefineOptions refinement_;
   ValidationOptions validation_;
 };
 

@@ -94,7 +94,7 @@ class SamplingPlanner final : public Planner {
       options.jitter = hypotheses_.jitter * std::min(1 << (2 * round), 16);  // 1, 4, 16, 16 x
       options.sharpness = hypotheses_.sharpness / (1 << round);              // flatter
       PoseBatch drawn = draw_hypotheses(field, activation, options, nullptr);
-      refine_best(drawn, costs, in);
+      refine_best(drawn, costs, in, refine_, refinement_, margin_);
       ctx.check();
       PoseBatch merged;
       merged.poses.resize(pool.size() + drawn.size(), 3);
@@ -120,32 +120,6 @@ class SamplingPlanner final : public Planner {
       out(i) = affordance_label(d, radius);
     }
     return out;
-  }
-
-  // Refines the best `refine_` poses of `poses` (by total cost) in place.
-  void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in) const {
-    Eigen::ArrayXd total;
-    costs.evaluate(poses, total);
-    const int n = static_cast<int>(poses.size());
-    const int r = std::min(refine_, n);
-    if (r <= 0 || refinement_.max_evaluations <= 0) return;
-    std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
-    PoseBatch best;
-    best.poses.resize(r, 3);
-    for (int k = 0; k < r; ++k) best.poses.row(k) = poses.poses.row(order[static_cast<std::size_t>(k)]);
-    RefineOptions options = refinement_;
-    options.lower = in.detections.support_min.array() - margin_;
-    options.upper = in.detections.support_max.array() + margin_;
-    if (!((options.upper - options.lower).array() > 0).all()) {
-      options.lower = Eigen::Vector2d::Constant(-10);
-      options.upper = Eigen::Vector2d::Constant(10);
-    }
-    Eigen::ArrayXd refined_total;
-    refine_poses(best, costs, options, refined_total);
-    for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
   }
 
   int refine_, rounds_, keep_ = 10;

@@ -99,7 +99,8 @@ TEST(DiffusionPlanner, SameSeedSamePosesAnotherSeedOthers) {
 TEST(DiffusionPlanner, GuidanceLowersTheCostOfTheFinalHypotheses) {
   const TableScene& scene = corner_book();
   // Every hypothesis reported, unchecked: the candidates are all the final poses with their guided cost.
-  const std::string params = "hypotheses: 40, keep: 40, exact_check: false, seed: 2";
+  // No refinement afterwards: it would lower both costs and call the terms itself.
+  const std::string params = "hypotheses: 40, keep: 40, exact_check: false, seed: 2, refine: 0";
   const Placement guided =
       run_diffusion(scene, book_plans(), book_field(), params + ", guidance: true", kLearnedCosts);
   const Placement unguided =

@@ -49,6 +49,7 @@ struct SamplingOptions {
   int steps = 10;  // strided steps at inference (of config.steps)
   std::uint64_t seed = 0;
   double guidance_scale = 1;  // multiplies Σ_k ∇J
+  double eta = 0;             // DDIM's eta: 0 deterministic steps, 1 the ancestral (DDPM-like) noise
   double max_shift = 0.05;    // metres: one step's guidance moves a pose at most this far (0: no cap)
 };
 

@@ -45,6 +45,12 @@ struct DrawingParams {
 [[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
                                                        const CostSet& costs);
 
+// Refines the `count` best poses of `poses` (by the cost set's total) in place
+// with NLopt (refine_poses), x and y bounded by the support's extent grown by
+// `margin` (unbounded without a known extent).
+void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
+                 double margin);
+
 // Validates best first (choose_first_valid) and trims the list to `keep`,
 // keeping the chosen candidate in it. Without `exact_check` the first
 // candidate is chosen unchecked (choose_unchecked).
