@@ -96,7 +96,7 @@ class DiffusionPlanner final : public Planner {
                    .def(0.05)
                    .range(0.0, 10.0)
                    .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
-        .param(ParamSpec::real("eta").def(1.0).range(0.0, 1.0).describe(
+        .param(ParamSpec::real("eta").def(0.0).range(0.0, 1.0).describe(
             "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
             "hypotheses)"))
         .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
