@@ -46,6 +46,7 @@ bench: build
 	$(BUILD)/bin/gopla-bench-place
 	$(BUILD)/bin/gopla-bench-datagen
 	$(BUILD)/bin/gopla-bench-evaluation
+	if [ -x $(BUILD)/bin/gopla-bench-nn ]; then $(BUILD)/bin/gopla-bench-nn; fi
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

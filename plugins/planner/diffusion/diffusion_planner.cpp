@@ -17,6 +17,8 @@
 //       - { plugin: affordance, weight: 500 }
 //       - { plugin: tsdf_collision, weight: 1000 }
 #include <exception>
+#include <numbers>
+#include <random>
 #include <string>
 
 #include "gopla/kernel/plugin.hpp"
@@ -42,6 +44,19 @@ nn::PoseDiffusionModel load_planner(const std::string& checkpoint) {
   }
 }
 
+// Each pose moved by a Gaussian of `sigma` metres in x and y, its yaw drawn
+// uniformly (deterministic from `seed`).
+void scatter(PoseBatch& poses, double sigma, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> shift(0.0, sigma);
+  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+  for (Eigen::Index i = 0; i < poses.size(); ++i) {
+    poses.poses(i, 0) += shift(random);
+    poses.poses(i, 1) += shift(random);
+    poses.poses(i, 2) = yaw(random);
+  }
+}
+
 }  // namespace
 
 class DiffusionPlanner final : public Planner {
@@ -61,6 +76,8 @@ class DiffusionPlanner final : public Planner {
     sampling_.max_shift = config.params.get<double>("max_shift");
     sampling_.eta = config.params.get<double>("eta");
     refine_ = config.params.get<int>("refine");
+    rounds_ = config.params.get<int>("rounds");
+    spread_ = config.params.get<double>("spread");
     refinement_.algorithm = config.params.get<std::string>("optimizer");
     refinement_.max_evaluations = config.params.get<int>("max_evaluations");
     validation_.tolerance = config.params.get<double>("tolerance");
@@ -102,6 +119,10 @@ class DiffusionPlanner final : public Planner {
         .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
             "best sampled poses refined by NLopt on the cost terms afterwards (0: none, the paper's "
             "planner)"))
+        .param(ParamSpec::integer("rounds").def(3).range(1, 10).describe(
+            "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
+        .param(ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
+            "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"))
         .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
                    .def(std::string("lbfgs"))
                    .describe("NLopt algorithm of the refinement"))
@@ -153,13 +174,28 @@ class DiffusionPlanner final : public Planner {
     }
     nn::SampledPoses sampled = model_.sample(condition, sampling_, guide);
     ctx.check();
-    if (refine_ > 0 && !costs.empty()) refine_best(sampled.poses, costs, in, refine_, refinement_, 0.05);
-
-    Eigen::ArrayXd total;
-    costs.evaluate(sampled.poses, total);  // zeros without cost terms: the sampling order stays
+    // A trained model gives its hypotheses little spread: when none of them is
+    // free, later rounds add copies scattered around them (x, y by `spread`
+    // times the round, yaw drawn anew), refined and checked with the rest.
     Placement placement;
-    placement.candidates = ranked_candidates(sampled.poses, total, costs);
-    finish_placement(placement, in, validation_, keep_, exact_check_);
+    PoseBatch pool;
+    pool.poses.resize(0, 3);
+    for (int round = 0; round < rounds_; ++round) {
+      PoseBatch drawn = sampled.poses;
+      if (round > 0) scatter(drawn, spread_ * round, seed_ + 7919ULL * static_cast<std::uint64_t>(round));
+      if (refine_ > 0 && !costs.empty()) refine_best(drawn, costs, in, refine_, refinement_, 0.05);
+      ctx.check();
+      PoseBatch merged;
+      merged.poses.resize(pool.size() + drawn.size(), 3);
+      merged.poses << pool.poses, drawn.poses;
+      pool = std::move(merged);
+      Eigen::ArrayXd total;
+      costs.evaluate(pool, total);  // zeros without cost terms: the sampling order stays
+      placement = Placement();
+      placement.candidates = ranked_candidates(pool, total, costs);
+      finish_placement(placement, in, validation_, keep_, exact_check_);
+      if (placement.feasible || placement.reason != "no_free_space") break;
+    }
     return placement;
   }
 
@@ -169,7 +205,8 @@ class DiffusionPlanner final : public Planner {
   int keep_;
   std::uint64_t seed_;
   nn::SamplingOptions sampling_;
-  int refine_ = 0;
+  int refine_ = 0, rounds_ = 1;
+  double spread_ = 0.05;
   RefineOptions refinement_;
   ValidationOptions validation_;
 };
