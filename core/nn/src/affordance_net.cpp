@@ -8,18 +8,6 @@
 
 namespace gopla::nn {
 
-namespace {
-
-torch::Tensor long_tensor(const std::vector<std::int64_t>& v, std::vector<int64_t> shape) {
-  return torch::from_blob(const_cast<std::int64_t*>(v.data()), shape, torch::kInt64).clone();
-}
-
-torch::Tensor float_tensor(const float* data, std::vector<int64_t> shape) {
-  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32).clone();
-}
-
-}  // namespace
-
 SceneIndices scene_indices(const Eigen::Matrix3Xf& points, const AffordanceModelConfig& config,
                            std::uint64_t seed) {
   const int m1 = config.centers1, m2 = config.centers2, k = config.neighbours;
@@ -65,12 +53,7 @@ AffordanceExample affordance_example(const Eigen::Matrix3Xf& points, const Scene
 }
 
 AffordanceBatch collate(const std::vector<const AffordanceExample*>& examples) {
-  auto stack = [&](auto member) {
-    std::vector<torch::Tensor> parts;
-    parts.reserve(examples.size());
-    for (const AffordanceExample* e : examples) parts.push_back(e->*member);
-    return parts.front().defined() ? torch::stack(parts) : torch::Tensor();
-  };
+  auto stack = [&](torch::Tensor AffordanceExample::*member) { return stack_member(examples, member); };
   using E = AffordanceExample;
   return {stack(&E::xyz),      stack(&E::features), stack(&E::centres1), stack(&E::groups1),
           stack(&E::centres2), stack(&E::groups2),  stack(&E::index2),   stack(&E::weight2),

@@ -5,6 +5,14 @@
 
 namespace gopla::nn {
 
+torch::Tensor long_tensor(const std::vector<std::int64_t>& values, std::vector<int64_t> shape) {
+  return torch::from_blob(const_cast<std::int64_t*>(values.data()), shape, torch::kInt64).clone();
+}
+
+torch::Tensor float_tensor(const float* values, std::vector<int64_t> shape) {
+  return torch::from_blob(const_cast<float*>(values), shape, torch::kFloat32).clone();
+}
+
 torch::Tensor batch_gather(const torch::Tensor& values, const torch::Tensor& index) {
   const int64_t b = values.size(0), n = values.size(1), c = values.size(2);
   const torch::Tensor offset = torch::arange(b, index.options()).mul(n).view({b, 1});

@@ -13,6 +13,20 @@ namespace gopla::nn {
 // Layer widths (a named type: torch module holders cannot forward a braced list).
 using Widths = std::vector<int64_t>;
 
+// Copies of plain arrays as tensors of `shape` (row-major).
+[[nodiscard]] torch::Tensor long_tensor(const std::vector<std::int64_t>& values, std::vector<int64_t> shape);
+[[nodiscard]] torch::Tensor float_tensor(const float* values, std::vector<int64_t> shape);
+
+// One member of every example stacked along a new batch dimension (undefined
+// when the first example's is: the labels at inference).
+template <typename Example>
+[[nodiscard]] torch::Tensor stack_member(const std::vector<const Example*>& examples, torch::Tensor Example::*member) {
+  std::vector<torch::Tensor> parts;
+  parts.reserve(examples.size());
+  for (const Example* e : examples) parts.push_back(e->*member);
+  return parts.front().defined() ? torch::stack(parts) : torch::Tensor();
+}
+
 // Rows of `values` [B, N, C] picked by `index` [B, ...] (int64, each in [0, N)): [B, ..., C].
 [[nodiscard]] torch::Tensor batch_gather(const torch::Tensor& values, const torch::Tensor& index);
 

@@ -15,14 +15,6 @@ namespace gopla::nn {
 
 namespace {
 
-torch::Tensor long_tensor(const std::vector<std::int64_t>& v, std::vector<int64_t> shape) {
-  return torch::from_blob(const_cast<std::int64_t*>(v.data()), shape, torch::kInt64).clone();
-}
-
-torch::Tensor float_tensor(const float* data, std::vector<int64_t> shape) {
-  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32).clone();
-}
-
 // `count` indices drawn without replacement with probability ∝ weight²
 // (exponential keys: the smallest -log(u)/w win), topped up cyclically when
 // fewer weights are positive. Uniform when none is.
@@ -76,12 +68,7 @@ PoseExample pose_example(const Eigen::Matrix3Xf& scene_points, const Eigen::Vect
 }
 
 PoseBatchTensors collate(const std::vector<const PoseExample*>& examples) {
-  auto stack = [&](auto member) {
-    std::vector<torch::Tensor> parts;
-    parts.reserve(examples.size());
-    for (const PoseExample* e : examples) parts.push_back(e->*member);
-    return parts.front().defined() ? torch::stack(parts) : torch::Tensor();
-  };
+  auto stack = [&](torch::Tensor PoseExample::*member) { return stack_member(examples, member); };
   using E = PoseExample;
   return {stack(&E::object_xyz),
           stack(&E::object_centres),
