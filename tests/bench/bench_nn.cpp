@@ -11,6 +11,12 @@
 namespace gopla::nn {
 namespace {
 
+// As the plugins run them (their `threads` param): one libtorch thread.
+[[maybe_unused]] const bool kOneThread = [] {
+  at::set_num_threads(1);
+  return true;
+}();
+
 // A 1 m table of 2048 points: a grid with three boxes standing on it.
 Eigen::Matrix3Xf scene_points() {
   Eigen::Matrix3Xf p(3, 2048);
