@@ -5,7 +5,8 @@ target_link_libraries(test_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann
 target_compile_definitions(test_cli PRIVATE
   GOPLA_BIN="$<TARGET_FILE:gopla>"
   GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GOPLA_NOT_A_PLUGIN="$<TARGET_FILE:gopla_types>")
+  GOPLA_NOT_A_PLUGIN="$<TARGET_FILE:gopla_types>"
+  GOPLA_WITH_LEARNED=$<BOOL:${GOPLA_HAVE_TORCH}>)
 add_dependencies(test_cli gopla gopla_plugin_examples)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

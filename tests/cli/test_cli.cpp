@@ -95,6 +95,8 @@ TEST(Cli, PluginsJsonListsEveryField) {
 }
 
 TEST(Cli, CheckedInSchemaIsCurrent) {
+  if (!GOPLA_WITH_LEARNED)
+    GTEST_SKIP() << "built without libtorch: the checked-in schema also lists the learned plugins";
   auto o = gopla("schema");
   ASSERT_EQ(o.status, 0) << o.err;
   const auto generated = nlohmann::json::parse(o.out);
@@ -108,6 +110,9 @@ TEST(Cli, EveryPipelineValidates) {
   const auto files = pipeline_files();
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) {
+    // The learned pipeline and its ablations need the plugins of a build with libtorch.
+    const std::string name = f.filename().string();
+    if (!GOPLA_WITH_LEARNED && (name == "gopla.yaml" || name.rfind("learned_", 0) == 0)) continue;
     auto o = gopla("validate '" + f.string() + "'");
     EXPECT_EQ(o.status, 0) << f << "\n" << o.err;
   }
