@@ -65,43 +65,30 @@ class PerceiverMapper final : public Mapper {
         crop_margin_(config.params.get<double>("crop_margin")),
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
     nn::set_torch_threads(config.params.get<int>("threads"));
-    coarse_.clusters = config.params.get<int>("clusters");
-    coarse_.top_k = config.params.get<int>("top_k");
-    coarse_.high_fraction = config.params.get<double>("high_fraction");
-    coarse_.radius = config.params.get<double>("coarse_radius");
-    coarse_.seed = seed_;
+    coarse_ = coarse_options(config.params, seed_);
   }
 
   static PluginDescriptor describe() {
-    return describe_kind("perceiver", "1.0.0",
-                         "learned affordance (PointNet++ and two Perceivers, paper eq. 1) per plan, composed "
-                         "fine and coarse")
-        .param(ParamSpec::string("checkpoint")
-                   .def(std::string("models/mapper.pt"))
-                   .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
-                             "$GOPLA_MODELS_DIR, then the source tree"))
-        .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
-            "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
-        .param(ParamSpec::integer("points")
-                   .def(2048)
-                   .range(16, 1 << 20)
-                   .describe("scene points (farthest-point sampled)"))
-        .param(ParamSpec::integer("max_plans")
-                   .def(0)
-                   .range(0, 1000)
-                   .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)"))
-        .param(
-            ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
-        .param(ParamSpec::integer("top_k").def(2).range(1, 16).describe(
-            "cluster centres kept for the coarse map"))
-        .param(ParamSpec::real("high_fraction")
-                   .def(0.8)
-                   .range(0.0, 1.0)
-                   .describe("points at this fraction of the peak or more are clustered"))
-        .param(ParamSpec::real("coarse_radius")
-                   .def(0.1)
-                   .range(0.005, 2.0)
-                   .describe("R of the coarse activation around the centres (m)"))
+    // The coarse-map parameters sit where they always stood in the listing.
+    PluginDescriptor d = with_coarse_params(
+        describe_kind("perceiver", "1.0.0",
+                      "learned affordance (PointNet++ and two Perceivers, paper eq. 1) per plan, composed "
+                      "fine and coarse")
+            .param(ParamSpec::string("checkpoint")
+                       .def(std::string("models/mapper.pt"))
+                       .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
+                                 "$GOPLA_MODELS_DIR, then the source tree"))
+            .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
+                "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
+            .param(ParamSpec::integer("points")
+                       .def(2048)
+                       .range(16, 1 << 20)
+                       .describe("scene points (farthest-point sampled)"))
+            .param(ParamSpec::integer("max_plans")
+                       .def(0)
+                       .range(0, 1000)
+                       .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)")));
+    return std::move(d)
         .param(ParamSpec::real("crop_margin")
                    .def(0.05)
                    .range(0.0, 2.0)

@@ -31,42 +31,31 @@ class RelationFieldMapper final : public Mapper {
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
     target_.gap = config.params.get<double>("gap");
     target_.gap_scale = config.params.get<double>("gap_scale");
-    coarse_.clusters = config.params.get<int>("clusters");
-    coarse_.top_k = config.params.get<int>("top_k");
-    coarse_.high_fraction = config.params.get<double>("high_fraction");
-    coarse_.radius = config.params.get<double>("coarse_radius");
-    coarse_.seed = seed_;
+    coarse_ = coarse_options(config.params, seed_);
   }
 
   static PluginDescriptor describe() {
-    return describe_kind("relation_field", "1.0.0",
-                         "analytic affordance around each plan's target position, composed fine and coarse")
-        .param(ParamSpec::integer("points")
-                   .def(2048)
-                   .range(16, 1 << 20)
-                   .describe("scene points (farthest-point sampled)"))
-        .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
-            "R of the label 1 - min(d^e, R)/R (m)"))
-        .param(
-            ParamSpec::real("exponent").def(0.95).range(0.1, 4.0).describe("e of the label (distance in mm)"))
-        .param(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe(
-            "free space between anchor and object (m)"))
-        .param(ParamSpec::real("gap_scale")
-                   .def(0.1)
-                   .range(0.0, 2.0)
-                   .describe("extra gap per metre of the anchor's footprint diagonal"))
-        .param(
-            ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
-        .param(ParamSpec::integer("top_k").def(2).range(1, 16).describe(
-            "cluster centres kept for the coarse map"))
-        .param(ParamSpec::real("high_fraction")
-                   .def(0.8)
-                   .range(0.0, 1.0)
-                   .describe("points at this fraction of the peak or more are clustered"))
-        .param(ParamSpec::real("coarse_radius")
-                   .def(0.1)
-                   .range(0.005, 2.0)
-                   .describe("R of the coarse activation around the centres (m)"))
+    // The coarse-map parameters sit where they always stood in the listing.
+    PluginDescriptor d = with_coarse_params(
+        describe_kind("relation_field", "1.0.0",
+                      "analytic affordance around each plan's target position, composed fine and coarse")
+            .param(ParamSpec::integer("points")
+                       .def(2048)
+                       .range(16, 1 << 20)
+                       .describe("scene points (farthest-point sampled)"))
+            .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
+                "R of the label 1 - min(d^e, R)/R (m)"))
+            .param(ParamSpec::real("exponent")
+                       .def(0.95)
+                       .range(0.1, 4.0)
+                       .describe("e of the label (distance in mm)"))
+            .param(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe(
+                "free space between anchor and object (m)"))
+            .param(ParamSpec::real("gap_scale")
+                       .def(0.1)
+                       .range(0.0, 2.0)
+                       .describe("extra gap per metre of the anchor's footprint diagonal")));
+    return std::move(d)
         .param(ParamSpec::real("crop_margin")
                    .def(0.05)
                    .range(0.0, 2.0)

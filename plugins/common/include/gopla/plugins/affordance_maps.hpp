@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "gopla/kernel/descriptor.hpp"
+#include "gopla/kernel/param.hpp"
 #include "gopla/types/detections.hpp"
 #include "gopla/types/plans.hpp"
 
@@ -51,6 +53,11 @@ struct CoarseMap {
   Eigen::VectorXd values;    // one per point, in [0, 1]
   Eigen::Matrix3Xd centers;  // kept cluster centres (support frame)
 };
+
+// The parameters of the coarse map every mapper has (clusters, top_k,
+// high_fraction, coarse_radius), appended to `descriptor`; and their values.
+[[nodiscard]] PluginDescriptor with_coarse_params(PluginDescriptor descriptor);
+[[nodiscard]] CoarseOptions coarse_options(const Params& params, std::uint64_t seed);
 
 // Coarse map: k-means (OpenCV, k-means++ seeding, deterministic from `seed`)
 // over the high points of `fine`, then the label shape of the distance to the
