@@ -23,7 +23,7 @@ set_tests_properties(nn.data PROPERTIES FIXTURES_SETUP nn_data TIMEOUT 300)
 
 # A few ctest entries, not one per test: starting the program (libtorch) costs more than most tests.
 add_test(NAME nn.Blocks COMMAND gopla-test-nn --gtest_filter=Schedule.*:Neighbours.*:Categories.*:Features.*:Blocks.*)
-add_test(NAME nn.Models COMMAND gopla-test-nn --gtest_filter=Mapper.*:Planner.*)
+add_test(NAME nn.Models COMMAND gopla-test-nn --gtest_filter=Mapper.*:InstructionMapper.*:Planner.*)
 add_test(NAME nn.Checkpoints COMMAND gopla-test-nn --gtest_filter=Checkpoint.*)
 add_test(NAME nn.Training COMMAND gopla-test-nn --gtest_filter=Training.*)
 set_tests_properties(nn.Blocks nn.Models nn.Checkpoints PROPERTIES TIMEOUT 300)

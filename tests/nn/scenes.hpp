@@ -68,6 +68,16 @@ inline AffordanceModelConfig small_mapper_config() {
   return c;
 }
 
+// The small mapper conditioned on the raw instruction (V1).
+inline AffordanceModelConfig small_instruction_config() {
+  AffordanceModelConfig c = small_mapper_config();
+  c.condition = "instruction";
+  c.vocabulary = 64;
+  c.max_words = 12;
+  c.word_dim = 8;
+  return c;
+}
+
 inline PoseDiffusionConfig small_planner_config() {
   PoseDiffusionConfig c;
   c.object_points = 128;

@@ -1,12 +1,14 @@
 // core/nn blocks: the schedule, neighbour indices, category features, point
-// features and the shapes of the network blocks.
+// features (plans and instructions) and the shapes of the network blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "diffusion.hpp"
 #include "gopla/nn/category_features.hpp"
+#include "gopla/kernel/error.hpp"
 #include "gopla/nn/features.hpp"
+#include "gopla/nn/instruction_features.hpp"
 #include "modules.hpp"
 #include "neighbours.hpp"
 
@@ -112,6 +114,41 @@ TEST(Features, PointFeaturesAreRelativeToTheAnchor) {
   const SceneFrame frame = scene_frame(grid_points(11, 0.1F));
   EXPECT_NEAR(frame.center.x(), 0.5F, 0.02F);
   EXPECT_NEAR(frame.scale, 0.5F, 0.03F);
+}
+
+TEST(Features, InstructionWordsAndBuckets) {
+  EXPECT_EQ(instruction_words("Put the MUG left of the cereal-box, please!", 32),
+            (std::vector<std::string>{"put", "the", "mug", "left", "of", "the", "cereal", "box", "please"}));
+  EXPECT_EQ(instruction_words("one two three", 2), (std::vector<std::string>{"one", "two"}));
+  EXPECT_TRUE(instruction_words(" 12 ,. ", 8).empty());
+  const std::int64_t mug = word_bucket("mug", 64);
+  EXPECT_EQ(word_bucket("mug", 64), mug);
+  EXPECT_NE(word_bucket("bowl", 1024), word_bucket("mug", 1024));
+  for (const char* w : {"a", "left", "zzzz", ""}) {
+    EXPECT_GE(word_bucket(w, 8), 1);  // 0 is the padding
+    EXPECT_LT(word_bucket(w, 8), 8);
+  }
+  EXPECT_THROW((void)word_bucket("mug", 1), InputError);
+}
+
+TEST(Features, ScenePointsTakeTheSmallestObjectAroundThem) {
+  AnchorQuery plate, apple;
+  plate.center = {0, 0, 0.01F};
+  plate.size = {0.3F, 0.3F, 0.02F};
+  apple.center = {0.05F, 0, 0.05F};
+  apple.size = {0.08F, 0.08F, 0.08F};
+  Eigen::Matrix3Xf points(3, 4);
+  points << 0.05F, -0.1F, 0.5F, 0.0F,  //
+      0.0F, 0.0F, 0.0F, 0.0F,           //
+      0.06F, 0.02F, 0.0F, 0.0F;         // apple, plate, the table far off, under the plate's rim
+  const std::vector<int> owner = object_of_points(points, {plate, apple});
+  EXPECT_EQ(owner, (std::vector<int>{1, 0, -1, -1}));
+  const Eigen::MatrixXf f = scene_point_features(points, owner);
+  ASSERT_EQ(f.rows(), kScenePointFeatureCount);
+  EXPECT_EQ(f(3, 0), 1.0F);
+  EXPECT_EQ(f(3, 2), 0.0F);
+  EXPECT_NEAR(f(2, 0), 0.06F, 1e-6F);
+  EXPECT_THROW((void)scene_point_features(points, {0}), Error);
 }
 
 TEST(Blocks, SetAbstractionPropagationAndAttentionShapes) {

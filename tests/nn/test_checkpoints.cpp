@@ -63,6 +63,22 @@ TEST_F(Checkpoint, MapperRoundTripPredictsTheSameAndKeepsItsDescription) {
   EXPECT_FALSE(fs::exists(dir_ / "m.pt.tmp"));
 }
 
+TEST_F(Checkpoint, AnInstructionMapperRoundTripsAndCannotPassForAPlanMapper) {
+  const AffordanceModel model(testing::small_instruction_config(), 4);
+  model.save(dir_ / "v1.pt", {});
+  AffordanceQuery q = query();
+  q.objects = {testing::box_anchor()};
+  q.instruction = "place the mug to the right of the box";
+  const AffordanceModel loaded = AffordanceModel::load(dir_ / "v1.pt");
+  EXPECT_TRUE(loaded.config().by_instruction());
+  EXPECT_EQ(loaded.predict(q)[0], model.predict(q)[0]);
+  EXPECT_EQ(read_checkpoint_info(dir_ / "v1.pt").config.at("condition"), "instruction");
+  // The weights of one conditioning do not load into the other's network.
+  OpenedCheckpoint opened = open_checkpoint(dir_ / "v1.pt", "mapper");
+  AffordanceModel plan_model(testing::small_mapper_config(), 0);
+  EXPECT_THROW(load_weights(opened, *plan_model.impl().net, dir_ / "v1.pt"), InputError);
+}
+
 TEST_F(Checkpoint, PlannerRoundTripSamplesTheSame) {
   const PoseDiffusionModel model(testing::small_planner_config(), 2);
   model.save(dir_ / "p.pt", {});
@@ -132,6 +148,14 @@ TEST_F(Checkpoint, ConfigFieldsAreChecked) {
   EXPECT_NE(input_error([] {
               (void)PoseDiffusionConfig::from_json({{"steps", -1}});
             }).find("positive"),
+            std::string::npos);
+  EXPECT_NE(input_error([] {
+              (void)AffordanceModelConfig::from_json({{"condition", "image"}});
+            }).find("condition 'image'"),
+            std::string::npos);
+  EXPECT_NE(input_error([] {
+              (void)AffordanceModelConfig::from_json({{"condition", 3}});
+            }).find("expected a string"),
             std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gopla/nn/instruction_features.hpp"
 #include "model_impls.hpp"
 #include "neighbours.hpp"
 #include "scenes.hpp"
@@ -14,6 +15,7 @@ namespace {
 using testing::box_anchor;
 using testing::cube_points;
 using testing::label_around;
+using testing::small_instruction_config;
 using testing::small_mapper_config;
 using testing::small_planner_config;
 using testing::table_with_box;
@@ -93,6 +95,80 @@ TEST(Mapper, PredictGivesOneMapPerPlanInTheUnitRangeAndRepeats) {
   EXPECT_EQ(model.predict(query)[1], maps[1]);
   query.points(0, 0) = std::nanf("");
   EXPECT_THROW((void)model.predict(query), InputError);
+}
+
+// V1: two instructions on the table scene, each with its label.
+std::vector<AffordanceExample> instruction_examples(const AffordanceModel::Impl& model) {
+  const Eigen::Matrix3Xf points = table_with_box();
+  const SceneIndices indices = scene_indices(points, model.config);
+  std::vector<AffordanceExample> out;
+  for (const auto& [text, target] :
+       {std::pair{"put the cube left of the box", Eigen::Vector3f(-0.05F, 0.1F, 0)},
+        std::pair{"put the cube behind the box", Eigen::Vector3f(0.1F, 0.25F, 0)}}) {
+    AffordanceExample e =
+        instruction_example(points, indices, {box_anchor()}, *model.categories, Eigen::Vector3f::Constant(0.08F),
+                            instruction_tokens(text, model.config, *model.categories));
+    const Eigen::VectorXf label = label_around(points, target);
+    e.label = torch::from_blob(const_cast<float*>(label.data()), {label.size()}).clone();
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+TEST(InstructionMapper, ShapesAndGradientsReachEveryParameter) {
+  AffordanceModel::Impl model(small_instruction_config(), 1);
+  const std::vector<AffordanceExample> examples = instruction_examples(model);
+  EXPECT_EQ(examples[0].features.size(1), kScenePointFeatureCount + model.config.category_dim);
+  EXPECT_EQ(examples[0].words.size(0), model.config.max_words);
+  EXPECT_NE(examples[0].words[6].item<int64_t>(), 0);
+  EXPECT_EQ(examples[0].words[7].item<int64_t>(), 0) << "seven words, then padding";
+  const AffordanceBatch batch = as_batch(examples);
+  const torch::Tensor logits = model.net->forward(batch);
+  EXPECT_EQ(logits.sizes(), (std::vector<int64_t>{2, table_with_box().cols()}));
+  // A subset of the points decodes the same logits as the whole.
+  const torch::Tensor queries = torch::tensor({{0, 5, 300}, {1, 2, 3}}, torch::kInt64);
+  EXPECT_TRUE(torch::allclose(model.net->forward(batch, queries), logits.gather(1, queries), 1e-5, 1e-6));
+  torch::binary_cross_entropy_with_logits(logits, batch.label).backward();
+  expect_every_parameter_has_a_gradient(*model.net);
+}
+
+// The two instructions differ in one word: overfitting both at once means the
+// network reads the words, not only the scene.
+TEST(InstructionMapper, OverfitsTwoInstructionsOnOneScene) {
+  AffordanceModel::Impl model(small_instruction_config(), 2);
+  const AffordanceBatch batch = as_batch(instruction_examples(model));
+  const torch::Tensor y = batch.label.clamp(1e-6, 1 - 1e-6);
+  const double floor = -(y * y.log() + (1 - y) * (1 - y).log()).mean().item<double>();
+  torch::optim::Adam adam(model.net->parameters(), torch::optim::AdamOptions(3e-3));
+  double first = 0, last = 0;
+  for (int step = 0; step < 300; ++step) {
+    adam.zero_grad();
+    const torch::Tensor loss =
+        torch::binary_cross_entropy_with_logits(model.net->forward(batch), batch.label);
+    loss.backward();
+    adam.step();
+    (step == 0 ? first : last) = loss.item<double>();
+  }
+  EXPECT_LT(last - floor, 0.1 * (first - floor))
+      << "first " << first << " last " << last << " floor " << floor;
+}
+
+TEST(InstructionMapper, PredictGivesOneMapOfTheInstruction) {
+  const AffordanceModel model(small_instruction_config(), 3);
+  AffordanceQuery query;
+  query.points = table_with_box();
+  query.objects = {box_anchor()};
+  query.plans = {box_anchor(Relation::Left), box_anchor(Relation::On)};  // not read
+  EXPECT_TRUE(model.predict(query).empty()) << "no instruction, no map";
+  query.instruction = "Put it on the left of the box.";
+  const std::vector<Eigen::VectorXf> maps = model.predict(query);
+  ASSERT_EQ(maps.size(), 1U);
+  ASSERT_EQ(maps[0].size(), query.points.cols());
+  EXPECT_GE(maps[0].minCoeff(), 0.0F);
+  EXPECT_LE(maps[0].maxCoeff(), 1.0F);
+  EXPECT_EQ(model.predict(query)[0], maps[0]);
+  query.instruction = "Put it behind the box.";
+  EXPECT_NE(model.predict(query)[0], maps[0]);
 }
 
 PoseExample planner_example(const PoseDiffusionConfig& config, double x = -0.2, double y = 0.1,

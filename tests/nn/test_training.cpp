@@ -97,6 +97,27 @@ TEST_F(Training, MapperLossFallsAndItsFilesAreWritten) {
   EXPECT_NO_THROW((void)AffordanceModel::load(o.out));
 }
 
+// V1: one example per sample, its instructions drawn per step, a random
+// subset of the points decoded.
+TEST_F(Training, AnInstructionMapperTrainsOnTheGeneratorsInstructions) {
+  TrainOptions o = options(ModelKind::Mapper, "v1.pt", 3);
+  o.batch = 2;
+  o.config["condition"] = "instruction";
+  o.config["query_points"] = 256;
+  const TrainResult r = train(o);
+  EXPECT_EQ(r.epochs_done, 3);
+  EXPECT_EQ(r.train_samples + r.val_samples, 12) << "one example per sample";
+  const auto rows = csv_rows(log_path(o.out));
+  EXPECT_LT(rows.back()[1], rows.front()[1]) << "the training loss did not fall";
+  const AffordanceModel model = AffordanceModel::load(o.out);
+  EXPECT_TRUE(model.config().by_instruction());
+  EXPECT_EQ(model.config().query_points, 256);
+  TrainOptions same = o;
+  same.out = dir_ / "v1b.pt";
+  const TrainResult again = train(same);
+  EXPECT_DOUBLE_EQ(again.last_val_loss, r.last_val_loss) << "the same seed, the same draws";
+}
+
 TEST_F(Training, AStoppedRunResumesToTheRunThatNeverStopped) {
   const TrainOptions whole = options(ModelKind::Mapper, "whole.pt", 2);
   const TrainResult uninterrupted = train(whole);

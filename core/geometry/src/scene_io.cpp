@@ -87,6 +87,12 @@ std::map<int, std::string> read_class_names(const fs::path& file, const std::str
   return names.classes;
 }
 
+int read_support_instance(const fs::path& file, const std::string& scene_name) {
+  const detail::ClassNames names = detail::read_objects_yaml(file, scene_name);
+  if (!names.found) throw InputError(file.string() + ": names no scene '" + scene_name + "'");
+  return names.support;
+}
+
 void write_scene(const Scene& scene, const fs::path& directory) {
   const Frame& frame = scene.frame;
   const CameraIntrinsics& cam = frame.camera;

@@ -34,14 +34,19 @@ nlohmann::json AffordanceModelConfig::to_json() const {
           {"heads", heads},
           {"relation_dim", relation_dim},
           {"category_dim", category_dim},
-          {"category_basis", category_basis}};
+          {"category_basis", category_basis},
+          {"condition", condition},
+          {"vocabulary", vocabulary},
+          {"max_words", max_words},
+          {"word_dim", word_dim}};
 }
 
 AffordanceModelConfig AffordanceModelConfig::from_json(const nlohmann::json& j) {
   const std::string what = "mapper config";
   reject_unknown(j,
                  {"points", "query_points", "centers1", "centers2", "neighbours", "radius1", "radius2",
-                  "width", "latents", "heads", "relation_dim", "category_dim", "category_basis"},
+                  "width", "latents", "heads", "relation_dim", "category_dim", "category_basis", "condition",
+                  "vocabulary", "max_words", "word_dim"},
                  what);
   AffordanceModelConfig c = standard();
   read_field(j, "points", c.points, what);
@@ -55,6 +60,14 @@ AffordanceModelConfig AffordanceModelConfig::from_json(const nlohmann::json& j) 
   read_field(j, "latents", c.latents, what);
   read_field(j, "heads", c.heads, what);
   read_field(j, "relation_dim", c.relation_dim, what);
+  read_field(j, "condition", c.condition, what);
+  read_field(j, "vocabulary", c.vocabulary, what);
+  read_field(j, "max_words", c.max_words, what);
+  read_field(j, "word_dim", c.word_dim, what);
+  if (c.condition != "plan" && c.condition != "instruction")
+    throw InputError(what + ": condition '" + c.condition + "' is not 'plan' or 'instruction'");
+  if (c.vocabulary < 2 || c.max_words < 1 || c.word_dim < 1)
+    throw InputError(what + ": vocabulary must be at least 2, max_words and word_dim at least 1");
   if (j.contains("category_basis")) {
     c.category_basis = j.at("category_basis").get<std::vector<std::string>>();
     c.category_dim = static_cast<int>(c.category_basis.size());
@@ -91,13 +104,17 @@ AffordanceModel::Impl::Impl(const AffordanceModelConfig& c, std::uint64_t seed) 
 std::vector<Eigen::VectorXf> AffordanceModel::Impl::predict(const AffordanceQuery& query) {
   if (query.points.cols() == 0) throw InputError("perceiver mapper: no scene points");
   if (!query.points.allFinite()) throw InputError("perceiver mapper: a scene point is not finite");
-  if (query.plans.empty()) return {};
+  if (config.by_instruction() ? query.instruction.empty() : query.plans.empty()) return {};
   torch::NoGradGuard no_grad;
   net->eval();
   const SceneIndices indices = scene_indices(query.points, config);
   std::vector<AffordanceExample> examples;
   examples.reserve(query.plans.size());
-  for (const AnchorQuery& plan : query.plans)
+  if (config.by_instruction()) {
+    examples.push_back(instruction_example(query.points, indices, query.objects, *categories, query.object_size,
+                                           instruction_tokens(query.instruction, config, *categories)));
+  }
+  for (const AnchorQuery& plan : config.by_instruction() ? std::vector<AnchorQuery>() : query.plans)
     examples.push_back(
         affordance_example(query.points, indices, plan, query.object_size, categories->of(plan.category)));
   std::vector<const AffordanceExample*> pointers;

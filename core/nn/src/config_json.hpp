@@ -17,8 +17,10 @@ void read_field(const nlohmann::json& j, const char* key, T& value, const std::s
   try {
     value = j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw InputError(what + "." + key + ": expected a " +
-                     (std::is_integral_v<T> ? "whole number" : "number") + ", got " + j.at(key).dump());
+    const char* expected = std::is_same_v<T, std::string> ? "string"
+                           : std::is_integral_v<T>        ? "whole number"
+                                                          : "number";
+    throw InputError(what + "." + key + ": expected a " + expected + ", got " + j.at(key).dump());
   }
   if constexpr (std::is_arithmetic_v<T>) {
     if (!(value > T{0})) throw InputError(what + "." + key + ": must be positive, got " + j.at(key).dump());

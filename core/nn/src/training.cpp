@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <thread>
@@ -94,6 +95,10 @@ class MapperTrainer final : public Trainer {
     const torch::Tensor picked_label =
         picked.empty() ? label : label.index_select(0, torch::tensor(picked, torch::kInt64));
     const Eigen::Vector3f object_size = s.object.rowwise().maxCoeff() - s.object.rowwise().minCoeff();
+    if (c.by_instruction()) {
+      add_instruction(s, points, indices, object_size, picked_label, validation);
+      return;
+    }
     for (const Plan& plan : s.plans) {
       std::vector<std::int64_t> members;
       for (std::size_t i = 0; i < s.instance.size(); ++i)
@@ -113,12 +118,37 @@ class MapperTrainer final : public Trainer {
   }
 
   std::size_t size(bool validation) const override { return (validation ? val_ : train_).size(); }
-  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation,
-                     std::uint64_t /*seed*/) override {
+  // Condition "instruction": each example reads one of its sample's
+  // instructions, drawn per step (in validation, a fixed one). With
+  // query_points below the points, a random subset of them is decoded.
+  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation, std::uint64_t seed) override {
+    GaussianSource random(seed);
+    std::vector<AffordanceExample> chosen;
+    chosen.reserve(batch.size());
+    for (std::size_t i : batch) {
+      chosen.push_back((validation ? val_ : train_)[i]);  // tensors are shared, not copied
+      if (model_.config.by_instruction()) {
+        const auto& options = (validation ? val_words_ : train_words_)[i];
+        const std::size_t k =
+            validation ? i % options.size()
+                       : static_cast<std::size_t>(random.uniform() * static_cast<double>(options.size())) %
+                             options.size();
+        chosen.back().words = options[k].words;
+        chosen.back().word_features = options[k].features;
+      }
+    }
     std::vector<const AffordanceExample*> examples;
-    for (std::size_t i : batch) examples.push_back(&(validation ? val_ : train_)[i]);
+    for (const auto& e : chosen) examples.push_back(&e);
     const AffordanceBatch b = collate(examples);
-    return torch::binary_cross_entropy_with_logits(model_.net->forward(b), b.label);
+    const int64_t n = b.xyz.size(1), q = model_.config.query_points;
+    if (q >= n) return torch::binary_cross_entropy_with_logits(model_.net->forward(b), b.label);
+    std::vector<std::int64_t> picked;
+    for (std::size_t e = 0; e < batch.size(); ++e) {
+      const std::vector<std::size_t> order = permutation(static_cast<std::size_t>(n), static_cast<std::uint64_t>(random.uniform() * 9.0e18));
+      for (int64_t j = 0; j < q; ++j) picked.push_back(static_cast<std::int64_t>(order[static_cast<std::size_t>(j)]));
+    }
+    const torch::Tensor queries = long_tensor(picked, {static_cast<int64_t>(batch.size()), q});
+    return torch::binary_cross_entropy_with_logits(model_.net->forward(b, queries), b.label.gather(1, queries));
   }
   torch::nn::Module& module() override { return *model_.net; }
   nlohmann::json config() const override { return model_.config.to_json(); }
@@ -126,8 +156,36 @@ class MapperTrainer final : public Trainer {
   int skipped() const { return skipped_; }
 
  private:
+  // V1: the sample's scene with its objects' categories, once; its
+  // instructions as the alternatives `loss` draws from.
+  void add_instruction(const TrainingSample& s, const Eigen::Matrix3Xf& points, const SceneIndices& indices,
+                       const Eigen::Vector3f& object_size, const torch::Tensor& label, bool validation) {
+    if (s.instructions.empty()) {
+      ++skipped_;
+      return;
+    }
+    std::map<int, std::vector<std::int64_t>> members;
+    for (std::size_t i = 0; i < s.instance.size(); ++i)
+      if (s.classes.count(s.instance[i]) != 0) members[s.instance[i]].push_back(static_cast<std::int64_t>(i));
+    std::vector<AnchorQuery> objects;
+    for (const auto& [id, indices_of] : members) {
+      AnchorQuery o = anchor_from_points(gather(s.points, indices_of));
+      o.category = s.classes.at(id);
+      objects.push_back(o);
+    }
+    std::vector<InstructionTokens> tokens;
+    for (const std::string& text : s.instructions)
+      tokens.push_back(instruction_tokens(text, model_.config, *model_.categories));
+    AffordanceExample e =
+        instruction_example(points, indices, objects, *model_.categories, object_size, tokens.front());
+    e.label = label;
+    (validation ? val_ : train_).push_back(std::move(e));
+    (validation ? val_words_ : train_words_).push_back(std::move(tokens));
+  }
+
   AffordanceModel::Impl model_;
   std::vector<AffordanceExample> train_, val_;
+  std::vector<std::vector<InstructionTokens>> train_words_, val_words_;  // condition "instruction"
   int skipped_ = 0;
 };
 
@@ -277,7 +335,10 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
         std::make_unique<MapperTrainer>(AffordanceModelConfig::from_json(config_json), options.seed);
     for (std::size_t i = 0; i < n; ++i) mapper->add(data.samples[i], is_val[i]);
     if (mapper->skipped() > 0)
-      note(std::to_string(mapper->skipped()) + " plans skipped: their anchor is not visible");
+      note(std::to_string(mapper->skipped()) +
+           (AffordanceModelConfig::from_json(config_json).by_instruction()
+                ? " samples skipped: they have no instruction"
+                : " plans skipped: their anchor is not visible"));
     trainer = std::move(mapper);
   } else {
     auto planner =

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gopla/geometry/cloud_io.hpp"
+#include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/types/relation.hpp"
 
@@ -57,6 +58,8 @@ TrainingSample read_sample(const std::filesystem::path& dir, std::uint64_t index
     const auto& pose = j.at("pose").at("support");
     s.pose = {pose.at("x").get<double>(), pose.at("y").get<double>(), pose.at("yaw").get<double>()};
     s.object_category = j.at("object").at("category").get<std::string>();
+    for (const auto& i : j.value("instructions", nlohmann::json::array()))
+      s.instructions.push_back(i.at("text").get<std::string>());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_file.string() + ": not a gopla sample: " + e.what());
   }
@@ -73,6 +76,10 @@ TrainingSample read_sample(const std::filesystem::path& dir, std::uint64_t index
   }
   if (s.label.size() != scene.size())
     throw InputError((dir / "points.pcd").string() + ": no affordance_0 field (the label)");
+  if (std::filesystem::exists(dir / "objects.yaml")) {
+    s.classes = geometry::read_class_names(dir / "objects.yaml");
+    s.classes.erase(geometry::read_support_instance(dir / "objects.yaml"));
+  }
   const PointCloud object = geometry::read_point_cloud(dir / "object.pcd");
   if (object.size() == 0) throw InputError((dir / "object.pcd").string() + ": no points");
   s.object = object.xyz;

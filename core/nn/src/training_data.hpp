@@ -1,10 +1,12 @@
 // A `gopla datagen` data set read for training: per sample the 2048 scene
 // points (support frame) with instance ids, the affordance label, the 512
-// object points, the plans the ground truth satisfies and its pose.
+// object points, the plans the ground truth satisfies and its pose, the
+// instances' categories and the instructions.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,8 @@ struct TrainingSample {
   std::vector<Plan> plans;
   Pose2 pose;  // the truth, support frame
   std::string object_category;
+  std::map<int, std::string> classes;  // instance id -> category (objects.yaml), the support left out
+  std::vector<std::string> instructions;  // the generator's phrasings of the plans' subsets
 };
 
 struct TrainingData {

@@ -5,6 +5,9 @@
 // composition as `relation_field`: the fine map (guidance) and the coarse map
 // (k-means centres, hypotheses). The checkpoint is loaded once, when the
 // pipeline is loaded (a missing or wrong one fails there, not in a run).
+// A checkpoint trained with `condition: instruction` (the paper's V1
+// ablation, no translator) maps the request's raw instruction instead: one
+// map, the detected objects' categories on the scene points; no plans needed.
 //
 //   - id: map
 //     kind: mapper
@@ -73,7 +76,8 @@ class PerceiverMapper final : public Mapper {
     PluginDescriptor d = with_coarse_params(
         describe_kind("perceiver", "1.0.0",
                       "learned affordance (PointNet++ and two Perceivers, paper eq. 1) per plan, composed "
-                      "fine and coarse")
+                      "fine and coarse; a checkpoint conditioned on the instruction (V1) maps the raw "
+                      "instruction without plans")
             .param(ParamSpec::string("checkpoint")
                        .def(std::string("models/mapper.pt"))
                        .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
@@ -88,6 +92,7 @@ class PerceiverMapper final : public Mapper {
                        .def(0)
                        .range(0, 1000)
                        .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)")));
+    d.optional_input("plans");  // not read by an instruction-conditioned checkpoint
     return std::move(d)
         .param(ParamSpec::real("crop_margin")
                    .def(0.05)
@@ -100,31 +105,30 @@ class PerceiverMapper final : public Mapper {
   }
 
   AffordanceField map(const MapperInputs& in, RunContext& ctx) override {
-    if (in.plans == nullptr || in.plans->items.empty()) throw InputError("perceiver: no plan to map");
+    const bool by_instruction = model_.config().by_instruction();
+    if (by_instruction && in.request.instruction.empty())
+      throw InputError("perceiver: the request has no instruction (the checkpoint maps instructions)");
+    if (!by_instruction && (in.plans == nullptr || in.plans->items.empty()))
+      throw InputError("perceiver: no plan to map");
     const Scene& scene = scene_of(in.detections, "perceiver");
     AffordanceField field;
     field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_, stride_);
     ctx.check();
 
-    const std::size_t count = max_plans_ > 0
-                                  ? std::min(in.plans->items.size(), static_cast<std::size_t>(max_plans_))
-                                  : in.plans->items.size();
     nn::AffordanceQuery query;
     query.points = field.points.cast<float>();
     query.object_size = object_model_for(in.request)->size();
-    for (std::size_t k = 0; k < count; ++k) {
-      const Plan& plan = in.plans->items[k];
-      const Detection* anchor = in.detections.find(plan.anchor_id);
-      if (anchor == nullptr) {
-        throw InfeasibleError("anchor_not_found", "perceiver: plan anchor " + std::to_string(plan.anchor_id) +
-                                                      " is not detected");
-      }
-      query.plans.push_back(anchor_query(*anchor, plan.relation));
+    if (by_instruction) {
+      query.instruction = in.request.instruction;
+      for (const Detection& d : in.detections.items) query.objects.push_back(anchor_query(d, Relation::On));
+    } else {
+      add_plans(in, query);
     }
     const std::vector<Eigen::VectorXf> maps = model_.predict(query);
-    if (maps.size() != query.plans.size()) {
-      throw Error("perceiver: the model gave " + std::to_string(maps.size()) + " maps for " +
-                  std::to_string(query.plans.size()) + " plans");
+    const std::size_t expected = by_instruction ? 1 : query.plans.size();
+    if (maps.size() != expected) {
+      throw Error("perceiver: the model gave " + std::to_string(maps.size()) + " maps, expected " +
+                  std::to_string(expected));
     }
     ctx.check();
     for (const Eigen::VectorXf& m : maps) {
@@ -142,6 +146,23 @@ class PerceiverMapper final : public Mapper {
   }
 
  private:
+  // The first max_plans plans, each with its anchor's box (InfeasibleError
+  // when an anchor is not among the detections).
+  void add_plans(const MapperInputs& in, nn::AffordanceQuery& query) const {
+    const std::size_t count = max_plans_ > 0
+                                  ? std::min(in.plans->items.size(), static_cast<std::size_t>(max_plans_))
+                                  : in.plans->items.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Plan& plan = in.plans->items[k];
+      const Detection* anchor = in.detections.find(plan.anchor_id);
+      if (anchor == nullptr) {
+        throw InfeasibleError("anchor_not_found", "perceiver: plan anchor " + std::to_string(plan.anchor_id) +
+                                                      " is not detected");
+      }
+      query.plans.push_back(anchor_query(*anchor, plan.relation));
+    }
+  }
+
   nn::AffordanceModel model_;
   int points_, stride_, max_plans_;
   double crop_margin_;

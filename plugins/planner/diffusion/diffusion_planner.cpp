@@ -90,7 +90,7 @@ class DiffusionPlanner final : public Planner {
   }
 
   static PluginDescriptor describe() {
-    return describe_kind("diffusion", "1.0.0",
+    PluginDescriptor d = describe_kind("diffusion", "1.0.0",
                          "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation")
         .param(ParamSpec::string("checkpoint")
                    .def(std::string("models/planner.pt"))
@@ -147,6 +147,9 @@ class DiffusionPlanner final : public Planner {
                    .def(0)
                    .range(0, 1 << 30)
                    .describe("seed of the initial noise and of the affordance points drawn"));
+    // Without plans (V1: no translator) the poses rest on the support.
+    d.optional_input("plans");
+    return d;
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {

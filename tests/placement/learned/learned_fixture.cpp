@@ -41,6 +41,12 @@ const LearnedCheckpoints& learned_checkpoints() {
     nn::CheckpointInfo info;
     info.command = "tests/placement/learned";
     nn::AffordanceModel(mapper, 1).save(c->mapper, info);
+    c->mapper_v1 = c->dir / "mapper_v1.pt";
+    mapper.condition = "instruction";
+    mapper.vocabulary = 64;
+    mapper.max_words = 16;
+    mapper.word_dim = 8;
+    nn::AffordanceModel(mapper, 3).save(c->mapper_v1, info);
 
     nn::PoseDiffusionConfig planner;
     planner.object_points = 128;
@@ -64,6 +70,18 @@ AffordanceField run_perceiver(const TableScene& scene, const Plans& plans, const
   const std::string yaml = "kind: mapper\nplugin: perceiver\nparams: {checkpoint: '" +
                            learned_checkpoints().mapper.string() + "'" +
                            (params.empty() ? "" : ", " + params) + "}";
+  const RunResult result = run_single_stage(placement_registry(), yaml, inputs);
+  const Payload* out = result.find_type("gopla.AffordanceField");
+  if (out == nullptr) throw std::runtime_error("perceiver gave no affordance field");
+  return out->get<AffordanceField>();
+}
+
+AffordanceField run_instruction_perceiver(const TableScene& scene, const std::string& instruction) {
+  Request request = scene.request;
+  request.instruction = instruction;
+  const RunInputs inputs{{"request", Payload::make(request)}, {"detections", Payload::make(scene.detections)}};
+  const std::string yaml =
+      "kind: mapper\nplugin: perceiver\nparams: {checkpoint: '" + learned_checkpoints().mapper_v1.string() + "'}";
   const RunResult result = run_single_stage(placement_registry(), yaml, inputs);
   const Payload* out = result.find_type("gopla.AffordanceField");
   if (out == nullptr) throw std::runtime_error("perceiver gave no affordance field");

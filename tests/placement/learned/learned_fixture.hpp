@@ -15,9 +15,10 @@
 namespace gopla::test {
 
 struct LearnedCheckpoints {
-  fs::path dir;      // holds mapper.pt and planner.pt
-  fs::path mapper;   // a small AffordanceModel (width 16)
-  fs::path planner;  // a small PoseDiffusionModel (width 32)
+  fs::path dir;        // holds mapper.pt, mapper_v1.pt and planner.pt
+  fs::path mapper;     // a small AffordanceModel (width 16)
+  fs::path mapper_v1;  // the same conditioned on the instruction (the V1 ablation)
+  fs::path planner;    // a small PoseDiffusionModel (width 32)
 };
 
 // Made on first use in this process.
@@ -26,6 +27,10 @@ const LearnedCheckpoints& learned_checkpoints();
 // The mapper `perceiver` run alone with the test's mapper checkpoint; `params`
 // the rest of a YAML flow map's entries ("" or "max_plans: 1, seed: 3").
 AffordanceField run_perceiver(const TableScene& scene, const Plans& plans, const std::string& params = "");
+
+// The mapper `perceiver` run alone with the test's instruction-conditioned
+// checkpoint on `instruction`, no plans given.
+AffordanceField run_instruction_perceiver(const TableScene& scene, const std::string& instruction);
 
 // The planner `diffusion` run alone with the test's planner checkpoint.
 Placement run_diffusion(const TableScene& scene, const Plans& plans, const AffordanceField& field,

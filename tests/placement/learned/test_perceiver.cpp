@@ -85,6 +85,26 @@ TEST(PerceiverMapper, NoPlanIsAnInputError) {
   EXPECT_THROW((void)run_perceiver(scene, Plans{}), InputError);
 }
 
+// V1: a checkpoint conditioned on the instruction needs no plans; the words
+// reach the map.
+TEST(PerceiverMapper, AnInstructionCheckpointMapsTheRawInstructionWithoutPlans) {
+  const TableScene& scene = crowded_desk();
+  const AffordanceField field = run_instruction_perceiver(scene, "Put the mug to the left of the book.");
+  EXPECT_EQ(field.size(), 2048);
+  ASSERT_EQ(field.per_plan.size(), 1u);
+  expect_unit_map(field.per_plan[0], field.size(), "the instruction's map");
+  EXPECT_EQ(field.composed, field.per_plan[0]);
+  expect_unit_map(field.coarse, field.size(), "coarse");
+  const AffordanceField other = run_instruction_perceiver(scene, "Put the mug behind the lamp.");
+  EXPECT_GT((other.per_plan[0] - field.per_plan[0]).cwiseAbs().maxCoeff(), 0.0);
+  try {
+    (void)run_instruction_perceiver(scene, "");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no instruction"), std::string::npos) << e.what();
+  }
+}
+
 // The checkpoint is loaded with the pipeline: a bad one fails at load, naming the file.
 std::string load_error(const std::string& checkpoint) {
   const std::string yaml =

@@ -30,11 +30,13 @@ struct Expected {
   std::optional<int> max_plans;  // of the mapper
   std::optional<bool> guidance;  // of a diffusion planner
   bool exact_check;
+  bool translator = true;  // V1 has none (and an instruction-conditioned mapper)
 };
 
 const std::vector<Expected>& expected_files() {
   static const std::vector<Expected> files{
       {"gopla.yaml", "diffusion", 4, 0, true, true},
+      {"ablations/learned_v1_no_translator.yaml", "diffusion", 3, 0, true, true, false},
       {"ablations/learned_v2_single_plan.yaml", "diffusion", 3, 1, true, true},
       {"ablations/learned_v3_no_planner.yaml", "affordance_sampler", 4, 0, std::nullopt, false},
       {"ablations/learned_v4_no_guidance.yaml", "diffusion", 2, 0, false, false},
@@ -55,20 +57,22 @@ TEST(LearnedPipelines, LoadWithTheTestsCheckpointsAndConfigureTheStages) {
   for (const Expected& e : expected_files()) {
     SCOPED_TRACE(e.file);
     LoadOptions load;
-    load.overrides.push_back({"map.checkpoint=" + learned_checkpoints().mapper.string(), 1});
+    const fs::path mapper = e.translator ? learned_checkpoints().mapper : learned_checkpoints().mapper_v1;
+    load.overrides.push_back({"map.checkpoint=" + mapper.string(), 1});
     if (std::string(e.planner) == "diffusion")
       load.overrides.push_back({"plan.checkpoint=" + learned_checkpoints().planner.string(), 2});
     const Pipeline pipeline = Pipeline::load_file(placement_registry(), kPipelines / e.file, load);
-    bool mapper = false, planner = false;
+    bool mapped = false, planner = false, translator = false;
     for (const StageSummary& s : pipeline.stages()) {
       if (s.id == "detect") {
         EXPECT_EQ(s.plugin, "gt_instances");
       }
       if (s.id == "translate") {
+        translator = true;
         EXPECT_EQ(s.plugin, "rule_based");
       }
       if (s.id == "map") {
-        mapper = true;
+        mapped = true;
         EXPECT_EQ(s.plugin, "perceiver");
         if (e.max_plans) {
           EXPECT_EQ(s.params.get<int>("max_plans"), *e.max_plans);
@@ -84,8 +88,9 @@ TEST(LearnedPipelines, LoadWithTheTestsCheckpointsAndConfigureTheStages) {
         }
       }
     }
-    EXPECT_TRUE(mapper);
+    EXPECT_TRUE(mapped);
     EXPECT_TRUE(planner);
+    EXPECT_EQ(translator, e.translator);
   }
 }
 

@@ -3,12 +3,16 @@
 // the scene relative to the anchor go through a first Perceiver conditioned on
 // the anchor (position, size, category features) and a second one conditioned
 // on the relation (a learned embedding of the nine), which decodes one logit
-// per point. libtorch stays behind the pointer: this header is plain C++.
+// per point. The paper's V1 ablation is the same network conditioned on the
+// raw instruction instead (`condition: instruction`): one map per instruction,
+// the scene points carrying the categories of the objects they lie on.
+// libtorch stays behind the pointer: this header is plain C++.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,7 +25,9 @@ namespace gopla::nn {
 
 struct AffordanceModelConfig {
   int points = 2048;                       // scene points per plan
-  int query_points = 512;                  // points decoded per plan in training (all at inference)
+  // Points decoded per example in training, drawn at random (all of them at
+  // inference); as many as `points`: all (how models/mapper.pt was trained).
+  int query_points = 2048;
   int centers1 = 256, centers2 = 64;       // set-abstraction centres
   int neighbours = 16;                     // ball-query group size
   float radius1 = 0.08F, radius2 = 0.20F;  // ball radii (m)
@@ -31,17 +37,28 @@ struct AffordanceModelConfig {
   int relation_dim = 16;
   int category_dim = 0;                     // set from the category basis
   std::vector<std::string> category_basis;  // names, in order (a checkpoint must match)
+  // What a map is conditioned on: "plan" (an anchor and a relation, paper eq. 1)
+  // or "instruction" (the raw text: V1, no translator).
+  std::string condition = "plan";
+  int vocabulary = 1024;  // condition "instruction": word hash buckets
+  int max_words = 32;     // condition "instruction": words read
+  int word_dim = 32;      // condition "instruction": learned word embedding
+  [[nodiscard]] bool by_instruction() const { return condition == "instruction"; }
 
   [[nodiscard]] nlohmann::json to_json() const;
   static AffordanceModelConfig from_json(const nlohmann::json& j);  // InputError on a bad field
   static AffordanceModelConfig standard();  // the defaults with the standard category basis
 };
 
-// The scene and the plans of one mapping call.
+// The scene and the plans (or the instruction) of one mapping call.
 struct AffordanceQuery {
   Eigen::Matrix3Xf points;  // support frame; any count (resampled to config.points internally)
   std::vector<AnchorQuery> plans;
   Eigen::Vector3f object_size = Eigen::Vector3f::Constant(0.1F);
+  // Condition "instruction" only (the plans are not read): the text, and the
+  // detected objects (box and category; their relation is not read).
+  std::string instruction;
+  std::vector<AnchorQuery> objects;
 };
 
 class AffordanceModel {
@@ -55,7 +72,8 @@ class AffordanceModel {
   // is unreadable, corrupted, of another model or of another configuration.
   static AffordanceModel load(const std::filesystem::path& checkpoint);
 
-  // Per plan, one affordance in [0, 1] per point of `query.points`.
+  // Per plan, one affordance in [0, 1] per point of `query.points`; condition
+  // "instruction": one map, of the instruction.
   [[nodiscard]] std::vector<Eigen::VectorXf> predict(const AffordanceQuery& query) const;
 
   // Writes the weights with `info` (its model and config fields are set here).
