@@ -13,6 +13,14 @@
 if(GOPLA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Test code is built at -O1: it mostly calls the libraries under test (which
+  # keep the build's optimisation), and -O1 compiles gtest-heavy files 10-35 %
+  # faster than -O3 (measured on three test files) on CI's 2 cores. The
+  # benchmarks below measure, so they keep the build's own flags.
+  get_directory_property(GOPLA_TESTS_BASE_OPTIONS COMPILE_OPTIONS)
+  if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+    add_compile_options(-O1)
+  endif()
   add_subdirectory(plugins)
   add_subdirectory(kernel)
   if(GOPLA_BUILD_GEOMETRY)
@@ -27,6 +35,7 @@ if(GOPLA_BUILD_TESTS)
     add_subdirectory(nn)  # only with libtorch (it returns early without)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
+    set_directory_properties(PROPERTIES COMPILE_OPTIONS "${GOPLA_TESTS_BASE_OPTIONS}")
     add_subdirectory(bench)
   endif()
 endif()

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "diffusion.hpp"
-#include "gopla/nn/category_features.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/nn/category_features.hpp"
 #include "gopla/nn/features.hpp"
 #include "gopla/nn/instruction_features.hpp"
 #include "modules.hpp"
@@ -139,8 +139,8 @@ TEST(Features, ScenePointsTakeTheSmallestObjectAroundThem) {
   apple.size = {0.08F, 0.08F, 0.08F};
   Eigen::Matrix3Xf points(3, 4);
   points << 0.05F, -0.1F, 0.5F, 0.0F,  //
-      0.0F, 0.0F, 0.0F, 0.0F,           //
-      0.06F, 0.02F, 0.0F, 0.0F;         // apple, plate, the table far off, under the plate's rim
+      0.0F, 0.0F, 0.0F, 0.0F,          //
+      0.06F, 0.02F, 0.0F, 0.0F;        // apple, plate, the table far off, under the plate's rim
   const std::vector<int> owner = object_of_points(points, {plate, apple});
   EXPECT_EQ(owner, (std::vector<int>{1, 0, -1, -1}));
   const Eigen::MatrixXf f = scene_point_features(points, owner);

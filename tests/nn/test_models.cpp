@@ -59,25 +59,33 @@ TEST(Mapper, ShapesAndGradientsReachEveryParameter) {
   expect_every_parameter_has_a_gradient(*model.net);
 }
 
-TEST(Mapper, OverfitsOneBatch) {
-  AffordanceModel::Impl model(small_mapper_config(), 2);
-  const AffordanceBatch batch = as_batch(mapper_examples(model));
-  // With soft labels BCE cannot reach 0: its floor is the labels' own entropy.
+// 300 Adam steps on one batch: the first and last BCE, and its floor (with
+// soft labels BCE cannot reach 0: the floor is the labels' own entropy).
+struct Overfit {
+  double first = 0, last = 0, floor = 0;
+};
+Overfit overfit(AffordanceModel::Impl& model, const AffordanceBatch& batch) {
+  Overfit r;
   const torch::Tensor y = batch.label.clamp(1e-6, 1 - 1e-6);
-  const double floor = -(y * y.log() + (1 - y) * (1 - y).log()).mean().item<double>();
+  r.floor = -(y * y.log() + (1 - y) * (1 - y).log()).mean().item<double>();
   torch::optim::Adam adam(model.net->parameters(), torch::optim::AdamOptions(3e-3));
-  double first = 0, last = 0;
   for (int step = 0; step < 300; ++step) {
     adam.zero_grad();
     const torch::Tensor loss =
         torch::binary_cross_entropy_with_logits(model.net->forward(batch), batch.label);
     loss.backward();
     adam.step();
-    (step == 0 ? first : last) = loss.item<double>();
+    (step == 0 ? r.first : r.last) = loss.item<double>();
   }
-  EXPECT_LT(last - floor, 0.1 * (first - floor))
-      << "first " << first << " last " << last << " floor " << floor;
-  EXPECT_LT(last - floor, 0.02);
+  return r;
+}
+
+TEST(Mapper, OverfitsOneBatch) {
+  AffordanceModel::Impl model(small_mapper_config(), 2);
+  const Overfit r = overfit(model, as_batch(mapper_examples(model)));
+  EXPECT_LT(r.last - r.floor, 0.1 * (r.first - r.floor))
+      << "first " << r.first << " last " << r.last << " floor " << r.floor;
+  EXPECT_LT(r.last - r.floor, 0.02);
 }
 
 TEST(Mapper, PredictGivesOneMapPerPlanInTheUnitRangeAndRepeats) {
@@ -105,9 +113,9 @@ std::vector<AffordanceExample> instruction_examples(const AffordanceModel::Impl&
   for (const auto& [text, target] :
        {std::pair{"put the cube left of the box", Eigen::Vector3f(-0.05F, 0.1F, 0)},
         std::pair{"put the cube behind the box", Eigen::Vector3f(0.1F, 0.25F, 0)}}) {
-    AffordanceExample e =
-        instruction_example(points, indices, {box_anchor()}, *model.categories, Eigen::Vector3f::Constant(0.08F),
-                            instruction_tokens(text, model.config, *model.categories));
+    AffordanceExample e = instruction_example(points, indices, {box_anchor()}, *model.categories,
+                                              Eigen::Vector3f::Constant(0.08F),
+                                              instruction_tokens(text, model.config, *model.categories));
     const Eigen::VectorXf label = label_around(points, target);
     e.label = torch::from_blob(const_cast<float*>(label.data()), {label.size()}).clone();
     out.push_back(std::move(e));
@@ -136,21 +144,9 @@ TEST(InstructionMapper, ShapesAndGradientsReachEveryParameter) {
 // network reads the words, not only the scene.
 TEST(InstructionMapper, OverfitsTwoInstructionsOnOneScene) {
   AffordanceModel::Impl model(small_instruction_config(), 2);
-  const AffordanceBatch batch = as_batch(instruction_examples(model));
-  const torch::Tensor y = batch.label.clamp(1e-6, 1 - 1e-6);
-  const double floor = -(y * y.log() + (1 - y) * (1 - y).log()).mean().item<double>();
-  torch::optim::Adam adam(model.net->parameters(), torch::optim::AdamOptions(3e-3));
-  double first = 0, last = 0;
-  for (int step = 0; step < 300; ++step) {
-    adam.zero_grad();
-    const torch::Tensor loss =
-        torch::binary_cross_entropy_with_logits(model.net->forward(batch), batch.label);
-    loss.backward();
-    adam.step();
-    (step == 0 ? first : last) = loss.item<double>();
-  }
-  EXPECT_LT(last - floor, 0.1 * (first - floor))
-      << "first " << first << " last " << last << " floor " << floor;
+  const Overfit r = overfit(model, as_batch(instruction_examples(model)));
+  EXPECT_LT(r.last - r.floor, 0.1 * (r.first - r.floor))
+      << "first " << r.first << " last " << r.last << " floor " << r.floor;
 }
 
 TEST(InstructionMapper, PredictGivesOneMapOfTheInstruction) {

@@ -111,7 +111,8 @@ std::vector<Eigen::VectorXf> AffordanceModel::Impl::predict(const AffordanceQuer
   std::vector<AffordanceExample> examples;
   examples.reserve(query.plans.size());
   if (config.by_instruction()) {
-    examples.push_back(instruction_example(query.points, indices, query.objects, *categories, query.object_size,
+    examples.push_back(instruction_example(query.points, indices, query.objects, *categories,
+                                           query.object_size,
                                            instruction_tokens(query.instruction, config, *categories)));
   }
   for (const AnchorQuery& plan : config.by_instruction() ? std::vector<AnchorQuery>() : query.plans)

@@ -31,6 +31,22 @@ SceneIndices scene_indices(const Eigen::Matrix3Xf& points, const AffordanceModel
   return s;
 }
 
+namespace {
+
+// The scene's indices, shared by all its examples (tensors are not copied).
+void share_indices(const SceneIndices& s, AffordanceExample& e) {
+  e.centres1 = s.centres1;
+  e.groups1 = s.groups1;
+  e.centres2 = s.centres2;
+  e.groups2 = s.groups2;
+  e.index2 = s.index2;
+  e.weight2 = s.weight2;
+  e.index1 = s.index1;
+  e.weight1 = s.weight1;
+}
+
+}  // namespace
+
 AffordanceExample affordance_example(const Eigen::Matrix3Xf& points, const SceneIndices& indices,
                                      const AnchorQuery& anchor, const Eigen::Vector3f& object_size,
                                      const std::vector<float>& category) {
@@ -39,14 +55,7 @@ AffordanceExample affordance_example(const Eigen::Matrix3Xf& points, const Scene
   e.xyz = float_tensor(points.data(), {n, 3});  // column-major 3×N is row-major N×3
   const Eigen::MatrixXf f = point_features(points, anchor);
   e.features = float_tensor(f.data(), {n, kPointFeatureCount});
-  e.centres1 = indices.centres1;
-  e.groups1 = indices.groups1;
-  e.centres2 = indices.centres2;
-  e.groups2 = indices.groups2;
-  e.index2 = indices.index2;
-  e.weight2 = indices.weight2;
-  e.index1 = indices.index1;
-  e.weight1 = indices.weight1;
+  share_indices(indices, e);
   const Eigen::VectorXf g = plan_geometry(anchor, object_size);
   e.plan = float_tensor(g.data(), {kPlanGeometryCount});
   e.category = float_tensor(category.data(), {static_cast<int64_t>(category.size())});
@@ -73,8 +82,9 @@ InstructionTokens instruction_tokens(const std::string& text, const AffordanceMo
 }
 
 AffordanceExample instruction_example(const Eigen::Matrix3Xf& points, const SceneIndices& indices,
-                                      const std::vector<AnchorQuery>& objects, const CategoryFeatures& categories,
-                                      const Eigen::Vector3f& object_size, const InstructionTokens& tokens) {
+                                      const std::vector<AnchorQuery>& objects,
+                                      const CategoryFeatures& categories, const Eigen::Vector3f& object_size,
+                                      const InstructionTokens& tokens) {
   AffordanceExample e;
   const auto n = static_cast<int64_t>(points.cols());
   const int64_t dim = categories.dim();
@@ -92,14 +102,7 @@ AffordanceExample instruction_example(const Eigen::Matrix3Xf& points, const Scen
     f.col(i).tail(dim) = Eigen::Map<const Eigen::VectorXf>(c.data(), dim);
   }
   e.features = float_tensor(f.data(), {n, kScenePointFeatureCount + dim});
-  e.centres1 = indices.centres1;
-  e.groups1 = indices.groups1;
-  e.centres2 = indices.centres2;
-  e.groups2 = indices.groups2;
-  e.index2 = indices.index2;
-  e.weight2 = indices.weight2;
-  e.index1 = indices.index1;
-  e.weight1 = indices.weight1;
+  share_indices(indices, e);
   e.plan = float_tensor(object_size.data(), {3});
   e.words = tokens.words;
   e.word_features = tokens.features;
@@ -109,9 +112,9 @@ AffordanceExample instruction_example(const Eigen::Matrix3Xf& points, const Scen
 AffordanceBatch collate(const std::vector<const AffordanceExample*>& examples) {
   auto stack = [&](torch::Tensor AffordanceExample::*member) { return stack_member(examples, member); };
   using E = AffordanceExample;
-  return {stack(&E::xyz),      stack(&E::features), stack(&E::centres1), stack(&E::groups1),
-          stack(&E::centres2), stack(&E::groups2),  stack(&E::index2),   stack(&E::weight2),
-          stack(&E::index1),   stack(&E::weight1),  stack(&E::plan),     stack(&E::category),
+  return {stack(&E::xyz),      stack(&E::features), stack(&E::centres1),      stack(&E::groups1),
+          stack(&E::centres2), stack(&E::groups2),  stack(&E::index2),        stack(&E::weight2),
+          stack(&E::index1),   stack(&E::weight1),  stack(&E::plan),          stack(&E::category),
           stack(&E::relation), stack(&E::words),    stack(&E::word_features), stack(&E::label)};
 }
 

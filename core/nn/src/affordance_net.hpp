@@ -22,10 +22,10 @@ struct AffordanceExample {
   torch::Tensor centres1, groups1, centres2,
       groups2;                                     // [M1], [M1, K], [M2], [M2, K] (level 2 indexes level 1)
   torch::Tensor index2, weight2, index1, weight1;  // [M1, 3] into level 2, [N, 3] into level 1
-  torch::Tensor plan, category;                    // [11], [C]; condition "instruction": [3] object size, undefined
-  torch::Tensor relation;                          // [] int64 (condition "plan")
-  torch::Tensor words, word_features;              // [L] int64, [L, C] (condition "instruction")
-  torch::Tensor label;                             // [N] (training only)
+  torch::Tensor plan, category;        // [11], [C]; condition "instruction": [3] object size, undefined
+  torch::Tensor relation;              // [] int64 (condition "plan")
+  torch::Tensor words, word_features;  // [L] int64, [L, C] (condition "instruction")
+  torch::Tensor label;                 // [N] (training only)
 };
 
 // Width of the per-point input: the plan's 5 anchor-relative features, or the
@@ -49,16 +49,15 @@ struct SceneIndices {
 struct InstructionTokens {
   torch::Tensor words, features;  // [L] int64, [L, C]
 };
-[[nodiscard]] InstructionTokens instruction_tokens(const std::string& text, const AffordanceModelConfig& config,
+[[nodiscard]] InstructionTokens instruction_tokens(const std::string& text,
+                                                   const AffordanceModelConfig& config,
                                                    const CategoryFeatures& categories);
 
 // An instruction on one scene (condition "instruction"): `objects` are the
 // scene's objects (box and category), `tokens` the instruction's.
-[[nodiscard]] AffordanceExample instruction_example(const Eigen::Matrix3Xf& points, const SceneIndices& indices,
-                                                    const std::vector<AnchorQuery>& objects,
-                                                    const CategoryFeatures& categories,
-                                                    const Eigen::Vector3f& object_size,
-                                                    const InstructionTokens& tokens);
+[[nodiscard]] AffordanceExample instruction_example(
+    const Eigen::Matrix3Xf& points, const SceneIndices& indices, const std::vector<AnchorQuery>& objects,
+    const CategoryFeatures& categories, const Eigen::Vector3f& object_size, const InstructionTokens& tokens);
 
 // The examples stacked along a new batch dimension.
 struct AffordanceBatch {
@@ -79,7 +78,8 @@ class AffordanceNetImpl : public torch::nn::Module {
   // The condition's latents and its token [B, w] joined to every point's head
   // input: the anchor and relation of a plan, or the instruction's words.
   torch::Tensor plan_latents(const AffordanceBatch& b, const torch::Tensor& level1, torch::Tensor* token);
-  torch::Tensor instruction_latents(const AffordanceBatch& b, const torch::Tensor& level1, torch::Tensor* token);
+  torch::Tensor instruction_latents(const AffordanceBatch& b, const torch::Tensor& level1,
+                                    torch::Tensor* token);
 
   bool by_instruction_ = false;
   SetAbstraction sa1_{nullptr}, sa2_{nullptr};

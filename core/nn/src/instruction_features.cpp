@@ -54,7 +54,8 @@ std::vector<int> object_of_points(const Eigen::Matrix3Xf& points, const std::vec
   return owner;
 }
 
-Eigen::MatrixXf scene_point_features(const Eigen::Matrix3Xf& points, const std::vector<int>& object_of_point) {
+Eigen::MatrixXf scene_point_features(const Eigen::Matrix3Xf& points,
+                                     const std::vector<int>& object_of_point) {
   if (object_of_point.size() != static_cast<std::size_t>(points.cols()))
     throw Error("scene_point_features: one object index per point expected");
   const SceneFrame frame = scene_frame(points);

@@ -20,7 +20,8 @@ using Widths = std::vector<int64_t>;
 // One member of every example stacked along a new batch dimension (undefined
 // when the first example's is: the labels at inference).
 template <typename Example>
-[[nodiscard]] torch::Tensor stack_member(const std::vector<const Example*>& examples, torch::Tensor Example::*member) {
+[[nodiscard]] torch::Tensor stack_member(const std::vector<const Example*>& examples,
+                                         torch::Tensor Example::*member) {
   std::vector<torch::Tensor> parts;
   parts.reserve(examples.size());
   for (const Example* e : examples) parts.push_back(e->*member);

@@ -144,11 +144,14 @@ class MapperTrainer final : public Trainer {
     if (q >= n) return torch::binary_cross_entropy_with_logits(model_.net->forward(b), b.label);
     std::vector<std::int64_t> picked;
     for (std::size_t e = 0; e < batch.size(); ++e) {
-      const std::vector<std::size_t> order = permutation(static_cast<std::size_t>(n), static_cast<std::uint64_t>(random.uniform() * 9.0e18));
-      for (int64_t j = 0; j < q; ++j) picked.push_back(static_cast<std::int64_t>(order[static_cast<std::size_t>(j)]));
+      const std::vector<std::size_t> order =
+          permutation(static_cast<std::size_t>(n), static_cast<std::uint64_t>(random.uniform() * 9.0e18));
+      for (int64_t j = 0; j < q; ++j)
+        picked.push_back(static_cast<std::int64_t>(order[static_cast<std::size_t>(j)]));
     }
     const torch::Tensor queries = long_tensor(picked, {static_cast<int64_t>(batch.size()), q});
-    return torch::binary_cross_entropy_with_logits(model_.net->forward(b, queries), b.label.gather(1, queries));
+    return torch::binary_cross_entropy_with_logits(model_.net->forward(b, queries),
+                                                   b.label.gather(1, queries));
   }
   torch::nn::Module& module() override { return *model_.net; }
   nlohmann::json config() const override { return model_.config.to_json(); }
@@ -335,10 +338,9 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
         std::make_unique<MapperTrainer>(AffordanceModelConfig::from_json(config_json), options.seed);
     for (std::size_t i = 0; i < n; ++i) mapper->add(data.samples[i], is_val[i]);
     if (mapper->skipped() > 0)
-      note(std::to_string(mapper->skipped()) +
-           (AffordanceModelConfig::from_json(config_json).by_instruction()
-                ? " samples skipped: they have no instruction"
-                : " plans skipped: their anchor is not visible"));
+      note(std::to_string(mapper->skipped()) + (AffordanceModelConfig::from_json(config_json).by_instruction()
+                                                    ? " samples skipped: they have no instruction"
+                                                    : " plans skipped: their anchor is not visible"));
     trainer = std::move(mapper);
   } else {
     auto planner =

@@ -28,7 +28,7 @@ struct TrainingSample {
   std::vector<Plan> plans;
   Pose2 pose;  // the truth, support frame
   std::string object_category;
-  std::map<int, std::string> classes;  // instance id -> category (objects.yaml), the support left out
+  std::map<int, std::string> classes;     // instance id -> category (objects.yaml), the support left out
   std::vector<std::string> instructions;  // the generator's phrasings of the plans' subsets
 };
 

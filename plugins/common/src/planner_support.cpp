@@ -11,15 +11,8 @@
 
 namespace gopla::plugins {
 
-PluginDescriptor with_drawing_params(PluginDescriptor d) {
+PluginDescriptor with_check_params(PluginDescriptor d) {
   return d
-      .param(ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
-      .param(ParamSpec::real("sharpness")
-                 .def(2.0)
-                 .range(0.0, 50.0)
-                 .describe("hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
-      .param(
-          ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe("spread around the drawn point (m)"))
       .param(ParamSpec::real("tolerance")
                  .def(0.01)
                  .range(0.0, 0.1)
@@ -32,20 +25,60 @@ PluginDescriptor with_drawing_params(PluginDescriptor d) {
                  .def(1000)
                  .range(1, 100000)
                  .describe("candidates checked exactly, best first"))
-      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"));
+}
+
+CheckParams check_params(const Params& params) {
+  CheckParams out;
+  out.validation.tolerance = params.get<double>("tolerance");
+  out.validation.max_checked = params.get<int>("max_checked");
+  out.keep = params.get<int>("keep");
+  out.exact_check = params.get<bool>("exact_check");
+  return out;
+}
+
+PluginDescriptor with_refinement_params(PluginDescriptor d) {
+  return d
+      .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
+                 .def(std::string("lbfgs"))
+                 .describe("NLopt algorithm of the refinement"))
+      .param(ParamSpec::integer("max_evaluations")
+                 .def(40)
+                 .range(0, 100000)
+                 .describe("cost evaluations of the refinement (each one batch of the refined poses)"));
+}
+
+RefineOptions refinement_params(const Params& params) {
+  RefineOptions out;
+  out.algorithm = params.get<std::string>("optimizer");
+  out.max_evaluations = params.get<int>("max_evaluations");
+  return out;
+}
+
+PluginDescriptor with_drawing_params(PluginDescriptor d) {
+  return with_check_params(
+             std::move(d)
+                 .param(ParamSpec::integer("hypotheses")
+                            .def(80)
+                            .range(1, 100000)
+                            .describe("poses drawn (paper: 80)"))
+                 .param(ParamSpec::real("sharpness")
+                            .def(2.0)
+                            .range(0.0, 50.0)
+                            .describe(
+                                "hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
+                 .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe(
+                     "spread around the drawn point (m)")))
       .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
 }
 
 DrawingParams drawing_params(const Params& params) {
   DrawingParams out;
+  static_cast<CheckParams&>(out) = check_params(params);
   out.hypotheses.count = params.get<int>("hypotheses");
   out.hypotheses.sharpness = params.get<double>("sharpness");
   out.hypotheses.jitter = params.get<double>("jitter");
   out.hypotheses.seed = static_cast<std::uint64_t>(params.get<int>("seed"));
-  out.validation.tolerance = params.get<double>("tolerance");
-  out.validation.max_checked = params.get<int>("max_checked");
-  out.keep = params.get<int>("keep");
-  out.exact_check = params.get<bool>("exact_check");
   return out;
 }
 

@@ -65,8 +65,8 @@ class DiffusionPlanner final : public Planner {
       : Planner(config),
         model_(load_planner(config.params.get<std::string>("checkpoint"))),
         guidance_(config.params.get<bool>("guidance")),
-        exact_check_(config.params.get<bool>("exact_check")),
-        keep_(config.params.get<int>("keep")),
+        check_(check_params(config.params)),
+        refinement_(refinement_params(config.params)),
         seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
     nn::set_torch_threads(config.params.get<int>("threads"));
     sampling_.hypotheses = config.params.get<int>("hypotheses");
@@ -78,10 +78,6 @@ class DiffusionPlanner final : public Planner {
     refine_ = config.params.get<int>("refine");
     rounds_ = config.params.get<int>("rounds");
     spread_ = config.params.get<double>("spread");
-    refinement_.algorithm = config.params.get<std::string>("optimizer");
-    refinement_.max_evaluations = config.params.get<int>("max_evaluations");
-    validation_.tolerance = config.params.get<double>("tolerance");
-    validation_.max_checked = config.params.get<int>("max_checked");
     if (sampling_.steps > model_.config().steps) {
       throw InputError("diffusion: steps " + std::to_string(sampling_.steps) + " exceeds the " +
                        std::to_string(model_.config().steps) +
@@ -90,63 +86,47 @@ class DiffusionPlanner final : public Planner {
   }
 
   static PluginDescriptor describe() {
-    PluginDescriptor d = describe_kind("diffusion", "1.0.0",
-                         "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation")
-        .param(ParamSpec::string("checkpoint")
-                   .def(std::string("models/planner.pt"))
-                   .describe("checkpoint of `gopla train planner`; relative: the current directory, "
-                             "$GOPLA_MODELS_DIR, then the source tree"))
-        .param(
-            ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses sampled (paper: 80)"))
-        .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
-            "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
-        .param(ParamSpec::integer("steps").def(10).range(1, 10000).describe(
-            "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"))
-        .param(ParamSpec::boolean("guidance")
-                   .def(true)
-                   .describe("steer every step by the cost terms' gradient; false: the ablation V4"))
-        .param(ParamSpec::real("guidance_scale")
-                   .def(1.0)
-                   .range(0.0, 1e6)
-                   .describe("multiplies the step's variance times the cost gradient"))
-        .param(ParamSpec::real("max_shift")
-                   .def(0.05)
-                   .range(0.0, 10.0)
-                   .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
-        .param(ParamSpec::real("eta").def(0.0).range(0.0, 1.0).describe(
-            "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
-            "hypotheses)"))
-        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
-            "best sampled poses refined by NLopt on the cost terms afterwards (0: none, the paper's "
-            "planner)"))
-        .param(ParamSpec::integer("rounds").def(3).range(1, 10).describe(
-            "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
-        .param(ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
-            "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"))
-        .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
-                   .def(std::string("lbfgs"))
-                   .describe("NLopt algorithm of the refinement"))
-        .param(ParamSpec::integer("max_evaluations")
-                   .def(40)
-                   .range(0, 100000)
-                   .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
-        .param(ParamSpec::real("tolerance")
-                   .def(0.01)
-                   .range(0.0, 0.1)
-                   .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::boolean("exact_check")
-                   .def(true)
-                   .describe("validate candidates best first with the exact check; false: the best-ranked "
-                             "candidate is chosen unchecked (the paper's planner has no such check)"))
-        .param(ParamSpec::integer("max_checked")
-                   .def(1000)
-                   .range(1, 100000)
-                   .describe("candidates checked exactly, best first"))
-        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
-        .param(ParamSpec::integer("seed")
-                   .def(0)
-                   .range(0, 1 << 30)
-                   .describe("seed of the initial noise and of the affordance points drawn"));
+    PluginDescriptor d =
+        describe_kind("diffusion", "1.0.0",
+                      "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation")
+            .param(ParamSpec::string("checkpoint")
+                       .def(std::string("models/planner.pt"))
+                       .describe("checkpoint of `gopla train planner`; relative: the current directory, "
+                                 "$GOPLA_MODELS_DIR, then the source tree"))
+            .param(ParamSpec::integer("hypotheses")
+                       .def(80)
+                       .range(1, 100000)
+                       .describe("poses sampled (paper: 80)"))
+            .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
+                "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
+            .param(ParamSpec::integer("steps").def(10).range(1, 10000).describe(
+                "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"))
+            .param(ParamSpec::boolean("guidance")
+                       .def(true)
+                       .describe("steer every step by the cost terms' gradient; false: the ablation V4"))
+            .param(ParamSpec::real("guidance_scale")
+                       .def(1.0)
+                       .range(0.0, 1e6)
+                       .describe("multiplies the step's variance times the cost gradient"))
+            .param(ParamSpec::real("max_shift")
+                       .def(0.05)
+                       .range(0.0, 10.0)
+                       .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
+            .param(ParamSpec::real("eta").def(0.0).range(0.0, 1.0).describe(
+                "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
+                "hypotheses)"))
+            .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+                "best sampled poses refined by NLopt on the cost terms afterwards (0: none, the paper's "
+                "planner)"))
+            .param(ParamSpec::integer("rounds").def(3).range(1, 10).describe(
+                "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
+            .param(ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
+                "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"));
+    d = with_check_params(with_refinement_params(std::move(d)));
+    d.param(ParamSpec::integer("seed")
+                .def(0)
+                .range(0, 1 << 30)
+                .describe("seed of the initial noise and of the affordance points drawn"));
     // Without plans (V1: no translator) the poses rest on the support.
     d.optional_input("plans");
     return d;
@@ -196,7 +176,7 @@ class DiffusionPlanner final : public Planner {
       costs.evaluate(pool, total);  // zeros without cost terms: the sampling order stays
       placement = Placement();
       placement.candidates = ranked_candidates(pool, total, costs);
-      finish_placement(placement, in, validation_, keep_, exact_check_);
+      finish_placement(placement, in, check_.validation, check_.keep, check_.exact_check);
       if (placement.feasible || placement.reason != "no_free_space") break;
     }
     return placement;
@@ -204,14 +184,13 @@ class DiffusionPlanner final : public Planner {
 
  private:
   nn::PoseDiffusionModel model_;
-  bool guidance_, exact_check_;
-  int keep_;
+  bool guidance_;
+  CheckParams check_;
+  RefineOptions refinement_;
   std::uint64_t seed_;
   nn::SamplingOptions sampling_;
   int refine_ = 0, rounds_ = 1;
   double spread_ = 0.05;
-  RefineOptions refinement_;
-  ValidationOptions validation_;
 };
 
 }  // namespace gopla::plugins

@@ -36,24 +36,16 @@ class SamplingPlanner final : public Planner {
     validation_ = drawing.validation;
     keep_ = drawing.keep;
     exact_check_ = drawing.exact_check;
-    refinement_.algorithm = config.params.get<std::string>("optimizer");
-    refinement_.max_evaluations = config.params.get<int>("max_evaluations");
+    refinement_ = refinement_params(config.params);
   }
 
   static PluginDescriptor describe() {
-    return with_drawing_params(
-               describe_kind(
-                   "sampling", "1.0.0",
-                   "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation"))
-        .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
-            "best hypotheses refined by NLopt"))
-        .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
-                   .def(std::string("lbfgs"))
-                   .describe("NLopt algorithm of the refinement"))
-        .param(ParamSpec::integer("max_evaluations")
-                   .def(40)
-                   .range(0, 100000)
-                   .describe("cost evaluations of the refinement (each one batch of the refined poses)"))
+    return with_refinement_params(
+               with_drawing_params(describe_kind("sampling", "1.0.0",
+                                                 "hypotheses from the coarse map, NLopt refinement on the "
+                                                 "cost terms, exact validation"))
+                   .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+                       "best hypotheses refined by NLopt")))
         .param(ParamSpec::integer("rounds").def(4).range(1, 10).describe(
             "sampling rounds while nothing passes the exact check: coarse map, fine map, relaxed maps"))
         .param(ParamSpec::real("relaxed_radius")

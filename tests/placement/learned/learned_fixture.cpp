@@ -79,9 +79,10 @@ AffordanceField run_perceiver(const TableScene& scene, const Plans& plans, const
 AffordanceField run_instruction_perceiver(const TableScene& scene, const std::string& instruction) {
   Request request = scene.request;
   request.instruction = instruction;
-  const RunInputs inputs{{"request", Payload::make(request)}, {"detections", Payload::make(scene.detections)}};
-  const std::string yaml =
-      "kind: mapper\nplugin: perceiver\nparams: {checkpoint: '" + learned_checkpoints().mapper_v1.string() + "'}";
+  const RunInputs inputs{{"request", Payload::make(request)},
+                         {"detections", Payload::make(scene.detections)}};
+  const std::string yaml = "kind: mapper\nplugin: perceiver\nparams: {checkpoint: '" +
+                           learned_checkpoints().mapper_v1.string() + "'}";
   const RunResult result = run_single_stage(placement_registry(), yaml, inputs);
   const Payload* out = result.find_type("gopla.AffordanceField");
   if (out == nullptr) throw std::runtime_error("perceiver gave no affordance field");

@@ -45,6 +45,7 @@ void write_scene(const Scene& scene, const std::filesystem::path& directory);
                                                           const std::string& scene_name = {});
 
 // The `support: id` of such a file (0 when it names none). Throws InputError.
-[[nodiscard]] int read_support_instance(const std::filesystem::path& file, const std::string& scene_name = {});
+[[nodiscard]] int read_support_instance(const std::filesystem::path& file,
+                                        const std::string& scene_name = {});
 
 }  // namespace gopla::geometry

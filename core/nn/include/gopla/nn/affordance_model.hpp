@@ -24,7 +24,7 @@
 namespace gopla::nn {
 
 struct AffordanceModelConfig {
-  int points = 2048;                       // scene points per plan
+  int points = 2048;  // scene points per plan
   // Points decoded per example in training, drawn at random (all of them at
   // inference); as many as `points`: all (how models/mapper.pt was trained).
   int query_points = 2048;

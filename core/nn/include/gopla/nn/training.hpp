@@ -30,10 +30,10 @@ struct TrainOptions {
   double gamma = 0.99;   // StepLR factor
   int step_epochs = 10;  // StepLR period
   std::uint64_t seed = 0;
-  double val_split = 0.1;                            // fraction of samples held out (by sample, not by plan)
-  bool resume = false;                               // continue from out.resume
-  std::optional<int> limit;                          // use only the first N samples
-  int threads = 0;                                   // torch intra-op threads (0: one; more processes scale better)
+  double val_split = 0.1;    // fraction of samples held out (by sample, not by plan)
+  bool resume = false;       // continue from out.resume
+  std::optional<int> limit;  // use only the first N samples
+  int threads = 0;           // torch intra-op threads (0: one; more processes scale better)
   nlohmann::json config = nlohmann::json::object();  // model config overrides
   std::string command;                               // recorded in the checkpoint
   // The planner's coarse map of a training scene from its fine map (the

@@ -16,16 +16,27 @@
 
 namespace gopla::plugins {
 
-// The parameters both bundled planners have: the draw (hypotheses,
-// sharpness, jitter, seed), the exact check (exact_check, tolerance,
-// max_checked) and keep.
-[[nodiscard]] PluginDescriptor with_drawing_params(PluginDescriptor descriptor);
+// The exact check's parameters (tolerance, exact_check, max_checked) and
+// keep, as every searching planner declares and reads them.
+[[nodiscard]] PluginDescriptor with_check_params(PluginDescriptor descriptor);
 
-struct DrawingParams {
-  HypothesisOptions hypotheses;
+struct CheckParams {
   ValidationOptions validation;
   int keep = 10;
   bool exact_check = true;  // false: the best-ranked candidate is chosen unchecked (the paper's planner)
+};
+[[nodiscard]] CheckParams check_params(const Params& params);
+
+// The NLopt refinement's parameters (optimizer, max_evaluations).
+[[nodiscard]] PluginDescriptor with_refinement_params(PluginDescriptor descriptor);
+[[nodiscard]] RefineOptions refinement_params(const Params& params);
+
+// The parameters of the planners that draw from the coarse map: the draw
+// (hypotheses, sharpness, jitter), the check's (above), then seed.
+[[nodiscard]] PluginDescriptor with_drawing_params(PluginDescriptor descriptor);
+
+struct DrawingParams : CheckParams {
+  HypothesisOptions hypotheses;
 };
 [[nodiscard]] DrawingParams drawing_params(const Params& params);
 
