@@ -106,16 +106,24 @@ TEST(Cli, CheckedInSchemaIsCurrent) {
       << "schemas/pipeline.schema.json is stale: run `make schema` and commit it";
 }
 
+// One `gopla validate` of every file: a process per file spent most of this
+// test's 26 s loading the plugins again.
 TEST(Cli, EveryPipelineValidates) {
   const auto files = pipeline_files();
   ASSERT_FALSE(files.empty());
+  std::string arguments;
+  std::vector<fs::path> checked;
   for (const auto& f : files) {
     // The learned pipeline and its ablations need the plugins of a build with libtorch.
     const std::string name = f.filename().string();
     if (!GOPLA_WITH_LEARNED && (name == "gopla.yaml" || name.rfind("learned_", 0) == 0)) continue;
-    auto o = gopla("validate '" + f.string() + "'");
-    EXPECT_EQ(o.status, 0) << f << "\n" << o.err;
+    arguments += " '" + f.string() + "'";
+    checked.push_back(f);
   }
+  auto o = gopla("validate" + arguments);
+  EXPECT_EQ(o.status, 0) << o.out << o.err;
+  for (const auto& f : checked)
+    EXPECT_NE(o.out.find(f.string() + ": ok"), std::string::npos) << f << "\n" << o.out;
 }
 
 TEST(Cli, EveryPipelineMatchesTheJsonSchema) {

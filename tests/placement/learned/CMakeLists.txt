@@ -3,7 +3,7 @@
 # of core/nn saved by the tests themselves (the shipped checkpoints are not
 # needed), and the learned pipeline and its ablations (pipelines/gopla.yaml,
 # pipelines/ablations/learned_*.yaml). Only with libtorch (target gopla_nn).
-# ctest names: placement.learned.<Suite>.<Test>.
+# ctest name: placement.learned (the gtest output names each test).
 if(NOT TARGET gopla_nn)
   return()
 endif()
@@ -18,8 +18,10 @@ target_compile_options(gopla-test-placement-learned PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-learned PRIVATE GOPLA_BIN="$<TARGET_FILE:gopla>")
 add_dependencies(gopla-test-placement-learned gopla gopla_plugin_perceiver gopla_plugin_diffusion
   gopla_plugin_rule_based)
-# Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
-# list given in PROPERTIES.
+# Labels as a directory property (they reach the test below).
 set_property(DIRECTORY APPEND PROPERTY LABELS placement learned)
-gtest_discover_tests(gopla-test-placement-learned TEST_PREFIX "placement.learned." DISCOVERY_MODE PRE_TEST
-  PROPERTIES TIMEOUT 300)
+# One ctest entry for the whole program, not one per test: each process loads
+# libtorch and saves its small checkpoints first, which cost more than most of
+# its tests (19 processes took 31 s of CI's 2 cores; one takes about 5 s).
+add_test(NAME placement.learned COMMAND gopla-test-placement-learned)
+set_tests_properties(placement.learned PROPERTIES TIMEOUT 300)
