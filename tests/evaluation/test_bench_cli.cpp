@@ -90,7 +90,9 @@ TEST_F(BenchCli, PrintsTheTableAndWritesTheReport) {
     EXPECT_FALSE(p.at("latency_ms").empty());
     for (const auto& c : p.at("cases")) {
       EXPECT_TRUE(c.contains("status"));
-      if (c.at("status") == "placed") EXPECT_TRUE(c.contains("plans"));
+      if (c.at("status") == "placed") {
+        EXPECT_TRUE(c.contains("plans"));
+      }
       EXPECT_EQ(c.at("success").get<bool>(), c.at("failure").get<std::string>().empty()) << c.dump();
     }
   }

@@ -67,7 +67,7 @@ TEST(Categories, TableLoadsAndMatchesItsSchema) {
 TEST(Categories, EveryWordNetSenseExists) {
   for (const auto& name : table().names()) {
     const auto* c = table().find(name);
-    EXPECT_NO_THROW(gopla::geometry::wordnet_similarity(c->wordnet, "artifact.n.01"))
+    EXPECT_NO_THROW((void)gopla::geometry::wordnet_similarity(c->wordnet, "artifact.n.01"))
         << name << " " << c->wordnet;
   }
 }
