@@ -109,15 +109,16 @@ std::vector<Eigen::VectorXf> AffordanceModel::Impl::predict(const AffordanceQuer
   net->eval();
   const SceneIndices indices = scene_indices(query.points, config);
   std::vector<AffordanceExample> examples;
-  examples.reserve(query.plans.size());
   if (config.by_instruction()) {
     examples.push_back(instruction_example(query.points, indices, query.objects, *categories,
                                            query.object_size,
                                            instruction_tokens(query.instruction, config, *categories)));
+  } else {
+    examples.reserve(query.plans.size());
+    for (const AnchorQuery& plan : query.plans)
+      examples.push_back(
+          affordance_example(query.points, indices, plan, query.object_size, categories->of(plan.category)));
   }
-  for (const AnchorQuery& plan : config.by_instruction() ? std::vector<AnchorQuery>() : query.plans)
-    examples.push_back(
-        affordance_example(query.points, indices, plan, query.object_size, categories->of(plan.category)));
   std::vector<const AffordanceExample*> pointers;
   for (const auto& e : examples) pointers.push_back(&e);
   const torch::Tensor probability = torch::sigmoid(net->forward(collate(pointers))).contiguous();

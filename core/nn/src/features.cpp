@@ -11,17 +11,21 @@
 
 namespace gopla::nn {
 
+bool in_footprint_box(const Eigen::Vector3f& p, const AnchorQuery& box) {
+  const float c = std::cos(box.yaw), s = std::sin(box.yaw);
+  const float dx = p.x() - box.center.x(), dy = p.y() - box.center.y();
+  // In the footprint box's own axes: inside when both local coordinates fit.
+  const float lx = c * dx + s * dy, ly = -s * dx + c * dy;
+  return std::abs(lx) <= 0.5F * box.size.x() + 0.01F && std::abs(ly) <= 0.5F * box.size.y() + 0.01F &&
+         p.z() > 0.005F;
+}
+
 Eigen::MatrixXf point_features(const Eigen::Matrix3Xf& points, const AnchorQuery& anchor) {
   Eigen::MatrixXf f(kPointFeatureCount, points.cols());
-  const float c = std::cos(anchor.yaw), s = std::sin(anchor.yaw);
-  const float hx = 0.5F * anchor.size.x() + 0.01F, hy = 0.5F * anchor.size.y() + 0.01F;
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
     const Eigen::Vector3f p = points.col(i);
-    const float dx = p.x() - anchor.center.x(), dy = p.y() - anchor.center.y();
-    // In the footprint box's own axes: inside when both local coordinates fit.
-    const float lx = c * dx + s * dy, ly = -s * dx + c * dy;
-    const bool inside = std::abs(lx) <= hx && std::abs(ly) <= hy && p.z() > 0.005F;
-    f.col(i) << dx, dy, p.z() - anchor.center.z(), p.z(), inside ? 1.0F : 0.0F;
+    f.col(i) << p.x() - anchor.center.x(), p.y() - anchor.center.y(), p.z() - anchor.center.z(), p.z(),
+        in_footprint_box(p, anchor) ? 1.0F : 0.0F;
   }
   return f;
 }

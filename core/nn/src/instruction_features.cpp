@@ -38,14 +38,10 @@ std::vector<int> object_of_points(const Eigen::Matrix3Xf& points, const std::vec
   std::vector<float> owner_area(owner.size(), std::numeric_limits<float>::infinity());
   for (std::size_t k = 0; k < objects.size(); ++k) {
     const AnchorQuery& o = objects[k];
-    const float c = std::cos(o.yaw), s = std::sin(o.yaw);
-    const float hx = 0.5F * o.size.x() + 0.01F, hy = 0.5F * o.size.y() + 0.01F, area = hx * hy;
+    const float area = (0.5F * o.size.x() + 0.01F) * (0.5F * o.size.y() + 0.01F);
     for (Eigen::Index i = 0; i < points.cols(); ++i) {
-      const Eigen::Vector3f p = points.col(i);
-      const float dx = p.x() - o.center.x(), dy = p.y() - o.center.y();
-      const float lx = c * dx + s * dy, ly = -s * dx + c * dy;
       const auto u = static_cast<std::size_t>(i);
-      if (std::abs(lx) <= hx && std::abs(ly) <= hy && p.z() > 0.005F && area < owner_area[u]) {
+      if (area < owner_area[u] && in_footprint_box(points.col(i), o)) {
         owner[u] = static_cast<int>(k);
         owner_area[u] = area;
       }

@@ -70,6 +70,14 @@ Eigen::VectorXd simple_coarse(const Eigen::Matrix3Xd& points, const Eigen::Vecto
   return coarse;
 }
 
+// The indices of each instance's points in the sample's scene (id -> points).
+std::map<int, std::vector<std::int64_t>> points_by_instance(const TrainingSample& s) {
+  std::map<int, std::vector<std::int64_t>> members;
+  for (std::size_t i = 0; i < s.instance.size(); ++i)
+    members[s.instance[i]].push_back(static_cast<std::int64_t>(i));
+  return members;
+}
+
 // What one model needs from the loop: its examples, the loss of a batch.
 class Trainer {
  public:
@@ -99,15 +107,14 @@ class MapperTrainer final : public Trainer {
       add_instruction(s, points, indices, object_size, picked_label, validation);
       return;
     }
+    const std::map<int, std::vector<std::int64_t>> members = points_by_instance(s);
     for (const Plan& plan : s.plans) {
-      std::vector<std::int64_t> members;
-      for (std::size_t i = 0; i < s.instance.size(); ++i)
-        if (s.instance[i] == plan.anchor_id) members.push_back(static_cast<std::int64_t>(i));
-      if (members.empty()) {
+      const auto anchor_points = members.find(plan.anchor_id);
+      if (anchor_points == members.end()) {
         ++skipped_;
         continue;  // the anchor is hidden in this rendering
       }
-      AnchorQuery anchor = anchor_from_points(gather(s.points, members));
+      AnchorQuery anchor = anchor_from_points(gather(s.points, anchor_points->second));
       anchor.category = plan.anchor_class;
       anchor.relation = plan.relation;
       AffordanceExample e =
@@ -157,6 +164,11 @@ class MapperTrainer final : public Trainer {
   nlohmann::json config() const override { return model_.config.to_json(); }
   std::string name() const override { return "mapper"; }
   int skipped() const { return skipped_; }
+  [[nodiscard]] std::string skipped_note() const {
+    return std::to_string(skipped_) + (model_.config.by_instruction()
+                                           ? " samples skipped: they have no instruction"
+                                           : " plans skipped: their anchor is not visible");
+  }
 
  private:
   // V1: the sample's scene with its objects' categories, once; its
@@ -167,11 +179,9 @@ class MapperTrainer final : public Trainer {
       ++skipped_;
       return;
     }
-    std::map<int, std::vector<std::int64_t>> members;
-    for (std::size_t i = 0; i < s.instance.size(); ++i)
-      if (s.classes.count(s.instance[i]) != 0) members[s.instance[i]].push_back(static_cast<std::int64_t>(i));
     std::vector<AnchorQuery> objects;
-    for (const auto& [id, indices_of] : members) {
+    for (const auto& [id, indices_of] : points_by_instance(s)) {
+      if (s.classes.count(id) == 0) continue;  // the support, the background
       AnchorQuery o = anchor_from_points(gather(s.points, indices_of));
       o.category = s.classes.at(id);
       objects.push_back(o);
@@ -337,10 +347,7 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
     auto mapper =
         std::make_unique<MapperTrainer>(AffordanceModelConfig::from_json(config_json), options.seed);
     for (std::size_t i = 0; i < n; ++i) mapper->add(data.samples[i], is_val[i]);
-    if (mapper->skipped() > 0)
-      note(std::to_string(mapper->skipped()) + (AffordanceModelConfig::from_json(config_json).by_instruction()
-                                                    ? " samples skipped: they have no instruction"
-                                                    : " plans skipped: their anchor is not visible"));
+    if (mapper->skipped() > 0) note(mapper->skipped_note());
     trainer = std::move(mapper);
   } else {
     auto planner =

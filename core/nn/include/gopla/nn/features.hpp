@@ -25,6 +25,11 @@ struct AnchorQuery {
   Relation relation = Relation::Left;
 };
 
+// Whether `p` lies in the footprint box of `box` grown by 1 cm (in the box's
+// own axes) and above the plane (z > 5 mm): the anchor flag of point_features
+// and the owner test of object_of_points.
+[[nodiscard]] bool in_footprint_box(const Eigen::Vector3f& p, const AnchorQuery& box);
+
 // Per-point input of the mapper for one plan, one column per point:
 // x, y, z relative to the anchor's centre (z from the plane), the height above
 // the plane, and 1 inside the anchor's footprint box (grown by 1 cm), else 0.
