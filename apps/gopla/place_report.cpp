@@ -199,7 +199,8 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
   if (result.placed()) {
     const ChosenPose& c = result.pose();
     const auto model = plugins::object_model_for(result.request);
-    const Eigen::Matrix3Xf surface = geometry::sample_surface(model->mesh, 4096, 1).points;
+    // T_CO is the pose of the mesh file's frame: the file's own mesh is drawn at it.
+    const Eigen::Matrix3Xf surface = geometry::sample_surface(model->file_mesh(), 4096, 1).points;
     const Eigen::Isometry3d T(c.T_camera_object);
     for (Eigen::Index k = 0; k < surface.cols(); ++k) {
       xyz.push_back((T * surface.col(k).cast<double>()).cast<float>());
@@ -253,8 +254,14 @@ void print_placement_summary(const PlaceResult& result) {
   if (result.placed()) {
     const ChosenPose& c = result.pose();
     std::cerr << std::setprecision(3) << "placed: x=" << c.pose.x << " y=" << c.pose.y
-              << " yaw=" << c.pose.yaw << " z=" << c.z << " (support frame, m/rad), candidate " << c.candidate
-              << "\n";
+              << " yaw=" << c.pose.yaw << " z=" << c.z
+              << " (footprint centre, support frame, m/rad), candidate " << c.candidate << "\n";
+    const Eigen::Isometry3d T(c.T_camera_object);
+    const Eigen::Quaterniond q(T.rotation());
+    const Eigen::Vector3d t = T.translation();
+    std::cerr << std::setprecision(4) << "T_CO: position " << t.x() << " " << t.y() << " " << t.z()
+              << ", quaternion (x y z w) " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
+              << " (the mesh file's frame in the camera frame)\n";
   } else {
     std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
   }

@@ -4,6 +4,7 @@ add_library(gopla_types SHARED
   src/relation.cpp
   src/request.cpp
   src/payload_json.cpp
+  src/placement.cpp
   src/point_cloud.cpp
   src/mesh.cpp)
 add_library(gopla::types ALIAS gopla_types)

@@ -65,15 +65,12 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
   }
   placement.feasible = !placement.candidates.empty() && std::isfinite(placement.candidates.front().cost);
   if (placement.feasible) {
-    // The example knows no camera: the pose is reported in the support frame only.
-    ChosenPose chosen;
-    chosen.pose = placement.candidates.front().pose;
-    chosen.T_support_object.block<2, 2>(0, 0) << std::cos(chosen.pose.yaw), -std::sin(chosen.pose.yaw),
-        std::sin(chosen.pose.yaw), std::cos(chosen.pose.yaw);
-    chosen.T_support_object(0, 3) = chosen.pose.x;
-    chosen.T_support_object(1, 3) = chosen.pose.y;
-    chosen.T_camera_object = chosen.T_support_object;
-    placement.chosen = chosen;
+    // The example knows no camera and no object model: the pose is reported in
+    // the support frame only, for an object whose file frame is its model frame.
+    // A real planner passes the scene's T_camera_support and the model's
+    // T_model_file (ObjectModel), so that T_CO is the pose of the user's mesh file.
+    placement.chosen = make_chosen_pose(placement.candidates.front().pose, /*z=*/0, /*candidate=*/0,
+                                        Eigen::Matrix4d::Identity(), Eigen::Isometry3d::Identity());
   } else {
     placement.reason = "no_free_space";
     placement.note = "no finite-cost candidate";

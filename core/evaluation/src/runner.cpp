@@ -35,7 +35,9 @@ CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const Ground
     out.note = result.note;
     if (result.placed()) {
       out.T_camera_object = result.pose().T_camera_object;
-      out.verdict = truth.judge(bench_case.model->mesh, out.T_camera_object, bench_case.plans);
+      // The pose at face value, on the mesh as the user's file has it: the
+      // metric measures what a user applying T_CO gets.
+      out.verdict = truth.judge(bench_case.model->file_mesh(), out.T_camera_object, bench_case.plans);
     }
   } catch (const std::exception& e) {
     out.status = "error";

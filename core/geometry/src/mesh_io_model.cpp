@@ -1,16 +1,19 @@
-// Object models: a mesh in its own frame (resting on z = 0) and its surface samples.
+// Object models: a mesh in the model frame (resting on z = 0), where the file's
+// frame is in it, and its surface samples.
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::geometry {
 
-Mesh rest_on_ground(Mesh mesh) {
-  if (mesh.vertices.cols() == 0) return mesh;
+Eigen::Vector3f ground_shift(const Mesh& mesh) {
+  if (mesh.vertices.cols() == 0) return Eigen::Vector3f::Zero();
   const Eigen::AlignedBox3f box = mesh.bounds();
-  const Eigen::Vector3f shift(-0.5f * (box.min().x() + box.max().x()),
-                              -0.5f * (box.min().y() + box.max().y()), -box.min().z());
-  mesh.vertices.colwise() += shift;
+  return {-0.5f * (box.min().x() + box.max().x()), -0.5f * (box.min().y() + box.max().y()), -box.min().z()};
+}
+
+Mesh rest_on_ground(Mesh mesh) {
+  mesh.vertices.colwise() += ground_shift(mesh);
   return mesh;
 }
 
@@ -21,7 +24,10 @@ ObjectModel make_object_model(Mesh mesh, std::string category, std::string sourc
   ObjectModel model;
   model.category = std::move(category);
   model.source = std::move(source);
-  model.mesh = rest_on_ground(std::move(mesh));
+  const Eigen::Vector3f shift = ground_shift(mesh);
+  model.T_model_file = Eigen::Translation3d(shift.cast<double>());
+  model.mesh = std::move(mesh);
+  model.mesh.vertices.colwise() += shift;
   SurfaceSamples samples = sample_surface(model.mesh, sample_count, seed);
   model.surface = std::move(samples.points);
   model.normals = std::move(samples.normals);

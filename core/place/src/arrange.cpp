@@ -7,8 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gopla/geometry/mesh_io.hpp"
-#include "gopla/geometry/procedural.hpp"
+#include "gopla/geometry/object_loading.hpp"
 #include "gopla/geometry/scene_insertion.hpp"
 #include "gopla/geometry/scene_io.hpp"
 
@@ -17,17 +16,6 @@ namespace gopla {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The same test as the placement plugins' object source, so that both read
-// the same object from the same string.
-bool names_a_file(const std::string& object) {
-  const fs::path p(object);
-  std::error_code ec;
-  if (fs::exists(p, ec)) return true;
-  const std::string ext = p.extension().string();
-  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".glb" ||
-         ext == ".gltf" || ext == ".dae" || ext == ".fbx";
-}
 
 // "03-fork": the step's number and its id, safe as a folder name.
 std::string step_folder(std::size_t number, const std::string& id) {
@@ -51,17 +39,7 @@ nlohmann::json step_json(const ArrangeStep& s) {
 }  // namespace
 
 std::shared_ptr<const ObjectModel> arrange_object_model(const std::string& object) {
-  if (object.empty()) throw InputError("no object to place (a mesh file or a category)");
-  if (names_a_file(object)) {
-    if (!fs::is_regular_file(object)) throw InputError(object + ": no such mesh file");
-    Mesh mesh = geometry::load_mesh(object);
-    const std::string category = fs::path(object).parent_path().filename().string();
-    return std::make_shared<ObjectModel>(
-        geometry::make_object_model(std::move(mesh), category, object, 512, 0));
-  }
-  Mesh mesh = geometry::make_procedural_mesh(object, 0);  // throws listing the categories
-  return std::make_shared<ObjectModel>(
-      geometry::make_object_model(std::move(mesh), object, "procedural:" + object + ":0", 512, 0));
+  return geometry::load_object_model(object);
 }
 
 std::size_t ArrangeResult::placed_count() const {
@@ -87,8 +65,18 @@ nlohmann::json ArrangeResult::to_json() const {
     if (s.placed()) {
       e["instance_id"] = s.instance_id;
       e["visible_pixels"] = s.visible_pixels;
-      e["pose"] = {
-          {"x", s.x}, {"y", s.y}, {"yaw", s.yaw}, {"z", s.z}, {"T_CO", matrix_json(s.T_camera_object)}};
+      const Eigen::Isometry3d T_CO(s.T_camera_object);
+      const Eigen::Quaterniond q(T_CO.rotation());
+      const Eigen::Vector3d t = T_CO.translation();
+      e["pose"] = {{"frame", "camera"},
+                   {"T_CO", matrix_json(s.T_camera_object)},
+                   {"position", {t.x(), t.y(), t.z()}},
+                   {"quaternion", {q.x(), q.y(), q.z(), q.w()}},
+                   {"resting_offset", s.resting_offset},
+                   {"x", s.x},
+                   {"y", s.y},
+                   {"yaw", s.yaw},
+                   {"z", s.z}};
     }
     if (s.result.plans != nullptr) {
       nlohmann::json plans;
@@ -148,17 +136,20 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
     done.folder = options.work_dir / "steps" / step_folder(k + 1, step.id);
     done.result = place(pipeline, request, options.run);
     if (done.placed()) {
+      // T_CO is the pose of the mesh file's frame: the file's mesh goes in at it.
       const Eigen::Isometry3d T_CO(done.result.pose().T_camera_object);
       const geometry::InsertedObject inserted = geometry::insert_object(
-          scene, models[k]->mesh, T_CO, geometry::next_instance_id(scene), step.class_name);
+          scene, models[k]->file_mesh(), T_CO, geometry::next_instance_id(scene), step.class_name);
       done.instance_id = inserted.instance_id;
       done.visible_pixels = inserted.pixels;
       done.T_camera_object = T_CO.matrix();
-      const Eigen::Isometry3d T_SO = T_support_camera * T_CO;
-      done.x = T_SO.translation().x();
-      done.y = T_SO.translation().y();
-      done.z = T_SO.translation().z();
-      done.yaw = std::atan2(T_SO.linear()(1, 0), T_SO.linear()(0, 0));
+      done.resting_offset = models[k]->resting_offset();
+      // x, y, yaw, z: the footprint centre (model frame), as a placement reports them.
+      const Eigen::Isometry3d T_SM = T_support_camera * T_CO * models[k]->T_model_file.inverse();
+      done.x = T_SM.translation().x();
+      done.y = T_SM.translation().y();
+      done.z = T_SM.translation().z();
+      done.yaw = std::atan2(T_SM.linear()(1, 0), T_SM.linear()(0, 0));
       current = done.folder / "scene";
       geometry::write_scene(scene, current);
       objects.clear();

@@ -88,6 +88,27 @@ void gopla_payload_to_json(const Scene& scene, nlohmann::json& out) {
   }
 }
 
+nlohmann::json chosen_pose_json(const ChosenPose& c) {
+  const Eigen::Isometry3d T_co(c.T_camera_object);
+  const Eigen::Isometry3d T_so(c.T_support_object);
+  const Eigen::Quaterniond q_co(T_co.rotation());
+  const Eigen::Quaterniond q_so(T_so.rotation());
+  return {{"frame", "camera"},
+          {"T_CO", row_major(c.T_camera_object)},
+          {"position", vec(T_co.translation())},
+          {"quaternion", {q_co.x(), q_co.y(), q_co.z(), q_co.w()}},
+          {"support_frame", "support"},
+          {"T_SO", row_major(c.T_support_object)},
+          {"position_support", vec(T_so.translation())},
+          {"quaternion_support", {q_so.x(), q_so.y(), q_so.z(), q_so.w()}},
+          {"resting_offset", c.resting_offset},
+          {"x", c.pose.x},
+          {"y", c.pose.y},
+          {"yaw", c.pose.yaw},
+          {"z", c.z},
+          {"candidate", c.candidate}};
+}
+
 void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
   out = nlohmann::json::object();
   out["feasible"] = placement.feasible;
@@ -102,14 +123,7 @@ void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
   }
   out["candidates"] = candidates;
   if (placement.chosen) {
-    const ChosenPose& c = *placement.chosen;
-    out["pose"] = {{"x", c.pose.x},
-                   {"y", c.pose.y},
-                   {"yaw", c.pose.yaw},
-                   {"z", c.z},
-                   {"candidate", c.candidate},
-                   {"T_CO", row_major(c.T_camera_object)},
-                   {"T_SO", row_major(c.T_support_object)}};
+    out["pose"] = chosen_pose_json(*placement.chosen);
   } else if (const auto* best = placement.best()) {
     out["best_rejected"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
   }

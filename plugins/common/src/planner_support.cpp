@@ -196,13 +196,9 @@ void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t
   PoseBatch batch;
   batch.poses.resize(1, 3);
   batch.poses << pose.x, pose.y, pose.yaw;
-  ChosenPose chosen;
-  chosen.pose = pose;
-  chosen.z = resting_heights(batch, in.detections, in.plans)(0);
-  chosen.candidate = static_cast<int>(index);
-  chosen.T_support_object = support_T_object(pose, chosen.z).matrix();
-  chosen.T_camera_object = placement.T_camera_support * chosen.T_support_object;
-  placement.chosen = chosen;
+  placement.chosen =
+      make_chosen_pose(pose, resting_heights(batch, in.detections, in.plans)(0), static_cast<int>(index),
+                       placement.T_camera_support, object_model_for(in.request)->T_model_file);
   placement.feasible = true;
   placement.reason.clear();
   placement.note.clear();

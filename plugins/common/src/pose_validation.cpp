@@ -151,13 +151,7 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (verdicts[i].empty()) {
-      ChosenPose chosen;
-      chosen.pose = poses[i];
-      chosen.z = z[i];
-      chosen.candidate = static_cast<int>(i);
-      chosen.T_support_object = support_T_object(poses[i], z[i]).matrix();
-      chosen.T_camera_object = T_cs * chosen.T_support_object;
-      placement.chosen = chosen;
+      placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
       placement.feasible = true;
       placement.reason.clear();
       placement.note.clear();

@@ -64,7 +64,7 @@ TEST(Arrange, SetsTheDinnerTableEachObjectClearOfTheSceneAndTheEarlierOnes) {
     layout_world.add_mesh(scene.rendered.models[i].mesh, scene.rendered.T_world_object[i],
                           static_cast<int>(i) + 2);
   struct Placed {
-    const gopla::Mesh* mesh;
+    gopla::Mesh mesh;  // as in the object's file
     Eigen::Isometry3d T_world_object;
   };
   std::vector<Placed> earlier;
@@ -82,23 +82,24 @@ TEST(Arrange, SetsTheDinnerTableEachObjectClearOfTheSceneAndTheEarlierOnes) {
     }
     const Eigen::Isometry3d T_world_object =
         scene.rendered.T_world_camera * Eigen::Isometry3d(s.T_camera_object);
-    const CollisionMesh mesh(s.model->mesh);
+    const gopla::Mesh file_mesh = s.model->file_mesh();  // T_CO moves the file's frame
+    const CollisionMesh mesh(file_mesh);
     EXPECT_GT(layout_world.distances(mesh, {T_world_object}).front(), 0.0) << "touches the scene";
-    const Eigen::Matrix3Xf local_surface = gopla::geometry::sample_surface(s.model->mesh, 4096, 3).points;
+    const Eigen::Matrix3Xf local_surface = gopla::geometry::sample_surface(file_mesh, 4096, 3).points;
     for (const Placed& e : earlier) {
       CollisionWorld meshes;
-      meshes.add_mesh(*e.mesh, e.T_world_object, 1);
+      meshes.add_mesh(e.mesh, e.T_world_object, 1);
       EXPECT_GT(meshes.distances(mesh, {T_world_object}).front(), 0.0) << "overlaps an earlier object";
       CollisionWorld points;  // no point of the earlier object within 1 cm of this one's surface
       gopla::PointCloud cloud;
-      cloud.xyz = world_surface(*e.mesh, e.T_world_object);
+      cloud.xyz = world_surface(e.mesh, e.T_world_object);
       points.set_cloud(cloud);
       gopla::geometry::CloudQuery query;
       query.tolerance = 0.01;
       EXPECT_FALSE(points.cloud_collides(local_surface, {T_world_object}, query).front())
           << "within 1 cm of an earlier object";
     }
-    earlier.push_back({&s.model->mesh, T_world_object});
+    earlier.push_back({file_mesh, T_world_object});
   }
   // The fork, knife and glass anchor to the plate placed in step 1: the inserted object.
   const int plate = result.steps[0].instance_id;

@@ -1,8 +1,10 @@
 # The offline pipeline end to end: rendered layouts with known answers (every
 # relation, on, between, a crowded desk, an object too big, an anchor that is
 # not there) and every real mOSD frame (a YCB mug and a procedural book next to
-# a named instance, checked against the real cloud); the gopla place command.
-add_executable(gopla-test-placement-e2e test_synthetic.cpp test_real.cpp test_place_command.cpp e2e_support.cpp)
+# a named instance, checked against the real cloud); the gopla place command;
+# T_CO as the pose of the mesh file's own frame (test_object_frame).
+add_executable(gopla-test-placement-e2e test_synthetic.cpp test_real.cpp test_place_command.cpp test_object_frame.cpp
+  e2e_support.cpp)
 target_link_libraries(gopla-test-placement-e2e PRIVATE gopla::place gopla::geometry gopla::plugin_common nlohmann_json::nlohmann_json
   yaml-cpp GTest::gtest_main)
 target_compile_definitions(gopla-test-placement-e2e PRIVATE

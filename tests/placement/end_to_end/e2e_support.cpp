@@ -16,8 +16,9 @@
 namespace gopla_testing {
 
 namespace {
-const gopla::Mesh& object_mesh(const gopla::PlaceResult& r) {
-  return gopla::plugins::object_model_for(r.request)->mesh;
+// The object as its file (or `gopla mesh export CATEGORY`) has it: T_CO moves that frame.
+gopla::Mesh object_mesh(const gopla::PlaceResult& r) {
+  return gopla::plugins::object_model_for(r.request)->file_mesh();
 }
 }  // namespace
 

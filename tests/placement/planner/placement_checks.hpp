@@ -21,7 +21,8 @@ inline bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& 
   geometry::CollisionWorld world;
   world.set_cloud(s.cloud, {s.support_instance});
   const auto model = plugins::object_model_for(scene.request);
-  const Eigen::Matrix3Xf points = geometry::sample_surface(model->mesh, 4096, /*seed=*/99).points;
+  // T_CO is the pose of the file's frame: the file's mesh is what it moves.
+  const Eigen::Matrix3Xf points = geometry::sample_surface(model->file_mesh(), 4096, /*seed=*/99).points;
   geometry::CloudQuery query;
   query.tolerance = tolerance;
   query.ignore_instances = {s.support_instance};
@@ -30,11 +31,14 @@ inline bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& 
 
 // Are the object's footprint corners within the detected support's extent?
 inline bool on_support(const TableScene& scene, const Eigen::Matrix4d& T_support_object) {
-  const Eigen::Vector3d size = plugins::object_model_for(scene.request)->size().cast<double>();
+  const auto model = plugins::object_model_for(scene.request);
+  const Eigen::Vector3d size = model->size().cast<double>();
+  // The footprint's corners are in the model frame, the pose is of the file's frame.
+  const Eigen::Matrix4d T_support_model = T_support_object * model->T_model_file.inverse().matrix();
   const Eigen::Vector2d lo = scene.detections.support_min, hi = scene.detections.support_max;
   for (const double sx : {-0.5, 0.5}) {
     for (const double sy : {-0.5, 0.5}) {
-      const Eigen::Vector4d corner = T_support_object * Eigen::Vector4d(sx * size.x(), sy * size.y(), 0, 1);
+      const Eigen::Vector4d corner = T_support_model * Eigen::Vector4d(sx * size.x(), sy * size.y(), 0, 1);
       if ((corner.head<2>().array() < lo.array()).any() || (corner.head<2>().array() > hi.array()).any())
         return false;
     }

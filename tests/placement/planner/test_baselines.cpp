@@ -67,7 +67,9 @@ void expect_chosen_is(const Placement& p, const TableScene& scene, int index) {
   EXPECT_EQ(p.chosen->pose.x, q.x);
   EXPECT_EQ(p.chosen->pose.y, q.y);
   EXPECT_EQ(p.chosen->pose.yaw, q.yaw);
-  const Eigen::Matrix4d T_so = plugins::support_T_object(q, p.chosen->z).matrix();
+  const Eigen::Matrix4d T_so =
+      (plugins::support_T_object(q, p.chosen->z) * plugins::object_model_for(scene.request)->T_model_file)
+          .matrix();
   EXPECT_LT((p.chosen->T_support_object - T_so).cwiseAbs().maxCoeff(), 1e-12);
   const Eigen::Matrix4d T_cs = scene.detections.scene->support.T_camera_support.matrix();
   EXPECT_LT((p.T_camera_support - T_cs).cwiseAbs().maxCoeff(), 1e-12);

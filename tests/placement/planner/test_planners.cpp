@@ -46,11 +46,14 @@ void expect_chosen_consistent(const Placement& p, const TableScene& scene) {
   EXPECT_DOUBLE_EQ(c.pose.x, q.x);
   EXPECT_DOUBLE_EQ(c.pose.y, q.y);
   EXPECT_DOUBLE_EQ(c.pose.yaw, q.yaw);
-  EXPECT_NEAR(c.T_support_object(0, 3), c.pose.x, 1e-12);
-  EXPECT_NEAR(c.T_support_object(1, 3), c.pose.y, 1e-12);
-  EXPECT_NEAR(c.T_support_object(2, 3), c.z, 1e-12);
-  EXPECT_NEAR(std::atan2(c.T_support_object(1, 0), c.T_support_object(0, 0)),
-              std::remainder(c.pose.yaw, 2 * M_PI), 1e-9);
+  // T_SO is the pose of the mesh file's frame; the model frame (footprint centre) is where `pose` says.
+  const Eigen::Isometry3d T_model_file = plugins::object_model_for(scene.request)->T_model_file;
+  const Eigen::Matrix4d T_sm = c.T_support_object * T_model_file.inverse().matrix();
+  EXPECT_NEAR(T_sm(0, 3), c.pose.x, 1e-12);
+  EXPECT_NEAR(T_sm(1, 3), c.pose.y, 1e-12);
+  EXPECT_NEAR(T_sm(2, 3), c.z, 1e-12);
+  EXPECT_NEAR(std::atan2(T_sm(1, 0), T_sm(0, 0)), std::remainder(c.pose.yaw, 2 * M_PI), 1e-9);
+  EXPECT_DOUBLE_EQ(c.resting_offset, T_model_file.translation().z());
   const Eigen::Matrix4d T_cs = scene.detections.scene->support.T_camera_support.matrix();
   EXPECT_LT((c.T_camera_object - T_cs * c.T_support_object).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((p.T_camera_support - T_cs).cwiseAbs().maxCoeff(), 1e-12);

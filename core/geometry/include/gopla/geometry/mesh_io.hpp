@@ -28,12 +28,17 @@ void warn_to_stderr(const std::string& message);
 // mesh has vertex colours) and triangles. Throws Error when it cannot write.
 void save_mesh_ply(const Mesh& mesh, const std::filesystem::path& file);
 
-// The mesh moved so that it is centred in x and y and rests on z = 0.
+// The translation that centres the mesh's bounding box in x and y and puts its
+// lowest vertex on z = 0 (zero for an empty mesh).
+[[nodiscard]] Eigen::Vector3f ground_shift(const Mesh& mesh);
+
+// The mesh moved by ground_shift: centred in x and y, resting on z = 0.
 [[nodiscard]] Mesh rest_on_ground(Mesh mesh);
 
-// An object model: the mesh rested on the ground (rest_on_ground) and
-// `sample_count` area-weighted surface samples with their normals
-// (deterministic from `seed`). Throws InputError for an empty mesh.
+// An object model: the mesh rested on the ground (the model frame), the file's
+// frame in it (T_model_file: the shift of rest_on_ground) and `sample_count`
+// area-weighted surface samples with their normals (deterministic from
+// `seed`). Throws InputError for an empty mesh.
 [[nodiscard]] ObjectModel make_object_model(Mesh mesh, std::string category, std::string source,
                                             Eigen::Index sample_count = 512, std::uint64_t seed = 0);
 

@@ -77,8 +77,11 @@ struct ArrangedStep {
   std::shared_ptr<const ObjectModel> model;  // the object placed (the planner used the same)
   int instance_id = 0;                       // its id in the later scenes; 0 when not placed
   long visible_pixels = 0;                   // pixels of it the camera sees once inserted
+  // The pose of the object's mesh file frame (camera frame of every step's scene).
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
-  // x, y, yaw, z in the support frame of the FIRST scene (one frame for every step).
+  double resting_offset = 0;  // height of the file frame's origin above the surface under the object
+  // Where the footprint centre went (the model frame: x, y, yaw, and z the height
+  // of the object's base), in the support frame of the FIRST scene (one frame for every step).
   double x = 0, y = 0, yaw = 0, z = 0;
   [[nodiscard]] bool placed() const { return result.placed(); }
 };
@@ -94,7 +97,8 @@ struct ArrangeResult {
   [[nodiscard]] std::size_t placed_count() const;
   [[nodiscard]] bool complete() const { return skipped.empty() && placed_count() == steps.size(); }
   // {complete, placed, steps: [{id, object, class, instruction, status, placed, note, instance_id,
-  //  pose {x, y, yaw, z, T_CO}, plans, scene}], skipped, final_scene, T_CS}.
+  //  pose {frame, T_CO, position, quaternion, resting_offset, x, y, yaw, z}, plans, scene}],
+  //  skipped, final_scene, T_CS}.
   [[nodiscard]] nlohmann::json to_json() const;
 };
 

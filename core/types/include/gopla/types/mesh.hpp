@@ -25,15 +25,26 @@ struct Mesh {
   void append(const Mesh& other);
 };
 
-// An object to place (or an asset of a synthetic scene): its mesh in its own
-// frame (resting on z = 0, centred in x and y) and surface samples.
+// An object to place (or an asset of a synthetic scene): its mesh in the
+// *model frame* the planners work in (resting on z = 0, bounding box centred
+// in x and y) and surface samples. The mesh file the user gave has its own
+// frame; T_model_file says where it is, so that every pose leaving the library
+// can describe the file's frame (DESIGN §5), not this re-centred copy.
 struct ObjectModel {
   std::string category;
   std::string source;  // mesh file, or "procedural:<category>:<seed>"
   Mesh mesh;
   Eigen::Matrix3Xf surface;  // area-weighted samples of the mesh surface
   Eigen::Matrix3Xf normals;  // outward normals at the samples
+  // The file's frame in the model frame: model vertex = T_model_file * file vertex.
+  // Identity for procedural models (they are built in the model frame).
+  Eigen::Isometry3d T_model_file = Eigen::Isometry3d::Identity();
+
   [[nodiscard]] Eigen::Vector3f size() const { return mesh.bounds().sizes(); }
+  // The mesh exactly as in the file (the frame T_CO refers to).
+  [[nodiscard]] Mesh file_mesh() const { return mesh.transformed(T_model_file.inverse().cast<float>()); }
+  // Height of the file frame's origin above the surface the object rests on.
+  [[nodiscard]] double resting_offset() const { return T_model_file.translation().z(); }
 };
 
 }  // namespace gopla

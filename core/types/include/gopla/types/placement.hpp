@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <nlohmann/json_fwd.hpp>
 
 #include "gopla/kernel/payload.hpp"
@@ -33,13 +34,36 @@ struct CostTermStats {
 
 // The pose returned: the best candidate that passed the exact collision check
 // (or, for planners run without it -- exact_check: false, box_sampler -- the best-ranked one).
+//
+// Two descriptions of one placement (docs/data-formats.md, "Frames"):
+// - `pose` and `z` are the planner's variables: where the centre of the
+//   object's footprint (the model frame's origin, ObjectModel) goes on the
+//   support plane, its heading, and the height of the surface it rests on;
+// - the matrices are the pose of the *mesh file's own frame* (for a category,
+//   the frame of `gopla mesh export CATEGORY`): applying T_camera_object to
+//   the file's vertices as they are puts the object where it was placed.
+// Build it with make_chosen_pose so that the two agree.
 struct ChosenPose {
   Pose2 pose;
-  double z = 0;       // height of the object's frame above the support plane
-  int candidate = 0;  // index into Placement::candidates
-  Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
-  Eigen::Matrix4d T_support_object = Eigen::Matrix4d::Identity();
+  double z =
+      0;  // height of the surface under the object above the support plane (0, or an `on` anchor's top)
+  int candidate = 0;                                               // index into Placement::candidates
+  Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();   // file frame -> camera optical frame
+  Eigen::Matrix4d T_support_object = Eigen::Matrix4d::Identity();  // file frame -> support frame
+  double resting_offset = 0;  // height of the file frame's origin above the surface under the object
 };
+
+// The chosen pose of the model frame at `pose`, resting at height `z` above
+// the support plane, for an object whose file frame is T_model_file in its
+// model frame (ObjectModel::T_model_file).
+[[nodiscard]] ChosenPose make_chosen_pose(const Pose2& pose, double z, int candidate,
+                                          const Eigen::Matrix4d& T_camera_support,
+                                          const Eigen::Isometry3d& T_model_file);
+
+// {"frame", "T_CO", "position", "quaternion" (x, y, z, w), "support_frame",
+// "T_SO", "resting_offset", "x", "y", "yaw", "z", "candidate"}: the pose
+// object of the result JSON (DESIGN §5, docs/data-formats.md).
+[[nodiscard]] nlohmann::json chosen_pose_json(const ChosenPose& chosen);
 
 struct Placement {
   std::vector<Candidate> candidates;  // best first
