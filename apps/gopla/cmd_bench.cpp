@@ -130,7 +130,10 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
         if (!global.quiet) printer.show(p.done, p.total, "placements", p.successes, true);
       });
 
-  const std::string table = evaluation::markdown_table(runs, columns);
+  std::string table = evaluation::markdown_table(runs, columns);
+  // The detectors' instances against the real frames' labels (docs/benchmark.md).
+  if (const std::string segmentation = evaluation::segmentation_markdown(runs); !segmentation.empty())
+    table += "\nSegmentation of the real frames (class-agnostic, against their labels):\n\n" + segmentation;
   std::cout << table;
   for (const evaluation::PipelineRun& run : runs) {
     const evaluation::Rates all = evaluation::rates_of(run.outcomes);

@@ -18,6 +18,7 @@ struct GroundTruth::Impl {
   std::vector<Eigen::Vector2d> support_hull;
   std::optional<MeshJudge> meshes;
   std::optional<CloudJudge> cloud;
+  std::vector<int> object_labels;  // real frames: per point, the object's instance id (0 = none)
 };
 
 GroundTruth::GroundTruth() : impl_(std::make_unique<Impl>()) {}
@@ -69,6 +70,13 @@ GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& opti
   if (table.empty()) throw InputError(scene.source + ": the support instance has no points");
   impl.support_hull = geometry::convex_hull(table);
   impl.cloud.emplace(cloud, scene.support_instance, impl.support_hull, options.plausibility);
+  if (scene.cloud.has_instance()) {
+    impl.object_labels.resize(static_cast<std::size_t>(scene.cloud.size()));
+    for (Eigen::Index i = 0; i < scene.cloud.size(); ++i) {
+      const int id = scene.cloud.instance(i);
+      impl.object_labels[static_cast<std::size_t>(i)] = id == scene.support_instance ? 0 : id;
+    }
+  }
   return truth;
 }
 
@@ -90,6 +98,10 @@ const geometry::Footprint* GroundTruth::footprint(int id) const {
 
 const std::vector<Eigen::Vector2d>& GroundTruth::support_hull() const {
   return impl_->support_hull;
+}
+
+const std::vector<int>& GroundTruth::object_labels() const {
+  return impl_->object_labels;
 }
 
 Verdict GroundTruth::judge(const Mesh& object, const Eigen::Matrix4d& T_camera_object,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,42 @@ std::vector<std::pair<std::string, std::size_t>> failure_counts(const std::vecto
   return out;
 }
 
+SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
+  SegmentationSummary sum;
+  std::set<std::string> seen;
+  for (const CaseOutcome& o : outcomes) {
+    if (!o.segmentation || !seen.insert(o.scene).second) continue;
+    const SegmentationScore& s = *o.segmentation;
+    ++sum.frames;
+    sum.precision += s.precision;
+    sum.recall += s.recall;
+    sum.f_measure += s.f_measure;
+    sum.objects += static_cast<std::size_t>(s.objects);
+    sum.found += static_cast<std::size_t>(s.found);
+  }
+  if (sum.frames > 0) {
+    const auto n = static_cast<double>(sum.frames);
+    sum.precision /= n;
+    sum.recall /= n;
+    sum.f_measure /= n;
+  }
+  return sum;
+}
+
+std::string segmentation_markdown(const std::vector<PipelineRun>& runs) {
+  std::string out;
+  for (const PipelineRun& run : runs) {
+    const SegmentationSummary s = segmentation_of(run.outcomes);
+    if (s.frames == 0) continue;
+    out += fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {}/{} ({:.1f} %) |\n", run.name, s.frames,
+                       s.precision, s.recall, s.f_measure, s.found, s.objects, s.found_percent());
+  }
+  if (out.empty()) return out;
+  return "| pipeline | frames | overlap P | overlap R | overlap F | found at IoU ≥ 0.5 |\n"
+         "|---|---:|---:|---:|---:|---:|\n" +
+         out;
+}
+
 std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vector<std::string>& splits) {
   std::string head = "| pipeline |", rule = "|---|";
   for (const std::string& s : splits) {
@@ -95,6 +132,11 @@ nlohmann::json rates_json(const Rates& r) {
           {"success", r.success},   {"infeasible", r.infeasible},
           {"errors", r.errors},     {"PA", r.pa()},
           {"PP", r.pp()},           {"SR", r.sr()}};
+}
+
+nlohmann::json segmentation_json(const SegmentationScore& s) {
+  return {{"precision", s.precision}, {"recall", s.recall},       {"f_measure", s.f_measure},
+          {"objects", s.objects},     {"predicted", s.predicted}, {"found", s.found}};
 }
 
 nlohmann::json plan_json(const Plan& p) {
@@ -128,6 +170,7 @@ nlohmann::json outcome_json(const CaseOutcome& o) {
       for (int c = 0; c < 4; ++c) T.push_back(o.T_camera_object(r, c));
     j["T_CO"] = T;
   }
+  if (o.segmentation) j["segmentation"] = segmentation_json(*o.segmentation);
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, ms] : o.stage_ms) stages[stage] = ms;
   j["stage_ms"] = stages;
@@ -152,12 +195,19 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
       latency.push_back({{"stage", l.stage}, {"runs", l.runs}, {"p50", l.p50}, {"p90", l.p90}});
     nlohmann::json cases = nlohmann::json::array();
     for (const CaseOutcome& o : run.outcomes) cases.push_back(outcome_json(o));
-    pipelines.push_back({{"name", run.name},
-                         {"file", run.file.generic_string()},
-                         {"rates", rates},
-                         {"failures", failures},
-                         {"latency_ms", latency},
-                         {"cases", cases}});
+    nlohmann::json entry = {{"name", run.name},      {"file", run.file.generic_string()},
+                            {"rates", rates},        {"failures", failures},
+                            {"latency_ms", latency}, {"cases", cases}};
+    if (const SegmentationSummary seg = segmentation_of(run.outcomes); seg.frames > 0) {
+      entry["segmentation"] = {{"frames", seg.frames},
+                               {"precision", seg.precision},
+                               {"recall", seg.recall},
+                               {"f_measure", seg.f_measure},
+                               {"objects", seg.objects},
+                               {"found", seg.found},
+                               {"found_percent", seg.found_percent()}};
+    }
+    pipelines.push_back(entry);
   }
   return {{"gopla_bench", 1},
           {"splits", info.splits},

@@ -9,6 +9,7 @@
 
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/placer.hpp"
+#include "gopla/types/scene.hpp"
 
 namespace gopla::evaluation {
 
@@ -22,15 +23,36 @@ std::string CaseOutcome::failure() const {
 
 namespace {
 
+// The detections' masks (the instance ids of the scene they were made in)
+// against a real frame's labels; none for synthetic cases, or when the
+// detector saw no frame or another number of points.
+std::optional<SegmentationScore> score_detections(const PlaceResult& result, const GroundTruth& truth) {
+  const std::vector<int>& labels = truth.object_labels();
+  if (labels.empty() || result.detections == nullptr || result.detections->scene == nullptr)
+    return std::nullopt;
+  const Scene& scene = *result.detections->scene;
+  if (static_cast<std::size_t>(scene.cloud.size()) != labels.size()) return std::nullopt;
+  std::vector<int> predicted(labels.size(), 0);
+  if (scene.cloud.has_instance()) {
+    for (Eigen::Index i = 0; i < scene.cloud.size(); ++i) {
+      const int id = scene.cloud.instance(i);
+      predicted[static_cast<std::size_t>(i)] = id == scene.support_instance ? 0 : id;
+    }
+  }
+  return score_segmentation(labels, predicted);
+}
+
 CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const GroundTruth& truth) {
   CaseOutcome out;
   out.case_id = bench_case.id;
   out.split = bench_case.split;
+  out.scene = bench_case.scene.string();
   try {
     const PlaceResult result = placer.place(bench_case.request());
     for (const StageTiming& t : result.run.timings) out.stage_ms.emplace_back(t.id, t.milliseconds);
     out.total_ms = result.run.total_milliseconds;
     if (result.plans != nullptr) out.predicted = result.plans->items;
+    out.segmentation = score_detections(result, truth);
     out.status = result.status;
     out.note = result.note;
     if (result.placed()) {

@@ -1,11 +1,13 @@
 // Detector: the objects of an unlabelled RGB-D scene (real sensor frames) as
-// Euclidean clusters of the points above the support plane. Labels the scene
-// may carry are ignored.
+// segments of the points above the support plane: Euclidean clusters, or
+// convex segments (supervoxels + LCCP, convexity.hpp) that split touching
+// objects. Labels the scene may carry are ignored.
 //
 //   - id: detect
 //     kind: detector
 //     plugin: euclidean_clusters
 //     params:
+//       method: euclidean         # or lccp: supervoxels joined across convex edges only
 //       distance_threshold: 0.01  # m: plane inliers (the support, instance 1)
 //       min_height: 0.01          # m: object points lie at least this high above the plane
 //       max_height: 1.0           # m: and at most this high
@@ -16,7 +18,11 @@
 //       max_points: 200000
 //       hints: hints.yaml         # optional: class names by pixel or position (hints.hpp)
 //
-// Clusters become instances 2, 3, ... by decreasing size, in the cloud and in
+//       lccp_voxel: 0.0075        # lccp: supervoxel resolution, seed spacing (m) and
+//       lccp_seed: 0.03           #   concavity tolerance (degrees), PCL's example values
+//       lccp_concavity: 10
+//
+// Segments become instances 2, 3, ... by decreasing size, in the cloud and in
 // the image mask; class "object" unless a hint names them.
 #include <cmath>
 #include <filesystem>
@@ -24,6 +30,7 @@
 #include <vector>
 
 #include "clustering.hpp"
+#include "convexity.hpp"
 #include "gopla/detectors/detections_from_scene.hpp"
 #include "gopla/detectors/height_band.hpp"
 #include "gopla/geometry/footprint.hpp"
@@ -67,6 +74,14 @@ class EuclideanClustersDetector final : public Detector {
     clusters_.voxel = config.params.get<double>("voxel");
     clusters_.min_points = config.params.get<std::int64_t>("min_points");
     clusters_.max_points = config.params.get<std::int64_t>("max_points");
+    convex_ = config.params.get<std::string>("method") == "lccp";
+    convexity_.voxel = config.params.get<double>("lccp_voxel");
+    convexity_.seed = config.params.get<double>("lccp_seed");
+    convexity_.concavity_tolerance = config.params.get<double>("lccp_concavity");
+    convexity_.min_points = clusters_.min_points;
+    convexity_.max_points = clusters_.max_points;
+    if (convexity_.seed < convexity_.voxel)
+      throw InputError("euclidean_clusters: lccp_seed must be at least lccp_voxel");
     matching_.radius = config.params.get<double>("hint_radius");
     matching_.pixels = config.params.get<double>("hint_pixels");
     options_.min_points = clusters_.min_points;
@@ -81,6 +96,23 @@ class EuclideanClustersDetector final : public Detector {
         "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)");
     detectors::add_height_band_params(d);
     return d
+        .param(ParamSpec::enumeration("method", {"euclidean", "lccp"})
+                   .def(std::string("euclidean"))
+                   .describe("euclidean: clusters of neighbours (pcl::EuclideanClusterExtraction); lccp: "
+                             "supervoxels joined across convex edges only (pcl::LCCPSegmentation), which "
+                             "splits touching objects"))
+        .param(ParamSpec::real("lccp_voxel")
+                   .def(0.0075)
+                   .range(0.001, 0.1)
+                   .describe("m: lccp: supervoxel voxel resolution"))
+        .param(ParamSpec::real("lccp_seed")
+                   .def(0.03)
+                   .range(0.002, 0.5)
+                   .describe("m: lccp: supervoxel seed spacing"))
+        .param(ParamSpec::real("lccp_concavity")
+                   .def(10.0)
+                   .range(0.0, 90.0)
+                   .describe("degrees: lccp: a concave edge flatter than this still joins two supervoxels"))
         .param(ParamSpec::real("edge_margin")
                    .def(0.02)
                    .range(0.0, 0.5)
@@ -166,7 +198,14 @@ class EuclideanClustersDetector final : public Detector {
     Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(candidates.size()));
     for (std::size_t k = 0; k < candidates.size(); ++k)
       points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(candidates[k]);
-    const std::vector<int> labels = euclidean_cluster_labels(points, clusters_);
+    Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> colours;
+    if (convex_ && cloud.has_rgb()) {
+      colours.resize(3, static_cast<Eigen::Index>(candidates.size()));
+      for (std::size_t k = 0; k < candidates.size(); ++k)
+        colours.col(static_cast<Eigen::Index>(k)) = cloud.rgb.col(candidates[k]);
+    }
+    const std::vector<int> labels = convex_ ? convex_segment_labels(points, colours, convexity_)
+                                            : euclidean_cluster_labels(points, clusters_);
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       if (labels[k] > 0) cloud.instance(candidates[k]) = kSupportId + labels[k];
     }
@@ -188,6 +227,8 @@ class EuclideanClustersDetector final : public Detector {
   double edge_margin_;
   std::filesystem::path hints_;
   ClusterOptions clusters_;
+  bool convex_ = false;  // method: lccp
+  ConvexityOptions convexity_;
   HintMatching matching_;
   DetectionOptions options_;
 };

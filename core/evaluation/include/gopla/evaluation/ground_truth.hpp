@@ -50,6 +50,9 @@ class GroundTruth {
   // The anchor's footprint in the evaluation frame; null when the scene has no such instance.
   [[nodiscard]] const geometry::Footprint* footprint(int id) const;
   [[nodiscard]] const std::vector<Eigen::Vector2d>& support_hull() const;
+  // A real frame's labelled objects, per cloud point: the instance id, 0 for
+  // the support and unlabelled points (empty for synthetic cases).
+  [[nodiscard]] const std::vector<int>& object_labels() const;
 
   // The verdict for `object` placed at T_camera_object. A plan whose anchor
   // is not in the scene fails with why = "anchor_missing".

@@ -46,6 +46,24 @@ struct StageLatency {
 [[nodiscard]] std::vector<std::pair<std::string, std::size_t>> failure_counts(
     const std::vector<CaseOutcome>& outcomes, const std::string& split = {});
 
+// The detectors' segmentation of the real frames (CaseOutcome::segmentation):
+// each frame scored once (its first case), precision / recall / F averaged
+// over the frames as the OSD / UOIS papers do, objects found at IoU >= 0.5
+// summed over them.
+struct SegmentationSummary {
+  std::size_t frames = 0;
+  double precision = 0, recall = 0, f_measure = 0;  // means over the frames
+  std::size_t objects = 0, found = 0;
+  [[nodiscard]] double found_percent() const {
+    return objects == 0 ? 0.0 : 100.0 * double(found) / double(objects);
+  }
+};
+[[nodiscard]] SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes);
+
+// Rows = pipelines with scored frames: frames, overlap P / R / F, objects
+// found at IoU >= 0.5 (GitHub markdown); empty when no pipeline has any.
+[[nodiscard]] std::string segmentation_markdown(const std::vector<PipelineRun>& runs);
+
 // Rows = pipelines, columns = PA / PP / SR for each split (GitHub markdown).
 [[nodiscard]] std::string markdown_table(const std::vector<PipelineRun>& runs,
                                          const std::vector<std::string>& splits);
@@ -58,8 +76,10 @@ struct ReportInfo {
 };
 
 // {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
-//  rates: {split: {...}}, failures: {split: {reason: count}}, latency_ms: [...], cases: [{id, split, status,
-//  success, accurate, plausible, failure, plans: [...], colliding, pose, predicted, stage_ms, total_ms}]}]}
+//  rates: {split: {...}}, failures: {split: {reason: count}}, segmentation (real frames scored: {frames,
+//  precision, recall, f_measure, objects, found, found_percent}), latency_ms: [...], cases: [{id, split,
+//  status, success, accurate, plausible, failure, plans: [...], colliding, pose, predicted, segmentation,
+//  stage_ms, total_ms}]}]}
 // Timings aside, the same cases and deterministic pipelines give the same report.
 [[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
 

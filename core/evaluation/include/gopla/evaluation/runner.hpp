@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,13 @@
 
 #include "gopla/evaluation/bench_case.hpp"
 #include "gopla/evaluation/ground_truth.hpp"
+#include "gopla/evaluation/segmentation.hpp"
 
 namespace gopla::evaluation {
 
 struct CaseOutcome {
   std::string case_id, split;
+  std::string scene;  // the case's scene (directory or PCD file)
   // "placed"; an infeasible answer's reason (exit 3 of `gopla place`:
   // "no_free_space", "anchor_not_found", ...); or "error" (the pipeline threw).
   std::string status;
@@ -27,6 +30,9 @@ struct CaseOutcome {
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
   std::vector<std::pair<std::string, double>> stage_ms;  // stage id -> milliseconds, in order
   double total_ms = 0;
+  // Real frames: the detector's instances scored against the labels
+  // (segmentation.hpp), whichever detector the pipeline has.
+  std::optional<SegmentationScore> segmentation;
 
   [[nodiscard]] bool placed() const { return status == "placed"; }
   [[nodiscard]] bool accurate() const { return placed() && verdict.accurate; }
