@@ -11,7 +11,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace gopla::app {
 
@@ -33,6 +34,10 @@ void load_plugins(Registry& registry, const GlobalOptions& options);
 
 // `--set` strings as kernel overrides, numbered from 1.
 std::vector<Override> overrides_from(const std::vector<std::string>& sets);
+
+// --timeout-ms MS (0: no timeout; at most 30 days, kMaxTimeoutMs), checked by CLI11.
+inline constexpr long kMaxTimeoutMs = 30L * 24 * 3600 * 1000;
+CLI::Option* add_timeout_option(CLI::App* command, long& timeout_ms, const std::string& what);
 
 // A subcommand: registers its options on `app` and returns the function that runs it.
 using Command = std::function<int()>;

@@ -28,7 +28,7 @@ struct ArrangeArgs {
 
 void write_json(const nlohmann::json& j, const std::filesystem::path& file) {
   std::ofstream out(file);
-  out << j.dump(2) << "\n";
+  out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   if (!out) throw Error(file.string() + ": cannot write");
 }
 
@@ -65,8 +65,7 @@ Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--objects", args->objects, "class names of the scene's instances (objects.yaml layout)");
   cmd->add_option("--set", args->sets,
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
-  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel a step after this many milliseconds")
-      ->check(CLI::NonNegativeNumber);
+  add_timeout_option(cmd, args->timeout_ms, "a step");
   return [&options, args]() {
     const ArrangePlan plan = read_arrange_plan(args->plan);
     Registry registry;
@@ -88,7 +87,7 @@ Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
     const ArrangeResult result = arrange(pipeline, args->scene, plan, arrange_options);
 
     if (args->out.empty()) {
-      std::cout << result.to_json().dump(2) << "\n";
+      std::cout << result.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
       for (const ArrangedStep& s : result.steps) {
         std::filesystem::create_directories(s.folder);

@@ -154,7 +154,11 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   info.seed = args.seed;
   info.cases_requested = args.cases;
   info.command = args.command_line;
-  if (!args.out.empty()) write_text(args.out, evaluation::report_json(runs, info).dump(1) + "\n");
+  if (!args.out.empty())
+    write_text(
+        args.out,
+        evaluation::report_json(runs, info).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
+            "\n");
   if (!args.markdown.empty()) write_text(args.markdown, table);
   if (!args.gallery.empty()) {
     const std::size_t pictures = write_bench_gallery(cases, runs, args.gallery, args.gallery_size);

@@ -157,6 +157,9 @@ int run_datagen(const DatagenArgs& args, const GlobalOptions& global) {
 
 }  // namespace
 
+// Beyond any data set one machine makes (3000 samples take two minutes on two cores).
+constexpr std::uint64_t kMaxSamples = 100000000;
+
 Command add_datagen_command(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<DatagenArgs>();
   CLI::App* cmd =
@@ -164,10 +167,19 @@ Command add_datagen_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--pipeline", args->pipeline, "data-generation pipeline YAML (pipelines/datagen/*.yaml)")
       ->required();
   cmd->add_option("--out", args->out, "data set folder (created; a rerun resumes)")->required();
-  cmd->add_option("--samples", args->samples, "number of samples")->required();
+  // CLI11 reads "-1" into an unsigned as 2^64 - 1 (then the run never ends): a range, checked on the text.
+  cmd->add_option("--samples", args->samples, "number of samples (1 to 100000000)")
+      ->required()
+      ->check(CLI::Range(std::uint64_t{1}, kMaxSamples, "1 to 100000000"))
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return text.find('-') == std::string::npos ? std::string() : "must not be negative, got " + text;
+          },
+          "", "non-negative"));
   cmd->add_option("--seed", args->seed, "data set seed (same seed and arguments: same bytes)")
       ->default_val(0);
-  cmd->add_option("--jobs,-j", args->jobs, "samples made in parallel; 0: one per core (the output is the same)")
+  cmd->add_option("--jobs,-j", args->jobs,
+                  "samples made in parallel; 0: one per core (the output is the same)")
       ->default_val(0)
       ->check(CLI::Range(0, 256));
   cmd->add_option("--shard", args->shard, "make only shard I of N (I/N, from 0): sample i with i mod N == I");

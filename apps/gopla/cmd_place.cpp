@@ -66,8 +66,7 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--ply", args->ply, "write the scene with affordance colours and the placed object as PLY");
   cmd->add_option("--set", args->sets,
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
-  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel after this many milliseconds")
-      ->check(CLI::NonNegativeNumber);
+  add_timeout_option(cmd, args->timeout_ms, "the placement");
   cmd->add_option(
          "--reference", args->reference,
          "copy the arrangement of a reference scene (a generated sample folder, a folder with "

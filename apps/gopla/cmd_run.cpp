@@ -50,8 +50,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--set", args->sets,
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   cmd->add_option("--out", args->out, "write the result JSON to FILE instead of standard output");
-  cmd->add_option("--timeout-ms", args->timeout_ms, "cancel the run after this many milliseconds")
-      ->check(CLI::NonNegativeNumber);
+  add_timeout_option(cmd, args->timeout_ms, "the run");
   return [&options, args]() {
     Request request;
     if (!args->request_file.empty()) request = read_request(args->request_file);
@@ -68,7 +67,8 @@ Command add_run_command(CLI::App& app, const GlobalOptions& options) {
     if (args->timeout_ms > 0) run.timeout = std::chrono::milliseconds(args->timeout_ms);
     RunResult result = pipeline.run({{"request", Payload::make(request)}}, run);
 
-    const std::string text = result.to_json().dump(2) + "\n";
+    const std::string text =
+        result.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     if (args->out.empty()) {
       std::cout << text;
     } else {

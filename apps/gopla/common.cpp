@@ -1,4 +1,5 @@
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "app.hpp"
 #include "gopla/kernel/plugin_loader.hpp"
@@ -18,6 +19,15 @@ std::vector<Override> overrides_from(const std::vector<std::string>& sets) {
   std::vector<Override> out;
   for (std::size_t i = 0; i < sets.size(); ++i) out.push_back({sets[i], static_cast<int>(i) + 1});
   return out;
+}
+
+CLI::Option* add_timeout_option(CLI::App* command, long& timeout_ms, const std::string& what) {
+  // An explicit range: CLI::NonNegativeNumber's message prints DBL_MAX in full,
+  // and a huge value overflowed the deadline into the past.
+  return command
+      ->add_option("--timeout-ms", timeout_ms,
+                   "cancel " + what + " after this many milliseconds (0: no timeout; at most 30 days)")
+      ->check(CLI::Range(0L, kMaxTimeoutMs, "0 to 2592000000 (30 days)"));
 }
 
 }  // namespace gopla::app

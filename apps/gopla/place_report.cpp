@@ -224,7 +224,9 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
 
 void write_placement_outputs(const PlaceResult& result, const std::string& json_file,
                              const std::string& image_file, const std::string& cloud_file) {
-  const std::string text = result.to_json().dump(2) + "\n";
+  // Bytes of the user's text that are not UTF-8 (an instruction, a path) become U+FFFD, not a lost result.
+  const std::string text =
+      result.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (json_file.empty()) {
     std::cout << text;
   } else {

@@ -225,6 +225,52 @@ TEST(Cli, BadOverrideIsLocated) {
   EXPECT_NE(o.err.find("--set:2:1: error: no stage 'nosuch'"), std::string::npos) << o.err;
 }
 
+// Issue 21, B1: a self-referencing alias was a stack overflow (SIGSEGV).
+TEST(Cli, SelfReferencingAliasInAnOverrideIsBadInput) {
+  auto o = gopla("validate pipelines/demo.yaml --set 'plan.hypotheses=&a [*a]'");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("nested deeper than 64 levels"), std::string::npos) << o.err;
+}
+
+// Issue 21, B5 and B15: a huge timeout overflowed into an immediate deadline,
+// a negative one printed DBL_MAX; both are out of the stated range now.
+TEST(Cli, TimeoutsOutOfRangeAreBadInput) {
+  for (const char* value : {"-5", "9223372036854775807", "1e20", "2592000001"}) {
+    auto o =
+        gopla(std::string("run pipelines/demo.yaml --request data/demo/request.yaml --timeout-ms ") + value);
+    EXPECT_EQ(o.status, 2) << value << ": " << o.err;
+    EXPECT_NE(o.err.find("not in range 0 to 2592000000"), std::string::npos) << o.err;
+    EXPECT_LT(o.err.size(), 400u) << "a short message";
+  }
+  auto ok = gopla("run pipelines/demo.yaml --request data/demo/request.yaml -q --timeout-ms 2592000000");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// Issue 21, B4: "-1" was read as 2^64 - 1 samples, and the run never ended.
+TEST(Cli, DatagenSampleCountsOutOfRangeAreBadInput) {
+  for (const char* value : {"-1", "0", "99999999999999999999"}) {
+    auto o = gopla(std::string("datagen --pipeline pipelines/datagen/gopla.yaml --out '") +
+                   temp_file("unused", "").parent_path().string() + "/never' --samples " + value);
+    EXPECT_EQ(o.status, 2) << value << ": " << o.err;
+    EXPECT_NE(o.err.find("not in range 1 to 100000000"), std::string::npos) << o.err;
+  }
+}
+
+// Issue 21, B3: a byte that is not UTF-8 in the instruction cost the whole
+// result (json type_error.316, exit 1); it is replaced by U+FFFD now.
+TEST(Cli, NonUtf8InstructionStillWritesTheResult) {
+  const fs::path out = temp_file("utf8.json", "").replace_filename("non-utf8-result.json");
+  auto o = gopla(
+      "place --pipeline pipelines/demo.yaml --scene data/demo/desk.yaml --object mug -q "
+      "--instruction \"$(printf 'put the mug \\377 right of the keyboard')\" --out '" +
+      out.string() + "'");
+  EXPECT_EQ(o.status, 0) << o.err;
+  const nlohmann::json result = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(result.at("status"), "placed");
+  EXPECT_NE(result.at("request").at("instruction").get<std::string>().find("\xEF\xBF\xBD"),
+            std::string::npos);
+}
+
 TEST(Cli, MissingRequestFileIsBadInput) {
   auto o = gopla("run pipelines/demo.yaml --request does/not/exist.yaml");
   EXPECT_EQ(o.status, 2);

@@ -203,7 +203,10 @@ RunResult Pipeline::run(const RunInputs& inputs, const RunOptions& options) {
   const auto& g = impl.graph;
   const auto start = Clock::now();
   std::optional<Clock::time_point> deadline;
-  if (options.timeout) deadline = start + *options.timeout;
+  // A timeout past the clock's range is no deadline (start + timeout would overflow into the past).
+  if (options.timeout && *options.timeout < std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                Clock::time_point::max() - start))
+    deadline = start + *options.timeout;
 
   for (auto& slot : impl.slots) slot = Payload();
   for (std::size_t k = 0; k < g.sources.size(); ++k) {

@@ -29,6 +29,10 @@ std::string RawValue::describe() const {
 namespace {
 
 constexpr int kFormatVersion = 1;
+// Bounds of one parameter value (raw()): far beyond any real pipeline (the
+// largest list parameter has tens of elements), far below a memory problem.
+constexpr int kMaxValueDepth = 64;
+constexpr long kMaxValueNodes = 100000;
 
 class Parser {
  public:
@@ -49,10 +53,30 @@ class Parser {
 
   void error(const YAML::Node& node, std::string message) { diag_.error(at(node), std::move(message)); }
 
-  RawValue raw(const YAML::Node& node) const {
+  // A parameter value as the kernel keeps it. YAML aliases make the document
+  // a graph: `&a [*a]` refers to itself and ten levels of ten aliases expand
+  // to 10^10 nodes, so the copy is bounded in depth and in size (a value
+  // beyond either is an error at its place, and is not copied).
+  RawValue raw(const YAML::Node& node) {
+    nodes_left_ = kMaxValueNodes;
+    value_refused_ = false;
+    return raw_bounded(node, 0);
+  }
+
+  RawValue raw_bounded(const YAML::Node& node, int depth) {
     RawValue v;
     v.where = at(node);
     v.base_dir = base_dir_;
+    if (value_refused_) return v;
+    if (depth > kMaxValueDepth || --nodes_left_ < 0) {
+      value_refused_ = true;  // one message per value
+      error(node, depth > kMaxValueDepth
+                      ? "the value is nested deeper than " + std::to_string(kMaxValueDepth) +
+                            " levels (does a YAML alias refer to itself?)"
+                      : "the value has more than " + std::to_string(kMaxValueNodes) +
+                            " elements (do YAML aliases expand it?)");
+      return v;
+    }
     switch (node.Type()) {
       case YAML::NodeType::Scalar:
         v.form = RawValue::Form::Scalar;
@@ -61,11 +85,17 @@ class Parser {
         break;
       case YAML::NodeType::Sequence:
         v.form = RawValue::Form::Sequence;
-        for (const auto& item : node) v.items.push_back(raw(item));
+        for (const auto& item : node) {
+          if (value_refused_) break;
+          v.items.push_back(raw_bounded(item, depth + 1));
+        }
         break;
       case YAML::NodeType::Map:
         v.form = RawValue::Form::Map;
-        for (const auto& kv : node) v.entries.emplace_back(kv.first.Scalar(), raw(kv.second));
+        for (const auto& kv : node) {
+          if (value_refused_) break;
+          v.entries.emplace_back(kv.first.Scalar(), raw_bounded(kv.second, depth + 1));
+        }
         break;
       default:
         v.form = RawValue::Form::Null;
@@ -75,7 +105,7 @@ class Parser {
   }
 
   // The value of `key: value`, located as value_at() says.
-  RawValue raw(const YAML::Node& key, const YAML::Node& value) const {
+  RawValue raw(const YAML::Node& key, const YAML::Node& value) {
     RawValue v = raw(value);
     v.where = value_at(key, value);
     return v;
@@ -249,6 +279,8 @@ class Parser {
   Diagnostics& diag_;
   std::string file_;
   fs::path base_dir_;
+  long nodes_left_ = 0;         // of the value raw() is copying
+  bool value_refused_ = false;  // it went beyond a bound
 };
 
 void merge_costs(StageSpec& base, const StageSpec& over, Diagnostics& diag) {

@@ -200,7 +200,7 @@ class HttpOpenVocabDetector final : public Detector {
     request.url = url_;
     request.headers = {{"Content-Type", "application/json"}, {"Accept", "application/json"}};
     if (!api_key_.empty()) request.headers.emplace_back("Authorization", "Bearer " + api_key_);
-    request.body = request_body(rgb, ask).dump();
+    request.body = request_body(rgb, ask).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     request.timeout_s = timeout_s_;
     request.should_stop = [&ctx] { return ctx.should_stop(); };
     const http::Exchange exchange = http::send_with_retries(request, retry_);

@@ -76,7 +76,7 @@ ChatReply chat(const ChatSettings& settings, const nlohmann::json& messages,
   request.url = endpoint(settings.base_url);
   request.headers = {{"Content-Type", "application/json"}, {"Accept", "application/json"}};
   if (!settings.api_key.empty()) request.headers.emplace_back("Authorization", "Bearer " + settings.api_key);
-  request.body = body.dump();
+  request.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   request.timeout_s = settings.timeout_s;
   request.should_stop = should_stop;
 
