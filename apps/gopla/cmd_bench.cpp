@@ -31,7 +31,7 @@ namespace {
 struct BenchArgs {
   std::vector<std::string> splits, pipelines, datasets;
   std::size_t cases = 0;
-  std::uint64_t seed = 1;
+  std::vector<std::uint64_t> seeds;  // --seed, repeatable; {1} when none
   int jobs = 0;
   std::string out, markdown, gallery, cache, data, cases_file;
   std::size_t gallery_size = 12;
@@ -88,9 +88,9 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   tune_allocator_for_placement();
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::vector<std::uint64_t> seeds = args.seeds.empty() ? std::vector<std::uint64_t>{1} : args.seeds;
   evaluation::SplitOptions split_options;
   split_options.cases = args.cases;
-  split_options.seed = args.seed;
   split_options.jobs = jobs;
   split_options.cache = args.cache;
   split_options.data = args.data;
@@ -100,13 +100,25 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   load_plugins(registry, global);
   std::vector<evaluation::BenchCase> cases;
   for (const std::string& split : args.splits) {
-    BenchProgressPrinter printer("generating " + split);
-    std::vector<evaluation::BenchCase> more =
-        evaluation::load_split(registry, split, split_options, [&](const evaluation::SplitProgress& p) {
-          if (!global.quiet) printer.show(p.done, p.total, "samples");
-        });
-    if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", split.c_str(), more.size());
-    for (auto& c : more) cases.push_back(std::move(c));
+    // Several seeds: one data set each, pooled into the split (case ids carry
+    // the seed). The real split's cases are fixed: it is read once, with the first seed.
+    const bool real = split == "real";
+    for (std::size_t k = 0; k < (real ? std::size_t{1} : seeds.size()); ++k) {
+      split_options.seed = seeds[k];
+      const std::string label =
+          seeds.size() > 1 && !real ? fmt::format("{} seed {}", split, seeds[k]) : split;
+      BenchProgressPrinter printer("generating " + label);
+      std::vector<evaluation::BenchCase> more =
+          evaluation::load_split(registry, split, split_options, [&](const evaluation::SplitProgress& p) {
+            if (!global.quiet) printer.show(p.done, p.total, "samples");
+          });
+      if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", label.c_str(), more.size());
+      for (auto& c : more) {
+        if (seeds.size() > 1 && !real)
+          c.id = fmt::format("{}/seed{}/{}", split, seeds[k], c.id.substr(split.size() + 1));
+        cases.push_back(std::move(c));
+      }
+    }
   }
   // A user's own generated data set (gopla datagen) is a split named after its folder.
   std::vector<std::string> columns = args.splits;
@@ -151,7 +163,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   }
   evaluation::ReportInfo info;
   info.splits = columns;
-  info.seed = args.seed;
+  info.seeds = seeds;
   info.cases_requested = args.cases;
   info.command = args.command_line;
   if (!args.out.empty())
@@ -182,9 +194,9 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--cases", args->cases, "cases per split (0: synthetic 100, real all of them)")
       ->default_val(0);
-  cmd->add_option("--seed", args->seed,
-                  "synthetic splits: the generator's seed; real: which cases when fewer")
-      ->default_val(1);
+  cmd->add_option("--seed", args->seeds,
+                  "synthetic splits: the generator's seed, repeatable (one data set per seed, pooled); "
+                  "real: which cases when fewer (the first seed). Default 1");
   cmd->add_option("--jobs,-j", args->jobs, "cases placed in parallel; 0: one per core")
       ->default_val(0)
       ->check(CLI::Range(0, 256));
@@ -204,7 +216,8 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
     for (const std::string& d : args->datasets) args->command_line += " --dataset " + d;
     for (const std::string& p : args->pipelines) args->command_line += " --pipeline " + p;
     if (args->cases > 0) args->command_line += fmt::format(" --cases {}", args->cases);
-    args->command_line += fmt::format(" --seed {}", args->seed);
+    for (const std::uint64_t seed : args->seeds.empty() ? std::vector<std::uint64_t>{1} : args->seeds)
+      args->command_line += fmt::format(" --seed {}", seed);
   });
   return [args, &options] { return run_bench(*args, options); };
 }

@@ -123,6 +123,28 @@ TEST_F(BenchCli, TheSameSeedGivesTheSameReportWhateverTheJobs) {
   EXPECT_EQ(verdicts(read_json(root_ / "a.json")), verdicts(read_json(root_ / "b.json")));
 }
 
+// Several seeds pool one data set each into the split; every rate has its
+// interval. (A cache of its own: other tests read the first cached data set.)
+TEST_F(BenchCli, SeveralSeedsPoolTheirCasesWithIntervals) {
+  const ShellOutcome o = gopla(
+      "bench --split syn-easy --pipeline pipelines/baselines/box_sampler.yaml"
+      " --cases 1 --seed 3 --seed 4 --jobs 1 --cache '" +
+      (root_ / "cache-seeds").string() + "' --out '" + (root_ / "seeds.json").string() + "'");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json report = read_json(root_ / "seeds.json");
+  EXPECT_EQ(report.at("seeds"), nlohmann::json::array({3, 4}));
+  const auto& cases = report.at("pipelines").at(0).at("cases");
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_NE(cases[0].at("id").get<std::string>().find("seed3/"), std::string::npos) << cases[0].at("id");
+  EXPECT_NE(cases[1].at("id").get<std::string>().find("seed4/"), std::string::npos) << cases[1].at("id");
+  const auto& rates = report.at("pipelines").at(0).at("rates").at("syn-easy");
+  EXPECT_EQ(rates.at("cases"), 2);
+  const auto ci = rates.at("SR_ci95");
+  EXPECT_LE(ci[0].get<double>(), rates.at("SR").get<double>());
+  EXPECT_GE(ci[1].get<double>(), rates.at("SR").get<double>());
+  EXPECT_NE(o.out.find("–"), std::string::npos) << "the table shows the intervals: " << o.out;
+}
+
 // The generator's own ground-truth pose of every cached synthetic case passes
 // the judges: the splits and the metrics agree on what a right answer is.
 TEST_F(BenchCli, TheTruthOfEverySyntheticCaseSucceeds) {

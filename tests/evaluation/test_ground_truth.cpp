@@ -166,6 +166,32 @@ TEST(Rates, InfeasibleAnswersAndErrorsAreFailures) {
   EXPECT_EQ(reasons[0].second, 1u);
 }
 
+TEST(Rates, WilsonIntervalsMatchTheirClosedForms) {
+  // 0 of n: [0, z^2 / (n + z^2)]; n of n: its mirror; 50 of 100: 50 +- 9.617.
+  const double z2 = 1.959963985 * 1.959963985;
+  const Interval none = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(none.low, 0.0);
+  EXPECT_NEAR(none.high, 100 * z2 / (10 + z2), 1e-9);
+  const Interval all = wilson_interval(10, 10);
+  EXPECT_NEAR(all.low, 100 - none.high, 1e-9);
+  EXPECT_DOUBLE_EQ(all.high, 100.0);
+  const Interval half = wilson_interval(50, 100);
+  EXPECT_NEAR(half.low, 40.383, 1e-3);
+  EXPECT_NEAR(half.high, 59.617, 1e-3);
+  const Interval empty = wilson_interval(0, 0);
+  EXPECT_DOUBLE_EQ(empty.low, 0.0);
+  EXPECT_DOUBLE_EQ(empty.high, 100.0);
+  // The rates carry theirs: 1 success of 4.
+  std::vector<CaseOutcome> outcomes(4);
+  outcomes[0].status = "placed";
+  outcomes[0].verdict.accurate = true;
+  outcomes[0].verdict.plausibility.plausible = true;
+  const Rates r = rates_of(outcomes);
+  EXPECT_DOUBLE_EQ(r.sr_interval().low, wilson_interval(1, 4).low);
+  EXPECT_LT(r.sr_interval().low, r.sr());
+  EXPECT_GT(r.sr_interval().high, r.sr());
+}
+
 TEST(Latency, PercentilesInterpolate) {
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5}, 50), 3);
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5}, 90), 4.6);

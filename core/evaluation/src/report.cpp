@@ -10,6 +10,16 @@
 
 namespace gopla::evaluation {
 
+Interval wilson_interval(std::size_t successes, std::size_t n, double z) {
+  if (n == 0) return {0, 100};
+  const double total = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / total;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2 * total)) / (1 + z2 / total);
+  const double half = z / (1 + z2 / total) * std::sqrt(p * (1 - p) / total + z2 / (4 * total * total));
+  return {100 * std::max(0.0, centre - half), 100 * std::min(1.0, centre + half)};
+}
+
 Rates rates_of(const std::vector<CaseOutcome>& outcomes, const std::string& split) {
   Rates r;
   for (const CaseOutcome& o : outcomes) {
@@ -117,7 +127,10 @@ std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vect
     out += "| " + run.name + " |";
     for (const std::string& s : splits) {
       const Rates r = rates_of(run.outcomes, s);
-      out += fmt::format(" {:.2f} | {:.2f} | {:.2f} |", r.pa(), r.pp(), r.sr());
+      auto cell = [](double rate, const Interval& i) {
+        return fmt::format(" {:.2f} ({:.0f}–{:.0f}) |", rate, i.low, i.high);
+      };
+      out += cell(r.pa(), r.pa_interval()) + cell(r.pp(), r.pp_interval()) + cell(r.sr(), r.sr_interval());
     }
     out += "\n";
   }
@@ -126,12 +139,24 @@ std::string markdown_table(const std::vector<PipelineRun>& runs, const std::vect
 
 namespace {
 
+nlohmann::json interval_json(const Interval& i) {
+  return nlohmann::json::array({i.low, i.high});
+}
+
 nlohmann::json rates_json(const Rates& r) {
-  return {{"cases", r.cases},       {"placed", r.placed},
-          {"accurate", r.accurate}, {"plausible", r.plausible},
-          {"success", r.success},   {"infeasible", r.infeasible},
-          {"errors", r.errors},     {"PA", r.pa()},
-          {"PP", r.pp()},           {"SR", r.sr()}};
+  return {{"cases", r.cases},
+          {"placed", r.placed},
+          {"accurate", r.accurate},
+          {"plausible", r.plausible},
+          {"success", r.success},
+          {"infeasible", r.infeasible},
+          {"errors", r.errors},
+          {"PA", r.pa()},
+          {"PP", r.pp()},
+          {"SR", r.sr()},
+          {"PA_ci95", interval_json(r.pa_interval())},
+          {"PP_ci95", interval_json(r.pp_interval())},
+          {"SR_ci95", interval_json(r.sr_interval())}};
 }
 
 nlohmann::json segmentation_json(const SegmentationScore& s) {
@@ -211,7 +236,7 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
   }
   return {{"gopla_bench", 1},
           {"splits", info.splits},
-          {"seed", info.seed},
+          {"seeds", info.seeds},
           {"cases_requested", info.cases_requested},
           {"command", info.command},
           {"metrics",
@@ -222,6 +247,7 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
              "no collision but with the receptacle, centre over the support (synthetic: exact meshes, "
              "0.5 mm contact tolerance; real: no object point within 1 cm of a non-table cloud point)"},
             {"SR", "PA and PP; infeasible answers and errors count as failures"},
+            {"ci95", "*_ci95: the 95 % Wilson score interval of the rate, in percent"},
             {"definition", "docs/benchmark.md"}}},
           {"pipelines", pipelines}};
 }

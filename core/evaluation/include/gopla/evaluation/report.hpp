@@ -13,12 +13,25 @@
 
 namespace gopla::evaluation {
 
+// A 95 % confidence interval of a rate, in percent.
+struct Interval {
+  double low = 0, high = 0;
+};
+
+// The Wilson score interval of `successes` out of `n` (z = 1.96: 95 %), in
+// percent; [0, 100] when n is 0. Unlike the normal approximation it stays
+// inside [0, 100] and is not empty at 0 or n successes.
+[[nodiscard]] Interval wilson_interval(std::size_t successes, std::size_t n, double z = 1.959963985);
+
 struct Rates {
   std::size_t cases = 0, placed = 0, accurate = 0, plausible = 0, success = 0;
   std::size_t infeasible = 0, errors = 0;
   [[nodiscard]] double pa() const { return percent(accurate); }
   [[nodiscard]] double pp() const { return percent(plausible); }
   [[nodiscard]] double sr() const { return percent(success); }
+  [[nodiscard]] Interval pa_interval() const { return wilson_interval(accurate, cases); }
+  [[nodiscard]] Interval pp_interval() const { return wilson_interval(plausible, cases); }
+  [[nodiscard]] Interval sr_interval() const { return wilson_interval(success, cases); }
 
  private:
   [[nodiscard]] double percent(std::size_t n) const {
@@ -64,13 +77,14 @@ struct SegmentationSummary {
 // found at IoU >= 0.5 (GitHub markdown); empty when no pipeline has any.
 [[nodiscard]] std::string segmentation_markdown(const std::vector<PipelineRun>& runs);
 
-// Rows = pipelines, columns = PA / PP / SR for each split (GitHub markdown).
+// Rows = pipelines, columns = PA / PP / SR for each split, each with its
+// 95 % Wilson interval (GitHub markdown).
 [[nodiscard]] std::string markdown_table(const std::vector<PipelineRun>& runs,
                                          const std::vector<std::string>& splits);
 
 struct ReportInfo {
   std::vector<std::string> splits;
-  std::uint64_t seed = 0;
+  std::vector<std::uint64_t> seeds;
   std::size_t cases_requested = 0;
   std::string command;  // how it was made
 };
