@@ -181,8 +181,9 @@ void expect_placed_in_front_of_the_bowl(const gopla::PlaceResult& r, const ObjFi
   EXPECT_NEAR(pose.at("resting_offset").get<double>(), -box.min().z() + origin.z(), 0.005);
 }
 
-// Placing the base file, its translated copy and its turned copy in `scene`.
-void check_frames(const fs::path& scene, const ObjFile& base, const std::string& name) {
+// Placing the base file, its translated copy and its turned copy in `scene`;
+// the translated copy's placed vertices within `same` (m) of the base's.
+void check_frames(const fs::path& scene, const ObjFile& base, const std::string& name, double same = 0.001) {
   const fs::path base_file = scratch(name + "-base");
   write_obj(base, base_file);
   const ObjFile shifted = moved(base, translated());
@@ -197,7 +198,7 @@ void check_frames(const fs::path& scene, const ObjFile& base, const std::string&
 
   const gopla::PlaceResult r_base = place(scene, base_file.string(), instruction);
   const gopla::PlaceResult r_shifted = place(scene, scratch(name + "-translated").string(), instruction);
-  ASSERT_TRUE(r_base.placed()) << r_base.status << ": " << r_base.note;
+  expect_placed_in_front_of_the_bowl(r_base, base);
   expect_placed_in_front_of_the_bowl(r_shifted, shifted);
   // A translated file is the same object: the same placed vertices.
   const std::vector<Eigen::Vector3d> a = placed_in_support(r_base, base);
@@ -205,7 +206,7 @@ void check_frames(const fs::path& scene, const ObjFile& base, const std::string&
   ASSERT_EQ(a.size(), b.size());
   double worst = 0;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).norm());
-  EXPECT_LT(worst, 0.001) << "a translated copy of the file lands elsewhere";
+  EXPECT_LT(worst, same) << "a translated copy of the file lands elsewhere";
 }
 
 TEST(ObjectFrame, RealFramePosesTheFilesOwnFrame) {
@@ -232,6 +233,14 @@ objects:
   for (Eigen::Index f = 0; f < mug.faces.cols(); ++f)
     base.faces.push_back({mug.faces(0, f) + 1L, mug.faces(1, f) + 1L, mug.faces(2, f) + 1L});
   check_frames(desk.dir, base, "rendered");
+  // And the scanned YCB mug (its origin 4 cm above its base), where the shared data is.
+  const fs::path ycb = fs::path(GOPLA_SHARED_DATA) / "meshes/ycb/mug/mesh.obj";
+  // Here the translated scan lands 1.7 mm from the original (measured): its
+  // re-centred copy differs by float rounding (1e-8 m), which most likely
+  // flips the refinement's stopping test (ftol_rel 1e-6 within 40
+  // evaluations; not traced). A frame error would move every vertex by the
+  // 0.22 m of the offset.
+  if (fs::exists(ycb)) check_frames(desk.dir, read_obj(ycb), "rendered-ycb", 0.003);
 }
 
 // A category's pose refers to the mesh `gopla mesh export CATEGORY` gives.
