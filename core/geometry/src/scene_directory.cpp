@@ -2,9 +2,12 @@
 // instances.png + objects.yaml.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
+#include <tuple>
 
 #include <yaml-cpp/yaml.h>
 #include <opencv2/core.hpp>
@@ -17,6 +20,20 @@ namespace gopla::geometry::detail {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Limits of camera.yaml (docs/data-formats.md, "Scene directory"): a frame
+// larger than any RGB-D sensor's decodes into gigabytes; a field of view
+// outside these is a typo, not a camera.
+constexpr double kMaxPixels = 4096.0 * 4096.0;
+constexpr double kMinFovDeg = 2;
+constexpr double kMaxFovDeg = 175;
+
+// A number as a person reads it in a message (6 significant digits).
+std::string fmt_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 std::string where(const fs::path& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
@@ -150,12 +167,43 @@ CameraIntrinsics read_camera(const fs::path& file, std::optional<Eigen::Isometry
       throw InputError(where(file, root[key]) + ": '" + key + "' must be a positive whole number of pixels");
     }
   }
+  if (width * height > kMaxPixels) {
+    throw InputError(where(file, root["width"]) + ": " + std::to_string(static_cast<long>(width)) + "x" +
+                     std::to_string(static_cast<long>(height)) + " pixels is more than the " +
+                     std::to_string(static_cast<long>(kMaxPixels)) + " (4096x4096) a scene may have");
+  }
+  // A camera sees between a few degrees and nearly a half-space: fx = 1e12
+  // made every object 0 high, fx = 1e-300 a cloud of infinities.
+  for (const auto& [key, value, pixels] :
+       {std::tuple{"fx", cam.fx, width}, std::tuple{"fy", cam.fy, height}}) {
+    const double fov = 2 * std::atan(pixels / (2 * value)) * 180 / std::numbers::pi;
+    if (fov < kMinFovDeg || fov > kMaxFovDeg) {
+      throw InputError(where(file, root[key]) + ": '" + key + "' " + fmt_number(value) +
+                       " gives a field of view of " + fmt_number(fov) + " degrees over " +
+                       std::to_string(static_cast<long>(pixels)) + " pixels; expected " +
+                       fmt_number(kMinFovDeg) + " to " + fmt_number(kMaxFovDeg) + " (" + key + " from " +
+                       fmt_number(pixels / (2 * std::tan(kMaxFovDeg * std::numbers::pi / 360))) + " to " +
+                       fmt_number(pixels / (2 * std::tan(kMinFovDeg * std::numbers::pi / 360))) + ")");
+    }
+  }
+  for (const auto& [key, value, pixels] :
+       {std::tuple{"cx", cam.cx, width}, std::tuple{"cy", cam.cy, height}}) {
+    if (!(value >= -0.5 && value <= pixels - 0.5)) {
+      throw InputError(where(file, root[key]) + ": '" + key + "' " + fmt_number(value) +
+                       " is outside the image: the principal point lies within -0.5 to " +
+                       fmt_number(pixels - 0.5) + " pixels");
+    }
+  }
   cam.width = static_cast<int>(width);
   cam.height = static_cast<int>(height);
   if (root["depth_scale"]) {
     cam.depth_scale = number(file, root["depth_scale"], "depth_scale");
     if (cam.depth_scale <= 0)
       throw InputError(where(file, root["depth_scale"]) + ": 'depth_scale' must be positive");
+    // Metres per depth unit: from a micrometre to a metre.
+    if (!(cam.depth_scale >= 1e-6 && cam.depth_scale <= 1))
+      throw InputError(where(file, root["depth_scale"]) + ": 'depth_scale' " + fmt_number(cam.depth_scale) +
+                       " is not metres per depth unit (expected 1e-06 to 1; 0.001 for millimetres)");
   }
   if (root["T_world_camera"]) T_world_camera = read_pose(file, root["T_world_camera"]);
   return cam;

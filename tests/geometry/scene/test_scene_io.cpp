@@ -192,7 +192,19 @@ TEST_F(SceneIo, MalformedCameraYaml) {
       {good + "fxx: 3\n", {"camera.yaml:7:", "unknown field 'fxx'"}},
       {"fx: [60\n", {"camera.yaml:", "not valid YAML"}},
       {"- 60\n- 61\n", {"camera.yaml", "expected a map"}},
-      {"fx: 0\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n", {"'fx' must be positive"}}};
+      {"fx: 0\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n", {"'fx' must be positive"}},
+      // Issue 21, B6 and B8: absurd intrinsics are refused by name, not met later as a flat or infinite
+      // cloud.
+      {"fx: 1e12\nfy: 61\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n",
+       {"camera.yaml:1:", "'fx' 1e+12 gives a field of view of", "expected 2 to 175"}},
+      {"fx: 60\nfy: 1e-300\ncx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\n",
+       {"camera.yaml:2:", "'fy' 1e-300 gives a field of view of 180 degrees"}},
+      {"fx: 60\nfy: 61\ncx: 1e9\ncy: 23.5\nwidth: 64\nheight: 48\n",
+       {"camera.yaml:3:", "'cx' 1e+09 is outside the image"}},
+      {good + "depth_scale: 5\n", {"camera.yaml:7:", "'depth_scale' 5 is not metres per depth unit"}},
+      // Issue 21, B7: a frame larger than any sensor's is refused before any image is decoded.
+      {"fx: 20000\nfy: 20000\ncx: 9999.5\ncy: 9999.5\nwidth: 20000\nheight: 20000\n",
+       {"camera.yaml:5:", "20000x20000 pixels is more than the 16777216"}}};
   for (const auto& [text, parts] : cases) {
     SCOPED_TRACE(text);
     write_text(camera, text);
