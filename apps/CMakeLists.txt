@@ -1,6 +1,7 @@
 add_executable(gopla
   gopla/main.cpp
   gopla/common.cpp
+  gopla/output_files.cpp
   gopla/cmd_plugins.cpp
   gopla/cmd_schema.cpp
   gopla/cmd_validate.cpp

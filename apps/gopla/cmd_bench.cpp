@@ -24,6 +24,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/plugin_loader.hpp"
 #include "gopla/place/placer.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 namespace {
@@ -78,13 +79,10 @@ class BenchProgressPrinter {
   int last_tenth_ = -1;
 };
 
-void write_text(const std::string& file, const std::string& text) {
-  std::ofstream out(file);
-  if (!out || !(out << text)) throw Error(file + ": cannot write");
-}
-
 int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   if (args.pipelines.empty()) throw InputError("gopla bench needs at least one --pipeline");
+  check_output_file(args.out, "--out");  // before minutes of placements
+  check_output_file(args.markdown, "--markdown");
   tune_allocator_for_placement();
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -167,11 +165,11 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   info.cases_requested = args.cases;
   info.command = args.command_line;
   if (!args.out.empty())
-    write_text(
+    write_text_atomically(
         args.out,
         evaluation::report_json(runs, info).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
             "\n");
-  if (!args.markdown.empty()) write_text(args.markdown, table);
+  if (!args.markdown.empty()) write_text_atomically(args.markdown, table);
   if (!args.gallery.empty()) {
     const std::size_t pictures = write_bench_gallery(cases, runs, args.gallery, args.gallery_size);
     if (!global.quiet) std::fprintf(stderr, "gallery: %zu pictures in %s\n", pictures, args.gallery.c_str());

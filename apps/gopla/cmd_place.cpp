@@ -8,6 +8,7 @@
 
 #include "app.hpp"
 #include "gopla/place/placer.hpp"
+#include "output_files.hpp"
 #include "place_report.hpp"
 
 namespace gopla::app {
@@ -83,6 +84,10 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
     if (request.object.empty()) throw InputError("place: no object (--object MESH|CATEGORY)");
     if (request.instruction.empty() && args->reference.empty())
       throw InputError("place: no instruction (--instruction TEXT, or --reference REF_SCENE)");
+    // Outputs first: a bad path should fail before the work.
+    check_output_file(args->out, "--out");
+    check_output_file(args->viz, "--viz", {".png", ".jpg", ".jpeg", ".bmp"});
+    check_output_file(args->ply, "--ply", {".ply"});
 
     Registry registry;
     load_plugins(registry, options);

@@ -9,6 +9,7 @@
 #include "app.hpp"
 #include "gopla/types/placement.hpp"
 #include "gopla/types/request.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 
@@ -57,6 +58,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& options) {
     if (!args->instruction.empty()) request.instruction = args->instruction;
     if (!args->scene.empty()) request.scene = args->scene;
     if (!args->object.empty()) request.object = args->object;
+    check_output_file(args->out, "--out");
 
     Registry registry;
     load_plugins(registry, options);
@@ -72,8 +74,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& options) {
     if (args->out.empty()) {
       std::cout << text;
     } else {
-      std::ofstream file(args->out);
-      if (!file || !(file << text)) throw Error(args->out + ": cannot write the result");
+      write_text_atomically(args->out, text);
     }
     if (!options.quiet) print_summary(result);
     return kOk;

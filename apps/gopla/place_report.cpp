@@ -23,6 +23,7 @@
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/types/relation.hpp"
 #include "gopla/types/scene.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 
@@ -230,11 +231,12 @@ void write_placement_outputs(const PlaceResult& result, const std::string& json_
   if (json_file.empty()) {
     std::cout << text;
   } else {
-    std::ofstream file(json_file);
-    if (!file || !(file << text)) throw Error(json_file + ": cannot write the result");
+    write_text_atomically(json_file, text);
   }
-  if (!image_file.empty()) write_placement_image(result, image_file);
-  if (!cloud_file.empty()) write_placement_cloud(result, cloud_file);
+  if (!image_file.empty())
+    write_atomically(image_file, [&](const std::filesystem::path& t) { write_placement_image(result, t); });
+  if (!cloud_file.empty())
+    write_atomically(cloud_file, [&](const std::filesystem::path& t) { write_placement_cloud(result, t); });
 }
 
 void print_placement_summary(const PlaceResult& result) {

@@ -271,6 +271,37 @@ TEST(Cli, NonUtf8InstructionStillWritesTheResult) {
             std::string::npos);
 }
 
+// Issue 21, B11 and B13: output paths are checked before the work, and a
+// failed run leaves an earlier result as it was.
+TEST(Cli, BadOutputPathsAreRefusedBeforeThePlacement) {
+  const fs::path out = temp_file("previous.json", "OLD");
+  const std::string place =
+      "place --pipeline pipelines/demo.yaml --scene data/demo/desk.yaml --object mug -q "
+      "--instruction 'put the mug right of the keyboard' --out '" +
+      out.string() + "'";
+  const std::pair<std::string, std::string> cases[] = {
+      {" --viz x.xyz", "--viz x.xyz: expected a file ending in .png, .jpg, .jpeg, .bmp"},
+      {" --viz '" + out.parent_path().string() + "'", "is a folder; name a file in it"},
+      {" --ply nope/scene.ply", "--ply nope/scene.ply: the folder nope does not exist"},
+      {" --ply scene.pcd", "expected a file ending in .ply"}};
+  for (const auto& [extra, message] : cases) {
+    auto o = gopla(place + extra);
+    EXPECT_EQ(o.status, 2) << extra << ": " << o.err;
+    EXPECT_NE(o.err.find(message), std::string::npos) << o.err;
+    EXPECT_EQ(read_file(out), "OLD") << "the earlier result was overwritten";
+  }
+  auto missing = gopla(
+      "place --pipeline pipelines/demo.yaml --scene data/demo/desk.yaml --object mug -q "
+      "--instruction 'put the mug right of the keyboard' --out nope/x.json");
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  EXPECT_NE(missing.err.find("the folder nope does not exist"), std::string::npos) << missing.err;
+  // A good run replaces the file whole, and leaves no temporary beside it.
+  EXPECT_EQ(gopla(place).status, 0);
+  EXPECT_EQ(nlohmann::json::parse(read_file(out)).at("status"), "placed");
+  for (const auto& entry : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
 TEST(Cli, MissingRequestFileIsBadInput) {
   auto o = gopla("run pipelines/demo.yaml --request does/not/exist.yaml");
   EXPECT_EQ(o.status, 2);
