@@ -32,7 +32,7 @@ namespace {
 struct BenchArgs {
   std::vector<std::string> splits, pipelines, datasets;
   std::size_t cases = 0;
-  std::vector<std::uint64_t> seeds;  // --seed, repeatable; {1} when none
+  std::vector<std::uint64_t> seeds;  // --seed, repeatable; {1} when none (set by the callback)
   int jobs = 0;
   std::string out, markdown, gallery, cache, data, cases_file;
   std::size_t gallery_size = 12;
@@ -86,7 +86,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   tune_allocator_for_placement();
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::vector<std::uint64_t> seeds = args.seeds.empty() ? std::vector<std::uint64_t>{1} : args.seeds;
+  const std::vector<std::uint64_t>& seeds = args.seeds;
   evaluation::SplitOptions split_options;
   split_options.cases = args.cases;
   split_options.jobs = jobs;
@@ -101,10 +101,10 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
     // Several seeds: one data set each, pooled into the split (case ids carry
     // the seed). The real split's cases are fixed: it is read once, with the first seed.
     const bool real = split == "real";
+    const bool pooled = seeds.size() > 1 && !real;
     for (std::size_t k = 0; k < (real ? std::size_t{1} : seeds.size()); ++k) {
       split_options.seed = seeds[k];
-      const std::string label =
-          seeds.size() > 1 && !real ? fmt::format("{} seed {}", split, seeds[k]) : split;
+      const std::string label = pooled ? fmt::format("{} seed {}", split, seeds[k]) : split;
       BenchProgressPrinter printer("generating " + label);
       std::vector<evaluation::BenchCase> more =
           evaluation::load_split(registry, split, split_options, [&](const evaluation::SplitProgress& p) {
@@ -112,8 +112,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
           });
       if (!global.quiet) std::fprintf(stderr, "%s: %zu cases\n", label.c_str(), more.size());
       for (auto& c : more) {
-        if (seeds.size() > 1 && !real)
-          c.id = fmt::format("{}/seed{}/{}", split, seeds[k], c.id.substr(split.size() + 1));
+        if (pooled) c.id = fmt::format("{}/seed{}/{}", split, seeds[k], c.id.substr(split.size() + 1));
         cases.push_back(std::move(c));
       }
     }
@@ -209,13 +208,13 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
       "the shared data folder (real/mosd, meshes/ycb); default $GOPLA_SHARED_DATA or ../shared/data");
   cmd->add_option("--cases-file", args->cases_file, "the real split's cases (default data/bench/real.yaml)");
   cmd->callback([args] {
+    if (args->seeds.empty()) args->seeds = {1};  // the development seed
     args->command_line = "gopla bench";
     for (const std::string& s : args->splits) args->command_line += " --split " + s;
     for (const std::string& d : args->datasets) args->command_line += " --dataset " + d;
     for (const std::string& p : args->pipelines) args->command_line += " --pipeline " + p;
     if (args->cases > 0) args->command_line += fmt::format(" --cases {}", args->cases);
-    for (const std::uint64_t seed : args->seeds.empty() ? std::vector<std::uint64_t>{1} : args->seeds)
-      args->command_line += fmt::format(" --seed {}", seed);
+    for (const std::uint64_t seed : args->seeds) args->command_line += fmt::format(" --seed {}", seed);
   });
   return [args, &options] { return run_bench(*args, options); };
 }

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "gopla/datagen/labels.hpp"
+#include "gopla/evaluation/segmentation.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
@@ -70,13 +71,7 @@ GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& opti
   if (table.empty()) throw InputError(scene.source + ": the support instance has no points");
   impl.support_hull = geometry::convex_hull(table);
   impl.cloud.emplace(cloud, scene.support_instance, impl.support_hull, options.plausibility);
-  if (scene.cloud.has_instance()) {
-    impl.object_labels.resize(static_cast<std::size_t>(scene.cloud.size()));
-    for (Eigen::Index i = 0; i < scene.cloud.size(); ++i) {
-      const int id = scene.cloud.instance(i);
-      impl.object_labels[static_cast<std::size_t>(i)] = id == scene.support_instance ? 0 : id;
-    }
-  }
+  impl.object_labels = object_ids(scene);
   return truth;
 }
 

@@ -9,7 +9,6 @@
 
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/placer.hpp"
-#include "gopla/types/scene.hpp"
 
 namespace gopla::evaluation {
 
@@ -32,13 +31,8 @@ std::optional<SegmentationScore> score_detections(const PlaceResult& result, con
     return std::nullopt;
   const Scene& scene = *result.detections->scene;
   if (static_cast<std::size_t>(scene.cloud.size()) != labels.size()) return std::nullopt;
-  std::vector<int> predicted(labels.size(), 0);
-  if (scene.cloud.has_instance()) {
-    for (Eigen::Index i = 0; i < scene.cloud.size(); ++i) {
-      const int id = scene.cloud.instance(i);
-      predicted[static_cast<std::size_t>(i)] = id == scene.support_instance ? 0 : id;
-    }
-  }
+  std::vector<int> predicted = object_ids(scene);
+  if (predicted.empty()) predicted.assign(labels.size(), 0);  // a detector that found nothing
   return score_segmentation(labels, predicted);
 }
 

@@ -77,6 +77,17 @@ std::vector<int> max_weight_assignment(const Eigen::MatrixXd& weight) {
   return out;
 }
 
+std::vector<int> object_ids(const Scene& scene) {
+  std::vector<int> out;
+  if (!scene.cloud.has_instance()) return out;
+  out.resize(static_cast<std::size_t>(scene.cloud.size()));
+  for (Eigen::Index i = 0; i < scene.cloud.size(); ++i) {
+    const int id = scene.cloud.instance(i);
+    out[static_cast<std::size_t>(i)] = id == scene.support_instance ? 0 : id;
+  }
+  return out;
+}
+
 SegmentationScore score_segmentation(const std::vector<int>& truth, const std::vector<int>& predicted) {
   if (truth.size() != predicted.size())
     throw std::invalid_argument("score_segmentation: " + std::to_string(truth.size()) + " true labels but " +

@@ -26,12 +26,6 @@ std::string step_folder(std::size_t number, const std::string& id) {
   return name;
 }
 
-nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
 nlohmann::json step_json(const ArrangeStep& s) {
   return {{"id", s.id}, {"object", s.object}, {"class", s.class_name}, {"instruction", s.instruction}};
 }
@@ -65,14 +59,11 @@ nlohmann::json ArrangeResult::to_json() const {
     if (s.placed()) {
       e["instance_id"] = s.instance_id;
       e["visible_pixels"] = s.visible_pixels;
-      const Eigen::Isometry3d T_CO(s.T_camera_object);
-      const Eigen::Quaterniond q(T_CO.rotation());
-      const Eigen::Vector3d t = T_CO.translation();
       e["pose"] = {{"frame", "camera"},
                    {"T_CO", matrix_json(s.T_camera_object)},
-                   {"position", {t.x(), t.y(), t.z()}},
-                   {"quaternion", {q.x(), q.y(), q.z(), q.w()}},
-                   {"resting_offset", s.resting_offset},
+                   {"position", position_json(s.T_camera_object)},
+                   {"quaternion", quaternion_json(s.T_camera_object)},
+                   {"resting_offset", s.model->resting_offset()},
                    {"x", s.x},
                    {"y", s.y},
                    {"yaw", s.yaw},
@@ -143,7 +134,6 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
       done.instance_id = inserted.instance_id;
       done.visible_pixels = inserted.pixels;
       done.T_camera_object = T_CO.matrix();
-      done.resting_offset = models[k]->resting_offset();
       // x, y, yaw, z: the footprint centre (model frame), as a placement reports them.
       const Eigen::Isometry3d T_SM = T_support_camera * T_CO * models[k]->T_model_file.inverse();
       done.x = T_SM.translation().x();

@@ -13,12 +13,6 @@ namespace {
 nlohmann::json vec(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
-// 4x4 row-major, as 4 rows of 4 (DESIGN §5).
-nlohmann::json row_major(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
 }  // namespace
 
 const Detection* Detections::find(int id) const {
@@ -88,19 +82,30 @@ void gopla_payload_to_json(const Scene& scene, nlohmann::json& out) {
   }
 }
 
+nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+nlohmann::json position_json(const Eigen::Matrix4d& T) {
+  return vec(Eigen::Isometry3d(T).translation());
+}
+
+nlohmann::json quaternion_json(const Eigen::Matrix4d& T) {
+  const Eigen::Quaterniond q(Eigen::Isometry3d(T).rotation());
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
 nlohmann::json chosen_pose_json(const ChosenPose& c) {
-  const Eigen::Isometry3d T_co(c.T_camera_object);
-  const Eigen::Isometry3d T_so(c.T_support_object);
-  const Eigen::Quaterniond q_co(T_co.rotation());
-  const Eigen::Quaterniond q_so(T_so.rotation());
   return {{"frame", "camera"},
-          {"T_CO", row_major(c.T_camera_object)},
-          {"position", vec(T_co.translation())},
-          {"quaternion", {q_co.x(), q_co.y(), q_co.z(), q_co.w()}},
+          {"T_CO", matrix_json(c.T_camera_object)},
+          {"position", position_json(c.T_camera_object)},
+          {"quaternion", quaternion_json(c.T_camera_object)},
           {"support_frame", "support"},
-          {"T_SO", row_major(c.T_support_object)},
-          {"position_support", vec(T_so.translation())},
-          {"quaternion_support", {q_so.x(), q_so.y(), q_so.z(), q_so.w()}},
+          {"T_SO", matrix_json(c.T_support_object)},
+          {"position_support", position_json(c.T_support_object)},
+          {"quaternion_support", quaternion_json(c.T_support_object)},
           {"resting_offset", c.resting_offset},
           {"x", c.pose.x},
           {"y", c.pose.y},
@@ -127,7 +132,7 @@ void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
   } else if (const auto* best = placement.best()) {
     out["best_rejected"] = {{"x", best->pose.x}, {"y", best->pose.y}, {"yaw", best->pose.yaw}};
   }
-  out["T_CS"] = row_major(placement.T_camera_support);
+  out["T_CS"] = matrix_json(placement.T_camera_support);
   auto stats = nlohmann::json::array();
   for (const auto& s : placement.cost_stats) {
     stats.push_back({{"id", s.id},

@@ -4,11 +4,16 @@
 
 namespace gopla {
 
+Eigen::Isometry3d support_T_object(const Pose2& pose, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(pose.x, pose.y, z);
+  return T;
+}
+
 ChosenPose make_chosen_pose(const Pose2& pose, double z, int candidate,
                             const Eigen::Matrix4d& T_camera_support, const Eigen::Isometry3d& T_model_file) {
-  Eigen::Isometry3d T_support_model = Eigen::Isometry3d::Identity();
-  T_support_model.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T_support_model.translation() << pose.x, pose.y, z;
+  const Eigen::Isometry3d T_support_model = support_T_object(pose, z);
   ChosenPose chosen;
   chosen.pose = pose;
   chosen.z = z;

@@ -50,13 +50,6 @@ Eigen::VectorXd resting_heights(const PoseBatch& poses, const Detections& detect
   return z;
 }
 
-Eigen::Isometry3d support_T_object(const Pose2& pose, double z) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(pose.x, pose.y, z);
-  return T;
-}
-
 }  // namespace gopla::plugins
 
 namespace gopla::plugins {

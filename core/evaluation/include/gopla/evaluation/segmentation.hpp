@@ -10,7 +10,14 @@
 
 #include <Eigen/Core>
 
+#include "gopla/types/scene.hpp"
+
 namespace gopla::evaluation {
+
+// The scene's objects per cloud point, as score_segmentation reads them: the
+// instance id, 0 for the support's points and unlabelled ones; empty when the
+// cloud has no instance ids.
+[[nodiscard]] std::vector<int> object_ids(const Scene& scene);
 
 struct SegmentationScore {
   double precision = 0;  // matched overlap / all predicted object points

@@ -79,7 +79,6 @@ struct ArrangedStep {
   long visible_pixels = 0;                   // pixels of it the camera sees once inserted
   // The pose of the object's mesh file frame (camera frame of every step's scene).
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();
-  double resting_offset = 0;  // height of the file frame's origin above the surface under the object
   // Where the footprint centre went (the model frame: x, y, yaw, and z the height
   // of the object's base), in the support frame of the FIRST scene (one frame for every step).
   double x = 0, y = 0, yaw = 0, z = 0;

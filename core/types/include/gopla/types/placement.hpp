@@ -53,12 +53,24 @@ struct ChosenPose {
   double resting_offset = 0;  // height of the file frame's origin above the surface under the object
 };
 
+// T_support_model of a placement: the model frame at (x, y, yaw), its base at
+// height z above the support plane.
+[[nodiscard]] Eigen::Isometry3d support_T_object(const Pose2& pose, double z);
+
 // The chosen pose of the model frame at `pose`, resting at height `z` above
 // the support plane, for an object whose file frame is T_model_file in its
 // model frame (ObjectModel::T_model_file).
 [[nodiscard]] ChosenPose make_chosen_pose(const Pose2& pose, double z, int candidate,
                                           const Eigen::Matrix4d& T_camera_support,
                                           const Eigen::Isometry3d& T_model_file);
+
+// A 4x4 matrix as 4 rows of 4 (DESIGN §5).
+[[nodiscard]] nlohmann::json matrix_json(const Eigen::Matrix4d& m);
+
+// A rigid transform's translation [x, y, z] and rotation as a unit quaternion
+// [x, y, z, w] (ROS order), for the pose objects of result JSON.
+[[nodiscard]] nlohmann::json position_json(const Eigen::Matrix4d& T);
+[[nodiscard]] nlohmann::json quaternion_json(const Eigen::Matrix4d& T);
 
 // {"frame", "T_CO", "position", "quaternion" (x, y, z, w), "support_frame",
 // "T_SO", "resting_offset", "x", "y", "yaw", "z", "candidate"}: the pose

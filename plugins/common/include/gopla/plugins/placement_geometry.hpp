@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "gopla/types/detections.hpp"
+#include "gopla/types/placement.hpp"
 #include "gopla/types/plans.hpp"
 #include "gopla/types/pose.hpp"
 #include "gopla/types/scene.hpp"
@@ -29,8 +30,8 @@ namespace gopla::plugins {
 [[nodiscard]] Eigen::VectorXd resting_heights(const PoseBatch& poses, const Detections& detections,
                                               const Plans* plans);
 
-// T_support_object of a pose resting at height z.
-[[nodiscard]] Eigen::Isometry3d support_T_object(const Pose2& pose, double z);
+// T_support_object of a pose resting at height z (the model frame's; gopla/types/placement.hpp).
+using gopla::support_T_object;
 
 // True when (x, y) lies inside the detection's footprint box grown by `margin`.
 [[nodiscard]] bool footprint_contains(const Detection& d, double x, double y, double margin = 0.0);
