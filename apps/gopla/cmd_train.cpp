@@ -1,4 +1,4 @@
-// gopla train mapper|planner --data DIR --out FILE [--epochs N] [--batch B] [--lr LR] [--seed S]
+// gopla train mapper|planner|recogniser --data DIR --out FILE [--epochs N] [--batch B] [--lr LR] [--seed S]
 //   [--val-split F] [--resume] [--limit N] [--threads N] [--config KEY=VALUE ...] [--plot FILE]:
 // trains a learned stage on a `gopla datagen` folder with gopla::nn::train()
 // (docs/training.md): a progress bar per epoch, a line per finished epoch,
@@ -41,7 +41,7 @@ struct TrainArgs {
   int epochs = 10, batch = 0, threads = 0, limit = 0;
   double lr = 1e-4, val_split = 0.1;
   std::uint64_t seed = 0;
-  bool resume = false, limited = false;
+  bool resume = false, limited = false, lr_given = false;
   std::vector<std::string> configs;
 };
 
@@ -54,10 +54,12 @@ bool is_rank_zero() {
 nn::ModelKind model_of(const std::string& word) {
   if (word == "mapper") return nn::ModelKind::Mapper;
   if (word == "planner") return nn::ModelKind::Planner;
-  throw InputError("gopla train: unknown model '" + word + "': the accepted words are mapper and planner");
+  if (word == "recogniser") return nn::ModelKind::Recogniser;
+  throw InputError("gopla train: unknown model '" + word +
+                   "': the accepted words are mapper, planner and recogniser");
 }
 
-// --config KEY=VALUE: numbers as JSON numbers, anything else as a string.
+// --config KEY=VALUE: numbers and [lists] as JSON, anything else as a string.
 nlohmann::json config_of(const std::vector<std::string>& items) {
   nlohmann::json config = nlohmann::json::object();
   for (const std::string& item : items) {
@@ -66,7 +68,8 @@ nlohmann::json config_of(const std::vector<std::string>& items) {
       throw InputError("--config '" + item + "': expected KEY=VALUE (e.g. width=32)");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     const nlohmann::json parsed = nlohmann::json::parse(value, nullptr, false);
-    config[key] = !parsed.is_discarded() && parsed.is_number() ? parsed : nlohmann::json(value);
+    const bool literal = !parsed.is_discarded() && (parsed.is_number() || parsed.is_array());
+    config[key] = literal ? parsed : nlohmann::json(value);
   }
   return config;
 }
@@ -220,7 +223,8 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
   options.out = args.out;
   options.epochs = args.epochs;
   options.batch = args.batch;
-  options.lr = args.lr;
+  // The recogniser's small MLP learns at a larger step than the paper's networks.
+  options.lr = args.lr_given || options.model != nn::ModelKind::Recogniser ? args.lr : 1e-3;
   options.seed = args.seed;
   options.val_split = args.val_split;
   options.resume = args.resume;
@@ -307,8 +311,10 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
 Command add_train_command(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd =
-      app.add_subcommand("train", "train the learned mapper or planner on a gopla datagen folder");
-  cmd->add_option("model", args->model, "mapper (the affordance network) or planner (the pose diffusion)")
+      app.add_subcommand("train", "train the learned mapper, planner or recogniser on a gopla datagen folder");
+  cmd->add_option("model", args->model,
+                  "mapper (the affordance network), planner (the pose diffusion) or recogniser (the "
+                  "category of a segmented object)")
       ->required();
   cmd->add_option("--data", args->data, "a data set folder made by gopla datagen")->required();
   cmd->add_option("--out", args->out, "the best checkpoint (also OUT.resume and the CSV log beside it)")
@@ -316,10 +322,10 @@ Command add_train_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--epochs", args->epochs, "epochs (with --resume: the total, not more)")
       ->default_val(10)
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--batch", args->batch, "batch size; 0: the paper's (mapper 4, planner 32)")
+  cmd->add_option("--batch", args->batch, "batch size; 0: the paper's (mapper 4, planner 32; recogniser 128)")
       ->default_val(0)
       ->check(CLI::Range(0, 1000000));
-  cmd->add_option("--lr", args->lr, "Adam learning rate (StepLR x0.99 every 10 epochs)")
+  cmd->add_option("--lr", args->lr, "Adam learning rate (StepLR x0.99 every 10 epochs); recogniser: 1e-3")
       ->default_val(1e-4)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "seed of the weights, the split and the batches")->default_val(0);
@@ -335,7 +341,10 @@ Command add_train_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--config", args->configs,
                   "model configuration KEY=VALUE (repeatable; see docs/training.md), e.g. width=32");
   cmd->add_option("--plot", args->plot, "the loss curves' PNG (default: OUT with the extension .png)");
-  cmd->callback([args, cmd] { args->limited = cmd->count("--limit") > 0; });
+  cmd->callback([args, cmd] {
+    args->limited = cmd->count("--limit") > 0;
+    args->lr_given = cmd->count("--lr") > 0;
+  });
   return [args, &options] { return run_train(*args, options); };
 }
 

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/nn/affordance_model.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
+#include "gopla/nn/recogniser.hpp"
 #include "gopla/nn/training.hpp"
 
 namespace gopla::nn {
@@ -156,6 +159,49 @@ TEST_F(Training, PlannerTrainsAndItsCheckpointSamples) {
   SamplingOptions s;
   s.hypotheses = 10;
   EXPECT_EQ(model.sample(c, s).poses.size(), 10);
+}
+
+// The recogniser reads the objects of the samples' scene folders: its loss
+// falls, validation counts its hits, the checkpoint names descriptors.
+TEST_F(Training, RecogniserLearnsTheCategoriesOfTheScenesObjects) {
+  TrainOptions o = options(ModelKind::Recogniser, "recogniser.pt", 30);
+  o.config = nlohmann::json::object();
+  o.batch = 16;
+  o.lr = 3e-3;
+  std::vector<std::string> notes;
+  TrainCallbacks callbacks;
+  callbacks.on_note = [&](const std::string& n) { notes.push_back(n); };
+  const TrainResult r = train(o, callbacks);
+  EXPECT_GT(r.train_samples, 30) << "one example per visible object";
+  const auto rows = csv_rows(log_path(o.out));
+  ASSERT_EQ(rows.size(), 30U);
+  EXPECT_LT(rows.back()[1], 0.7 * rows.front()[1]) << "the training loss did not fall";
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
+                          [](const std::string& n) { return n.find("validation top-1") != std::string::npos; }));
+  const CategoryRecogniser model = CategoryRecogniser::load(o.out);
+  EXPECT_EQ(model.config().feature_mean.size(), static_cast<std::size_t>(model.config().inputs));
+  std::vector<float> descriptor(static_cast<std::size_t>(model.config().inputs), 0.1F);
+  const std::vector<CategoryScore> guesses = model.recognise(descriptor);
+  ASSERT_EQ(guesses.size(), model.config().categories.size());
+  double total = 0;
+  for (const CategoryScore& g : guesses) total += g.score;
+  EXPECT_NEAR(total, 1.0, 1e-4);
+  EXPECT_GE(guesses.front().score, guesses.back().score);
+  descriptor.pop_back();
+  EXPECT_THROW((void)model.recognise(descriptor), InputError);
+  descriptor.push_back(std::nanf(""));
+  EXPECT_THROW((void)model.recognise(descriptor), InputError);
+  // Another model's checkpoint, a missing one: errors that name the file.
+  const TrainOptions planner = options(ModelKind::Planner, "p.pt", 1);
+  (void)train(planner);
+  for (const fs::path& bad : {planner.out, dir_ / "missing.pt"}) {
+    try {
+      (void)CategoryRecogniser::load(bad);
+      ADD_FAILURE() << bad << " loaded as a recogniser";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(Training, TheSameSeedGivesTheSameLosses) {

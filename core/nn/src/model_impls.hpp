@@ -1,4 +1,4 @@
-// The insides of the two public model classes, shared with the training loop.
+// The insides of the public model classes, shared with the training loop.
 #pragma once
 
 #include <memory>
@@ -8,7 +8,9 @@
 #include "gopla/nn/affordance_model.hpp"
 #include "gopla/nn/category_features.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
+#include "gopla/nn/recogniser.hpp"
 #include "pose_net.hpp"
+#include "recogniser_net.hpp"
 
 namespace gopla::nn {
 
@@ -35,6 +37,14 @@ struct PoseDiffusionModel::Impl {
   PoseDiffusionConfig config;
   PoseNet net{nullptr};
   CosineSchedule schedule;
+};
+
+struct CategoryRecogniser::Impl {
+  Impl(const RecogniserConfig& config, std::uint64_t seed);
+  std::vector<CategoryScore> recognise(const std::vector<float>& descriptor);
+
+  RecogniserConfig config;
+  RecogniserNet net{nullptr};
 };
 
 }  // namespace gopla::nn

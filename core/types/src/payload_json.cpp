@@ -35,6 +35,11 @@ void gopla_payload_to_json(const Detections& detections, nlohmann::json& out) {
                      {"size", vec(d.size)},
                      {"yaw", d.yaw},
                      {"points", d.points}});
+    if (!d.guesses.empty()) {
+      auto guesses = nlohmann::json::array();
+      for (const CategoryScore& g : d.guesses) guesses.push_back({{"class", g.category}, {"score", g.score}});
+      items.back()["guesses"] = guesses;
+    }
   }
   out["objects"] = items;
   out["support_min"] = {detections.support_min.x(), detections.support_min.y()};

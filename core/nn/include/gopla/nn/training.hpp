@@ -18,14 +18,17 @@
 
 namespace gopla::nn {
 
-enum class ModelKind { Mapper, Planner };
+enum class ModelKind { Mapper, Planner, Recogniser };
+
+// "mapper", "planner", "recogniser": the checkpoints' model names.
+[[nodiscard]] const char* model_name(ModelKind model);
 
 struct TrainOptions {
   ModelKind model = ModelKind::Mapper;
   std::filesystem::path data;  // a `gopla datagen` folder
   std::filesystem::path out;   // the best checkpoint; also out.resume, out.csv
   int epochs = 10;
-  int batch = 0;  // 0: the paper's (mapper 4, planner 32)
+  int batch = 0;  // 0: the paper's (mapper 4, planner 32; recogniser 128)
   double lr = 1e-4;
   double gamma = 0.99;   // StepLR factor
   int step_epochs = 10;  // StepLR period
@@ -82,7 +85,7 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks =
 [[nodiscard]] std::filesystem::path resume_path(const std::filesystem::path& out);
 [[nodiscard]] std::filesystem::path log_path(const std::filesystem::path& out);
 
-// The default batch size of a model (paper: mapper 4, planner 32).
+// The default batch size of a model (paper: mapper 4, planner 32; recogniser 128).
 [[nodiscard]] int default_batch(ModelKind model);
 
 }  // namespace gopla::nn

@@ -18,9 +18,15 @@ struct Box2D {
   int x = 0, y = 0, width = 0, height = 0;  // pixels
 };
 
+// One guess of a recogniser: a category and its probability.
+struct CategoryScore {
+  std::string category;
+  double score = 0;
+};
+
 struct Detection {
   int id = 0;              // instance id, unique in the scene
-  std::string class_name;  // category ("mug")
+  std::string class_name;  // category ("mug"), "object" when unknown
   std::string colour;      // dominant colour name, if known
   double score = 1.0;
   Box2D box;  // image box (empty if the scene has no image)
@@ -30,6 +36,10 @@ struct Detection {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   double yaw = 0;
   long points = 0;  // scene points of the instance (its mask in `Detections::scene`)
+  // A recogniser's best guesses, most likely first (empty when the class came
+  // from labels or hints). class_name is the first when its score clears the
+  // recogniser's threshold, else "object".
+  std::vector<CategoryScore> guesses;
 };
 
 struct Detections {

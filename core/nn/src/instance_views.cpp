@@ -1,0 +1,69 @@
+#include "instance_views.hpp"
+
+#include <algorithm>
+#include <map>
+#include <thread>
+
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/geometry/shape_descriptor.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+
+namespace gopla::nn {
+
+namespace {
+
+std::vector<InstanceView> views_of(const TrainingSample& sample, int min_points) {
+  const Scene scene = geometry::read_scene(sample.dir);
+  const PointCloud& cloud = scene.cloud;
+  std::map<int, std::vector<Eigen::Index>> members;
+  if (cloud.has_instance()) {
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      const int id = cloud.instance(i);
+      if (id != 0 && id != scene.support_instance) members[id].push_back(i);
+    }
+  }
+  std::vector<InstanceView> out;
+  for (const auto& [id, indices] : members) {
+    const auto name = scene.frame.classes.find(id);
+    if (name == scene.frame.classes.end() || static_cast<int>(indices.size()) < min_points) continue;
+    Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(indices.size()));
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(indices[k]);
+    InstanceView v;
+    v.id = id;
+    v.category = name->second;
+    v.points = static_cast<long>(indices.size());
+    v.descriptor = geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data, int min_points,
+                                                           int threads) {
+  const std::size_t n = data.samples.size();
+  std::vector<std::vector<InstanceView>> out(n);
+  std::vector<std::string> errors(n);
+  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      for (std::size_t i = static_cast<std::size_t>(w); i < n; i += static_cast<std::size_t>(workers)) {
+        try {
+          out[i] = views_of(data.samples[i], min_points);
+        } catch (const std::exception& e) {
+          errors[i] = data.samples[i].dir.string() + ": " + e.what();
+        }
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw InputError(e);
+  return out;
+}
+
+}  // namespace gopla::nn
