@@ -17,15 +17,19 @@
 //       min_points: 100           # clusters with fewer / more scene points are dropped
 //       max_points: 200000
 //       hints: hints.yaml         # optional: class names by pixel or position (hints.hpp)
+//       recogniser: models/recogniser.pt  # optional: name the segments (recognition.hpp)
+//       min_score: 0.5            # a segment whose best guess scores lower stays "object"
+//       top_k: 3                  # guesses kept per segment (the translator reads them all)
 //
 //       lccp_voxel: 0.0075        # lccp: supervoxel resolution, seed spacing (m) and
 //       lccp_seed: 0.03           #   concavity tolerance (degrees), PCL's example values
 //       lccp_concavity: 10
 //
 // Segments become instances 2, 3, ... by decreasing size, in the cloud and in
-// the image mask; class "object" unless a hint names them.
+// the image mask; class "object" unless a hint or the recogniser names them.
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,8 +42,10 @@
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 #include "gopla/stages/detector.hpp"
 #include "hints.hpp"
+#include "recognition.hpp"
 
 namespace gopla::detectors {
 
@@ -88,6 +94,15 @@ class EuclideanClustersDetector final : public Detector {
     options_.below = config.params.get<double>("below");
     if (clusters_.max_points < clusters_.min_points)
       throw InputError("euclidean_clusters: max_points must be at least min_points");
+    // The checkpoint is loaded with the pipeline: a missing or wrong one fails before any scene.
+    if (const auto checkpoint = config.params.get_or<std::string>("recogniser", {}); !checkpoint.empty()) {
+      RecognitionOptions recognition;
+      recognition.checkpoint =
+          plugins::resolve_checkpoint(checkpoint, "euclidean_clusters: recogniser", "recogniser");
+      recognition.min_score = config.params.get<double>("min_score");
+      recognition.top_k = static_cast<int>(config.params.get<std::int64_t>("top_k"));
+      recogniser_ = std::make_unique<SegmentRecogniser>(recognition);
+    }
   }
 
   static PluginDescriptor describe() {
@@ -136,6 +151,15 @@ class EuclideanClustersDetector final : public Detector {
             "m: points further under the plane are left out of the footprints"))
         .param(ParamSpec::path("hints").describe("YAML of class hints: [{class, pixel: [u, v]} | {class, "
                                                  "near: [x, y]}], or such lists by scene name"))
+        .param(ParamSpec::string("recogniser")
+                   .def(std::string())
+                   .describe("checkpoint of `gopla train recogniser` naming each segment (top-k categories "
+                             "with scores); empty: every segment is \"object\""))
+        .param(ParamSpec::real("min_score")
+                   .def(0.5)
+                   .range(0.0, 1.0)
+                   .describe("a segment whose best guess scores less stays \"object\" (its guesses kept)"))
+        .param(ParamSpec::integer("top_k").def(3).range(1, 100).describe("guesses kept per segment"))
         .param(ParamSpec::real("hint_radius")
                    .def(0.1)
                    .range(0.0, 10.0)
@@ -170,7 +194,12 @@ class EuclideanClustersDetector final : public Detector {
     label(scene);
     ctx.check();
     apply_hints(hints, scene, matching_);
-    return detections_from_scene(std::move(scene), options_);
+    Detections out = detections_from_scene(std::move(scene), options_);
+    if (recogniser_) {
+      ctx.check();
+      recogniser_->name(out);
+    }
+    return out;
   }
 
  private:
@@ -231,6 +260,7 @@ class EuclideanClustersDetector final : public Detector {
   ConvexityOptions convexity_;
   HintMatching matching_;
   DetectionOptions options_;
+  std::unique_ptr<SegmentRecogniser> recogniser_;  // null: segments stay "object"
 };
 
 }  // namespace

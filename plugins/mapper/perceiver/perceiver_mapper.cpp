@@ -29,7 +29,7 @@
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/stages/mapper.hpp"
 #include "gopla/types/scene.hpp"
-#include "learned_checkpoint.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 
 namespace gopla::plugins {
 

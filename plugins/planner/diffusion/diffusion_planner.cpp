@@ -27,7 +27,7 @@
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
-#include "learned_checkpoint.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 
 namespace gopla::plugins {
 

@@ -24,6 +24,19 @@ bool colour_matches(const Detection& d, const std::string& colour) {
   return false;
 }
 
+// The score a recogniser gave `category` for d (canonical names), 0 when none.
+double guess_score(const Detection& d, const std::string& category, const Lexicon& lexicon) {
+  for (const CategoryScore& g : d.guesses)
+    if (lexicon.canonical(g.category) == category) return g.score;
+  return 0;
+}
+
+std::string score_text(double score) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << score;
+  return s.str();
+}
+
 double volume(const Detection& d) {
   return d.size.x() * d.size.y() * d.size.z();
 }
@@ -87,6 +100,33 @@ Resolver::Resolver(const Lexicon& lexicon, const Detections& detections, Similar
   }
 }
 
+void Resolver::recognised_first(const std::string& category, std::vector<const Detection*>& members,
+                                Resolved& out) const {
+  // Named by a recogniser: the likeliest, and those nearly as likely (a
+  // fragment named "bowl" at 0.5 beside a bowl at 0.95 is not a second bowl).
+  double best = 0;
+  for (const auto* d : members) best = std::max(best, guess_score(*d, category, lexicon_));
+  if (best > 0) {
+    std::erase_if(members, [&](const Detection* d) {
+      return !d->guesses.empty() && guess_score(*d, category, lexicon_) < best / 2;
+    });
+    return;
+  }
+  if (!members.empty()) return;
+  // None named so: the detection whose guesses rank the category highest.
+  const Detection* likeliest = nullptr;
+  for (const auto& d : detections_.items) {
+    const double score = guess_score(d, category, lexicon_);
+    if (score > 0 && (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
+      likeliest = &d;
+  }
+  if (likeliest == nullptr) return;
+  members = {likeliest};
+  out.notes.push_back("nothing was recognised as " + category + " outright; took " + describe(*likeliest) +
+                      ", whose guesses give " + category + " " +
+                      score_text(guess_score(*likeliest, category, lexicon_)));
+}
+
 std::vector<const Detection*> Resolver::of_category(const std::string& category) const {
   std::vector<const Detection*> out;
   for (const auto& d : detections_.items) {
@@ -119,6 +159,12 @@ std::string Resolver::scene_listing() const {
     const auto& d = detections_.items[i];
     s += (i == 0 ? "" : ", ") + std::to_string(d.id) + " " + d.class_name +
          (d.colour.empty() ? "" : " (" + d.colour + ")");
+    if (d.class_name == "object" && !d.guesses.empty()) {
+      s += " [maybe";
+      for (std::size_t k = 0; k < d.guesses.size(); ++k)
+        s += std::string(k == 0 ? " " : ", ") + d.guesses[k].category + " " + score_text(d.guesses[k].score);
+      s += "]";
+    }
   }
   return s;
 }
@@ -145,6 +191,7 @@ Resolved Resolver::resolve(const Reference& ref) const {
   } else {
     out.category = category;
     members = of_category(category);
+    recognised_first(category, members, out);
   }
   if (members.empty() && !category.empty()) {
     std::vector<std::string> present;

@@ -47,6 +47,10 @@ class Resolver {
 
  private:
   std::vector<const Detection*> of_category(const std::string& category) const;
+  // With a recogniser's guesses: keeps the likeliest members of `category`, or,
+  // when no detection is named so, takes the one whose guesses score it highest.
+  void recognised_first(const std::string& category, std::vector<const Detection*>& members,
+                        Resolved& out) const;
 
   const Lexicon& lexicon_;
   const Detections& detections_;

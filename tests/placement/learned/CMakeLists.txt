@@ -9,9 +9,9 @@ if(NOT TARGET gopla_nn)
 endif()
 file(GLOB GOPLA_LEARNED_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gopla-test-placement-learned ${GOPLA_LEARNED_TEST_SOURCES} learned_fixture.cpp)
-# The stage fixture of ../mapper; placement_checks.hpp of ../planner; learned_checkpoint.hpp of the mapper.
+# The stage fixture of ../mapper; placement_checks.hpp of ../planner.
 target_include_directories(gopla-test-placement-learned PRIVATE ${PROJECT_SOURCE_DIR}/tests/placement/planner
-  ${PROJECT_SOURCE_DIR}/plugins/mapper/perceiver ${PROJECT_SOURCE_DIR}/tests/common)
+  ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(gopla-test-placement-learned PRIVATE gopla-test-placement-stage-fixture gopla::nn
   GTest::gtest_main)
 target_compile_options(gopla-test-placement-learned PRIVATE -Wall -Wextra)

@@ -3,7 +3,7 @@
 // (validation constructs nothing), load with the test's checkpoints (--set
 // overrides, or GOPLA_MODELS_DIR through the gopla command) and configure what
 // their comments say; and the checkpoint lookup of both plugins
-// (plugins/mapper/perceiver/learned_checkpoint.hpp).
+// (plugins/common/include/gopla/plugins/learned_checkpoint.hpp).
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -14,7 +14,7 @@
 
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
-#include "learned_checkpoint.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 #include "learned_fixture.hpp"
 #include "run_shell.hpp"
 

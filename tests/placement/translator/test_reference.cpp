@@ -125,5 +125,73 @@ TEST_F(References, ClausesOfAnInstruction) {
   EXPECT_EQ(compound.clauses[0].relation, Relation::RightBehind);
 }
 
+// A recogniser's scene: classes with guesses, one segment left "object".
+class RecognisedReferences : public ::testing::Test {
+ protected:
+  RecognisedReferences()
+      : table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        scene_(make_scene()),
+        lexicon_(table_, scene_),
+        context_{lexicon_, [this](const std::string& c) { return resolver_.count(c); }},
+        resolver_(lexicon_, scene_, SimilarityOptions{}, "") {}
+
+  static Detection guessed(int id, const std::string& cls, double x, std::vector<CategoryScore> guesses) {
+    Detection d = object(id, cls, "white", x, 0);
+    d.guesses = std::move(guesses);
+    d.score = d.guesses.front().score;
+    return d;
+  }
+  static Detections make_scene() {
+    Detections s;
+    s.support_min = {-0.5, -0.4};
+    s.support_max = {0.5, 0.4};
+    s.items = {guessed(2, "box", -0.3, {{"box", 0.9}, {"book", 0.05}}),
+               guessed(3, "box", 0.0, {{"box", 0.4}, {"tin", 0.3}}),  // a fragment, unsure
+               guessed(4, "object", 0.3, {{"tin", 0.35}, {"bowl", 0.3}, {"box", 0.1}})};
+    return s;
+  }
+  int resolve_one(const std::string& text, std::vector<std::string>* notes = nullptr) {
+    const auto r = parse_reference(tokenize(text), 0, context_);
+    EXPECT_TRUE(r.has_value()) << text;
+    const Resolved out = resolver_.resolve(r.value_or(Reference{}));
+    EXPECT_EQ(out.members.size(), 1u) << text;
+    if (notes != nullptr) *notes = out.notes;
+    return out.members.front()->id;
+  }
+
+  geometry::CategoryTable table_;
+  Detections scene_;
+  Lexicon lexicon_;
+  ReferenceContext context_;
+  Resolver resolver_;
+};
+
+TEST_F(RecognisedReferences, TheLikeliestOfACategoryIsTaken) {
+  // Both boxes are named box, but 3 scores under half of 2's: not a second box.
+  std::vector<std::string> notes;
+  EXPECT_EQ(resolve_one("the box", &notes), 2);
+  EXPECT_TRUE(notes.empty()) << notes.front();
+}
+
+TEST_F(RecognisedReferences, AGuessNamesWhatNoClassDoes) {
+  std::vector<std::string> notes;
+  EXPECT_EQ(resolve_one("the bowl", &notes), 4);  // "object", whose second guess is bowl
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("bowl 0.30"), std::string::npos) << notes[0];
+  EXPECT_EQ(resolve_one("the tin"), 4);  // its first guess, below the detector's threshold
+}
+
+TEST_F(RecognisedReferences, NotFoundListsTheGuesses) {
+  try {
+    (void)resolve_one("the mug");
+    FAIL();
+  } catch (const InfeasibleError& e) {
+    EXPECT_EQ(e.reason(), "anchor_not_found");
+    EXPECT_NE(std::string(e.what()).find("4 object (white) [maybe tin 0.35, bowl 0.30, box 0.10]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gopla::rule_based

@@ -1,6 +1,6 @@
-// Where the learned stages' plugins (mapper `perceiver`, planner `diffusion`)
-// find their checkpoint: a header of this folder that the diffusion planner
-// includes too, so that both resolve a `checkpoint` parameter the same way.
+// Where the learned stages' plugins (mapper `perceiver`, planner `diffusion`,
+// the recogniser of detector `euclidean_clusters`) find their checkpoint, all
+// the same way. Header-only: the including plugin compiles GOPLA_SOURCE_DIR in.
 //
 // An absolute path is used as it is. A relative one (the default
 // "models/mapper.pt") is looked up, first match wins:

@@ -1,0 +1,65 @@
+#include "recognition.hpp"
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "gopla/geometry/shape_descriptor.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+#ifdef GOPLA_WITH_RECOGNISER
+#include "gopla/nn/recogniser.hpp"
+#endif
+
+namespace gopla::detectors {
+
+#ifdef GOPLA_WITH_RECOGNISER
+struct SegmentRecogniser::Model {
+  nn::CategoryRecogniser net;
+};
+
+SegmentRecogniser::SegmentRecogniser(const RecognitionOptions& options)
+    : options_(options), model_(std::make_unique<Model>(Model{nn::CategoryRecogniser::load(options.checkpoint)})) {}
+#else
+struct SegmentRecogniser::Model {};
+
+SegmentRecogniser::SegmentRecogniser(const RecognitionOptions& options) : options_(options) {
+  throw InputError("euclidean_clusters: the recogniser " + options.checkpoint.string() +
+                   " needs a build with libtorch (this one has none); leave `recogniser` out for unnamed segments");
+}
+#endif
+
+SegmentRecogniser::~SegmentRecogniser() = default;
+
+void SegmentRecogniser::name(Detections& detections) const {
+#ifdef GOPLA_WITH_RECOGNISER
+  if (!detections.scene) return;
+  const Scene& scene = *detections.scene;
+  const PointCloud& cloud = scene.cloud;
+  std::map<int, std::vector<Eigen::Index>> members;
+  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+    const int id = cloud.instance(i);
+    if (id != 0 && id != scene.support_instance) members[id].push_back(i);
+  }
+  for (Detection& d : detections.items) {
+    const auto found = members.find(d.id);
+    if (found == members.end() || found->second.size() < 10) continue;
+    Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(found->second.size()));
+    for (std::size_t k = 0; k < found->second.size(); ++k)
+      points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(found->second[k]);
+    std::vector<CategoryScore> guesses = model_->net.recognise(
+        geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>()));
+    guesses.resize(std::min<std::size_t>(guesses.size(), static_cast<std::size_t>(options_.top_k)));
+    if (d.class_name == "object") {
+      const bool confident = !guesses.empty() && guesses.front().score >= options_.min_score;
+      d.class_name = confident ? guesses.front().category : "object";
+      d.score = guesses.empty() ? 0.0 : guesses.front().score;
+    }
+    d.guesses = std::move(guesses);
+  }
+#else
+  (void)detections;
+#endif
+}
+
+}  // namespace gopla::detectors

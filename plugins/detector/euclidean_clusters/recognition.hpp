@@ -1,0 +1,40 @@
+// Names for the segments of detector `euclidean_clusters`: the category
+// recogniser of core/nn (gopla/nn/recogniser.hpp) on each segment's shape
+// descriptor. In a build without libtorch, asking for it is an InputError.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "gopla/types/detections.hpp"
+
+namespace gopla::detectors {
+
+struct RecognitionOptions {
+  std::filesystem::path checkpoint;  // resolved already
+  double min_score = 0.5;            // below: the segment stays "object" (with its guesses)
+  int top_k = 3;                     // guesses kept per segment
+};
+
+class SegmentRecogniser {
+ public:
+  // Loads the checkpoint once. InputError naming it when it is missing, not a
+  // recogniser's or of another build's descriptor.
+  explicit SegmentRecogniser(const RecognitionOptions& options);
+  ~SegmentRecogniser();
+  SegmentRecogniser(const SegmentRecogniser&) = delete;
+  SegmentRecogniser& operator=(const SegmentRecogniser&) = delete;
+
+  // Fills every detection's guesses and score from its points in
+  // detections.scene; a detection whose class is not "object" (named by a
+  // hint) keeps it, the others take the first guess when it clears
+  // min_score.
+  void name(Detections& detections) const;
+
+ private:
+  struct Model;
+  RecognitionOptions options_;
+  std::unique_ptr<Model> model_;
+};
+
+}  // namespace gopla::detectors
