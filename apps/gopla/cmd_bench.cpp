@@ -143,6 +143,9 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   // The detectors' instances against the real frames' labels (docs/benchmark.md).
   if (const std::string segmentation = evaluation::segmentation_markdown(runs); !segmentation.empty())
     table += "\nSegmentation of the real frames (class-agnostic, against their labels):\n\n" + segmentation;
+  if (const std::string recognition = evaluation::recognition_markdown(runs); !recognition.empty())
+    table += "\nNames of the real frames' objects (against objects.yaml; a missed object is wrong):\n\n" +
+             recognition;
   std::cout << table;
   for (const evaluation::PipelineRun& run : runs) {
     const evaluation::Rates all = evaluation::rates_of(run.outcomes);

@@ -4,7 +4,7 @@
 # ctest names: evaluation.<Suite>.<Test>.
 set_property(DIRECTORY APPEND PROPERTY LABELS evaluation)
 add_executable(gopla-test-evaluation test_metrics.cpp test_plausibility.cpp test_ground_truth.cpp test_real_cases.cpp
-  test_segmentation.cpp)
+  test_segmentation.cpp test_recognition.cpp)
 target_link_libraries(gopla-test-evaluation PRIVATE gopla::evaluation GTest::gtest_main)
 # test_real_cases: data/bench/real.yaml against the frames in GOPLA_SHARED_DATA.
 target_compile_definitions(gopla-test-evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

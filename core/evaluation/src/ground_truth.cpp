@@ -20,6 +20,7 @@ struct GroundTruth::Impl {
   std::optional<MeshJudge> meshes;
   std::optional<CloudJudge> cloud;
   std::vector<int> object_labels;  // real frames: per point, the object's instance id (0 = none)
+  std::map<int, std::string> object_classes;  // real frames: id -> class, the support left out
 };
 
 GroundTruth::GroundTruth() : impl_(std::make_unique<Impl>()) {}
@@ -72,6 +73,8 @@ GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& opti
   impl.support_hull = geometry::convex_hull(table);
   impl.cloud.emplace(cloud, scene.support_instance, impl.support_hull, options.plausibility);
   impl.object_labels = object_ids(scene);
+  impl.object_classes = scene.frame.classes;
+  impl.object_classes.erase(scene.support_instance);
   return truth;
 }
 
@@ -97,6 +100,10 @@ const std::vector<Eigen::Vector2d>& GroundTruth::support_hull() const {
 
 const std::vector<int>& GroundTruth::object_labels() const {
   return impl_->object_labels;
+}
+
+const std::map<int, std::string>& GroundTruth::object_classes() const {
+  return impl_->object_classes;
 }
 
 Verdict GroundTruth::judge(const Mesh& object, const Eigen::Matrix4d& T_camera_object,

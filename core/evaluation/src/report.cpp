@@ -102,6 +102,33 @@ SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
   return sum;
 }
 
+RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes) {
+  RecognitionSummary sum;
+  std::set<std::string> seen;
+  for (const CaseOutcome& o : outcomes) {
+    if (!o.recognition || !seen.insert(o.scene).second) continue;
+    sum.add(*o.recognition);
+  }
+  return sum;
+}
+
+std::string recognition_markdown(const std::vector<PipelineRun>& runs) {
+  std::string out;
+  for (const PipelineRun& run : runs) {
+    const RecognitionSummary r = recognition_of(run.outcomes);
+    if (r.objects == 0) continue;
+    out += fmt::format("| {} | {} | {:.1f} | {:.1f} |", run.name, r.objects,
+                       RecognitionSummary::percent(r.top1, r.objects),
+                       RecognitionSummary::percent(r.top3, r.objects));
+    std::string classes;
+    for (const auto& [name, c] : r.per_class)
+      classes += fmt::format("{}{} {}/{}", classes.empty() ? " " : ", ", name, c.top1, c.objects);
+    out += classes + " |\n";
+  }
+  if (out.empty()) return out;
+  return "| pipeline | objects | top-1 % | top-3 % | top-1 per class |\n|---|---:|---:|---:|---|\n" + out;
+}
+
 std::string segmentation_markdown(const std::vector<PipelineRun>& runs) {
   std::string out;
   for (const PipelineRun& run : runs) {
@@ -196,6 +223,13 @@ nlohmann::json outcome_json(const CaseOutcome& o) {
     j["T_CO"] = T;
   }
   if (o.segmentation) j["segmentation"] = segmentation_json(*o.segmentation);
+  if (o.recognition) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const RecognisedObject& r : o.recognition->objects)
+      objects.push_back({{"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1},
+                         {"top3", r.top3}});
+    j["recognition"] = objects;
+  }
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, ms] : o.stage_ms) stages[stage] = ms;
   j["stage_ms"] = stages;
@@ -231,6 +265,21 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
                                {"objects", seg.objects},
                                {"found", seg.found},
                                {"found_percent", seg.found_percent()}};
+    }
+    if (const RecognitionSummary rec = recognition_of(run.outcomes); rec.objects > 0) {
+      nlohmann::json per_class = nlohmann::json::object();
+      for (const auto& [name, c] : rec.per_class)
+        per_class[name] = {{"objects", c.objects}, {"top1", c.top1}, {"top3", c.top3}};
+      nlohmann::json confusion = nlohmann::json::object();
+      for (const auto& [truth, row] : rec.confusion)
+        for (const auto& [predicted, n] : row) confusion[truth][predicted.empty() ? "(not found)" : predicted] = n;
+      entry["recognition"] = {{"objects", rec.objects},
+                              {"top1", rec.top1},
+                              {"top3", rec.top3},
+                              {"top1_percent", RecognitionSummary::percent(rec.top1, rec.objects)},
+                              {"top3_percent", RecognitionSummary::percent(rec.top3, rec.objects)},
+                              {"per_class", per_class},
+                              {"confusion", confusion}};
     }
     pipelines.push_back(entry);
   }

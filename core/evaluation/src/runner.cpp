@@ -47,6 +47,8 @@ CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const Ground
     out.total_ms = result.run.total_milliseconds;
     if (result.plans != nullptr) out.predicted = result.plans->items;
     out.segmentation = score_detections(result, truth);
+    if (out.segmentation)
+      out.recognition = score_recognition(*out.segmentation, truth.object_classes(), *result.detections);
     out.status = result.status;
     out.note = result.note;
     if (result.placed()) {

@@ -124,13 +124,28 @@ SegmentationScore score_segmentation(const std::vector<int>& truth, const std::v
   }
   s.found = static_cast<int>(std::count(found.begin(), found.end(), true));
   const std::vector<int> match = max_weight_assignment(f);
+  std::vector<int> true_id(true_index.size()), predicted_id(predicted_index.size());
+  for (const auto& [id, t] : true_index) true_id[static_cast<std::size_t>(t)] = id;
+  for (const auto& [id, p] : predicted_index) predicted_id[static_cast<std::size_t>(p)] = id;
   double matched = 0;
   for (int t = 0; t < s.objects; ++t) {
     const int p = match[static_cast<std::size_t>(t)];
-    if (p < 0 || f(t, p) <= 0) continue;
-    const auto it = overlap.find({t, p});
-    if (it != overlap.end()) matched += it->second;
+    ObjectMatch m;
+    m.truth = true_id[static_cast<std::size_t>(t)];
+    if (p >= 0 && f(t, p) > 0) {
+      const auto it = overlap.find({t, p});
+      if (it != overlap.end()) {
+        matched += it->second;
+        m.predicted = predicted_id[static_cast<std::size_t>(p)];
+        const double sizes =
+            true_size[static_cast<std::size_t>(t)] + predicted_size[static_cast<std::size_t>(p)];
+        m.iou = it->second / (sizes - it->second);
+      }
+    }
+    s.matches.push_back(m);
   }
+  std::sort(s.matches.begin(), s.matches.end(),
+            [](const ObjectMatch& a, const ObjectMatch& b) { return a.truth < b.truth; });
   double all_true = 0, all_predicted = 0;
   for (const double n : true_size) all_true += n;
   for (const double n : predicted_size) all_predicted += n;

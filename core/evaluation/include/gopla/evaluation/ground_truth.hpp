@@ -53,6 +53,8 @@ class GroundTruth {
   // A real frame's labelled objects, per cloud point: the instance id, 0 for
   // the support and unlabelled points (empty for synthetic cases).
   [[nodiscard]] const std::vector<int>& object_labels() const;
+  // A real frame's class names of its labelled objects (id -> class); empty for synthetic cases.
+  [[nodiscard]] const std::map<int, std::string>& object_classes() const;
 
   // The verdict for `object` placed at T_camera_object. A plan whose anchor
   // is not in the scene fails with why = "anchor_missing".

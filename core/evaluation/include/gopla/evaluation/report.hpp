@@ -73,6 +73,14 @@ struct SegmentationSummary {
 };
 [[nodiscard]] SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes);
 
+// The names of the real frames' objects (CaseOutcome::recognition), each
+// frame counted once (its first case).
+[[nodiscard]] RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes);
+
+// Rows = pipelines with scored frames: objects, top-1 and top-3 percent, top-1
+// hits per class (GitHub markdown); empty when no pipeline has any.
+[[nodiscard]] std::string recognition_markdown(const std::vector<PipelineRun>& runs);
+
 // Rows = pipelines with scored frames: frames, overlap P / R / F, objects
 // found at IoU >= 0.5 (GitHub markdown); empty when no pipeline has any.
 [[nodiscard]] std::string segmentation_markdown(const std::vector<PipelineRun>& runs);
@@ -91,9 +99,10 @@ struct ReportInfo {
 
 // {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
 //  rates: {split: {...}}, failures: {split: {reason: count}}, segmentation (real frames scored: {frames,
-//  precision, recall, f_measure, objects, found, found_percent}), latency_ms: [...], cases: [{id, split,
-//  status, success, accurate, plausible, failure, plans: [...], colliding, pose, predicted, segmentation,
-//  stage_ms, total_ms}]}]}
+//  precision, recall, f_measure, objects, found, found_percent}), recognition (their names: {objects, top1,
+//  top3, top1_percent, top3_percent, per_class, confusion: {true: {predicted: n}}}), latency_ms: [...],
+//  cases: [{id, split, status, success, accurate, plausible, failure, plans: [...], colliding, pose,
+//  predicted, segmentation, recognition: [{id, class, predicted, top1, top3}], stage_ms, total_ms}]}]}
 // Timings aside, the same cases and deterministic pipelines give the same report.
 [[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
 

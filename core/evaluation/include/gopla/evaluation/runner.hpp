@@ -14,6 +14,7 @@
 
 #include "gopla/evaluation/bench_case.hpp"
 #include "gopla/evaluation/ground_truth.hpp"
+#include "gopla/evaluation/recognition.hpp"
 #include "gopla/evaluation/segmentation.hpp"
 
 namespace gopla::evaluation {
@@ -33,6 +34,8 @@ struct CaseOutcome {
   // Real frames: the detector's instances scored against the labels
   // (segmentation.hpp), whichever detector the pipeline has.
   std::optional<SegmentationScore> segmentation;
+  // Their class names against the frame's (recognition.hpp), with the segmentation.
+  std::optional<RecognitionScore> recognition;
 
   [[nodiscard]] bool placed() const { return status == "placed"; }
   [[nodiscard]] bool accurate() const { return placed() && verdict.accurate; }

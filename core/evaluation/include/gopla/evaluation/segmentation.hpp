@@ -19,6 +19,13 @@ namespace gopla::evaluation {
 // cloud has no instance ids.
 [[nodiscard]] std::vector<int> object_ids(const Scene& scene);
 
+// A true object and the prediction the Hungarian matching gave it.
+struct ObjectMatch {
+  int truth = 0;      // true object id
+  int predicted = 0;  // predicted id, 0 when none
+  double iou = 0;     // their intersection over union
+};
+
 struct SegmentationScore {
   double precision = 0;  // matched overlap / all predicted object points
   double recall = 0;     // matched overlap / all true object points
@@ -26,6 +33,7 @@ struct SegmentationScore {
   int objects = 0;       // true objects
   int predicted = 0;     // predicted objects
   int found = 0;         // true objects with a prediction at IoU >= 0.5
+  std::vector<ObjectMatch> matches;  // one per true object, by id
 };
 
 // One frame: per point, the true object id and the predicted one (0 = not
