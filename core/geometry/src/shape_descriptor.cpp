@@ -130,7 +130,9 @@ std::vector<float> shape_descriptor(const Eigen::Matrix3Xf& support_points, cons
     variation[static_cast<std::size_t>(bin_of(m.curvature, 0, 1.0 / 3.0, kBins))] += 1;
     if (nz > 0.9 && p(2, i) >= z_hi - 0.01) ++flat_top;
     if (nz < 0.5) {
-      double a = std::atan2(m.normal_y, m.normal_x) - rect.yaw;
+      // Bins centred on the rectangle's axes (shifted by half a bin), so that a
+      // box face's normals do not straddle a bin edge.
+      double a = std::atan2(m.normal_y, m.normal_x) - rect.yaw + fold / 8;
       a = std::fmod(a, fold);
       if (a < 0) a += fold;
       azimuth[static_cast<std::size_t>(bin_of(a, 0, fold, 4))] += 1;
