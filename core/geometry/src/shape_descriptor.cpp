@@ -9,7 +9,7 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
+#include <pcl/search/octree.h>
 
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/oriented_box.hpp"
@@ -112,17 +112,29 @@ std::vector<float> shape_descriptor(const Eigen::Matrix3Xf& support_points, cons
   set(8, rect_area > 0 ? std::min(1.0, polygon_area(convex_hull(xy)) / rect_area) : 1.0);
 
   // Normals and surface variation (PCL's curvature: λ0 / (λ0 + λ1 + λ2)).
+  // Normals of at most max_normals points, spread evenly over the thinned
+  // cloud (each from its neighbours in all of it): the histograms' shares
+  // hardly move, and a large object costs what a small one does.
+  const auto step = static_cast<std::size_t>(
+      std::max<Eigen::Index>(1, (n + options.max_normals - 1) / std::max(1, options.max_normals)));
+  auto sampled = std::make_shared<pcl::Indices>();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); i += step) sampled->push_back(static_cast<int>(i));
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(cloud);
-  estimation.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  estimation.setIndices(sampled);
+  // An octree, not FLANN's k-d tree: PCL 1.13's FLANN radius search opens an
+  // OpenMP region per query point, which took the training set's 30 k
+  // objects minutes of mostly system time.
+  estimation.setSearchMethod(std::make_shared<pcl::search::Octree<pcl::PointXYZ>>(options.normal_radius));
   estimation.setRadiusSearch(options.normal_radius);
   pcl::PointCloud<pcl::Normal> normals;
   estimation.compute(normals);
   int with_normal = 0, sides = 0, flat_top = 0;
   std::array<double, kBins> up{}, variation{}, azimuth{};
   const double fold = std::numbers::pi / 2;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const pcl::Normal& m = normals[static_cast<std::size_t>(i)];
+  for (std::size_t k = 0; k < sampled->size(); ++k) {
+    const pcl::Normal& m = normals[k];
+    const auto i = static_cast<Eigen::Index>((*sampled)[k]);
     if (!std::isfinite(m.normal_z) || !std::isfinite(m.curvature)) continue;
     ++with_normal;
     const double nz = std::abs(m.normal_z);

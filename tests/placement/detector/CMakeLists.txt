@@ -10,7 +10,7 @@ target_link_libraries(gopla-test-placement-detector PRIVATE gopla::detector_comm
   opencv_core opencv_imgcodecs GTest::gtest_main)
 target_compile_options(gopla-test-placement-detector PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-detector PRIVATE
-  GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}"
+  GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_GT_INSTANCES_PLUGIN="$<TARGET_FILE:gopla_plugin_gt_instances>"
   GOPLA_EUCLIDEAN_CLUSTERS_PLUGIN="$<TARGET_FILE:gopla_plugin_euclidean_clusters>")
 add_dependencies(gopla-test-placement-detector gopla_plugin_gt_instances gopla_plugin_euclidean_clusters)

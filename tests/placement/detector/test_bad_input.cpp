@@ -150,5 +150,37 @@ TEST(EuclideanBadInput, BadHintsFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// The recogniser's checkpoint is read with the pipeline: a missing file or
+// another model's is refused by name before any scene is read.
+TEST(EuclideanBadInput, BadRecogniserCheckpoints) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("gopla-recogniser-bad-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_synthetic_scene(dir, known_objects());
+  auto error_of_checkpoint = [&](const std::filesystem::path& checkpoint) -> std::string {
+    try {
+      (void)detect("euclidean_clusters", dir, "{method: lccp, recogniser: '" + checkpoint.string() + "'}");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted the recogniser " << checkpoint;
+    return {};
+  };
+  const std::filesystem::path missing = dir / "no-such-recogniser.pt";
+  const std::string absent = error_of_checkpoint(missing);
+  EXPECT_NE(absent.find("no-such-recogniser.pt"), std::string::npos) << absent;
+  EXPECT_NE(absent.find("gopla train recogniser"), std::string::npos) << absent;
+  std::ofstream(dir / "garbage.pt") << "not a checkpoint";
+  EXPECT_NE(error_of_checkpoint(dir / "garbage.pt").find("garbage.pt"), std::string::npos);
+#ifdef GOPLA_SOURCE_DIR
+  const std::filesystem::path mapper = std::filesystem::path(GOPLA_SOURCE_DIR) / "models" / "mapper.pt";
+  if (std::filesystem::exists(mapper)) {
+    const std::string other = error_of_checkpoint(mapper);
+    EXPECT_NE(other.find("mapper.pt"), std::string::npos) << other;
+  }
+#endif
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gopla::test

@@ -32,6 +32,7 @@ inline constexpr int kShapeDescriptorSize = 35;
 struct ShapeDescriptorOptions {
   double voxel = 0.004;          // m: the points are thinned to this grid first
   double normal_radius = 0.015;  // m: neighbourhood of a point's normal and variation
+  int max_normals = 1500;        // normals of at most this many points, evenly spread
 };
 
 // Throws InputError for fewer than 10 points or a non-finite one.
