@@ -44,7 +44,7 @@ endif()
 # gopla train: the training loop of core/nn (libtorch) when it is built; else a
 # stub that says so (exit 2), so the subcommand and its help always exist.
 if(TARGET gopla_nn)
-  target_sources(gopla PRIVATE gopla/cmd_train.cpp gopla/training_plot.cpp)
+  target_sources(gopla PRIVATE gopla/cmd_train.cpp gopla/training_plot.cpp gopla/segment_views.cpp)
   target_link_libraries(gopla PRIVATE gopla::nn)
   target_compile_definitions(gopla PRIVATE GOPLA_HAVE_NN=1)
 else()

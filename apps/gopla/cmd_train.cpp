@@ -26,6 +26,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/nn/training.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
+#include "segment_views.hpp"
 #include "training_plot.hpp"
 
 namespace gopla::app {
@@ -37,7 +38,7 @@ namespace fs = std::filesystem;
 constexpr int kInterrupted = 130;
 
 struct TrainArgs {
-  std::string model, data, out, plot;
+  std::string model, data, out, plot, segments;
   int epochs = 10, batch = 0, threads = 0, limit = 0;
   double lr = 1e-4, val_split = 0.1;
   std::uint64_t seed = 0;
@@ -232,6 +233,17 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
   options.threads = args.threads;
   options.config = config_of(args.configs);
   options.command = command_of(global.argv);
+  // The recogniser learns a detector's segments when asked (segment_views.hpp).
+  std::shared_ptr<Registry> registry;
+  if (!args.segments.empty()) {
+    if (options.model != nn::ModelKind::Recogniser)
+      throw InputError("--segments is for `gopla train recogniser` only");
+    registry = std::make_shared<Registry>();
+    load_plugins(*registry, global);
+    const fs::path pipeline = args.segments;
+    (void)segment_views(*registry, pipeline);  // a bad pipeline fails before the data is read
+    options.object_views = [registry, pipeline] { return segment_views(*registry, pipeline); };
+  }
   // The planner trains on the coarse map the mappers compose (k-means, paper §IV).
   options.coarse_map = [](const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine) {
     return plugins::compose_coarse(points, fine).values;
@@ -340,6 +352,9 @@ Command add_train_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--config", args->configs,
                   "model configuration KEY=VALUE (repeatable; see docs/training.md), e.g. width=32");
+  cmd->add_option("--segments", args->segments,
+                  "recogniser: learn the segments of this pipeline's detector, matched to the truth "
+                  "(pipelines/datagen/recogniser-segments.yaml), instead of the ground-truth masks");
   cmd->add_option("--plot", args->plot, "the loss curves' PNG (default: OUT with the extension .png)");
   cmd->callback([args, cmd] {
     args->limited = cmd->count("--limit") > 0;

@@ -11,10 +11,8 @@
 
 namespace gopla::nn {
 
-namespace {
-
-std::vector<InstanceView> views_of(const TrainingSample& sample, int min_points) {
-  const Scene scene = geometry::read_scene(sample.dir);
+std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points) {
+  const Scene scene = geometry::read_scene(sample_dir);
   const PointCloud& cloud = scene.cloud;
   std::map<int, std::vector<Eigen::Index>> members;
   if (cloud.has_instance()) {
@@ -40,10 +38,8 @@ std::vector<InstanceView> views_of(const TrainingSample& sample, int min_points)
   return out;
 }
 
-}  // namespace
-
 std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data, int min_points,
-                                                           int threads) {
+                                                           int threads, const std::function<ObjectViews()>& views) {
   const std::size_t n = data.samples.size();
   std::vector<std::vector<InstanceView>> out(n);
   std::vector<std::string> errors(n);
@@ -51,9 +47,17 @@ std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& d
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
     pool.emplace_back([&, w] {
+      ObjectViews reader;
+      try {
+        reader = views ? views() : ObjectViews{};
+      } catch (const std::exception& e) {
+        errors[static_cast<std::size_t>(w)] = e.what();
+        return;
+      }
       for (std::size_t i = static_cast<std::size_t>(w); i < n; i += static_cast<std::size_t>(workers)) {
         try {
-          out[i] = views_of(data.samples[i], min_points);
+          out[i] = reader ? reader(data.samples[i].dir) : truth_views(data.samples[i].dir, min_points);
+          std::erase_if(out[i], [&](const InstanceView& v) { return v.points < min_points; });
         } catch (const std::exception& e) {
           errors[i] = data.samples[i].dir.string() + ": " + e.what();
         }

@@ -7,21 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "gopla/nn/training.hpp"
 #include "training_data.hpp"
 
 namespace gopla::nn {
 
-struct InstanceView {
-  int id = 0;
-  std::string category;
-  long points = 0;  // visible points of the object
-  std::vector<float> descriptor;
-};
+using InstanceView = ObjectView;
 
-// Per sample of `data`, its objects with at least `min_points` visible
-// points, using `threads` readers. InputError naming the sample's folder
-// when its scene cannot be read.
-[[nodiscard]] std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data,
-                                                                         int min_points, int threads = 1);
+// The objects of a sample's ground-truth masks with at least `min_points` visible points.
+[[nodiscard]] std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points);
+
+// Per sample of `data`, its objects from `views` (one made per reader;
+// unset: truth_views), using `threads` readers. InputError naming the
+// sample's folder when its scene cannot be read.
+[[nodiscard]] std::vector<std::vector<InstanceView>> read_instance_views(
+    const TrainingData& data, int min_points, int threads = 1,
+    const std::function<ObjectViews()>& views = {});
 
 }  // namespace gopla::nn

@@ -463,10 +463,14 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
     if (mapper->skipped() > 0) note(mapper->skipped_note());
     trainer = std::move(mapper);
   } else if (options.model == ModelKind::Recogniser) {
-    auto recogniser =
-        std::make_unique<RecogniserTrainer>(RecogniserConfig::from_json(config_json), options.seed);
+    RecogniserConfig config = RecogniserConfig::from_json(config_json);
+    // A detector's segments include ones that are no whole object: a class of their own.
+    if (options.object_views && std::find(config.categories.begin(), config.categories.end(),
+                                          kNoObjectCategory) == config.categories.end())
+      config.categories.emplace_back(kNoObjectCategory);
+    auto recogniser = std::make_unique<RecogniserTrainer>(config, options.seed);
     const std::vector<std::vector<InstanceView>> views =
-        read_instance_views(data, recogniser->min_points(), std::min(cores, 4));
+        read_instance_views(data, recogniser->min_points(), std::min(cores, 4), options.object_views);
     for (std::size_t i = 0; i < n; ++i) recogniser->add(views[i], is_val[i]);
     recogniser->finish();
     if (recogniser->skipped() > 0) note(recogniser->skipped_note());

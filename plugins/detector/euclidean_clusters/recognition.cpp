@@ -49,9 +49,14 @@ void SegmentRecogniser::name(Detections& detections) const {
       points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(found->second[k]);
     std::vector<CategoryScore> guesses = model_->net.recognise(
         geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>()));
+    // A recogniser trained on a detector's segments also scores "no whole
+    // object" (a fragment, a merge): that is no guess, and when likeliest the
+    // segment stays unnamed.
+    const bool no_object = !guesses.empty() && guesses.front().category == "object";
+    std::erase_if(guesses, [](const CategoryScore& g) { return g.category == "object"; });
     guesses.resize(std::min<std::size_t>(guesses.size(), static_cast<std::size_t>(options_.top_k)));
     if (d.class_name == "object") {
-      const bool confident = !guesses.empty() && guesses.front().score >= options_.min_score;
+      const bool confident = !no_object && !guesses.empty() && guesses.front().score >= options_.min_score;
       d.class_name = confident ? guesses.front().category : "object";
       d.score = guesses.empty() ? 0.0 : guesses.front().score;
     }

@@ -113,11 +113,13 @@ void Resolver::recognised_first(const std::string& category, std::vector<const D
     return;
   }
   if (!members.empty()) return;
-  // None named so: the detection whose guesses rank the category highest.
+  // None named so: the detection whose guesses rank the category highest,
+  // if any gives it a real chance (a 1 % third guess names nothing).
+  constexpr double kLeast = 0.05;
   const Detection* likeliest = nullptr;
   for (const auto& d : detections_.items) {
     const double score = guess_score(d, category, lexicon_);
-    if (score > 0 && (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
+    if (score >= kLeast && (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
       likeliest = &d;
   }
   if (likeliest == nullptr) return;

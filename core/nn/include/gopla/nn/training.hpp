@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,21 @@ enum class ModelKind { Mapper, Planner, Recogniser };
 
 // "mapper", "planner", "recogniser": the checkpoints' model names.
 [[nodiscard]] const char* model_name(ModelKind model);
+
+// One object of a generated scene as the recogniser learns it: the shape
+// descriptor of its points and its category ("object": a segment that is no
+// whole object, a fragment or several merged).
+struct ObjectView {
+  int id = 0;
+  std::string category;
+  long points = 0;
+  std::vector<float> descriptor;
+};
+// The objects of one sample's scene folder; made once per reading thread.
+using ObjectViews = std::function<std::vector<ObjectView>(const std::filesystem::path& sample_dir)>;
+
+// The category of segments that are no whole object, when a recogniser learns them.
+inline constexpr const char* kNoObjectCategory = "object";
 
 struct TrainOptions {
   ModelKind model = ModelKind::Mapper;
@@ -46,6 +62,10 @@ struct TrainOptions {
   using CoarseMap =
       std::function<Eigen::VectorXd(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine)>;
   CoarseMap coarse_map;
+  // The recogniser's objects: unset, each object's ground-truth mask; set
+  // (by the command, which can run a detector plugin), the segments of a
+  // detector matched to the truth. Called once per reading thread.
+  std::function<ObjectViews()> object_views;
 };
 
 struct StepReport {

@@ -1,0 +1,63 @@
+#include "segment_views.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gopla/evaluation/segmentation.hpp"
+#include "gopla/geometry/scene_io.hpp"
+#include "gopla/geometry/shape_descriptor.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/pipeline.hpp"
+#include "gopla/types/detections.hpp"
+#include "gopla/types/request.hpp"
+
+namespace gopla::app {
+
+nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::path& pipeline) {
+  auto loaded = std::make_shared<Pipeline>(Pipeline::load_file(registry, pipeline, LoadOptions{}));
+  return [loaded, pipeline](const std::filesystem::path& sample_dir) {
+    Request request;
+    request.scene = sample_dir;
+    const RunResult run = loaded->run({{"request", Payload::make(request)}});
+    const Payload* payload = run.find_type("gopla.Detections");
+    if (payload == nullptr) throw InputError(pipeline.string() + ": the pipeline made no detections");
+    const Detections& detections = payload->get<Detections>();
+    if (!detections.scene) throw InputError(pipeline.string() + ": its detector keeps no scene (no masks)");
+    const Scene& seen = *detections.scene;
+    const Scene truth = geometry::read_scene(sample_dir);
+    const std::vector<int> truth_ids = evaluation::object_ids(truth), seen_ids = evaluation::object_ids(seen);
+    if (truth_ids.size() != seen_ids.size())
+      throw InputError(sample_dir.string() + ": the detector's scene has " + std::to_string(seen_ids.size()) +
+                       " points, the folder's " + std::to_string(truth_ids.size()));
+    const evaluation::SegmentationScore score = evaluation::score_segmentation(truth_ids, seen_ids);
+    std::map<int, std::string> category_of;  // segment -> the whole object it is
+    for (const evaluation::ObjectMatch& m : score.matches) {
+      const auto name = truth.frame.classes.find(m.truth);
+      if (m.predicted != 0 && m.iou >= 0.5 && name != truth.frame.classes.end())
+        category_of[m.predicted] = name->second;
+    }
+    std::map<int, std::vector<Eigen::Index>> members;
+    for (std::size_t i = 0; i < seen_ids.size(); ++i)
+      if (seen_ids[i] != 0) members[seen_ids[i]].push_back(static_cast<Eigen::Index>(i));
+    std::vector<nn::ObjectView> out;
+    for (const auto& [id, indices] : members) {
+      if (indices.size() < 10) continue;
+      Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(indices.size()));
+      for (std::size_t k = 0; k < indices.size(); ++k)
+        points.col(static_cast<Eigen::Index>(k)) = seen.cloud.xyz.col(indices[k]);
+      nn::ObjectView v;
+      v.id = id;
+      const auto named = category_of.find(id);
+      v.category = named != category_of.end() ? named->second : nn::kNoObjectCategory;
+      v.points = static_cast<long>(indices.size());
+      v.descriptor = geometry::shape_descriptor(geometry::to_support_frame(seen.support, points).cast<float>());
+      out.push_back(std::move(v));
+    }
+    return out;
+  };
+}
+
+}  // namespace gopla::app
