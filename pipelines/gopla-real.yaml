@@ -1,0 +1,15 @@
+# The offline stack on unlabelled RGB-D frames, as a robot gets them: no
+# network, no labels. The support plane is removed, the points above it cut
+# into convex segments (supervoxels + LCCP) and each segment named by the
+# category recogniser trained on generated scenes only (models/recogniser.pt,
+# models/README.md); a segment it is unsure of stays "object" with its
+# guesses and colour, and the translator matches an instruction's words
+# against every guess.
+#   gopla place --pipeline pipelines/gopla-real.yaml --scene frame.pcd \
+#     --object mug.obj --instruction "put the mug in front of the bowl"
+gopla: 1
+extends: gopla-offline-lccp.yaml
+name: gopla-real
+stages:
+  - id: detect
+    params: { recogniser: models/recogniser.pt, min_score: 0.5, top_k: 3 }
