@@ -25,7 +25,10 @@ PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& a
     weights[static_cast<std::size_t>(i)] = std::pow(a, options.sharpness);
     sum += weights[static_cast<std::size_t>(i)];
   }
-  if (!(sum > 0)) throw InputError("hypotheses: the affordance map is zero everywhere");
+  // No point affords the plans (they contradict each other, or their targets
+  // lie off the support): the scene's answer, not a broken input.
+  if (!(sum > 0))
+    throw InfeasibleError("no_free_space", "no scene point affords the plans: the affordance map is zero everywhere");
   std::mt19937_64 rng(options.seed);
   std::discrete_distribution<Eigen::Index> pick(weights.begin(), weights.end());
   std::normal_distribution<double> jitter(0.0, options.jitter);

@@ -12,6 +12,8 @@
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/procedural.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/plugins/hypotheses.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/types/scene.hpp"
 #include "placement_checks.hpp"
@@ -262,6 +264,20 @@ TEST(Planners, OnlyFreeSpotTakenIsNoFreeSpace) {
       EXPECT_TRUE(!on_support(*scene, T_so) || collides_with_scene(*scene, T_cs * T_so, 0.011))
           << c.pose.x << " " << c.pose.y << " " << c.pose.yaw;
     }
+  }
+}
+
+// A map that is zero everywhere (plans no point satisfies) is the scene's
+// answer, infeasible, not an error of the input (syn-hard/seed15/000038).
+TEST(Planners, AnAffordanceMapZeroEverywhereIsNoFreeSpace) {
+  AffordanceField field;
+  field.points = Eigen::Matrix3Xd::Random(3, 50);
+  field.composed = Eigen::VectorXd::Zero(50);
+  try {
+    (void)plugins::draw_hypotheses(field, field.composed, plugins::HypothesisOptions{});
+    ADD_FAILURE() << "hypotheses drawn from a zero map";
+  } catch (const InfeasibleError& e) {
+    EXPECT_EQ(e.reason(), "no_free_space");
   }
 }
 

@@ -25,7 +25,8 @@ struct HypothesisOptions {
 // Hypotheses (x, y, yaw) around points of `activation` (one value per field
 // point, e.g. the coarse map), yaw uniform in [-π, π). `source`, when given,
 // receives the index of the field point each was drawn from. Deterministic
-// from the seed. Throws InputError when no point has a positive activation.
+// from the seed. Throws InfeasibleError ("no_free_space") when no point has a
+// positive activation.
 [[nodiscard]] PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& activation,
                                         const HypothesisOptions& options,
                                         std::vector<Eigen::Index>* source = nullptr);
