@@ -22,7 +22,8 @@ endif()
 if(GOPLA_BUILD_APPS)
   add_executable(gopla-bench-place bench_place.cpp)
   target_link_libraries(gopla-bench-place PRIVATE gopla::place gopla::geometry benchmark::benchmark)
-  target_compile_definitions(gopla-bench-place PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(gopla-bench-place PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
   add_test(NAME bench_place_smoke COMMAND gopla-bench-place --benchmark_min_time=0.01
            --benchmark_filter=BM_PlaceOffline/)
   set_tests_properties(bench_place_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -68,6 +69,50 @@ void BM_PlaceAffordanceSampler(benchmark::State& state) {
   run_place(state, "put the mug in front of the bowl", {{"plan.plugin=affordance_sampler", 1}});
 }
 BENCHMARK(BM_PlaceAffordanceSampler)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// A real frame without labels (mOSD test62, 640x480, 14 objects): the detector
+// of pipelines/gopla-real.yaml (LCCP + the recogniser) against LCCP alone.
+// Issue 17's target: detect p50 <= 150 ms on 2 cores. The detect stage
+// includes reading the PCD. Skipped where the shared data or libtorch is absent.
+void run_real(benchmark::State& state, const std::string& pipeline) {
+  const char* shared = std::getenv("GOPLA_SHARED_DATA");
+  const fs::path data = shared != nullptr && *shared != '\0' ? fs::path(shared) : fs::path(GOPLA_SHARED_DATA);
+  const fs::path frame = data / "real/mosd/test62.pcd";
+  if (!fs::is_regular_file(frame)) {
+    state.SkipWithError(("no shared data: " + frame.string()).c_str());
+    return;
+  }
+  std::optional<gopla::Placer> placer;
+  try {
+    placer.emplace(fs::path(GOPLA_SOURCE_DIR) / pipeline, gopla::PlacerOptions{});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());  // e.g. gopla-real.yaml in a build without libtorch
+    return;
+  }
+  gopla::Request request;
+  request.scene = frame;
+  request.object = "mug";
+  request.instruction = "put the mug in front of the bowl";
+  (void)placer->place(request);
+  double detect_ms = 0;
+  for (auto _ : state) {
+    const gopla::PlaceResult result = placer->place(request);
+    for (const auto& t : result.run.timings)
+      if (t.id == "detect") detect_ms += t.milliseconds;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["detect_ms"] = detect_ms / static_cast<double>(state.iterations());
+}
+
+void BM_RealFrameRecognised(benchmark::State& state) {
+  run_real(state, "pipelines/gopla-real.yaml");
+}
+BENCHMARK(BM_RealFrameRecognised)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly();
+
+void BM_RealFrameLccpOnly(benchmark::State& state) {
+  run_real(state, "pipelines/gopla-offline-lccp.yaml");
+}
+BENCHMARK(BM_RealFrameLccpOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly();
 
 }  // namespace
 
