@@ -2,12 +2,16 @@
 // a table of random size with objects of random categories, sizes and yaws
 // dropped at random places, each kept only when its footprint is on the
 // table and `clearance` away from every other -- collision-free, but with
-// none of the habits of a human arrangement.
+// none of the habits of a human arrangement. With `lying` > 0, boxes of the
+// `lying_categories` rest on another face with that probability (a cereal
+// box flat on the table, a book on its edge): their size's height is swapped
+// with a side, which is all a box-shaped mesh needs.
 //
 //   - id: source
 //     kind: layout_source
 //     plugin: random_clutter
 //     params: { objects: [5, 12], support_x: [0.8, 1.6], support_y: [0.5, 0.9] }
+#include <algorithm>
 #include <cmath>
 
 #include "gopla/datagen/mutation.hpp"
@@ -26,7 +30,9 @@ class RandomClutterSource final : public LayoutSource {
         support_x_(range_param(config, "support_x")),
         support_y_(range_param(config, "support_y")),
         clearance_(config.params.get<double>("clearance")),
-        tries_(config.params.get<int>("tries")) {
+        tries_(config.params.get<int>("tries")),
+        lying_(config.params.get<double>("lying")),
+        lying_categories_(config.params.get<std::vector<std::string>>("lying_categories")) {
     const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");
     if (n.size() != 2 || n[0] > n[1] || n[0] < 1)
       throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
@@ -55,7 +61,13 @@ class RandomClutterSource final : public LayoutSource {
                    .describe("categories to draw from; empty: every procedural category"))
         .param(
             ParamSpec::real("clearance").def(0.01).range(0, 0.5).describe("least gap between footprints (m)"))
-        .param(ParamSpec::integer("tries").def(50).range(1, 10000).describe("placement tries per object"));
+        .param(ParamSpec::integer("tries").def(50).range(1, 10000).describe("placement tries per object"))
+        .param(ParamSpec::real("lying").def(0.0).range(0, 1).describe(
+            "probability that an object of lying_categories rests on another face"))
+        .param(ParamSpec::list("lying_categories", ParamType::String)
+                   .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
+                                  std::string("dvd box"), std::string("cd case"), std::string("tissue box")})
+                   .describe("box-shaped categories that may lie on another face (`lying`)"));
   }
 
   GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
@@ -76,6 +88,13 @@ class RandomClutterSource final : public LayoutSource {
       const geometry::SizeRange range = mutation_size_range(table_, o.category);
       Eigen::Vector3d size;
       for (int a = 0; a < 3; ++a) size[a] = rng.uniform(range.min[a], range.max[a]);
+      if (lying_ > 0 && std::find(lying_categories_.begin(), lying_categories_.end(), o.category) !=
+                            lying_categories_.end()) {
+        // Drawn for every such object, so that `lying` does not shift the other draws.
+        const double draw = rng.uniform(0.0, 1.0);
+        const int side = rng.uniform(0.0, 1.0) < 0.5 ? 0 : 1;
+        if (draw < lying_) std::swap(size[side], size[2]);
+      }
       o.size = size;
       o.seed = rng.below(1000);
       const Eigen::Vector2d half = 0.5 * size.head<2>();
@@ -112,6 +131,8 @@ class RandomClutterSource final : public LayoutSource {
   std::vector<std::string> categories_;
   double clearance_;
   int tries_;
+  double lying_;
+  std::vector<std::string> lying_categories_;
 };
 
 }  // namespace gopla::datagen
