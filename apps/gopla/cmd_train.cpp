@@ -322,8 +322,8 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
 
 Command add_train_command(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<TrainArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("train", "train the learned mapper, planner or recogniser on a gopla datagen folder");
+  CLI::App* cmd = app.add_subcommand(
+      "train", "train the learned mapper, planner or recogniser on a gopla datagen folder");
   cmd->add_option("model", args->model,
                   "mapper (the affordance network), planner (the pose diffusion) or recogniser (the "
                   "category of a segmented object)")

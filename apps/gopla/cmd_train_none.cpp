@@ -9,7 +9,8 @@
 namespace gopla::app {
 
 Command add_train_command(CLI::App& app, const GlobalOptions& /*options*/) {
-  CLI::App* cmd = app.add_subcommand("train", "train the learned mapper, planner or recogniser (needs a libtorch build)");
+  CLI::App* cmd =
+      app.add_subcommand("train", "train the learned mapper, planner or recogniser (needs a libtorch build)");
   // Any arguments are taken (not passed up to the global options), so the message below is what
   // the user sees rather than a complaint about options this build does not know.
   cmd->allow_extras();

@@ -53,7 +53,8 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
       const auto named = category_of.find(id);
       v.category = named != category_of.end() ? named->second : nn::kNoObjectCategory;
       v.points = static_cast<long>(indices.size());
-      v.descriptor = geometry::shape_descriptor(geometry::to_support_frame(seen.support, points).cast<float>());
+      v.descriptor =
+          geometry::shape_descriptor(geometry::to_support_frame(seen.support, points).cast<float>());
       out.push_back(std::move(v));
     }
     return out;

@@ -107,12 +107,20 @@ void run_real(benchmark::State& state, const std::string& pipeline) {
 void BM_RealFrameRecognised(benchmark::State& state) {
   run_real(state, "pipelines/gopla-real.yaml");
 }
-BENCHMARK(BM_RealFrameRecognised)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RealFrameRecognised)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
 
 void BM_RealFrameLccpOnly(benchmark::State& state) {
   run_real(state, "pipelines/gopla-offline-lccp.yaml");
 }
-BENCHMARK(BM_RealFrameLccpOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RealFrameLccpOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
 
 }  // namespace
 

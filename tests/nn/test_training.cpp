@@ -176,8 +176,9 @@ TEST_F(Training, RecogniserLearnsTheCategoriesOfTheScenesObjects) {
   const auto rows = csv_rows(log_path(o.out));
   ASSERT_EQ(rows.size(), 30U);
   EXPECT_LT(rows.back()[1], 0.7 * rows.front()[1]) << "the training loss did not fall";
-  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
-                          [](const std::string& n) { return n.find("validation top-1") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("validation top-1") != std::string::npos;
+  }));
   const CategoryRecogniser model = CategoryRecogniser::load(o.out);
   EXPECT_EQ(model.config().feature_mean.size(), static_cast<std::size_t>(model.config().inputs));
   std::vector<float> descriptor(static_cast<std::size_t>(model.config().inputs), 0.1F);

@@ -19,7 +19,7 @@ struct GroundTruth::Impl {
   std::vector<Eigen::Vector2d> support_hull;
   std::optional<MeshJudge> meshes;
   std::optional<CloudJudge> cloud;
-  std::vector<int> object_labels;  // real frames: per point, the object's instance id (0 = none)
+  std::vector<int> object_labels;             // real frames: per point, the object's instance id (0 = none)
   std::map<int, std::string> object_classes;  // real frames: id -> class, the support left out
 };
 

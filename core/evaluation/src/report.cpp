@@ -226,8 +226,8 @@ nlohmann::json outcome_json(const CaseOutcome& o) {
   if (o.recognition) {
     nlohmann::json objects = nlohmann::json::array();
     for (const RecognisedObject& r : o.recognition->objects)
-      objects.push_back({{"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1},
-                         {"top3", r.top3}});
+      objects.push_back(
+          {{"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1}, {"top3", r.top3}});
     j["recognition"] = objects;
   }
   nlohmann::json stages = nlohmann::json::object();
@@ -272,7 +272,8 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
         per_class[name] = {{"objects", c.objects}, {"top1", c.top1}, {"top3", c.top3}};
       nlohmann::json confusion = nlohmann::json::object();
       for (const auto& [truth, row] : rec.confusion)
-        for (const auto& [predicted, n] : row) confusion[truth][predicted.empty() ? "(not found)" : predicted] = n;
+        for (const auto& [predicted, n] : row)
+          confusion[truth][predicted.empty() ? "(not found)" : predicted] = n;
       entry["recognition"] = {{"objects", rec.objects},
                               {"top1", rec.top1},
                               {"top3", rec.top3},

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Eigenvalues>
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
 #include <pcl/search/octree.h>
+#include <Eigen/Eigenvalues>
 
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/oriented_box.hpp"
@@ -63,7 +63,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(const Eigen::Matrix3Xf& points, doub
 
 }  // namespace
 
-std::vector<float> shape_descriptor(const Eigen::Matrix3Xf& support_points, const ShapeDescriptorOptions& options) {
+std::vector<float> shape_descriptor(const Eigen::Matrix3Xf& support_points,
+                                    const ShapeDescriptorOptions& options) {
   if (support_points.cols() < 10)
     throw InputError("shape_descriptor: " + std::to_string(support_points.cols()) +
                      " points, at least 10 are needed");

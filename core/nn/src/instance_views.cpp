@@ -32,14 +32,16 @@ std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, i
     v.id = id;
     v.category = name->second;
     v.points = static_cast<long>(indices.size());
-    v.descriptor = geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
+    v.descriptor =
+        geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
     out.push_back(std::move(v));
   }
   return out;
 }
 
 std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data, int min_points,
-                                                           int threads, const std::function<ObjectViews()>& views) {
+                                                           int threads,
+                                                           const std::function<ObjectViews()>& views) {
   const std::size_t n = data.samples.size();
   std::vector<std::vector<InstanceView>> out(n);
   std::vector<std::string> errors(n);

@@ -14,23 +14,29 @@
 namespace gopla::nn {
 
 nlohmann::json RecogniserConfig::to_json() const {
-  return {{"categories", categories},     {"inputs", inputs},          {"hidden", hidden},
-          {"layers", layers},             {"dropout", dropout},        {"min_points", min_points},
-          {"feature_mean", feature_mean}, {"feature_std", feature_std}};
+  return {{"categories", categories},
+          {"inputs", inputs},
+          {"hidden", hidden},
+          {"layers", layers},
+          {"dropout", dropout},
+          {"min_points", min_points},
+          {"feature_mean", feature_mean},
+          {"feature_std", feature_std}};
 }
 
 RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
-  reject_unknown(j, {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "feature_mean",
-                     "feature_std"},
-                 what);
+  reject_unknown(
+      j, {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "feature_mean", "feature_std"},
+      what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
   read_field(j, "hidden", c.hidden, what);
   read_field(j, "layers", c.layers, what);
   read_field(j, "min_points", c.min_points, what);
   if (j.contains("dropout")) {
-    if (!j.at("dropout").is_number() || j.at("dropout").get<double>() < 0 || j.at("dropout").get<double>() >= 1)
+    if (!j.at("dropout").is_number() || j.at("dropout").get<double>() < 0 ||
+        j.at("dropout").get<double>() >= 1)
       throw InputError(what + ".dropout: expected a number in [0, 1), got " + j.at("dropout").dump());
     c.dropout = j.at("dropout").get<double>();
   }
@@ -39,8 +45,9 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
     if (j.contains("feature_mean")) c.feature_mean = j.at("feature_mean").get<std::vector<float>>();
     if (j.contains("feature_std")) c.feature_std = j.at("feature_std").get<std::vector<float>>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(what + ": categories must be a list of names and feature_mean / feature_std lists of "
-                            "numbers: " +
+    throw InputError(what +
+                     ": categories must be a list of names and feature_mean / feature_std lists of "
+                     "numbers: " +
                      e.what());
   }
   if (c.categories.size() < 2) throw InputError(what + ": at least two categories are needed");
@@ -132,7 +139,8 @@ CategoryRecogniser CategoryRecogniser::load(const std::filesystem::path& checkpo
     throw InputError(checkpoint.string() + ": " + e.what());
   }
   if (config.feature_mean.empty())
-    throw InputError(checkpoint.string() + ": the checkpoint has no descriptor standardisation (not trained)");
+    throw InputError(checkpoint.string() +
+                     ": the checkpoint has no descriptor standardisation (not trained)");
   CategoryRecogniser model(config, 0);
   load_weights(opened, *model.impl_->net, checkpoint);
   return model;

@@ -5,16 +5,16 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <numeric>
-#include <iomanip>
 #include <sstream>
 #include <thread>
 
 #include "checkpoint_io.hpp"
 #include "distributed.hpp"
-#include "instance_views.hpp"
 #include "gopla/kernel/error.hpp"
+#include "instance_views.hpp"
 #include "model_impls.hpp"
 #include "neighbours.hpp"
 #include "training_data.hpp"
@@ -324,7 +324,8 @@ class RecogniserTrainer final : public Trainer {
   std::size_t size(bool validation) const override {
     return static_cast<std::size_t>((validation ? val_ : train_).size());
   }
-  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation, std::uint64_t /*seed*/) override {
+  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation,
+                     std::uint64_t /*seed*/) override {
     const Examples& set = validation ? val_ : train_;
     std::vector<int64_t> rows(batch.begin(), batch.end());
     const torch::Tensor index = long_tensor(rows, {static_cast<int64_t>(rows.size())});

@@ -28,7 +28,8 @@ PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& a
   // No point affords the plans (they contradict each other, or their targets
   // lie off the support): the scene's answer, not a broken input.
   if (!(sum > 0))
-    throw InfeasibleError("no_free_space", "no scene point affords the plans: the affordance map is zero everywhere");
+    throw InfeasibleError("no_free_space",
+                          "no scene point affords the plans: the affordance map is zero everywhere");
   std::mt19937_64 rng(options.seed);
   std::discrete_distribution<Eigen::Index> pick(weights.begin(), weights.end());
   std::normal_distribution<double> jitter(0.0, options.jitter);

@@ -19,13 +19,15 @@ struct SegmentRecogniser::Model {
 };
 
 SegmentRecogniser::SegmentRecogniser(const RecognitionOptions& options)
-    : options_(options), model_(std::make_unique<Model>(Model{nn::CategoryRecogniser::load(options.checkpoint)})) {}
+    : options_(options),
+      model_(std::make_unique<Model>(Model{nn::CategoryRecogniser::load(options.checkpoint)})) {}
 #else
 struct SegmentRecogniser::Model {};
 
 SegmentRecogniser::SegmentRecogniser(const RecognitionOptions& options) : options_(options) {
-  throw InputError("euclidean_clusters: the recogniser " + options.checkpoint.string() +
-                   " needs a build with libtorch (this one has none); leave `recogniser` out for unnamed segments");
+  throw InputError(
+      "euclidean_clusters: the recogniser " + options.checkpoint.string() +
+      " needs a build with libtorch (this one has none); leave `recogniser` out for unnamed segments");
 }
 #endif
 

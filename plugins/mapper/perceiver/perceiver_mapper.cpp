@@ -25,11 +25,11 @@
 #include "gopla/nn/features.hpp"
 #include "gopla/nn/threads.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/stages/mapper.hpp"
 #include "gopla/types/scene.hpp"
-#include "gopla/plugins/learned_checkpoint.hpp"
 
 namespace gopla::plugins {
 

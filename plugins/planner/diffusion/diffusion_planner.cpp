@@ -24,10 +24,10 @@
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
 #include "gopla/nn/threads.hpp"
+#include "gopla/plugins/learned_checkpoint.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
-#include "gopla/plugins/learned_checkpoint.hpp"
 
 namespace gopla::plugins {
 

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <random>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "gopla/geometry/shape_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
@@ -47,7 +47,8 @@ Eigen::Matrix3Xf cylinder_view(double r, double h) {
 }
 
 Eigen::Matrix3Xf turned(const Eigen::Matrix3Xf& p, double yaw, const Eigen::Vector3f& shift) {
-  const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3f R =
+      Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();
   return (R * p).colwise() + shift;
 }
 

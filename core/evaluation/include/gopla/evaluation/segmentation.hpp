@@ -27,12 +27,12 @@ struct ObjectMatch {
 };
 
 struct SegmentationScore {
-  double precision = 0;  // matched overlap / all predicted object points
-  double recall = 0;     // matched overlap / all true object points
-  double f_measure = 0;  // 2PR / (P + R)
-  int objects = 0;       // true objects
-  int predicted = 0;     // predicted objects
-  int found = 0;         // true objects with a prediction at IoU >= 0.5
+  double precision = 0;              // matched overlap / all predicted object points
+  double recall = 0;                 // matched overlap / all true object points
+  double f_measure = 0;              // 2PR / (P + R)
+  int objects = 0;                   // true objects
+  int predicted = 0;                 // predicted objects
+  int found = 0;                     // true objects with a prediction at IoU >= 0.5
   std::vector<ObjectMatch> matches;  // one per true object, by id
 };
 
