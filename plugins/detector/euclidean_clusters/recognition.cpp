@@ -1,7 +1,9 @@
 #include "recognition.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <map>
+#include <thread>
 #include <vector>
 
 #include "gopla/geometry/shape_descriptor.hpp"
@@ -43,14 +45,40 @@ void SegmentRecogniser::name(Detections& detections) const {
     const int id = cloud.instance(i);
     if (id != 0 && id != scene.support_instance) members[id].push_back(i);
   }
-  for (Detection& d : detections.items) {
-    const auto found = members.find(d.id);
-    if (found == members.end() || found->second.size() < 10) continue;
-    Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(found->second.size()));
-    for (std::size_t k = 0; k < found->second.size(); ++k)
-      points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(found->second[k]);
-    std::vector<CategoryScore> guesses = model_->net.recognise(
-        geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>()));
+  // The descriptors, the costly part (PCL normals), on two threads: a frame
+  // has 30-50 segments. Each thread writes only its own entries.
+  std::vector<std::vector<float>> descriptors(detections.items.size());
+  auto describe = [&](std::size_t first) {
+    for (std::size_t k = first; k < detections.items.size(); k += 2) {
+      const auto found = members.find(detections.items[k].id);
+      if (found == members.end() || found->second.size() < 10) continue;
+      Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(found->second.size()));
+      for (std::size_t j = 0; j < found->second.size(); ++j)
+        points.col(static_cast<Eigen::Index>(j)) = cloud.xyz.col(found->second[j]);
+      descriptors[k] =
+          geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
+    }
+  };
+  std::exception_ptr failure;
+  std::thread second([&] {
+    try {
+      describe(1);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    describe(0);
+  } catch (...) {
+    second.join();
+    throw;
+  }
+  second.join();
+  if (failure) std::rethrow_exception(failure);
+  for (std::size_t k = 0; k < detections.items.size(); ++k) {
+    if (descriptors[k].empty()) continue;
+    Detection& d = detections.items[k];
+    std::vector<CategoryScore> guesses = model_->net.recognise(descriptors[k]);
     // A recogniser trained on a detector's segments also scores "no whole
     // object" (a fragment, a merge): that is no guess, and when likeliest the
     // segment stays unnamed.
