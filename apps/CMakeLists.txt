@@ -21,7 +21,8 @@ add_executable(gopla
   gopla/dataset_drawing.cpp
   gopla/dataset_sheet.cpp
   gopla/cmd_bench.cpp
-  gopla/bench_gallery.cpp)
+  gopla/bench_gallery.cpp
+  gopla/confusion_picture.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::plugin_common

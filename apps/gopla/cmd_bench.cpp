@@ -1,6 +1,7 @@
 // gopla bench --split syn-easy|syn-hard|real [--split ...] [--dataset DIR ...] --pipeline P [--pipeline Q
 // ...]
-//   [--cases N] [--seed S] [--jobs J] [--out report.json] [--markdown table.md] [--gallery DIR]:
+//   [--cases N] [--seed S] [--jobs J] [--out report.json] [--markdown table.md] [--gallery DIR]
+//   [--confusion FILE.png]:
 // places every case of the splits with every pipeline and judges each pose
 // (PA / PP / SR, docs/benchmark.md); prints the table in the paper's layout,
 // the infeasible answers and the latency per stage.
@@ -18,6 +19,7 @@
 
 #include "app.hpp"
 #include "bench_gallery.hpp"
+#include "confusion_picture.hpp"
 #include "gopla/evaluation/report.hpp"
 #include "gopla/evaluation/runner.hpp"
 #include "gopla/evaluation/splits.hpp"
@@ -34,7 +36,7 @@ struct BenchArgs {
   std::size_t cases = 0;
   std::vector<std::uint64_t> seeds;  // --seed, repeatable; {1} when none (set by the callback)
   int jobs = 0;
-  std::string out, markdown, gallery, cache, data, cases_file;
+  std::string out, markdown, gallery, confusion, cache, data, cases_file;
   std::size_t gallery_size = 12;
   std::string command_line;
 };
@@ -83,6 +85,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   if (args.pipelines.empty()) throw InputError("gopla bench needs at least one --pipeline");
   check_output_file(args.out, "--out");  // before minutes of placements
   check_output_file(args.markdown, "--markdown");
+  check_output_file(args.confusion, "--confusion", {".png"});
   tune_allocator_for_placement();
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -172,6 +175,12 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
         evaluation::report_json(runs, info).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
             "\n");
   if (!args.markdown.empty()) write_text_atomically(args.markdown, table);
+  if (!args.confusion.empty()) {
+    const std::size_t panels = write_confusion_picture(runs, args.confusion);
+    if (!global.quiet && panels > 0)
+      std::fprintf(stderr, "confusion: %zu panels in %s\n", panels, args.confusion.c_str());
+    if (!global.quiet && panels == 0) std::fprintf(stderr, "confusion: no pipeline named real objects\n");
+  }
   if (!args.gallery.empty()) {
     const std::size_t pictures = write_bench_gallery(cases, runs, args.gallery, args.gallery_size);
     if (!global.quiet) std::fprintf(stderr, "gallery: %zu pictures in %s\n", pictures, args.gallery.c_str());
@@ -202,6 +211,8 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::Range(0, 256));
   cmd->add_option("--out", args->out, "write the JSON report (every case's outcome) here");
   cmd->add_option("--markdown", args->markdown, "write the table (GitHub markdown) here");
+  cmd->add_option("--confusion", args->confusion,
+                  "draw the real frames' recognition confusion (true against given classes) into this PNG");
   cmd->add_option("--gallery", args->gallery, "write pictures of the worst failures into this folder");
   cmd->add_option("--gallery-size", args->gallery_size, "failures pictured per pipeline")->default_val(12);
   cmd->add_option("--cache", args->cache,

@@ -200,6 +200,12 @@ TEST_F(BenchCli, BadInputIsRefusedWithItsName) {
             "' --data '" + root_.string() + "'");
   EXPECT_EQ(file.status, 2);
   EXPECT_NE(file.err.find("bad-cases.yaml"), std::string::npos) << file.err;
+  // The confusion picture is a PNG, checked before any placement.
+  const ShellOutcome picture =
+      gopla("bench --split syn-easy --pipeline pipelines/gopla-offline.yaml --confusion '" +
+            (root_ / "confusion.txt").string() + "'");
+  EXPECT_EQ(picture.status, 2);
+  EXPECT_NE(picture.err.find("--confusion"), std::string::npos) << picture.err;
 }
 
 }  // namespace
