@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "gopla/evaluation/ground_truth.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/placer.hpp"
 #include "place_report.hpp"
@@ -99,9 +100,14 @@ std::size_t write_bench_gallery(const std::vector<evaluation::BenchCase>& cases,
                            name, run.name, name);
       try {
         const PlaceResult result = placer.place(cases[i].request());
+        // The verdict's ids are the truth's: on a real frame the labels' class
+        // names, not a label-free detector's (whose ids number its segments).
         std::map<int, std::string> classes;
-        if (result.detections != nullptr)
+        if (!cases[i].layout) {
+          classes = evaluation::GroundTruth::for_case(cases[i]).object_classes();
+        } else if (result.detections != nullptr) {
           for (const Detection& d : result.detections->items) classes[d.id] = d.class_name;
+        }
         write_placement_image(result, folder / name, footer_of(cases[i], o, classes));
         ++written;
       } catch (const std::exception& e) {
