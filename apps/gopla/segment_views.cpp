@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "gopla/evaluation/segmentation.hpp"
+#include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/shape_descriptor.hpp"
-#include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
 #include "gopla/types/detections.hpp"
@@ -39,22 +39,15 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
       if (m.predicted != 0 && m.iou >= 0.5 && name != truth.frame.classes.end())
         category_of[m.predicted] = name->second;
     }
-    std::map<int, std::vector<Eigen::Index>> members;
-    for (std::size_t i = 0; i < seen_ids.size(); ++i)
-      if (seen_ids[i] != 0) members[seen_ids[i]].push_back(static_cast<Eigen::Index>(i));
     std::vector<nn::ObjectView> out;
-    for (const auto& [id, indices] : members) {
-      if (indices.size() < 10) continue;
-      Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(indices.size()));
-      for (std::size_t k = 0; k < indices.size(); ++k)
-        points.col(static_cast<Eigen::Index>(k)) = seen.cloud.xyz.col(indices[k]);
+    for (const auto& [id, points] : geometry::instance_points(seen)) {
+      if (points.cols() < 10) continue;
       nn::ObjectView v;
       v.id = id;
       const auto named = category_of.find(id);
       v.category = named != category_of.end() ? named->second : nn::kNoObjectCategory;
-      v.points = static_cast<long>(indices.size());
-      v.descriptor =
-          geometry::shape_descriptor(geometry::to_support_frame(seen.support, points).cast<float>());
+      v.points = static_cast<long>(points.cols());
+      v.descriptor = geometry::shape_descriptor(points.cast<float>());
       out.push_back(std::move(v));
     }
     return out;

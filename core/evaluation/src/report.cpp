@@ -80,12 +80,24 @@ std::vector<std::pair<std::string, std::size_t>> failure_counts(const std::vecto
   return out;
 }
 
+namespace {
+
+// The outcome that scores each real frame: its first case with a segmentation
+// (the runner scores recognition with it).
+std::vector<const CaseOutcome*> frame_scores(const std::vector<CaseOutcome>& outcomes) {
+  std::vector<const CaseOutcome*> out;
+  std::set<std::string> seen;
+  for (const CaseOutcome& o : outcomes)
+    if (o.segmentation && seen.insert(o.scene).second) out.push_back(&o);
+  return out;
+}
+
+}  // namespace
+
 SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
   SegmentationSummary sum;
-  std::set<std::string> seen;
-  for (const CaseOutcome& o : outcomes) {
-    if (!o.segmentation || !seen.insert(o.scene).second) continue;
-    const SegmentationScore& s = *o.segmentation;
+  for (const CaseOutcome* o : frame_scores(outcomes)) {
+    const SegmentationScore& s = *o->segmentation;
     ++sum.frames;
     sum.precision += s.precision;
     sum.recall += s.recall;
@@ -104,11 +116,8 @@ SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
 
 RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes) {
   RecognitionSummary sum;
-  std::set<std::string> seen;
-  for (const CaseOutcome& o : outcomes) {
-    if (!o.recognition || !seen.insert(o.scene).second) continue;
-    sum.add(*o.recognition);
-  }
+  for (const CaseOutcome* o : frame_scores(outcomes))
+    if (o->recognition) sum.add(*o->recognition);
   return sum;
 }
 

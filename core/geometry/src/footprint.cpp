@@ -190,9 +190,7 @@ RelationMeasure relation_between(const Footprint& anchor, const Footprint& objec
   return m;
 }
 
-std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below) {
-  if (!scene.support.valid())
-    throw InputError("instance_footprints: the scene '" + scene.source + "' has no support plane");
+std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene) {
   const PointCloud& cloud = scene.cloud;
   if (!cloud.has_instance()) return {};
   std::map<int, std::vector<Eigen::Index>> members;
@@ -200,12 +198,21 @@ std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double be
     const int id = cloud.instance(i);
     if (id != 0 && id != scene.support_instance) members[id].push_back(i);
   }
-  std::vector<InstanceFootprint> out;
+  std::map<int, Eigen::Matrix3Xd> out;
   for (const auto& [id, indices] : members) {
     Eigen::Matrix3Xf p(3, static_cast<Eigen::Index>(indices.size()));
     for (std::size_t k = 0; k < indices.size(); ++k)
       p.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(indices[k]);
-    const Eigen::Matrix3Xd s = to_support_frame(scene.support, p);
+    out.emplace(id, to_support_frame(scene.support, p));
+  }
+  return out;
+}
+
+std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below) {
+  if (!scene.support.valid())
+    throw InputError("instance_footprints: the scene '" + scene.source + "' has no support plane");
+  std::vector<InstanceFootprint> out;
+  for (const auto& [id, s] : instance_points(scene)) {
     std::vector<Eigen::Index> kept;
     for (Eigen::Index k = 0; k < s.cols(); ++k) {
       if (s(2, k) >= -below) kept.push_back(k);
@@ -213,7 +220,7 @@ std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double be
     if (kept.empty()) continue;
     Eigen::Matrix3Xd above(3, static_cast<Eigen::Index>(kept.size()));
     for (std::size_t k = 0; k < kept.size(); ++k) above.col(static_cast<Eigen::Index>(k)) = s.col(kept[k]);
-    out.push_back({id, static_cast<long>(indices.size()), footprint_of(above)});
+    out.push_back({id, static_cast<long>(s.cols()), footprint_of(above)});
   }
   return out;
 }

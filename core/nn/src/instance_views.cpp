@@ -1,39 +1,26 @@
 #include "instance_views.hpp"
 
 #include <algorithm>
-#include <map>
 #include <thread>
 
+#include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/shape_descriptor.hpp"
-#include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::nn {
 
 std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points) {
   const Scene scene = geometry::read_scene(sample_dir);
-  const PointCloud& cloud = scene.cloud;
-  std::map<int, std::vector<Eigen::Index>> members;
-  if (cloud.has_instance()) {
-    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      const int id = cloud.instance(i);
-      if (id != 0 && id != scene.support_instance) members[id].push_back(i);
-    }
-  }
   std::vector<InstanceView> out;
-  for (const auto& [id, indices] : members) {
+  for (const auto& [id, points] : geometry::instance_points(scene)) {
     const auto name = scene.frame.classes.find(id);
-    if (name == scene.frame.classes.end() || static_cast<int>(indices.size()) < min_points) continue;
-    Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(indices.size()));
-    for (std::size_t k = 0; k < indices.size(); ++k)
-      points.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(indices[k]);
+    if (name == scene.frame.classes.end() || points.cols() < min_points) continue;
     InstanceView v;
     v.id = id;
     v.category = name->second;
-    v.points = static_cast<long>(indices.size());
-    v.descriptor =
-        geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
+    v.points = static_cast<long>(points.cols());
+    v.descriptor = geometry::shape_descriptor(points.cast<float>());
     out.push_back(std::move(v));
   }
   return out;

@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/shape_descriptor.hpp"
-#include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 #ifdef GOPLA_WITH_RECOGNISER
 #include "gopla/nn/recogniser.hpp"
@@ -39,24 +39,15 @@ void SegmentRecogniser::name(Detections& detections) const {
 #ifdef GOPLA_WITH_RECOGNISER
   if (!detections.scene) return;
   const Scene& scene = *detections.scene;
-  const PointCloud& cloud = scene.cloud;
-  std::map<int, std::vector<Eigen::Index>> members;
-  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-    const int id = cloud.instance(i);
-    if (id != 0 && id != scene.support_instance) members[id].push_back(i);
-  }
+  const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(scene);
   // The descriptors, the costly part (PCL normals), on two threads: a frame
   // has 30-50 segments. Each thread writes only its own entries.
   std::vector<std::vector<float>> descriptors(detections.items.size());
   auto describe = [&](std::size_t first) {
     for (std::size_t k = first; k < detections.items.size(); k += 2) {
       const auto found = members.find(detections.items[k].id);
-      if (found == members.end() || found->second.size() < 10) continue;
-      Eigen::Matrix3Xf points(3, static_cast<Eigen::Index>(found->second.size()));
-      for (std::size_t j = 0; j < found->second.size(); ++j)
-        points.col(static_cast<Eigen::Index>(j)) = cloud.xyz.col(found->second[j]);
-      descriptors[k] =
-          geometry::shape_descriptor(geometry::to_support_frame(scene.support, points).cast<float>());
+      if (found == members.end() || found->second.cols() < 10) continue;
+      descriptors[k] = geometry::shape_descriptor(found->second.cast<float>());
     }
   };
   std::exception_ptr failure;
@@ -82,8 +73,8 @@ void SegmentRecogniser::name(Detections& detections) const {
     // A recogniser trained on a detector's segments also scores "no whole
     // object" (a fragment, a merge): that is no guess, and when likeliest the
     // segment stays unnamed.
-    const bool no_object = !guesses.empty() && guesses.front().category == "object";
-    std::erase_if(guesses, [](const CategoryScore& g) { return g.category == "object"; });
+    const bool no_object = !guesses.empty() && guesses.front().category == nn::kNoObjectCategory;
+    std::erase_if(guesses, [](const CategoryScore& g) { return g.category == nn::kNoObjectCategory; });
     guesses.resize(std::min<std::size_t>(guesses.size(), static_cast<std::size_t>(options_.top_k)));
     if (d.class_name == "object") {
       const bool confident = !no_object && !guesses.empty() && guesses.front().score >= options_.min_score;

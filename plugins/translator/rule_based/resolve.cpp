@@ -31,7 +31,7 @@ double guess_score(const Detection& d, const std::string& category, const Lexico
   return 0;
 }
 
-std::string score_text(double score) {
+std::string two_decimals(double score) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(2) << score;
   return s.str();
@@ -126,7 +126,7 @@ void Resolver::recognised_first(const std::string& category, std::vector<const D
   members = {likeliest};
   out.notes.push_back("nothing was recognised as " + category + " outright; took " + describe(*likeliest) +
                       ", whose guesses give " + category + " " +
-                      score_text(guess_score(*likeliest, category, lexicon_)));
+                      two_decimals(guess_score(*likeliest, category, lexicon_)));
 }
 
 std::vector<const Detection*> Resolver::of_category(const std::string& category) const {
@@ -164,7 +164,8 @@ std::string Resolver::scene_listing() const {
     if (d.class_name == "object" && !d.guesses.empty()) {
       s += " [maybe";
       for (std::size_t k = 0; k < d.guesses.size(); ++k)
-        s += std::string(k == 0 ? " " : ", ") + d.guesses[k].category + " " + score_text(d.guesses[k].score);
+        s +=
+            std::string(k == 0 ? " " : ", ") + d.guesses[k].category + " " + two_decimals(d.guesses[k].score);
       s += "]";
     }
   }
@@ -203,10 +204,8 @@ Resolved Resolver::resolve(const Reference& ref) const {
     }
     if (auto sub = lexicon_.substitute(category, present, similarity_)) {
       members = of_category(sub->category);
-      std::ostringstream note;
-      note << "no " << category << " in the scene, took the similar " << sub->category << " (similarity "
-           << std::fixed << std::setprecision(2) << sub->similarity << ")";
-      out.notes.push_back(note.str());
+      out.notes.push_back("no " + category + " in the scene, took the similar " + sub->category +
+                          " (similarity " + two_decimals(sub->similarity) + ")");
       out.category = sub->category;
     }
   }

@@ -1,6 +1,7 @@
 // Footprints on the support plane and the relation of one to another.
 #pragma once
 
+#include <map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +55,11 @@ struct InstanceFootprint {
   long points = 0;  // points of the instance in the scene cloud
   Footprint footprint;
 };
+
+// The points of every labelled instance of `scene` except the support (ids
+// other than 0 and scene.support_instance), in the support frame, by id;
+// empty when the cloud has no instance ids. The scene must have a support.
+[[nodiscard]] std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene);
 
 // Footprints of every labelled instance of `scene` except the support, by id.
 // Points more than `below` metres under the plane are left out (sensor noise

@@ -19,6 +19,10 @@
 
 namespace gopla::nn {
 
+// The class of segments that are no whole object (a fragment, two objects
+// merged), when a recogniser learns them (`gopla train recogniser --segments`).
+inline constexpr const char* kNoObjectCategory = "object";
+
 struct RecogniserConfig {
   std::vector<std::string> categories;  // the output classes, in order (a checkpoint must match)
   int inputs = 0;                       // descriptor length (set from the geometry library)

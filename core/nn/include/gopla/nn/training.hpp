@@ -17,6 +17,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "gopla/nn/recogniser.hpp"
+
 namespace gopla::nn {
 
 enum class ModelKind { Mapper, Planner, Recogniser };
@@ -35,9 +37,6 @@ struct ObjectView {
 };
 // The objects of one sample's scene folder; made once per reading thread.
 using ObjectViews = std::function<std::vector<ObjectView>(const std::filesystem::path& sample_dir)>;
-
-// The category of segments that are no whole object, when a recogniser learns them.
-inline constexpr const char* kNoObjectCategory = "object";
 
 struct TrainOptions {
   ModelKind model = ModelKind::Mapper;
