@@ -1,5 +1,6 @@
 add_library(gopla_kernel SHARED
   src/error.cpp
+  src/input_limits.cpp
   src/param.cpp
   src/payload.cpp
   src/descriptor.cpp

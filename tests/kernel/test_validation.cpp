@@ -1,5 +1,6 @@
 // Every validation error of pipeline YAML, from inline strings: the message
 // and the exact FILE:LINE:COL it is reported at.
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -95,6 +96,41 @@ stages:
   EXPECT_TRUE(OnlyError(d, "p.yaml:2:1",
                         "unknown field 'author' in a pipeline (expected one of: description, "
                         "extends, gopla, name, sources, stages)"));
+}
+
+// Issue 21, B12: a file that is not a pipeline at all (a password file) is
+// one error that does not quote its content back.
+TEST_F(Validation, AFileThatIsNoPipelineIsNotEchoed) {
+  const auto d = validate("root:$y$j9T$secret:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n");
+  EXPECT_TRUE(OnlyError(d, "p.yaml:1:1",
+                        "not a gopla pipeline: none of its 2 top-level fields is gopla, name, description, "
+                        "sources, extends or stages"));
+  EXPECT_EQ(d.str().find("secret"), std::string::npos) << d.str();
+}
+
+// An unknown field is quoted short and without control bytes.
+TEST_F(Validation, UnknownFieldsAreQuotedShort) {
+  const auto d = validate(yaml(R"(
+gopla: 1
+"a very long field name that goes on and on and on\u0007": 1
+stages:
+  - { id: detect, kind: detector, plugin: boxes }
+)"));
+  EXPECT_TRUE(OnlyError(d, "p.yaml:2:1",
+                        "unknown field 'a very long field name that goes on and ...' in a pipeline (expected "
+                        "one of: description, extends, gopla, name, sources, stages)"))
+      << d.str();
+}
+
+TEST_F(Validation, APipelineLargerThanTheYamlLimitIsRefused) {
+  ::setenv("GOPLA_MAX_YAML_BYTES", "64", 1);
+  const auto d = validate(kBasePipeline);
+  ::unsetenv("GOPLA_MAX_YAML_BYTES");
+  ASSERT_EQ(d.error_count(), 1U) << d.str();
+  EXPECT_NE(
+      d.str().find("is more than the 64 bytes a YAML file may have (set GOPLA_MAX_YAML_BYTES to raise it)"),
+      std::string::npos)
+      << d.str();
 }
 
 TEST_F(Validation, MissingStages) {

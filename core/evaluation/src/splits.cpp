@@ -16,6 +16,7 @@
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 
 namespace fs = std::filesystem;
 
@@ -156,6 +157,7 @@ std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::
 std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& data) {
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file.string());
     root = YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
     throw InputError(file.string() + ": cannot read the cases file");

@@ -6,6 +6,7 @@
 
 #include "gopla/geometry/categories.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 
 namespace gopla::geometry {
 
@@ -46,6 +47,7 @@ CategoryTable CategoryTable::load(const fs::path& path) {
   const std::string file = path.string();
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file);
     root = YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": category table not found");

@@ -9,6 +9,7 @@
 
 #include "cloud_pcl2.hpp"
 #include "gopla/kernel/error.hpp"
+#include "pcd_header.hpp"
 
 namespace gopla::geometry {
 namespace {
@@ -67,6 +68,7 @@ void read_pcl2(const std::string& file, pcl::PCLPointCloud2& cloud, Eigen::Vecto
   try {
     int version = 0;
     if (ext == ".pcd") {
+      check_pcd_header(file);
       pcl::PCDReader reader;
       int data_type = 0;
       unsigned int data_index = 0;

@@ -13,6 +13,7 @@
 #include "gopla/geometry/render.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 
 namespace gopla::geometry {
 
@@ -77,6 +78,7 @@ Layout read_layout(const std::filesystem::path& file) {
   Reader r{file.string()};
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file.string());
     root = YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
     throw InputError(file.string() + ": cannot read the layout file");

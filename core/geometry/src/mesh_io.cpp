@@ -14,6 +14,8 @@
 #include <assimp/Importer.hpp>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
+#include "mesh_header.hpp"
 
 namespace gopla::geometry {
 namespace {
@@ -62,6 +64,7 @@ Mesh load_mesh(const std::filesystem::path& file, const WarningSink& warn) {
     throw InputError(name + ": unsupported mesh format '" + extension +
                      "' (use OBJ, PLY or STL; any format assimp reads works)");
   }
+  detail::check_mesh_file(file);
   if (extension == ".obj") warn_missing_material_libraries(file, warn);
 
   // Normals and texture coordinates are dropped before joining vertices so
@@ -92,6 +95,8 @@ Mesh load_mesh(const std::filesystem::path& file, const WarningSink& warn) {
     any_colour = any_colour || mesh->HasVertexColors(0);
   }
   if (face_total == 0) throw InputError(name + ": the mesh has no triangle");
+  limits::check(limits::kMeshElements, static_cast<std::uint64_t>(std::max(vertex_total, face_total)),
+                name + ": vertices or faces");
 
   Mesh out;
   out.vertices.resize(3, vertex_total);

@@ -1,7 +1,9 @@
 // The scene directory of DESIGN §5: rgb.png, depth.png, camera.yaml,
 // instances.png + objects.yaml.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -14,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 #include "scene_readers.hpp"
 
 namespace gopla::geometry::detail {
@@ -21,10 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Limits of camera.yaml (docs/data-formats.md, "Scene directory"): a frame
-// larger than any RGB-D sensor's decodes into gigabytes; a field of view
-// outside these is a typo, not a camera.
-constexpr double kMaxPixels = 4096.0 * 4096.0;
+// Limits of camera.yaml (docs/data-formats.md, "Scene directory"): a field
+// of view outside these is a typo, not a camera (the frame's size is bounded
+// by limits::kImagePixels).
 constexpr double kMinFovDeg = 2;
 constexpr double kMaxFovDeg = 175;
 
@@ -60,9 +62,33 @@ std::string depth_name(int depth) {
   }
 }
 
-cv::Mat read_image(const fs::path& file) {
+// The size a PNG declares in its IHDR chunk, read before decoding: a 3 MB
+// file may declare 20000x20000 pixels and decode into gigabytes.
+void check_png_header(const fs::path& file, int width, int height, const std::string& against) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<unsigned char, 24> head{};
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  static constexpr std::array<unsigned char, 8> signature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (in.gcount() < static_cast<std::streamsize>(head.size()) ||
+      !std::equal(signature.begin(), signature.end(), head.begin()) ||
+      std::string(head.begin() + 12, head.begin() + 16) != "IHDR") {
+    throw InputError(file.string() + ": not a PNG file (a scene directory's images are PNG)");
+  }
+  auto big_endian = [&](std::size_t at) {
+    return (std::uint64_t{head[at]} << 24) | (std::uint64_t{head[at + 1]} << 16) |
+           (std::uint64_t{head[at + 2]} << 8) | std::uint64_t{head[at + 3]};
+  };
+  const std::uint64_t w = big_endian(16), h = big_endian(20);
+  if (w != static_cast<std::uint64_t>(width) || h != static_cast<std::uint64_t>(height)) {
+    throw InputError(file.string() + ": the image is " + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                     against + " is " + std::to_string(width) + "x" + std::to_string(height));
+  }
+}
+
+cv::Mat read_image(const fs::path& file, int width, int height, const std::string& against) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  check_png_header(file, width, height, against);
   cv::Mat image;
   try {
     image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
@@ -76,14 +102,6 @@ cv::Mat read_image(const fs::path& file) {
 std::string describe(const cv::Mat& m) {
   return depth_name(m.depth()) + " with " + std::to_string(m.channels()) + " channel" +
          (m.channels() == 1 ? "" : "s") + ", " + std::to_string(m.cols) + "x" + std::to_string(m.rows);
-}
-
-void check_size(const fs::path& file, const cv::Mat& m, int width, int height, const std::string& against) {
-  if (m.cols != width || m.rows != height) {
-    throw InputError(file.string() + ": the image is " + std::to_string(m.cols) + "x" +
-                     std::to_string(m.rows) + ", " + against + " is " + std::to_string(width) + "x" +
-                     std::to_string(height));
-  }
 }
 
 double number(const fs::path& file, const YAML::Node& node, const std::string& key) {
@@ -135,6 +153,7 @@ CameraIntrinsics read_camera(const fs::path& file, std::optional<Eigen::Isometry
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file.string());
     root = YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
@@ -167,11 +186,9 @@ CameraIntrinsics read_camera(const fs::path& file, std::optional<Eigen::Isometry
       throw InputError(where(file, root[key]) + ": '" + key + "' must be a positive whole number of pixels");
     }
   }
-  if (width * height > kMaxPixels) {
-    throw InputError(where(file, root["width"]) + ": " + std::to_string(static_cast<long>(width)) + "x" +
-                     std::to_string(static_cast<long>(height)) + " pixels is more than the " +
-                     std::to_string(static_cast<long>(kMaxPixels)) + " (4096x4096) a scene may have");
-  }
+  limits::check(limits::kImagePixels, static_cast<std::uint64_t>(width * height),
+                where(file, root["width"]) + ": " + std::to_string(static_cast<long>(width)) + "x" +
+                    std::to_string(static_cast<long>(height)) + " pixels");
   // A camera sees between a few degrees and nearly a half-space: fx = 1e12
   // made every object 0 high, fx = 1e-300 a cloud of infinities.
   for (const auto& [key, value, pixels] :
@@ -218,13 +235,12 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
   const CameraIntrinsics& cam = frame.camera;
 
   const fs::path depth_file = dir / "depth.png";
-  const cv::Mat depth = read_image(depth_file);
+  const cv::Mat depth = read_image(depth_file, cam.width, cam.height, "camera.yaml");
   if (depth.depth() != CV_16U || depth.channels() != 1) {
     throw InputError(depth_file.string() +
                      ": expected a 16-bit single-channel image (depth units, 0 = invalid), got " +
                      describe(depth));
   }
-  check_size(depth_file, depth, cam.width, cam.height, "camera.yaml");
   frame.depth = DepthImage(cam.width, cam.height);
   for (int v = 0; v < cam.height; ++v) {
     const auto* row = depth.ptr<std::uint16_t>(v);
@@ -237,12 +253,11 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
   const fs::path rgb_file = dir / "rgb.png";
   std::error_code ec;
   if (fs::exists(rgb_file, ec)) {
-    const cv::Mat rgb = read_image(rgb_file);
+    const cv::Mat rgb = read_image(rgb_file, cam.width, cam.height, "depth.png");
     if (rgb.depth() != CV_8U || (rgb.channels() != 1 && rgb.channels() != 3 && rgb.channels() != 4)) {
       throw InputError(rgb_file.string() + ": expected an 8-bit grey, colour or colour+alpha image, got " +
                        describe(rgb));
     }
-    check_size(rgb_file, rgb, cam.width, cam.height, "depth.png");
     frame.rgb = RgbImage(cam.width, cam.height, 3);
     for (int v = 0; v < cam.height; ++v) {
       const std::uint8_t* row = rgb.ptr<std::uint8_t>(v);
@@ -257,13 +272,12 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
   const fs::path instances_file = dir / "instances.png";
   const fs::path objects_file = options.objects_file.empty() ? dir / "objects.yaml" : options.objects_file;
   if (fs::exists(instances_file, ec)) {
-    const cv::Mat ids = read_image(instances_file);
+    const cv::Mat ids = read_image(instances_file, cam.width, cam.height, "depth.png");
     if ((ids.depth() != CV_16U && ids.depth() != CV_8U) || ids.channels() != 1) {
       throw InputError(instances_file.string() +
                        ": expected a 16-bit (or 8-bit) single-channel image of instance ids, got " +
                        describe(ids));
     }
-    check_size(instances_file, ids, cam.width, cam.height, "depth.png");
     cv::Mat ids16;
     ids.convertTo(ids16, CV_16U);
     frame.instances = InstanceImage(cam.width, cam.height);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 #include "scene_readers.hpp"
 
 namespace gopla::geometry::detail {
@@ -34,6 +35,7 @@ ClassNames read_objects_yaml(const std::filesystem::path& file, const std::strin
   if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file.string());
     root = YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +

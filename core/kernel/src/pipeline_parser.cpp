@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "gopla/kernel/input_limits.hpp"
 #include "gopla/kernel/pipeline_spec.hpp"
 
 namespace gopla {
@@ -167,7 +168,8 @@ class Parser {
       if (allowed.count(key) == 0) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        error(kv.first, "unknown field '" + key + "' in " + what + " (expected one of: " + list + ")");
+        error(kv.first,
+              "unknown field '" + limits::excerpt(key) + "' in " + what + " (expected one of: " + list + ")");
         continue;
       }
       fn(key, kv.first, kv.second);
@@ -374,6 +376,7 @@ PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referen
   }
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file);
     std::ifstream in(file);
     std::stringstream text;
     text << in.rdbuf();
@@ -381,6 +384,9 @@ PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referen
   } catch (const YAML::Exception& e) {
     diag.error({name, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
     if (referenced_from.known()) diag.error(referenced_from, "extended pipeline '" + name + "' is invalid");
+    return spec;
+  } catch (const InputError& e) {  // larger than the YAML limit
+    diag.error(referenced_from.known() ? referenced_from : SourceLocation{name, 0, 0}, e.what());
     return spec;
   }
   chain.push_back(canonical);
@@ -401,6 +407,18 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   if (!root.IsMap()) {
     diag.error(p.at(root).known() ? p.at(root) : SourceLocation{file, 1, 1},
                "a pipeline must be a YAML map with 'gopla', 'name' and 'stages'");
+    return spec;
+  }
+  // A file that is YAML by accident (a password file, a CSV): one error,
+  // without quoting its content back.
+  static const std::set<std::string> top_level{"gopla",   "name",    "description",
+                                               "sources", "extends", "stages"};
+  if (std::none_of(root.begin(), root.end(), [](const auto& kv) {
+        return kv.first.IsScalar() && top_level.count(kv.first.Scalar()) > 0;
+      })) {
+    diag.error(p.at(root).known() ? p.at(root) : SourceLocation{file, 1, 1},
+               "not a gopla pipeline: none of its " + std::to_string(root.size()) +
+                   " top-level fields is gopla, name, description, sources, extends or stages");
     return spec;
   }
   bool has_version = false;
@@ -525,9 +543,13 @@ PipelineSpec parse_pipeline_string(const std::string& yaml, const std::string& n
   spec.file = name;
   YAML::Node root;
   try {
+    limits::check(limits::kYamlBytes, yaml.size(), name);
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     diagnostics.error({name, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+    return spec;
+  } catch (const InputError& e) {
+    diagnostics.error({name, 0, 0}, e.what());
     return spec;
   }
   std::vector<fs::path> chain;

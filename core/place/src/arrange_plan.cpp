@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "gopla/kernel/input_limits.hpp"
 #include "gopla/place/arrange.hpp"
 
 namespace gopla {
@@ -20,6 +21,7 @@ class PlanReader {
     if (!fs::is_regular_file(file_, ec)) throw InputError(name_ + ": arrangement plan not found");
     YAML::Node root;
     try {
+      limits::check_file_size(limits::kYamlBytes, name_);
       root = YAML::LoadFile(name_);
     } catch (const YAML::Exception& e) {
       throw InputError(name_ + ":" + std::to_string(e.mark.line + 1) + ":" +

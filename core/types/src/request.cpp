@@ -1,8 +1,13 @@
 #include "gopla/types/request.hpp"
 
+#include <algorithm>
+#include <set>
+
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
+
+#include "gopla/kernel/input_limits.hpp"
 
 namespace gopla {
 
@@ -12,6 +17,7 @@ Request read_request(const fs::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InputError(name + ": request file not found");
+  limits::check_file_size(limits::kYamlBytes, file);
   YAML::Node root;
   try {
     root = YAML::LoadFile(name);
@@ -25,6 +31,14 @@ Request read_request(const fs::path& file) {
   };
   if (!root.IsMap())
     throw InputError(name + ":1:1: error: a request must be a map (instruction, scene, object)");
+  static const std::set<std::string> fields{"instruction", "scene", "object", "objects", "options"};
+  if (std::none_of(root.begin(), root.end(), [](const auto& kv) {
+        return kv.first.IsScalar() && fields.count(kv.first.Scalar()) > 0;
+      })) {
+    // Not a request that went wrong but another kind of file: not quoted back.
+    throw InputError(name + ":1:1: error: not a gopla request: none of its " + std::to_string(root.size()) +
+                     " top-level fields is instruction, scene, object, objects or options");
+  }
   Request request;
   const fs::path base = file.parent_path();
   for (const auto& kv : root) {
@@ -41,7 +55,7 @@ Request read_request(const fs::path& file) {
       continue;
     }
     if (key != "instruction" && key != "scene" && key != "object" && key != "objects") {
-      throw InputError(where(kv.first) + ": error: unknown field '" + key +
+      throw InputError(where(kv.first) + ": error: unknown field '" + limits::excerpt(key) +
                        "' (expected instruction, scene, object, objects, options)");
     }
     if (!v.IsScalar()) throw InputError(where(v) + ": error: '" + key + "' must be a string");

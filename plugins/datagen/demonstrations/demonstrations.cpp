@@ -11,6 +11,7 @@
 
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/input_limits.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
@@ -24,6 +25,7 @@ class DemonstrationSource final : public LayoutSource {
     donors_ = config.params.get<int>("donors");
     YAML::Node root;
     try {
+      limits::check_file_size(limits::kYamlBytes, index.string());
       root = YAML::LoadFile(index.string());
     } catch (const YAML::BadFile&) {
       throw InputError(index.string() + ": cannot read the demonstration index");

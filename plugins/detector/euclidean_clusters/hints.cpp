@@ -8,6 +8,7 @@
 
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/input_limits.hpp"
 
 namespace gopla::detectors {
 
@@ -50,6 +51,7 @@ std::vector<ClassHint> read_hints(const std::filesystem::path& path, const std::
   const std::string file = path.string();
   YAML::Node root;
   try {
+    limits::check_file_size(limits::kYamlBytes, file);
     root = YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": no such hints file");

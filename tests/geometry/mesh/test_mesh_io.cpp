@@ -9,7 +9,10 @@
 #include <random>
 #include <tuple>
 
+#include <cstdlib>
+
 #include "gopla/geometry/mesh_io.hpp"
+#include "gopla/geometry/object_loading.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
 
@@ -152,6 +155,93 @@ TEST(LoadMesh, BadInputNamesTheFile) {
   expect_input_error(dir.path(), "not a regular file");
   write(dir / "bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   expect_input_error(dir / "bad_index.obj", "");
+}
+
+// A PLY header is a promise assimp allocates for: a 300-byte file declaring
+// 10^9 vertices took 24 GB before this check.
+TEST(LoadMesh, DeclaredElementsAreBoundedBeforeReading) {
+  TempDir dir;
+  const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex ";
+  const std::string ply_tail =
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  auto message_of = [](const fs::path& file) -> std::string {
+    try {
+      (void)load_mesh(file, [](const std::string&) {});
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no exception";
+  };
+  write(dir / "bomb.ply", ply_head + "1000000000" + ply_tail);
+  const std::string bomb = message_of(dir / "bomb.ply");
+  EXPECT_NE(bomb.find("bomb.ply:3: element 'vertex': 1000000000 is more than the 10000000"),
+            std::string::npos)
+      << bomb;
+  EXPECT_NE(bomb.find("GOPLA_MAX_MESH_ELEMENTS"), std::string::npos) << bomb;
+  // Within the limit but more than the file holds: refused by size.
+  write(dir / "short.ply", ply_head + "5000000" + ply_tail);
+  EXPECT_NE(message_of(dir / "short.ply").find("truncated?"), std::string::npos)
+      << message_of(dir / "short.ply");
+  // The same header in binary needs 12 bytes a vertex.
+  write(dir / "binary.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n" +
+            std::string(100, '\0'));
+  EXPECT_NE(message_of(dir / "binary.ply").find("at least 12000 bytes"), std::string::npos)
+      << message_of(dir / "binary.ply");
+  // The limit is the user's to raise; the honest file still loads.
+  write(dir / "triangle.ply", ply_head + "3" + ply_tail);
+  ::setenv("GOPLA_MAX_MESH_ELEMENTS", "2", 1);
+  EXPECT_NE(message_of(dir / "triangle.ply").find("3 is more than the 2 vertices"), std::string::npos)
+      << message_of(dir / "triangle.ply");
+  ::setenv("GOPLA_MAX_MESH_ELEMENTS", "many", 1);
+  EXPECT_NE(message_of(dir / "triangle.ply").find("GOPLA_MAX_MESH_ELEMENTS='many': expected a positive"),
+            std::string::npos)
+      << message_of(dir / "triangle.ply");
+  ::unsetenv("GOPLA_MAX_MESH_ELEMENTS");
+  EXPECT_EQ(load_mesh(dir / "triangle.ply", [](const std::string&) {}).faces.cols(), 1);
+  // A file larger than the byte limit is not read at all.
+  ::setenv("GOPLA_MAX_MESH_BYTES", "100", 1);
+  EXPECT_NE(message_of(dir / "triangle.ply").find("more than the 100 bytes a mesh file may have"),
+            std::string::npos)
+      << message_of(dir / "triangle.ply");
+  ::unsetenv("GOPLA_MAX_MESH_BYTES");
+}
+
+// The object to place in the wrong unit: refused when absurd, a warning when doubtful.
+TEST(ObjectModel, SizesOutsideAnObjectsAreRefusedOrWarned) {
+  TempDir dir;
+  auto cube = [&](const std::string& name, double side) {
+    std::string obj;
+    for (int i = 0; i < 8; ++i) {
+      obj += "v " + std::to_string((i & 1) * side) + " " + std::to_string(((i >> 1) & 1) * side) + " " +
+             std::to_string(((i >> 2) & 1) * side) + "\n";
+    }
+    obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 2 4 8 6\nf 4 3 7 8\nf 3 1 5 7\n";
+    write(dir / name, obj);
+    return (dir / name).string();
+  };
+  for (const auto& [name, side, words] :
+       {std::tuple{"speck.obj", 0.0001, "0.1 mm across, outside the 1 mm to 20 m"},
+        std::tuple{"millimetres.obj", 95.0,
+                   "95 m across, outside the 1 mm to 20 m gopla places (a mesh in "
+                   "millimetres? gopla reads metres)"}}) {
+    try {
+      (void)load_object_model(cube(name, side));
+      ADD_FAILURE() << name << ": no exception";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  }
+  ::testing::internal::CaptureStderr();
+  const auto small = load_object_model(cube("bead.obj", 0.003));
+  const auto mug = load_object_model(cube("box.obj", 0.08));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("bead.obj: the object is 3 mm across"), std::string::npos) << err;
+  EXPECT_EQ(err.find("box.obj"), std::string::npos) << err;
+  EXPECT_NEAR(mug->size().maxCoeff(), 0.08, 1e-6);
+  EXPECT_NEAR(small->size().maxCoeff(), 0.003, 1e-6);
 }
 
 TEST(ObjectModel, RestsOnTheGroundWithSurfaceSamples) {

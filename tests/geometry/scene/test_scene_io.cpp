@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -156,6 +157,10 @@ TEST_F(SceneIo, WrongBitDepth) {
   expect_input_error(scene_dir_, {"depth.png", "single-channel", "3 channels"});
   write_scene(synthetic_scene(), scene_dir_);
   write_text(scene_dir_ / "depth.png", "not a png");
+  expect_input_error(scene_dir_, {"depth.png", "not a PNG file"});
+  // A PNG signature and header followed by garbage: decoded, and refused.
+  std::string broken("\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x00\x40\x00\x00\x00\x30", 24);
+  write_text(scene_dir_ / "depth.png", broken + "garbage");
   expect_input_error(scene_dir_, {"depth.png", "cannot decode"});
 }
 
@@ -204,7 +209,8 @@ TEST_F(SceneIo, MalformedCameraYaml) {
       {good + "depth_scale: 5\n", {"camera.yaml:7:", "'depth_scale' 5 is not metres per depth unit"}},
       // Issue 21, B7: a frame larger than any sensor's is refused before any image is decoded.
       {"fx: 20000\nfy: 20000\ncx: 9999.5\ncy: 9999.5\nwidth: 20000\nheight: 20000\n",
-       {"camera.yaml:5:", "20000x20000 pixels is more than the 16777216"}}};
+       {"camera.yaml:5:", "20000x20000 pixels: 400000000 is more than the 16777216",
+        "GOPLA_MAX_IMAGE_PIXELS"}}};
   for (const auto& [text, parts] : cases) {
     SCOPED_TRACE(text);
     write_text(camera, text);
@@ -351,6 +357,64 @@ TEST_F(SceneIo, BadPcdScenes) {
   write_text(dir_ / "other.yaml", "frame1: {2: box}\n");
   options.objects_file = dir_ / "other.yaml";
   expect_input_error(dir_ / "few.pcd", {"other.yaml", "names no scene 'few'"}, options);
+}
+
+// The header is checked before PCL reads: PCL allocated what a header
+// declared (2 GB for a 1 KB file) and printed a line per point of a field
+// with an unknown TYPE.
+TEST_F(SceneIo, PcdHeadersAreCheckedBeforeReading) {
+  auto header = [](const std::string& type, const std::string& size, std::uint64_t width,
+                   std::uint64_t height, const std::string& data) {
+    return "VERSION 0.7\nFIELDS x y z\nSIZE " + size + "\nTYPE " + type + "\nCOUNT 1 1 1\nWIDTH " +
+           std::to_string(width) + "\nHEIGHT " + std::to_string(height) +
+           "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(width * height) + "\nDATA " + data + "\n";
+  };
+  write_text(dir_ / "type.pcd", header("F Q F", "4 4 4", 8, 6, "ascii") + std::string(48 * 6, '0'));
+  ::testing::internal::CaptureStderr();
+  expect_input_error(dir_ / "type.pcd", {"type.pcd:4: field 'y' has TYPE 'Q'"});
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "nothing printed per point";
+  write_text(dir_ / "size.pcd", header("F F F", "4 3 4", 8, 6, "ascii") + std::string(48 * 6, '0'));
+  expect_input_error(dir_ / "size.pcd", {"size.pcd:4: field 'y' has TYPE 'F' with SIZE 3"});
+  write_text(dir_ / "huge.pcd", header("F F F", "4 4 4", 100000000, 1, "binary") + std::string(1200, '\0'));
+  expect_input_error(
+      dir_ / "huge.pcd",
+      {"huge.pcd:6: WIDTH x HEIGHT: 100000000 is more than the 16777216 points", "GOPLA_MAX_CLOUD_POINTS"});
+  write_text(dir_ / "short.pcd", header("F F F", "4 4 4", 640, 480, "binary") + std::string(1200, '\0'));
+  expect_input_error(dir_ / "short.pcd", {"short.pcd:10: the header declares 307200 points of 12 bytes",
+                                          "holds only 1200 bytes"});
+  std::string compressed = header("F F F", "4 4 4", 640, 480, "binary_compressed");
+  const std::uint32_t sizes[2] = {100000, 640 * 480 * 12};
+  compressed.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  write_text(dir_ / "packed.pcd", compressed + std::string(50, 'x'));
+  expect_input_error(dir_ / "packed.pcd", {"packed.pcd:10: the compressed data claims 100000 bytes"});
+  std::string fields = header("F F F", "4 4 4", 8, 6, "ascii");
+  fields.replace(fields.find("SIZE 4 4 4"), 10, "SIZE 4 4");
+  write_text(dir_ / "fields.pcd", fields);
+  expect_input_error(dir_ / "fields.pcd", {"fields.pcd:3: SIZE has 2 entries for 3 FIELDS"});
+  std::string points = header("F F F", "4 4 4", 8, 6, "ascii");
+  points.replace(points.find("POINTS 48"), 9, "POINTS 47");
+  write_text(dir_ / "points.pcd", points + std::string(300, '0'));
+  expect_input_error(dir_ / "points.pcd", {"points.pcd:9: POINTS must be WIDTH x HEIGHT = 48"});
+  write_text(dir_ / "data.pcd", header("F F F", "4 4 4", 8, 6, "zip"));
+  expect_input_error(dir_ / "data.pcd", {"data.pcd:10: DATA must be ascii, binary or binary_compressed"});
+}
+
+// A PNG's declared size is read before it is decoded: a small file may
+// declare 20000x20000 pixels.
+TEST_F(SceneIo, PngSizesAreCheckedBeforeDecoding) {
+  // The scene's own depth.png, its IHDR saying 20000x20000 (bytes 16-23, big-endian).
+  std::string png;
+  {
+    std::ifstream in(scene_dir_ / "depth.png", std::ios::binary);
+    png.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(png.size(), 24U);
+  for (const std::size_t at : {16, 20}) png.replace(at, 4, std::string("\x00\x00\x4e\x20", 4));
+  { std::ofstream(scene_dir_ / "depth.png", std::ios::binary) << png; }
+  expect_input_error(scene_dir_, {"depth.png: the image is 20000x20000, camera.yaml is 64x48"});
+  write_scene(synthetic_scene(), scene_dir_);
+  write_text(scene_dir_ / "rgb.png", "GIF89a not a png at all");
+  expect_input_error(scene_dir_, {"rgb.png: not a PNG file"});
 }
 
 // ---- the real mOSD frames ----
