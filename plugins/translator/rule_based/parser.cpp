@@ -56,6 +56,9 @@ std::vector<Reference> parse_anchors(const Tokens& t, std::size_t at, PhraseKind
 ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& context) {
   ParsedInstruction out;
   std::vector<OpenPhrase> open;
+  // "left of and in front of the bowl": phrases that share the anchor of the
+  // next complete clause.
+  std::vector<Clause> sharing;
   std::size_t i = 0;
   while (i < t.size()) {
     if (is_boundary(t[i])) {
@@ -101,6 +104,13 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
       for (const auto& a : c.anchors) recognised = recognised || a.known || a.one || a.others || a.support;
       if (!usable || (c.weak && !recognised)) {
         if (c.weak) continue;
+        if (c.anchors.empty() && j + 1 < t.size() && t[j] == "and" &&
+            (e->kind == PhraseKind::Direction || e->kind == PhraseKind::On)) {
+          sharing.push_back(c);
+          i = j + 1;
+          consumed = true;
+          break;
+        }
         out.dangling.push_back(c.phrase);
         i = i + 1;
         consumed = true;
@@ -113,6 +123,11 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
         c.anchors.front().possessive.reset();
         c.weak = false;
       }
+      for (Clause& shared : sharing) {
+        shared.anchors = c.anchors;
+        out.clauses.push_back(std::move(shared));
+      }
+      sharing.clear();
       out.clauses.push_back(std::move(c));
       i = end;
       consumed = true;
@@ -138,6 +153,7 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
     }
     ++i;
   }
+  for (const Clause& c : sharing) out.dangling.push_back(c.phrase);
   // "the blue one" takes its category from the last object word before it
   // ("two books; put it on the green one"); with none, the resolver uses the object's.
   std::vector<Reference*> in_order;

@@ -73,7 +73,35 @@ class Builder {
   void note(std::string n) { notes_.push_back(std::move(n)); }
   [[nodiscard]] bool empty() const { return plans_.items.empty(); }
 
+  // Two relations to one anchor that no place satisfies at once ("left of and
+  // right of the bowl", "on and behind the box"): the product of their maps
+  // is empty, and dropping one would place somewhere the user did not ask.
+  void check_contradictions() const {
+    for (std::size_t a = 0; a < plans_.items.size(); ++a) {
+      for (std::size_t b = a + 1; b < plans_.items.size(); ++b) {
+        const Plan& p = plans_.items[a];
+        const Plan& q = plans_.items[b];
+        if (p.anchor_id != q.anchor_id) continue;
+        const bool one_on = (p.relation == Relation::On) != (q.relation == Relation::On);
+        const bool opposed = p.relation != Relation::On && q.relation != Relation::On &&
+                             relation_vector(p.relation).dot(relation_vector(q.relation)) < -0.5;
+        if (!one_on && !opposed) continue;
+        const Detection* anchor = nullptr;
+        for (const auto& d : detections_.items) {
+          if (d.id == p.anchor_id) anchor = &d;
+        }
+        // A stream, not operator+: GCC 12 warns falsely (-Wrestrict, PR 105651) on the chain.
+        std::ostringstream message;
+        message << "'" << relation_text(p.relation) << "' and '" << relation_text(q.relation) << "' "
+                << (anchor != nullptr ? describe(*anchor) : std::string("the same object"))
+                << " contradict each other: no place is both; name one of them, or two different objects";
+        throw InputError(message.str());
+      }
+    }
+  }
+
   Plans finish() {
+    check_contradictions();
     plans_.translator = "rule_based";
     std::string r;
     for (const auto& part : parts_) r += (r.empty() ? "" : "; ") + part;

@@ -197,6 +197,10 @@ cases:
   - {scene: office, object: pen, instruction: "to the left of the lamp and the red mug", expect: [[11, left], [5, left]]}
   - {scene: office, object: pen, instruction: "in front of the monitor, and to the left of the mouse", expect: [[2, front], [3, left]]}
   - {scene: office, object: pen, instruction: "put it on the right of the keyboard and behind the white mug", expect: [[1, right], [6, behind]]}
+  # Two relations sharing one anchor ("X of and Y of the Z").
+  - {scene: office, object: pen, instruction: "put it behind and to the right of the phone", expect: [[10, right-behind]]}
+  - {scene: office, object: pen, instruction: "left of and behind the blue mug", expect: [[4, left-behind]]}
+  - {scene: kitchen, object: spoon, instruction: "to the right of and in front of the bottle", expect: [[9, right-front]]}
 
   # --- errors ---
   - {scene: office, object: pen, instruction: "Put it next to the teapot", error: anchor_not_found}
@@ -214,6 +218,12 @@ cases:
   - {scene: office, object: pen, instruction: "behind the third book", error: anchor_not_found}
   - {scene: shelf, object: pen, instruction: "between the vases", error: anchor_not_found}
   - {scene: office, object: pen, instruction: "put it somewhere nice", error: input}
+  # Issue 21, B9: contradictory relations to one anchor are refused, not half-read.
+  - {scene: office, object: pen, instruction: "put the pen left of and right of the keyboard", error: input}
+  - {scene: office, object: pen, instruction: "left of the keyboard and right of the keyboard", error: input}
+  - {scene: office, object: pen, instruction: "in front of and behind the monitor", error: input}
+  - {scene: office, object: pen, instruction: "on and left of the brown book", error: input}
+  - {scene: office, object: pen, instruction: "behind the lamp and in front of the lamp", error: input}
 
   # --- kitchen ---
   - {scene: kitchen, object: fork, instruction: "Put the fork to the left of the plate", expect: [[1, left]]}
