@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -308,6 +309,22 @@ TEST(Cli, MissingRequestFileIsBadInput) {
   EXPECT_NE(o.err.find("does/not/exist.yaml: request file not found"), std::string::npos) << o.err;
 }
 
+// Issue 21, B12: a file that is not a request (a password file) is named,
+// not quoted back.
+TEST(Cli, ARequestFileThatIsNoRequestIsNotEchoed) {
+  const auto request = temp_file("shadow", "root:$y$j9T$secret:19000:0:99999:7:::\ndaemon:*:19000::::::\n");
+  auto o = gopla("run pipelines/demo.yaml --request '" + request.string() + "'");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("shadow:1:1: error: not a gopla request: none of its 2 top-level fields"),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(o.err.find("secret"), std::string::npos) << o.err;
+  auto pipeline = gopla("validate '" + request.string() + "'");
+  EXPECT_EQ(pipeline.status, 2);
+  EXPECT_NE(pipeline.err.find("not a gopla pipeline"), std::string::npos) << pipeline.err;
+  EXPECT_EQ(pipeline.err.find("secret"), std::string::npos) << pipeline.err;
+}
+
 TEST(Cli, StageFailureNamesStageAndPlugin) {
   const auto request =
       temp_file("request.yaml", "instruction: left of the mug\nscene: missing-scene.yaml\nobject: mug\n");
@@ -322,6 +339,40 @@ TEST(Cli, ExplicitNonPluginLibraryIsRefused) {
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("not a gopla plugin: it does not export gopla_plugin_abi_v1"), std::string::npos)
       << o.err;
+}
+
+// Issue 21, B16: a plugin the user may not read is "permission denied", not
+// "not a shared library". Root reads everything, so the suite drops to
+// nobody with setpriv there.
+TEST(Cli, AnUnreadablePluginSaysPermissionDenied) {
+  std::string as_user;
+  if (::geteuid() == 0) {
+    if (std::system("command -v setpriv > /dev/null") != 0) GTEST_SKIP() << "root without setpriv";
+    as_user = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    // A checkout under a private home is out of nobody's reach.
+    if (gopla_testing::run_shell(as_user + "'" GOPLA_BIN "' --version").status != 0)
+      GTEST_SKIP() << "nobody cannot run " GOPLA_BIN;
+  }
+  const fs::path dir = fs::temp_directory_path() / ("gopla-cli-unreadable-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+  const fs::path library = dir / "libsecret_plugin.so";
+  fs::copy_file(GOPLA_NOT_A_PLUGIN, library, fs::copy_options::overwrite_existing);
+  fs::permissions(library, fs::perms::none);
+  auto o = gopla_testing::run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH " + as_user +
+                                    "'" GOPLA_BIN "' --plugin-path '" + library.string() + "' plugins");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("libsecret_plugin.so: cannot read the plugin library: Permission denied"),
+            std::string::npos)
+      << o.err;
+  // In a plugin folder it is skipped with the same reason.
+  auto folder = gopla_testing::run_shell("cd '" GOPLA_SOURCE_DIR "' && env -u GOPLA_PLUGIN_PATH " + as_user +
+                                         "'" GOPLA_BIN "' --plugin-path '" + dir.string() + "' plugins");
+  EXPECT_NE(folder.err.find("skipping " + library.string() + ": cannot read it: Permission denied"),
+            std::string::npos)
+      << folder.err;
+  fs::remove_all(dir);
 }
 
 TEST(Cli, MissingPluginFolderInEnvironmentIsOnlyAWarning) {

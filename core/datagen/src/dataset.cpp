@@ -76,10 +76,17 @@ void check_manifest(const DatasetOptions& options, const std::string& pipeline_n
         throw InputError(options.out.string() + " holds a data set made with " + key + " " +
                          have[key].dump() + ", not " + want[key].dump() + ": write to another --out folder");
     }
-    // A rerun may ask for more samples: the manifest keeps the largest count.
-    const std::uint64_t samples = std::max<std::uint64_t>(have.value("samples", 0), options.samples);
-    if (samples == have.value("samples", std::uint64_t{0})) return;
-    have["samples"] = samples;
+    // A rerun may ask for more samples, not fewer: the index would then list
+    // a part of the folder and dataset.json the whole (both are rewritten).
+    const std::uint64_t had = have.value("samples", std::uint64_t{0});
+    if (options.samples < had) {
+      throw InputError(options.out.string() + " holds a data set of " + std::to_string(had) +
+                       " samples (dataset.json); --samples " + std::to_string(options.samples) +
+                       " would index only part of it: rerun with --samples " + std::to_string(had) +
+                       " or more, or write to another --out folder");
+    }
+    if (options.samples == had) return;
+    have["samples"] = options.samples;
     write_json_atomically(file, have);
     return;
   }
@@ -129,6 +136,10 @@ DatasetReport generate_dataset(const Registry& registry, const DatasetOptions& o
                                const std::function<void(const DatasetProgress&)>& progress) {
   if (options.samples == 0) throw InputError("--samples must be at least 1");
   if (options.jobs < 1) throw InputError("--jobs must be at least 1");
+  std::error_code ec;
+  if (fs::exists(options.out, ec) && !fs::is_directory(options.out, ec)) {
+    throw InputError("--out " + options.out.string() + ": is a file, expected a data set folder");
+  }
   LoadOptions load;
   load.overrides = options.overrides;
   load.sources = {{"job", kJobType, true, "the sample to make: index, seed, attempt"}};
@@ -139,7 +150,11 @@ DatasetReport generate_dataset(const Registry& registry, const DatasetOptions& o
     pipelines.push_back(Pipeline::load_file(registry, options.pipeline, load));
   const std::string pipeline_name = pipelines.front().name();
 
-  fs::create_directories(options.out / "samples");
+  fs::create_directories(options.out / "samples", ec);
+  if (ec) {
+    throw InputError("--out " + options.out.string() +
+                     ": cannot create the data set folder: " + ec.message());
+  }
   check_manifest(options, pipeline_name);
 
   std::vector<std::uint64_t> todo;

@@ -1,9 +1,12 @@
 #include "gopla/kernel/plugin_loader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+
+#include <unistd.h>
 
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
@@ -72,6 +75,13 @@ std::optional<std::vector<std::string>> exported_symbols(const fs::path& file, s
   }
 }
 
+// Empty when `file` can be read; else why not ("Permission denied"), which
+// Boost.DLL would report only as a failed iostream.
+std::string unreadable(const fs::path& file) {
+  if (::access(file.c_str(), R_OK) == 0) return {};
+  return std::strerror(errno);
+}
+
 bool has_symbol(const std::vector<std::string>& names, const char* symbol) {
   return std::find(names.begin(), names.end(), symbol) != names.end();
 }
@@ -86,6 +96,9 @@ void PluginLoader::load_file(const fs::path& library) {
   const fs::path canonical = fs::canonical(library, ec);
   if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end()) return;
 
+  if (const std::string why = unreadable(library); !why.empty()) {
+    throw InputError(name + ": cannot read the plugin library: " + why);
+  }
   std::string why;
   auto symbols = exported_symbols(library, why);
   if (!symbols) throw InputError(name + ": not a shared library (" + why + ")");
@@ -155,6 +168,10 @@ void PluginLoader::load_directory(const fs::path& folder) {
   }
   std::sort(libraries.begin(), libraries.end());  // deterministic order
   for (const auto& file : libraries) {
+    if (const std::string cannot = unreadable(file); !cannot.empty()) {
+      warn("skipping " + file.string() + ": cannot read it: " + cannot);
+      continue;
+    }
     std::string why;
     auto symbols = exported_symbols(file, why);
     if (!symbols || !has_symbol(*symbols, GOPLA_ABI_SYMBOL)) {

@@ -123,6 +123,38 @@ TEST(Generate, RefusesAnotherDataSetInTheSameFolder) {
   }
 }
 
+// Issue 21, B14: a rerun asking for fewer samples would index a part of the
+// folder while dataset.json and the folders say the whole.
+TEST(Generate, RefusesFewerSamplesThanTheFolderHolds) {
+  const fs::path out = scratch_dir("fewer");
+  dg::generate_dataset(datagen_registry(), small_run("gopla.yaml", out, 2));
+  try {
+    dg::generate_dataset(datagen_registry(), small_run("gopla.yaml", out, 1));
+    FAIL() << "indexed 1 of 2 samples";
+  } catch (const gopla::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds a data set of 2 samples (dataset.json); --samples 1 would "
+                                         "index only part of it"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(dg::read_dataset_index(out)["entries"].size(), 2u) << "the index is untouched";
+}
+
+TEST(Generate, RefusesAFileAsTheOutputFolder) {
+  const fs::path out = scratch_dir("onto-a-file") / "data.json";
+  std::ofstream(out) << "mine";
+  try {
+    dg::generate_dataset(datagen_registry(), small_run("gopla.yaml", out, 1));
+    FAIL() << "wrote into a file";
+  } catch (const gopla::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("data.json: is a file, expected a data set folder"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ifstream in(out);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "mine");
+}
+
 // Every generated scene, checked by FCL directly (not through the refiner's
 // own check): no two objects touch, except an object and the one it rests on;
 // every footprint lies on the table.
