@@ -1,5 +1,7 @@
 #include "arrange_report.hpp"
 
+#include "output_files.hpp"
+
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -60,7 +62,9 @@ void write_arrangement_image(const ArrangeResult& result, const std::filesystem:
     label(img, "- " + s.id + " - skipped", {10, y}, {160, 160, 160});
     y += 20;
   }
-  if (!cv::imwrite(file.string(), img)) throw Error(file.string() + ": cannot write the image");
+  write_atomically(file, [&](const std::filesystem::path& temporary) {
+    if (!cv::imwrite(temporary.string(), img)) throw Error(file.string() + ": cannot write the image");
+  });
 }
 
 void print_arrangement_summary(const ArrangeResult& result) {

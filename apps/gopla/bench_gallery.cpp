@@ -1,5 +1,9 @@
 #include "bench_gallery.hpp"
 
+#include <sstream>
+
+#include "output_files.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -72,8 +76,7 @@ std::size_t write_bench_gallery(const std::vector<evaluation::BenchCase>& cases,
                                 const std::vector<evaluation::PipelineRun>& runs,
                                 const std::filesystem::path& directory, std::size_t per_pipeline) {
   std::filesystem::create_directories(directory);
-  std::ofstream index(directory / "index.md");
-  if (!index) throw Error((directory / "index.md").string() + ": cannot write the gallery index");
+  std::ostringstream index;  // written whole at the end
   index << "# Worst cases\n\nMade by `gopla bench --gallery`: each picture is the case placed again, "
            "drawn like `gopla place --viz`, with the ground truth and the failed checks at the bottom.\n";
   std::size_t written = 0;
@@ -108,13 +111,16 @@ std::size_t write_bench_gallery(const std::vector<evaluation::BenchCase>& cases,
         } else if (result.detections != nullptr) {
           for (const Detection& d : result.detections->items) classes[d.id] = d.class_name;
         }
-        write_placement_image(result, folder / name, footer_of(cases[i], o, classes));
+        write_atomically(folder / name, [&](const std::filesystem::path& temporary) {
+          write_placement_image(result, temporary, footer_of(cases[i], o, classes));
+        });
         ++written;
       } catch (const std::exception& e) {
         index << "  (no picture: " << e.what() << ")\n";
       }
     }
   }
+  write_text_atomically(directory / "index.md", index.str());
   return written;
 }
 

@@ -15,6 +15,7 @@
 #include "app.hpp"
 #include "arrange_report.hpp"
 #include "gopla/place/arrange.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 
@@ -27,9 +28,7 @@ struct ArrangeArgs {
 };
 
 void write_json(const nlohmann::json& j, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-  if (!out) throw Error(file.string() + ": cannot write");
+  write_text_atomically(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 // Removes the temporary scenes of a run without --out, whatever happens.
@@ -67,6 +66,8 @@ Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   add_timeout_option(cmd, args->timeout_ms, "a step");
   return [&options, args]() {
+    check_output_folder(args->out, "--out");
+    check_output_file(args->viz, "--viz", {".png", ".jpg", ".jpeg", ".bmp"});
     const ArrangePlan plan = read_arrange_plan(args->plan);
     Registry registry;
     load_plugins(registry, options);

@@ -86,6 +86,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   check_output_file(args.out, "--out");  // before minutes of placements
   check_output_file(args.markdown, "--markdown");
   check_output_file(args.confusion, "--confusion", {".png"});
+  check_output_folder(args.gallery, "--gallery");
   tune_allocator_for_placement();
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -41,6 +41,8 @@ int run_show(const DatasetArgs& args, const GlobalOptions& options) {
   std::string ext = out.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext != ".png") throw InputError(args.out + ": --out must name a .png file");
+  if (std::filesystem::is_directory(out))
+    throw InputError("--out " + args.out + ": is a folder; name a file in it");
   const DatasetSample sample = read_sample_by_index(open_dataset(args.dir), args.index);
   SheetOptions sheet_options;
   sheet_options.plan = args.plan;

@@ -13,6 +13,7 @@
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/placer.hpp"
+#include "output_files.hpp"
 #include "place_report.hpp"
 
 namespace gopla::app {
@@ -58,6 +59,7 @@ Command add_demo_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--source", args->source, "the gopla source tree (data/, pipelines/)");
   return [&options, args]() {
     const fs::path root = project_root(args->source);
+    check_output_folder(args->out, "--out");
     const fs::path out(args->out);
     fs::create_directories(out);
     const geometry::RenderedLayout rendered =

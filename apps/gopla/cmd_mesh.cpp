@@ -13,6 +13,7 @@
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 namespace {
@@ -95,8 +96,10 @@ int info(const MeshArgs& args, const GlobalOptions& options) {
 }
 
 int export_ply(const MeshArgs& args, const GlobalOptions& options) {
+  check_output_file(args.out, "--out", {".ply"});
   const Resolved r = resolve(args, options);
-  geometry::save_mesh_ply(r.mesh, args.out);
+  write_atomically(
+      args.out, [&](const std::filesystem::path& temporary) { geometry::save_mesh_ply(r.mesh, temporary); });
   if (!options.quiet) {
     spdlog::info("{}: {} vertices, {} faces from {}", args.out, r.mesh.vertices.cols(), r.mesh.faces.cols(),
                  r.source);

@@ -19,6 +19,7 @@
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 namespace {
@@ -139,6 +140,7 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& options) {
 
   return [&options, args, info, exp, render]() {
     if (render->parsed()) {
+      check_output_folder(args->out, "--out");
       const geometry::RenderedLayout rendered = geometry::render_layout(geometry::read_layout(args->layout));
       geometry::write_scene(rendered.scene, args->out);
       if (!options.quiet) {
@@ -159,13 +161,17 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& options) {
     if (exp->parsed()) {
       if (args->ply.empty() && args->pcd.empty())
         throw InputError("scene export: give --ply OUT.ply and/or --pcd OUT.pcd");
+      check_output_file(args->ply, "--ply", {".ply"});
+      check_output_file(args->pcd, "--pcd", {".pcd"});
       const Scene scene = load(*args);
       PointCloud cloud = scene.cloud;
       if (args->support_frame) cloud.xyz = geometry::to_support_frame(scene.support, cloud.xyz).cast<float>();
       const auto encoding = args->ascii ? geometry::CloudEncoding::Ascii : geometry::CloudEncoding::Binary;
       for (const std::string& file : {args->ply, args->pcd}) {
         if (file.empty()) continue;
-        geometry::write_point_cloud(cloud, file, encoding);
+        write_atomically(file, [&](const std::filesystem::path& temporary) {
+          geometry::write_point_cloud(cloud, temporary, encoding);
+        });
         if (!options.quiet) spdlog::info("wrote {} points to {}", cloud.size(), file);
       }
       return kOk;

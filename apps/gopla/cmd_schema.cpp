@@ -8,6 +8,7 @@
 #include "app.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/schema.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 
@@ -17,6 +18,7 @@ Command add_schema_command(CLI::App& app, const GlobalOptions& options) {
   auto out = std::make_shared<std::string>();
   cmd->add_option("--out", *out, "write to FILE instead of standard output");
   return [&options, out]() {
+    check_output_file(*out, "--out");
     Registry registry;
     load_plugins(registry, options);
     const std::string text = pipeline_schema(registry).dump(2) + "\n";
@@ -24,8 +26,7 @@ Command add_schema_command(CLI::App& app, const GlobalOptions& options) {
       std::cout << text;
       return kOk;
     }
-    std::ofstream file(*out);
-    if (!file || !(file << text)) throw Error(*out + ": cannot write");
+    write_text_atomically(*out, text);
     return kOk;
   };
 }

@@ -26,6 +26,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/nn/training.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
+#include "output_files.hpp"
 #include "segment_views.hpp"
 #include "training_plot.hpp"
 
@@ -233,6 +234,13 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
   options.threads = args.threads;
   options.config = config_of(args.configs);
   options.command = command_of(global.argv);
+  {
+    std::error_code ec;
+    if (fs::is_directory(options.out, ec))
+      throw InputError("--out " + args.out + ": is a folder; name the checkpoint file (e.g. model.pt)");
+    check_output_folder(options.out.parent_path().string(), "--out");
+    check_output_file(args.plot, "--plot", {".png"});
+  }
   // The recogniser learns a detector's segments when asked (segment_views.hpp).
   std::shared_ptr<Registry> registry;
   if (!args.segments.empty()) {

@@ -18,6 +18,7 @@
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
+#include "output_files.hpp"
 
 namespace gopla::app {
 
@@ -534,7 +535,8 @@ void write_sheet(const Sheet& sheet, const fs::path& file) {
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   bool written = false;
   try {
-    written = cv::imwrite(file.string(), sheet.image);
+    write_atomically(
+        file, [&](const fs::path& temporary) { written = cv::imwrite(temporary.string(), sheet.image); });
   } catch (const cv::Exception& e) {
     throw InputError(file.string() + ": cannot write the sheet: " + e.what());
   }

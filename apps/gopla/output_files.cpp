@@ -32,6 +32,22 @@ void check_output_file(const std::string& file, const std::string& option,
   }
 }
 
+void check_output_folder(const std::string& folder, const std::string& option) {
+  if (folder.empty()) return;
+  std::error_code ec;
+  fs::path path(folder);
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+    throw InputError(option + " " + folder + ": is a file, expected a folder");
+  for (fs::path above = fs::absolute(path, ec).parent_path(); !above.empty(); above = above.parent_path()) {
+    if (fs::exists(above, ec)) {
+      if (!fs::is_directory(above, ec))
+        throw InputError(option + " " + folder + ": " + above.string() + " is a file, not a folder");
+      return;
+    }
+    if (above == above.root_path()) return;
+  }
+}
+
 void write_atomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   fs::path temporary = file;
   temporary.replace_filename("." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) +

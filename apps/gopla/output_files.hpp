@@ -18,6 +18,11 @@ namespace gopla::app {
 void check_output_file(const std::string& file, const std::string& option,
                        const std::vector<std::string>& extensions = {});
 
+// Throws InputError naming `option` when `folder` cannot be an output folder:
+// it is a file, or the nearest existing folder above it is a file. A folder
+// that does not exist yet passes (the command creates it). Empty passes.
+void check_output_folder(const std::string& folder, const std::string& option);
+
 // Calls write(temporary) for a temporary path beside `file` with the same
 // extension, then renames it to `file`. Throws Error naming `file` when the
 // rename fails; the temporary is removed on every failure.
