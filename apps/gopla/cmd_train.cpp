@@ -238,8 +238,14 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
     std::error_code ec;
     if (fs::is_directory(options.out, ec))
       throw InputError("--out " + args.out + ": is a folder; name the checkpoint file (e.g. model.pt)");
+    // The folders of --out and --plot are made when missing.
     check_output_folder(options.out.parent_path().string(), "--out");
-    check_output_file(args.plot, "--plot", {".png"});
+    if (!args.plot.empty()) {
+      const fs::path plot(args.plot);
+      check_output_folder(plot.parent_path().string(), "--plot");
+      if (fs::is_directory(plot, ec) || plot.extension() != ".png")
+        throw InputError("--plot " + args.plot + ": expected a file ending in .png");
+    }
   }
   // The recogniser learns a detector's segments when asked (segment_views.hpp).
   std::shared_ptr<Registry> registry;
@@ -263,6 +269,7 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
   if (!fs::is_directory(options.data, ec))
     throw InputError(args.data + ": not a folder (gopla train reads a gopla datagen folder)");
   if (options.out.has_parent_path()) fs::create_directories(options.out.parent_path(), ec);
+  if (fs::path(args.plot).has_parent_path()) fs::create_directories(fs::path(args.plot).parent_path(), ec);
 
   const bool rank_zero = is_rank_zero();
   const fs::path plot =

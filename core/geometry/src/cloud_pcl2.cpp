@@ -193,7 +193,17 @@ PointCloud from_pcl2(const pcl::PCLPointCloud2& cloud, const std::string& file, 
       out.rgb.col(k) << static_cast<std::uint8_t>(packed >> 16), static_cast<std::uint8_t>(packed >> 8),
           static_cast<std::uint8_t>(packed);
     }
-    if (label) out.instance(k) = static_cast<int>(value_at(p + label->offset, label->datatype));
+    if (label) {
+      // An instance id is an int; a float or uint32 label may be anything.
+      const double id = value_at(p + label->offset, label->datatype);
+      if (!(id >= std::numeric_limits<int>::min() && id <= std::numeric_limits<int>::max()) ||
+          id != std::floor(id)) {
+        throw InputError(file + ": label " + std::to_string(id) + " of point " +
+                         std::to_string(kept[static_cast<std::size_t>(k)]) +
+                         " is not a whole number an int holds");
+      }
+      out.instance(k) = static_cast<int>(id);
+    }
     for (std::size_t s = 0; s < scalars.size(); ++s) {
       values[s](k) = static_cast<float>(value_at(p + scalars[s]->offset, scalars[s]->datatype));
     }

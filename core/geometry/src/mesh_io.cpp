@@ -75,13 +75,18 @@ Mesh load_mesh(const std::filesystem::path& file, const WarningSink& warn) {
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_CAMERAS | aiComponent_LIGHTS);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(name, aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                                     aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                                     aiProcess_PreTransformVertices);
+  // ValidateDataStructure runs first: it refuses a face index past the last
+  // vertex (a PLY that names vertex 12320772 of 8 made the later steps read
+  // out of bounds; found by tests/fuzz/fuzz_mesh.cpp).
+  const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure | aiProcess_RemoveComponent |
+                                                     aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                     aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
     const std::string reason = importer.GetErrorString();
-    // assimp refuses a file whose meshes hold only points or lines.
-    const bool no_triangles = lower(reason).find("no output meshes") != std::string::npos;
+    // assimp refuses a file whose meshes hold only points or lines (or, in
+    // its validation, no faces at all).
+    const bool no_triangles = lower(reason).find("no output meshes") != std::string::npos ||
+                              lower(reason).find("contains no faces") != std::string::npos;
     throw InputError(name + (no_triangles ? ": the mesh has no triangle (" : ": cannot read the mesh (") +
                      reason + ")");
   }

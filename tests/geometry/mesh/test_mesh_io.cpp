@@ -155,6 +155,18 @@ TEST(LoadMesh, BadInputNamesTheFile) {
   expect_input_error(dir.path(), "not a regular file");
   write(dir / "bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   expect_input_error(dir / "bad_index.obj", "");
+  // A binary PLY face naming vertex 12320772 of 3: assimp's later steps read
+  // out of bounds unless its validation runs first (found by fuzz_mesh).
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  const std::int32_t face[3] = {12320772, 1, 2};
+  ply.push_back(3);
+  ply.append(reinterpret_cast<const char*>(face), sizeof face);
+  write(dir / "far_index.ply", ply);
+  expect_input_error(dir / "far_index.ply", "is out of range");
 }
 
 // A PLY header is a promise assimp allocates for: a 300-byte file declaring

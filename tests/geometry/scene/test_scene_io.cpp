@@ -341,6 +341,12 @@ TEST_F(SceneIo, BadPcdScenes) {
   expect_input_error(dir_ / "nan.pcd", {"nan.pcd", "no valid point"});
   write_pcd(dir_ / "flat.pcd", 48, 1, [](int u, int) { return std::to_string(u * 0.01) + " 0 1 0 0"; });
   expect_input_error(dir_ / "flat.pcd", {"flat.pcd", "not organized"});
+  // A label no int holds was cast regardless (undefined; found by fuzz_pcd).
+  write_pcd(dir_ / "label.pcd", 8, 6, [](int u, int v) {
+    return std::to_string(0.01 * (u - 4)) + " " + std::to_string(0.01 * (v - 3)) + " 1 0 " +
+           (u == 2 && v == 1 ? "3000000000" : "20");
+  });
+  expect_input_error(dir_ / "label.pcd", {"label.pcd: label 3000000000", "is not a whole number an int holds"});
   write_text(dir_ / "junk.pcd", "not a pcd\n");
   expect_input_error(dir_ / "junk.pcd", {"junk.pcd"});
   expect_input_error(dir_ / "gone.pcd", {"gone.pcd", "no such"});
