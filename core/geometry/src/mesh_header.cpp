@@ -25,6 +25,11 @@ std::uint64_t property_bytes(const std::string& type) {
   return 0;
 }
 
+bool is_integer_type(const std::string& type) {
+  return property_bytes(type) > 0 && type != "float" && type != "float32" && type != "double" &&
+         type != "float64";
+}
+
 // The PLY header's elements against the limit and the bytes that follow it:
 // each element needs at least its fixed-size properties (binary) or one
 // character and one separator per property (ascii).
@@ -41,7 +46,8 @@ void check_ply(const std::filesystem::path& file, std::uint64_t file_bytes) {
     int line = 0;
   };
   std::vector<Element> elements;
-  while (std::getline(in, line)) {
+  bool ended = false;
+  while (!ended && std::getline(in, line)) {
     ++number;
     header_bytes += line.size() + 1;
     if (header_bytes > kMaxPlyHeaderBytes) {
@@ -49,35 +55,51 @@ void check_ply(const std::filesystem::path& file, std::uint64_t file_bytes) {
                        " bytes (not a PLY file?)");
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "end_header") break;
-    if (key == "format") {
-      std::string format;
-      words >> format;
-      binary = format.rfind("binary", 0) == 0;
+    const std::string at = file.string() + ":" + std::to_string(number) + ": ";
+    // assimp reads a header it does not understand in its own way (a
+    // property line with binary bytes in it made it reserve 15 GB): only the
+    // header grammar of the PLY format passes.
+    if (std::any_of(line.begin(), line.end(), [](char c) { return (c < 0x20 && c != '\t') || c == 0x7f; })) {
+      throw InputError(at + "a control byte in the PLY header");
+    }
+    std::istringstream stream(line);
+    std::vector<std::string> words;
+    for (std::string w; stream >> w;) words.push_back(w);
+    const std::string key = words.empty() ? std::string() : words[0];
+    auto expect = [&](bool ok, const std::string& what) {
+      if (!ok) throw InputError(at + "'" + limits::excerpt(line) + "': expected " + what);
+    };
+    if (number == 1) {
+      expect(words.size() == 1 && key == "ply", "'ply' as the first line");
+    } else if (key == "format") {
+      expect(words.size() == 3 && (words[1] == "ascii" || words[1] == "binary_little_endian" ||
+                                   words[1] == "binary_big_endian"),
+             "format ascii|binary_little_endian|binary_big_endian VERSION");
+      binary = words[1] != "ascii";
+    } else if (key == "comment" || key == "obj_info") {
+      continue;
     } else if (key == "element") {
-      Element e;
-      words >> e.name;
-      std::string count;
-      words >> count;
-      if (count.empty() || count.size() > 19 || !std::all_of(count.begin(), count.end(), ::isdigit)) {
-        throw InputError(file.string() + ":" + std::to_string(number) + ": element '" +
-                         limits::excerpt(e.name) + "' has no whole-number count");
-      }
-      e.count = std::stoull(count);
-      e.line = number;
-      elements.push_back(e);
-    } else if (key == "property" && !elements.empty()) {
-      std::string type;
-      words >> type;
+      expect(words.size() == 3 && words[2].size() <= 19 &&
+                 std::all_of(words[2].begin(), words[2].end(), [](char c) { return c >= '0' && c <= '9'; }),
+             "element NAME COUNT");
+      elements.push_back({words[1], std::stoull(words[2]), 0, number});
+    } else if (key == "property") {
+      expect(!elements.empty(), "an element before its properties");
+      const bool list = words.size() == 5 && words[1] == "list";
+      expect((words.size() == 3 && property_bytes(words[1]) > 0) ||
+                 (list && is_integer_type(words[2]) && property_bytes(words[3]) > 0),
+             "property TYPE NAME or property list COUNT_TYPE TYPE NAME");
       // A list costs at least its count (binary) or one value (ascii).
-      if (type == "list") words >> type;
-      const std::uint64_t bytes = std::max<std::uint64_t>(1, property_bytes(type));
+      const std::uint64_t bytes = property_bytes(list ? words[2] : words[1]);
       elements.back().min_bytes += binary ? bytes : 2;
+    } else if (key == "end_header") {
+      expect(words.size() == 1, "end_header alone");
+      ended = true;
+    } else {
+      expect(false, "format, comment, obj_info, element, property or end_header");
     }
   }
+  if (!ended) throw InputError(file.string() + ": the PLY header has no end_header line");
   const std::uint64_t body = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
   std::uint64_t needed = 0;
   for (const Element& e : elements) {

@@ -75,21 +75,34 @@ Mesh load_mesh(const std::filesystem::path& file, const WarningSink& warn) {
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_CAMERAS | aiComponent_LIGHTS);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // ValidateDataStructure runs first: it refuses a face index past the last
-  // vertex (a PLY that names vertex 12320772 of 8 made the later steps read
-  // out of bounds; found by tests/fuzz/fuzz_mesh.cpp).
-  const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure | aiProcess_RemoveComponent |
-                                                     aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_SortByPType | aiProcess_PreTransformVertices);
-  if (scene == nullptr) {
-    const std::string reason = importer.GetErrorString();
+  // Read and validated first, then checked, then post-processed: the
+  // validation refuses a face index past the last vertex (a PLY face naming
+  // vertex 12320772 of 8 made the later steps read out of bounds), and a face
+  // of no vertex makes assimp 5.2's triangulation abort the process (both
+  // found by tests/fuzz/fuzz_mesh.cpp).
+  const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
+  auto refusal = [&](const std::string& reason) {
     // assimp refuses a file whose meshes hold only points or lines (or, in
     // its validation, no faces at all).
     const bool no_triangles = lower(reason).find("no output meshes") != std::string::npos ||
                               lower(reason).find("contains no faces") != std::string::npos;
-    throw InputError(name + (no_triangles ? ": the mesh has no triangle (" : ": cannot read the mesh (") +
-                     reason + ")");
+    return InputError(name + (no_triangles ? ": the mesh has no triangle (" : ": cannot read the mesh (") +
+                      reason + ")");
+  };
+  if (scene == nullptr) throw refusal(importer.GetErrorString());
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      if (mesh->mFaces[f].mNumIndices == 0) {
+        throw InputError(name + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                         " has no vertex");
+      }
+    }
   }
+  scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                       aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                       aiProcess_PreTransformVertices);
+  if (scene == nullptr) throw refusal(importer.GetErrorString());
 
   Eigen::Index vertex_total = 0, face_total = 0;
   bool any_colour = false;

@@ -1,7 +1,9 @@
 #include "pcd_header.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +30,66 @@ std::uint64_t whole_number(const std::string& where, const std::string& key, con
     throw InputError(where + ": " + key + " must be a whole number, got '" + limits::excerpt(text) + "'");
   }
   return std::stoull(text);
+}
+
+// PCL 1.13's ASCII reader writes out of bounds on some malformed lines
+// (found by tests/fuzz/fuzz_pcd.cpp, confirmed by valgrind): it is handed only
+// a body of exactly `points` lines of `values` numbers each.
+void check_ascii_body(std::istream& in, const std::string& file, int header_lines, std::uint64_t points,
+                      std::uint64_t values) {
+  std::string line;
+  std::uint64_t seen = 0;
+  for (int number = header_lines + 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // PCL skips empty lines
+    const std::string at = file + ":" + std::to_string(number) + ": ";
+    if (++seen > points) throw InputError(at + "more points than the header's " + std::to_string(points));
+    std::uint64_t count = 0;
+    const char* p = line.c_str();
+    for (;;) {
+      while (*p == ' ' || *p == '\t') ++p;
+      if (*p == '\0') break;
+      char* end = nullptr;
+      (void)std::strtod(p, &end);
+      if (end == p || (*end != '\0' && *end != ' ' && *end != '\t')) {
+        throw InputError(at + "'" + limits::excerpt(line) + "' is not a line of numbers");
+      }
+      ++count;
+      p = end;
+    }
+    if (count != values) {
+      throw InputError(at + "point " + std::to_string(seen) + " has " + std::to_string(count) +
+                       " values, the header declares " + std::to_string(values));
+    }
+  }
+  if (seen < points) {
+    throw InputError(file + ": " + std::to_string(seen) + " points of the header's " +
+                     std::to_string(points) + " (truncated?)");
+  }
+}
+
+// PCL 1.13 keeps reading header lines after DATA: blank and '#' lines are
+// skipped, and a line starting like a keyword (FIELDS, COLUMNS, SIZE, ...)
+// redefines the cloud whose data it already located (a body starting with
+// "COLUMNS" made it read past the cloud). Such a file is refused.
+void check_nothing_after_data(const std::string& file, std::size_t header_bytes, int data_line) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(header_bytes));
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    if (line[first] == '#') continue;
+    static const char* keywords[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                                     "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    for (const char* k : keywords) {
+      if (line.compare(first, std::strlen(k), k) == 0) {
+        throw InputError(file + ":" + std::to_string(data_line) + ": the data after DATA starts with '" + k +
+                         "', which PCL would read as a header line");
+      }
+    }
+    return;
+  }
 }
 
 }  // namespace
@@ -130,7 +192,23 @@ void check_pcd_header(const std::string& file) {
   }
   limits::check(limits::kCloudPoints, points, at(width_line) + ": WIDTH x HEIGHT");
 
+  // PCL parses these with streams and goes on when they fail (a VIEWPOINT of
+  // "ascii0 0 0 1 0 0 0" made its binary reader read past the cloud).
+  if (lines.count("VIEWPOINT") > 0) {
+    const HeaderLine& l = lines.at("VIEWPOINT");
+    bool numbers = l.words.size() == 8;
+    for (std::size_t k = 1; numbers && k < l.words.size(); ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(l.words[k].c_str(), &end);
+      numbers = *end == '\0' && end != l.words[k].c_str() && std::isfinite(v);
+    }
+    if (!numbers) throw InputError(at(l) + ": VIEWPOINT must be 7 numbers (tx ty tz qw qx qy qz)");
+  }
+  if (lines.count("VERSION") > 0 && lines.at("VERSION").words.size() != 2) {
+    throw InputError(at(lines.at("VERSION")) + ": VERSION must be one word (e.g. 0.7)");
+  }
   const HeaderLine& data = require("DATA");
+  check_nothing_after_data(file, header_bytes, data.number);
   const std::string encoding = data.words.size() == 2 ? data.words[1] : "";
   std::error_code ec;
   const std::uint64_t file_bytes = std::filesystem::file_size(file, ec);
@@ -160,6 +238,7 @@ void check_pcd_header(const std::string& file) {
       throw InputError(at(data) + ": the header declares " + std::to_string(points) +
                        " points, but the file is too short to hold them in ascii (truncated?)");
     }
+    check_ascii_body(in, file, number, points, values_per_point);
   } else {
     throw InputError(at(data) + ": DATA must be ascii, binary or binary_compressed");
   }

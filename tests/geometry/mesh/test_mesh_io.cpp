@@ -167,6 +167,11 @@ TEST(LoadMesh, BadInputNamesTheFile) {
   ply.append(reinterpret_cast<const char*>(face), sizeof face);
   write(dir / "far_index.ply", ply);
   expect_input_error(dir / "far_index.ply", "is out of range");
+  // A face of no vertex made assimp's triangulation abort the process (fuzz_mesh).
+  write(dir / "empty_face.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  expect_input_error(dir / "empty_face.ply", "face 1 of mesh 0 has no vertex");
 }
 
 // A PLY header is a promise assimp allocates for: a 300-byte file declaring
@@ -195,6 +200,15 @@ TEST(LoadMesh, DeclaredElementsAreBoundedBeforeReading) {
   write(dir / "short.ply", ply_head + "5000000" + ply_tail);
   EXPECT_NE(message_of(dir / "short.ply").find("truncated?"), std::string::npos)
       << message_of(dir / "short.ply");
+  // Only the PLY header grammar passes: a property line with binary bytes in
+  // it made assimp reserve 15 GB (found by fuzz_mesh).
+  write(dir / "binary_header.ply", ply_head + "3\nproperty uchar gre\x03\x00\x01" + ply_tail);
+  EXPECT_NE(message_of(dir / "binary_header.ply").find("binary_header.ply:4: a control byte in the PLY header"),
+            std::string::npos)
+      << message_of(dir / "binary_header.ply");
+  write(dir / "unknown.ply", ply_head + "3\nproperty float x y" + ply_tail);
+  EXPECT_NE(message_of(dir / "unknown.ply").find("expected property TYPE NAME"), std::string::npos)
+      << message_of(dir / "unknown.ply");
   // The same header in binary needs 12 bytes a vertex.
   write(dir / "binary.ply",
         "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\n"

@@ -401,6 +401,26 @@ TEST_F(SceneIo, PcdHeadersAreCheckedBeforeReading) {
   points.replace(points.find("POINTS 48"), 9, "POINTS 47");
   write_text(dir_ / "points.pcd", points + std::string(300, '0'));
   expect_input_error(dir_ / "points.pcd", {"points.pcd:9: POINTS must be WIDTH x HEIGHT = 48"});
+  // What PCL 1.13 mishandles (found by fuzz_pcd, confirmed with valgrind):
+  // header lines after DATA, a VIEWPOINT that is not numbers, ASCII lines
+  // that are not the declared numbers.
+  write_text(dir_ / "after.pcd", header("F F F", "4 4 4", 8, 6, "binary") + "COLUMNS x y\n" +
+                                     std::string(48 * 12, '\0'));
+  expect_input_error(dir_ / "after.pcd", {"after.pcd:10: the data after DATA starts with 'COLUMNS'"});
+  std::string viewpoint = header("F F F", "4 4 4", 8, 6, "ascii");
+  viewpoint.replace(viewpoint.find("VIEWPOINT 0"), 11, "VIEWPOINT a0");
+  write_text(dir_ / "viewpoint.pcd", viewpoint + std::string(300, '0'));
+  expect_input_error(dir_ / "viewpoint.pcd", {"viewpoint.pcd:8: VIEWPOINT must be 7 numbers"});
+  std::string lines;
+  for (int i = 0; i < 48; ++i) lines += i == 20 ? "1 2 3 4 5\n" : "0.1 0.2 1\n";
+  write_text(dir_ / "lines.pcd", header("F F F", "4 4 4", 8, 6, "ascii") + lines);
+  expect_input_error(dir_ / "lines.pcd", {"lines.pcd:31: point 21 has 5 values, the header declares 3"});
+  lines.replace(lines.find("1 2 3 4 5"), 9, "1 x 3");
+  write_text(dir_ / "words.pcd", header("F F F", "4 4 4", 8, 6, "ascii") + lines);
+  expect_input_error(dir_ / "words.pcd", {"words.pcd:31: '1 x 3' is not a line of numbers"});
+  write_text(dir_ / "few.pcd", header("F F F", "4 4 4", 8, 6, "ascii") + lines.substr(0, 200) + "\n\n" +
+                                   std::string(100, ' '));
+  expect_input_error(dir_ / "few.pcd", {"few.pcd: 20 points of the header's 48 (truncated?)"});
   write_text(dir_ / "data.pcd", header("F F F", "4 4 4", 8, 6, "zip"));
   expect_input_error(dir_ / "data.pcd", {"data.pcd:10: DATA must be ascii, binary or binary_compressed"});
 }
