@@ -120,10 +120,15 @@ void check_ply(const std::filesystem::path& file, std::uint64_t file_bytes) {
 
 void check_mesh_file(const std::filesystem::path& file) {
   limits::check_file_size(limits::kMeshBytes, file);
+  // assimp takes a file for PLY by its extension or by a first line starting
+  // "ply" ("ply0" and three more lines kept it busy for minutes).
   std::ifstream in(file, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
-  if (in.gcount() == 4 && std::string(magic, 3) == "ply" && (magic[3] == '\n' || magic[3] == '\r')) {
+  char magic[3] = {};
+  in.read(magic, 3);
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".ply" || (in.gcount() == 3 && std::string(magic, 3) == "ply")) {
     std::error_code ec;
     check_ply(file, std::filesystem::file_size(file, ec));
   }

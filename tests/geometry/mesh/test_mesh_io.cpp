@@ -206,6 +206,11 @@ TEST(LoadMesh, DeclaredElementsAreBoundedBeforeReading) {
   EXPECT_NE(message_of(dir / "binary_header.ply").find("binary_header.ply:4: a control byte in the PLY header"),
             std::string::npos)
       << message_of(dir / "binary_header.ply");
+  // "ply0" and three lines kept assimp busy for minutes (fuzz_mesh).
+  write(dir / "slow.ply", "ply0\nformat ascii 1.0\nelement vertex 8\npropeply\nfro\xb3\xff\xff\xff");
+  EXPECT_NE(message_of(dir / "slow.ply").find("slow.ply:1: 'ply0': expected 'ply' as the first line"),
+            std::string::npos)
+      << message_of(dir / "slow.ply");
   write(dir / "unknown.ply", ply_head + "3\nproperty float x y" + ply_tail);
   EXPECT_NE(message_of(dir / "unknown.ply").find("expected property TYPE NAME"), std::string::npos)
       << message_of(dir / "unknown.ply");
