@@ -22,6 +22,13 @@ inline constexpr int kRuntimeFailure = 1;
 inline constexpr int kBadInput = 2;
 inline constexpr int kInfeasible = 3;  // well-formed, but no placement exists in this scene
 
+// The footer of every command's --help.
+inline constexpr const char* kExitCodesHelp =
+    "Exit status: 0 done; 2 bad input the message names (a file and line, a path, an option, a\n"
+    "parameter: yours to fix); 3 not feasible (a well-formed request that this scene cannot meet,\n"
+    "with a reason such as anchor_not_found or no_free_space); 130 interrupted (Ctrl-C; gopla train\n"
+    "saves a resumable state first); 1 anything else: a gopla bug, please report it.";
+
 struct GlobalOptions {
   std::vector<std::string> plugin_paths;  // --plugin-path
   bool verbose = false;

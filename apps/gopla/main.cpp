@@ -1,4 +1,6 @@
 // gopla: the command line. One binary, one subcommand per job.
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -48,6 +50,13 @@ int main(int argc, char** argv) {
   add(&add_bench_command);
   add(&add_train_command);
 
+  // Every command's --help ends with what its exit status means.
+  const std::function<void(CLI::App*)> add_exit_codes = [&](CLI::App* command) {
+    command->footer(kExitCodesHelp);
+    for (CLI::App* sub : command->get_subcommands({})) add_exit_codes(sub);
+  };
+  add_exit_codes(&app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +81,11 @@ int main(int argc, char** argv) {
   } catch (const gopla::InfeasibleError& e) {
     std::cerr << "gopla: not feasible (" << e.reason() << "): " << e.what() << '\n';
     return kInfeasible;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that cannot be read or written (permissions, a
+    // full disk): theirs to fix, said without the library's wording.
+    std::cerr << "gopla: error: " << e.path1().string() << ": " << e.code().message() << '\n';
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "gopla: error: " << e.what() << '\n';
     return kRuntimeFailure;

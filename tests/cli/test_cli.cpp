@@ -66,6 +66,17 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(h.out.find("--request"), std::string::npos);
 }
 
+// Issue 21: every command says what its exit status means.
+TEST(Cli, EveryHelpListsTheExitCodes) {
+  // The footer is set on the tree of commands at once: the top, a few, and nested ones.
+  for (const char* command : {"", "place", "bench", "mesh export", "scene render", "dataset show"}) {
+    auto h = gopla(std::string(command) + " --help");
+    EXPECT_EQ(h.status, 0) << command;
+    EXPECT_NE(h.out.find("Exit status: 0 done; 2 bad input"), std::string::npos) << command << ": " << h.out;
+    EXPECT_NE(h.out.find("1 anything else: a gopla bug"), std::string::npos) << command;
+  }
+}
+
 TEST(Cli, UnknownSubcommandIsBadInput) {
   auto o = gopla("frobnicate");
   EXPECT_EQ(o.status, 2) << o.err;

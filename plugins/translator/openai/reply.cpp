@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -24,9 +27,21 @@ std::string id_list(const Detections& detections) {
 
 // An anchor id as a number, or a string of digits (some models quote numbers).
 std::optional<int> anchor_id(const nlohmann::json& v) {
-  if (v.is_number_integer()) return v.get<int>();
-  if (v.is_number_float() && v.get<double>() == static_cast<int>(v.get<double>()))
-    return static_cast<int>(v.get<double>());
+  // Within int only: a model may answer 9e128 (found by fuzz_llm_reply).
+  constexpr double kLowest = std::numeric_limits<int>::min(), kHighest = std::numeric_limits<int>::max();
+  if (v.is_number_unsigned()) {
+    const auto n = v.get<std::uint64_t>();
+    return n <= static_cast<std::uint64_t>(kHighest) ? std::optional<int>(static_cast<int>(n)) : std::nullopt;
+  }
+  if (v.is_number_integer()) {
+    const auto n = v.get<std::int64_t>();
+    return n >= kLowest && n <= kHighest ? std::optional<int>(static_cast<int>(n)) : std::nullopt;
+  }
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (x >= kLowest && x <= kHighest && x == std::floor(x)) return static_cast<int>(x);
+    return std::nullopt;
+  }
   if (v.is_string()) {
     const auto& s = v.get_ref<const std::string&>();
     if (!s.empty() && s.size() < 9 &&

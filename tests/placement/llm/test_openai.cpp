@@ -268,6 +268,21 @@ TEST_F(OpenAi, UnknownAnchorGetsOneRepairRequest) {
   EXPECT_NE(notes(*out.plans).find("the repair request fixed it"), std::string::npos) << notes(*out.plans);
 }
 
+// An anchor no int holds was cast regardless (undefined; found by fuzz_llm_reply).
+TEST_F(OpenAi, AnAnchorBeyondIntIsNotAnId) {
+  server_.script("/v1/chat/completions",
+                 {ok(R"({"plans": [{"anchor": 9.1e128, "relation": "left"}], "rationale": "x"})"),
+                  ok(kLeftOfMug)});
+  const Outcome out = translate(params());
+  ASSERT_TRUE(out.plans) << out.error;
+  const auto requests = chat_requests();
+  ASSERT_EQ(requests.size(), 2U);
+  const json messages = json::parse(requests[1].body)["messages"];
+  EXPECT_NE(messages[3]["content"].get<std::string>().find("\"anchor\" must be an object id (an integer)"),
+            std::string::npos)
+      << messages[3]["content"];
+}
+
 TEST_F(OpenAi, UnknownRelationTwiceFallsBackToRuleBased) {
   server_.script("/v1/chat/completions", {ok(R"({"plans": [{"anchor": 2, "relation": "under"}]})")});
   const Outcome out = translate(params());
