@@ -7,7 +7,7 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_ARGS ?=
 GOPLA       = $(BUILD)/bin/gopla
 
-.PHONY: all deps build test test-main test-san demo schema format tidy bench clean
+.PHONY: all deps build test test-main test-san fuzz demo schema format tidy bench clean
 
 all: build
 
@@ -19,7 +19,8 @@ build:
 	cmake --build $(BUILD) -j$(JOBS)
 
 # Everything through ctest: the Release build, then the kernel and loader tests
-# and the YAML fuzzer again under ASan + UBSan (clang, a small second build).
+# and the fuzz targets (pipeline YAML and every reader) under ASan + UBSan
+# (clang, a small second build).
 test: deps build test-main test-san
 
 test-main:
@@ -30,6 +31,16 @@ test-san:
 	  -DGOPLA_FUZZ=ON -DGOPLA_BUILD_APPS=OFF -DGOPLA_BUILD_BENCHMARKS=OFF -DGOPLA_BUILD_GEOMETRY=OFF
 	cmake --build $(SAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS)
+
+# The fuzz targets of test-san run longer: FUZZ_SECONDS for the pipeline
+# YAML, a third of it for each reader (PCD, scene directory, mesh, request,
+# arrangement plan, LLM reply).
+FUZZ_SECONDS ?= 600
+fuzz:
+	CXX=clang++ cmake -S . -B $(SAN_BUILD) -DGOPLA_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build $(SAN_BUILD) -j$(JOBS)
+	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L fuzz
+	CXX=clang++ cmake -S . -B $(SAN_BUILD) -DGOPLA_FUZZ_SECONDS=30
 
 # The bundled desk layout rendered into a scene, then a placement on it with the
 # offline pipeline: result JSON, picture and cloud in $(BUILD)/demo/.

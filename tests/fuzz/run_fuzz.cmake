@@ -1,32 +1,44 @@
-# Runs the pipeline fuzzer for a bounded time, seeded with the project's
-# pipeline files (found now, so that new ones count without reconfiguring) and
-# the seeds in SEEDS. Any crash, leak, timeout or exception fails this script.
+# Runs a fuzz target for a bounded time from the seeds in SEEDS and, with
+# SEED_GLOB, the project's files matching it (found now, so that new ones
+# count without reconfiguring). Any crash, leak, timeout or uncaught
+# exception fails this script.
 #
-# cmake -DFUZZER=exe -DSOURCE_DIR=repo -DSEEDS=dir -DDICT=file -DWORK_DIR=dir
-#       -DMAX_TOTAL_TIME=seconds [-DEXPECT_CRASH=ON] -P run_fuzz.cmake
-foreach(var FUZZER SOURCE_DIR SEEDS DICT WORK_DIR MAX_TOTAL_TIME)
+# cmake -DFUZZER=exe -DSOURCE_DIR=repo -DSEEDS=dir -DWORK_DIR=dir -DMAX_TOTAL_TIME=seconds
+#       [-DDICT=file] [-DSEED_GLOB=pattern] [-DLEAK_SUPPRESSIONS=file] [-DEXPECT_CRASH=ON]
+#       -P run_fuzz.cmake
+foreach(var FUZZER SOURCE_DIR SEEDS WORK_DIR MAX_TOTAL_TIME)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_fuzz.cmake: ${var} is not set")
   endif()
 endforeach()
 
 file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR}/corpus ${WORK_DIR}/pipelines ${WORK_DIR}/artifacts ${WORK_DIR}/cwd)
+file(MAKE_DIRECTORY ${WORK_DIR}/corpus ${WORK_DIR}/project ${WORK_DIR}/artifacts ${WORK_DIR}/cwd)
 
-file(GLOB_RECURSE pipelines ${SOURCE_DIR}/pipelines/*.yaml)
-foreach(file IN LISTS pipelines)
-  file(RELATIVE_PATH name ${SOURCE_DIR} ${file})
-  string(REPLACE "/" "_" name ${name})
-  configure_file(${file} ${WORK_DIR}/pipelines/${name} COPYONLY)
-endforeach()
-list(LENGTH pipelines count)
-message(STATUS "fuzz seeds: ${count} files from pipelines/, and ${SEEDS}")
+set(count 0)
+if(DEFINED SEED_GLOB)
+  file(GLOB_RECURSE project_seeds ${SOURCE_DIR}/${SEED_GLOB})
+  foreach(file IN LISTS project_seeds)
+    file(RELATIVE_PATH name ${SOURCE_DIR} ${file})
+    string(REPLACE "/" "_" name ${name})
+    configure_file(${file} ${WORK_DIR}/project/${name} COPYONLY)
+  endforeach()
+  list(LENGTH project_seeds count)
+endif()
+message(STATUS "fuzz seeds: ${count} project files, and ${SEEDS}")
 
+if(DEFINED LEAK_SUPPRESSIONS)
+  set(ENV{LSAN_OPTIONS} "suppressions=${LEAK_SUPPRESSIONS}")  # leaks of a library we cannot fix
+endif()
+set(dict_option)
+if(DEFINED DICT)
+  set(dict_option -dict=${DICT})
+endif()
 # The first folder receives new inputs; the seed folders are only read.
 execute_process(
   COMMAND ${FUZZER} -max_total_time=${MAX_TOTAL_TIME} -timeout=10 -rss_limit_mb=2048 -max_len=4096
-          -dict=${DICT} -artifact_prefix=${WORK_DIR}/artifacts/ -print_final_stats=1
-          ${WORK_DIR}/corpus ${WORK_DIR}/pipelines ${SEEDS}
+          ${dict_option} -artifact_prefix=${WORK_DIR}/artifacts/ -print_final_stats=1
+          ${WORK_DIR}/corpus ${WORK_DIR}/project ${SEEDS}
   WORKING_DIRECTORY ${WORK_DIR}/cwd
   RESULT_VARIABLE rc)
 file(GLOB artifacts ${WORK_DIR}/artifacts/*)

@@ -1,0 +1,3 @@
+instruction: "in front of the keyboard"
+scene: ../desk.pcd
+object: meshes/mug.obj
