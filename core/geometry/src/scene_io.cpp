@@ -2,6 +2,8 @@
 // finish (back-projection, support plane).
 #include "gopla/geometry/scene_io.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -49,6 +51,38 @@ void write_text(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
   if (!out || !(out << text) || !(out.flush())) throw Error(file.string() + ": cannot write");
 }
+
+// The files of one write_scene call: each written to a temporary beside its
+// place, all renamed at the end, so that a reader never sees half a file and
+// a failed write leaves the previous scene as it was.
+class SceneFiles {
+ public:
+  explicit SceneFiles(fs::path directory) : directory_(std::move(directory)) {}
+  SceneFiles(const SceneFiles&) = delete;
+  SceneFiles& operator=(const SceneFiles&) = delete;
+  ~SceneFiles() {
+    std::error_code ec;
+    for (const auto& [temporary, name] : pending_) fs::remove(temporary, ec);
+  }
+  // Where to write `name` now.
+  fs::path add(const std::string& name) {
+    const fs::path temporary = directory_ / ("." + name + ".tmp-" + std::to_string(::getpid()));
+    pending_.emplace_back(temporary, name);
+    return temporary;
+  }
+  void commit() {
+    for (const auto& [temporary, name] : pending_) {
+      std::error_code ec;
+      fs::rename(temporary, directory_ / name, ec);
+      if (ec) throw Error((directory_ / name).string() + ": cannot write (" + ec.message() + ")");
+    }
+    pending_.clear();
+  }
+
+ private:
+  fs::path directory_;
+  std::vector<std::pair<fs::path, std::string>> pending_;
+};
 
 }  // namespace
 
@@ -114,11 +148,10 @@ void write_scene(const Scene& scene, const fs::path& directory) {
   fs::create_directories(directory, ec);
   if (ec) throw Error(directory.string() + ": cannot create the directory: " + ec.message());
 
-  detail::write_png_16(directory / "depth.png", frame.depth.data.data(), cam.width, cam.height);
+  SceneFiles files(directory);
+  detail::write_png_16(files.add("depth.png"), frame.depth.data.data(), cam.width, cam.height);
   if (!frame.rgb.empty()) {
-    detail::write_png_8(directory / "rgb.png", frame.rgb.data.data(), cam.width, cam.height, 3);
-  } else {
-    fs::remove(directory / "rgb.png", ec);  // no stale colour from an earlier write
+    detail::write_png_8(files.add("rgb.png"), frame.rgb.data.data(), cam.width, cam.height, 3);
   }
 
   YAML::Emitter camera;
@@ -136,10 +169,10 @@ void write_scene(const Scene& scene, const fs::path& directory) {
     camera << YAML::EndSeq;
   }
   camera << YAML::EndMap;
-  write_text(directory / "camera.yaml", std::string(camera.c_str()) + "\n");
+  write_text(files.add("camera.yaml"), std::string(camera.c_str()) + "\n");
 
   if (!frame.instances.empty()) {
-    detail::write_png_16(directory / "instances.png", frame.instances.data.data(), cam.width, cam.height);
+    detail::write_png_16(files.add("instances.png"), frame.instances.data.data(), cam.width, cam.height);
     std::vector<char> seen(65536, 0);
     for (const std::uint16_t id : frame.instances.data) seen[id] = 1;
     YAML::Emitter objects;
@@ -156,10 +189,14 @@ void write_scene(const Scene& scene, const fs::path& directory) {
       objects << YAML::Key << "support" << YAML::Value << scene.support_instance;
     }
     objects << YAML::EndMap;
-    write_text(directory / "objects.yaml", std::string(objects.c_str()) + "\n");
-  } else {
-    if (!frame.classes.empty())
-      throw InputError("write_scene: the frame names classes but has no instance image");
+    write_text(files.add("objects.yaml"), std::string(objects.c_str()) + "\n");
+  } else if (!frame.classes.empty()) {
+    throw InputError("write_scene: the frame names classes but has no instance image");
+  }
+  files.commit();
+  // No stale colour or instances from an earlier write.
+  if (frame.rgb.empty()) fs::remove(directory / "rgb.png", ec);
+  if (frame.instances.empty()) {
     fs::remove(directory / "instances.png", ec);
     fs::remove(directory / "objects.yaml", ec);
   }
