@@ -7,7 +7,7 @@
 # (FindMPI needs the C language enabled, hence LANGUAGES C CXX at the top).
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search filters sample_consensus segmentation features surface)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(fcl REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
@@ -29,7 +29,7 @@ target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
   GOPLA_WORDNET_DICT="/usr/share/wordnet" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gopla_geometry
   PUBLIC gopla::types
-  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs PNG::PNG fcl embree assimp::assimp
+  PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d PNG::PNG fcl embree assimp::assimp
           ${WORDNET_LIBRARY} yaml-cpp)
 
 install(TARGETS gopla_geometry EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

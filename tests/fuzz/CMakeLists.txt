@@ -38,12 +38,14 @@ endif()
 # geometry layer (and its rendering, TSDF, collision) out.
 find_package(MPI COMPONENTS C REQUIRED)  # Debian's PCL config needs it first
 find_package(PCL 1.12 REQUIRED COMPONENTS common io)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(assimp REQUIRED)
 set(geometry ${PROJECT_SOURCE_DIR}/core/geometry)
 add_library(gopla_fuzz_readers STATIC
   ${geometry}/src/cloud_io.cpp ${geometry}/src/cloud_pcl2.cpp ${geometry}/src/pcd_header.cpp
   ${geometry}/src/scene_pcd.cpp ${geometry}/src/scene_directory.cpp ${geometry}/src/scene_objects.cpp
+  ${geometry}/src/camera_file.cpp ${geometry}/src/image_headers.cpp ${geometry}/src/image_undistortion.cpp
+  ${geometry}/src/npy_file.cpp
   ${geometry}/src/mesh_io.cpp ${geometry}/src/mesh_header.cpp
   ${PROJECT_SOURCE_DIR}/core/place/src/arrange_plan.cpp
   ${PROJECT_SOURCE_DIR}/plugins/translator/openai/reply.cpp)
@@ -53,7 +55,8 @@ target_include_directories(gopla_fuzz_readers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(gopla_fuzz_readers PRIVATE ${PCL_DEFINITIONS})
 target_compile_options(gopla_fuzz_readers PRIVATE ${coverage_flags})
 target_link_libraries(gopla_fuzz_readers PUBLIC gopla::types gopla::kernel yaml-cpp nlohmann_json::nlohmann_json
-  ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} opencv_core opencv_imgcodecs assimp::assimp)
+  ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+  assimp::assimp)
 
 gopla_fuzz_target(gopla-fuzz-pcd fuzz_pcd.cpp gopla_fuzz_readers)
 gopla_fuzz_target(gopla-fuzz-scene-dir fuzz_scene_dir.cpp gopla_fuzz_readers)

@@ -1,6 +1,7 @@
 // libFuzzer target: a scene directory from one input, split at lines
-// "--depth.png--", "--rgb.png--" and "--objects.yaml--" into camera.yaml and
-// the files named. Only an InputError naming a file of the scene may come out.
+// "--depth.png--", "--depth.tiff--", "--depth.npy--", "--rgb.png--" and
+// "--objects.yaml--" into camera.yaml and the files named. Only an InputError naming a file of the scene may
+// come out.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (;;) {
     std::size_t cut = std::string_view::npos, marker_end = 0;
     std::string next;
-    for (const char* file : {"depth.png", "rgb.png", "objects.yaml"}) {
+    for (const char* file : {"depth.png", "depth.tiff", "depth.npy", "rgb.png", "objects.yaml"}) {
       const std::string marker = std::string("\n--") + file + "--\n";
       const std::size_t at = input.find(marker, start);
       if (at < cut) {
@@ -28,12 +29,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         next = file;
       }
     }
-    gopla_fuzz::write_file(dir / name, input.substr(start, cut == std::string_view::npos ? cut : cut - start));
+    gopla_fuzz::write_file(dir / name,
+                           input.substr(start, cut == std::string_view::npos ? cut : cut - start));
     if (cut == std::string_view::npos) break;
     name = next;
     start = marker_end;
   }
-  gopla_fuzz::expect_input_errors_only(
-      dir.string(), [&] { (void)gopla::geometry::detail::read_scene_directory(dir, {}); });
+  gopla_fuzz::expect_input_errors_only(dir.string(),
+                                       [&] { (void)gopla::geometry::detail::read_scene_directory(dir, {}); });
   return 0;
 }

@@ -4,11 +4,14 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -166,7 +169,7 @@ TEST_F(SceneIo, WrongBitDepth) {
 
 TEST_F(SceneIo, SizeMismatches) {
   cv::imwrite((scene_dir_ / "rgb.png").string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3)));
-  expect_input_error(scene_dir_, {"rgb.png", "32x24", "depth.png is 64x48"});
+  expect_input_error(scene_dir_, {"rgb.png", "32x24", "camera.yaml is 64x48"});
   write_scene(synthetic_scene(), scene_dir_);
   cv::imwrite((scene_dir_ / "depth.png").string(), cv::Mat(48, 60, CV_16UC1, cv::Scalar(1000)));
   expect_input_error(scene_dir_, {"depth.png", "60x48", "camera.yaml is 64x48"});
@@ -254,6 +257,140 @@ TEST_F(SceneIo, ObjectsYamlNamingAnAbsentInstance) {
   EXPECT_EQ(read.support_instance, 1);
   EXPECT_EQ(read_scene(scene_dir_.string() + "/").frame.classes.size(), 2U)
       << "a trailing slash keeps the name";
+}
+
+// ---- ROS conventions: camera_info YAML, float depth in metres ----
+
+// The synthetic scene's camera as a ROS camera_info YAML (camera_calibration's layout).
+std::string ros_camera_info(const std::string& distortion_model = "plumb_bob",
+                            const std::string& coefficients = "[0, 0, 0, 0, 0]",
+                            const std::string& rectification = "[1, 0, 0, 0, 1, 0, 0, 0, 1]",
+                            const std::string& matrix = "[60, 0, 31.5, 0, 61, 23.5, 0, 0, 1]") {
+  return "image_width: 64\nimage_height: 48\ncamera_name: head_camera\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
+         "  data: " +
+         matrix + "\ndistortion_model: " + distortion_model +
+         "\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n  data: " + coefficients +
+         "\nrectification_matrix:\n  rows: 3\n  cols: 3\n  data: " + rectification +
+         "\nprojection_matrix:\n  rows: 3\n  cols: 4\n  data: [60, 0, 31.5, 0, 0, 61, 23.5, 0, 0, 0, 1, 0]\n"
+         "depth_scale: 0.0005\n";
+}
+
+TEST_F(SceneIo, RosCameraInfoIsTheSameCamera) {
+  const Scene ours = read_scene(scene_dir_);
+  write_text(scene_dir_ / "camera.yaml", ros_camera_info());
+  const Scene ros = read_scene(scene_dir_);
+  EXPECT_EQ(ros.frame.camera.fx, 60);
+  EXPECT_EQ(ros.frame.camera.fy, 61);
+  EXPECT_EQ(ros.frame.camera.cx, 31.5);
+  EXPECT_EQ(ros.frame.camera.cy, 23.5);
+  EXPECT_EQ(ros.frame.camera.width, 64);
+  EXPECT_EQ(ros.frame.depth.data, ours.frame.depth.data) << "zero distortion: the images as they are";
+  EXPECT_EQ(ros.frame.instances.data, ours.frame.instances.data);
+}
+
+TEST_F(SceneIo, RosCameraInfoMistakesAreNamed) {
+  const std::pair<std::string, std::vector<std::string>> cases[] = {
+      {ros_camera_info("plumb_bob", "[0, 0, 0, 0, 0]", "[1, 0, 0, 0, 1, 0, 0, 0, 1]",
+                       "[60, 2, 31.5, 0, 61, 23.5, 0, 0, 1]"),
+       {"camera.yaml:7:", "a pinhole camera without skew"}},
+      {ros_camera_info("plumb_bob", "[0, 0, 0, 0, 0]", "[0.9, 0, 0.1, 0, 1, 0, -0.1, 0, 0.9]"),
+       {"camera.yaml:", "'rectification_matrix' is not the identity"}},
+      {ros_camera_info("equidistant", "[0.1, 0.01, 0, 0]"),
+       {"camera.yaml:8:", "distortion model 'equidistant' with 4 coefficients", "cv::fisheye"}},
+      {ros_camera_info("plumb_bob", "[0, 0, 0, 0, 0]", "[1, 0, 0, 0, 1, 0, 0, 0, 1]",
+                       "[1e12, 0, 31.5, 0, 61, 23.5, 0, 0, 1]"),
+       {"camera.yaml:7:", "'camera_matrix[0] (fx)' 1e+12 gives a field of view"}},
+      {ros_camera_info() + "frame: camera\n", {"unknown field 'frame'"}},
+      {"image_width: 64\nimage_height: 48\n", {"missing field 'camera_matrix'"}}};
+  for (const auto& [text, parts] : cases) {
+    SCOPED_TRACE(text);
+    write_text(scene_dir_ / "camera.yaml", text);
+    try {
+      (void)read_scene(scene_dir_);
+      ADD_FAILURE() << "accepted";
+    } catch (const gopla::InputError& e) {
+      for (const auto& part : parts)
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A distorted camera's images are undistorted: a dot seen at a distorted
+// pixel lands where cv::undistortPoints says the pinhole camera sees it.
+TEST_F(SceneIo, RosDistortionIsUndone) {
+  const double k1 = 0.5;
+  const cv::Matx33d K(60, 0, 31.5, 0, 61, 23.5, 0, 0, 1);
+  const std::vector<double> D{k1, 0, 0, 0, 0};
+  cv::Mat depth(48, 64, CV_16UC1, cv::Scalar(0));
+  depth(cv::Rect(56, 40, 3, 3)).setTo(2000);  // a dot near the corner, where distortion is large
+  cv::imwrite((scene_dir_ / "depth.png").string(), depth);
+  fs::remove(scene_dir_ / "rgb.png");
+  fs::remove(scene_dir_ / "instances.png");
+  fs::remove(scene_dir_ / "objects.yaml");
+  write_text(scene_dir_ / "camera.yaml", ros_camera_info("plumb_bob", "[0.5, 0, 0, 0, 0]"));
+  gopla::geometry::SceneReadOptions options;
+  options.fit_support = false;
+  const Scene scene = read_scene(scene_dir_, options);
+  std::vector<cv::Point2d> seen{{57, 41}}, ideal;
+  cv::undistortPoints(seen, ideal, K, D, cv::noArray(), K);
+  double su = 0, sv = 0, n = 0;
+  for (int v = 0; v < 48; ++v) {
+    for (int u = 0; u < 64; ++u) {
+      if (scene.frame.depth.at(u, v) == 0) continue;
+      EXPECT_EQ(scene.frame.depth.at(u, v), 2000) << "nearest neighbour, never blended";
+      su += u, sv += v, n += 1;
+    }
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(su / n, ideal[0].x, 1.0);
+  EXPECT_NEAR(sv / n, ideal[0].y, 1.0);
+  EXPECT_GT(std::hypot(ideal[0].x - 57, ideal[0].y - 41), 2.0) << "the test moves the dot";
+}
+
+// Float depth in metres (ROS 32FC1) as a 32-bit TIFF or a .npy, beside the uint16 PNG.
+TEST_F(SceneIo, FloatDepthInMetresAsTiffOrNpy) {
+  const Scene png = read_scene(scene_dir_);
+  const gopla::Frame& f = png.frame;
+  cv::Mat metres(48, 64, CV_32FC1);
+  for (int v = 0; v < 48; ++v) {
+    for (int u = 0; u < 64; ++u) {
+      const std::uint16_t d = f.depth.at(u, v);
+      metres.at<float>(v, u) =
+          d == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(d * f.camera.depth_scale);
+    }
+  }
+  fs::remove(scene_dir_ / "depth.png");
+  ASSERT_TRUE(cv::imwrite((scene_dir_ / "depth.tiff").string(), metres));
+  EXPECT_EQ(read_scene(scene_dir_).frame.depth.data, f.depth.data) << "depth.tiff";
+  // numpy.save's layout: magic, version 1.0, a padded header dict, the data.
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (48, 64), }";
+  header.append(64 - (10 + header.size() + 1) % 64, ' ');
+  header += '\n';
+  std::string npy = std::string("\x93NUMPY\x01\x00", 8);
+  npy += static_cast<char>(header.size() & 0xff);
+  npy += static_cast<char>(header.size() >> 8);
+  npy += header;
+  npy.append(reinterpret_cast<const char*>(metres.data), metres.total() * sizeof(float));
+  std::ofstream(scene_dir_ / "depth.npy", std::ios::binary) << npy;
+  expect_input_error(scene_dir_, {"depth.tiff and depth.npy: two depth images; keep one"});
+  fs::remove(scene_dir_ / "depth.tiff");
+  EXPECT_EQ(read_scene(scene_dir_).frame.depth.data, f.depth.data) << "depth.npy";
+  auto with_header = [&](const std::string& from, const std::string& to) {
+    std::string changed = npy;
+    changed.replace(changed.find(from), from.size(), to);
+    std::ofstream(scene_dir_ / "depth.npy", std::ios::binary) << changed;
+  };
+  with_header("'<f4'", "'<i4'");
+  expect_input_error(scene_dir_,
+                     {"depth.npy: depth as .npy must be float32 (or float64) metres, got dtype '<i4'"});
+  with_header("False", "True ");
+  expect_input_error(scene_dir_, {"depth.npy: a Fortran-ordered .npy"});
+  with_header("(48, 64)", "(64, 48)");
+  expect_input_error(scene_dir_, {"depth.npy: the image is 48x64, camera.yaml is 64x48"});
+  std::ofstream(scene_dir_ / "depth.npy", std::ios::binary) << npy.substr(0, npy.size() - 10);
+  expect_input_error(scene_dir_, {"depth.npy: truncated .npy data"});
+  fs::remove(scene_dir_ / "depth.npy");
+  expect_input_error(scene_dir_, {"depth.png: no such file (nor depth.tiff, depth.npy)"});
 }
 
 // An organized ASCII PCD of `width` x `height` points, `point(u, v)` giving
@@ -346,7 +483,8 @@ TEST_F(SceneIo, BadPcdScenes) {
     return std::to_string(0.01 * (u - 4)) + " " + std::to_string(0.01 * (v - 3)) + " 1 0 " +
            (u == 2 && v == 1 ? "3000000000" : "20");
   });
-  expect_input_error(dir_ / "label.pcd", {"label.pcd: label 3000000000", "is not a whole number an int holds"});
+  expect_input_error(dir_ / "label.pcd",
+                     {"label.pcd: label 3000000000", "is not a whole number an int holds"});
   write_text(dir_ / "junk.pcd", "not a pcd\n");
   expect_input_error(dir_ / "junk.pcd", {"junk.pcd"});
   expect_input_error(dir_ / "gone.pcd", {"gone.pcd", "no such"});
@@ -404,8 +542,8 @@ TEST_F(SceneIo, PcdHeadersAreCheckedBeforeReading) {
   // What PCL 1.13 mishandles (found by fuzz_pcd, confirmed with valgrind):
   // header lines after DATA, a VIEWPOINT that is not numbers, ASCII lines
   // that are not the declared numbers.
-  write_text(dir_ / "after.pcd", header("F F F", "4 4 4", 8, 6, "binary") + "COLUMNS x y\n" +
-                                     std::string(48 * 12, '\0'));
+  write_text(dir_ / "after.pcd",
+             header("F F F", "4 4 4", 8, 6, "binary") + "COLUMNS x y\n" + std::string(48 * 12, '\0'));
   expect_input_error(dir_ / "after.pcd", {"after.pcd:10: the data after DATA starts with 'COLUMNS'"});
   std::string viewpoint = header("F F F", "4 4 4", 8, 6, "ascii");
   viewpoint.replace(viewpoint.find("VIEWPOINT 0"), 11, "VIEWPOINT a0");
@@ -418,8 +556,8 @@ TEST_F(SceneIo, PcdHeadersAreCheckedBeforeReading) {
   lines.replace(lines.find("1 2 3 4 5"), 9, "1 x 3");
   write_text(dir_ / "words.pcd", header("F F F", "4 4 4", 8, 6, "ascii") + lines);
   expect_input_error(dir_ / "words.pcd", {"words.pcd:31: '1 x 3' is not a line of numbers"});
-  write_text(dir_ / "few.pcd", header("F F F", "4 4 4", 8, 6, "ascii") + lines.substr(0, 200) + "\n\n" +
-                                   std::string(100, ' '));
+  write_text(dir_ / "few.pcd",
+             header("F F F", "4 4 4", 8, 6, "ascii") + lines.substr(0, 200) + "\n\n" + std::string(100, ' '));
   expect_input_error(dir_ / "few.pcd", {"few.pcd: 20 points of the header's 48 (truncated?)"});
   write_text(dir_ / "data.pcd", header("F F F", "4 4 4", 8, 6, "zip"));
   expect_input_error(dir_ / "data.pcd", {"data.pcd:10: DATA must be ascii, binary or binary_compressed"});

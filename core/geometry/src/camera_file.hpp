@@ -1,0 +1,36 @@
+// Private: a scene directory's camera.yaml, in gopla's own form (fx fy cx cy
+// width height ...) or as a ROS camera_info YAML (image_width,
+// camera_matrix, distortion_model, distortion_coefficients, ...).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "gopla/types/scene.hpp"
+
+namespace gopla::geometry::detail {
+
+struct CameraFile {
+  CameraIntrinsics camera;
+  std::optional<Eigen::Isometry3d> T_world_camera;
+  // A ROS file's lens distortion: "plumb_bob" (k1 k2 p1 p2 [k3]) or
+  // "rational_polynomial" (k1 k2 p1 p2 k3 k4 k5 k6) in OpenCV's order; empty
+  // or all zero when the images are already undistorted.
+  std::string distortion_model;
+  std::vector<double> distortion;
+  [[nodiscard]] bool distorted() const;
+};
+
+// Throws InputError naming the file, line and field: unknown fields, a
+// missing one, a field of view outside 2-175 degrees, a principal point
+// outside the image, more pixels than limits::kImagePixels, a depth_scale
+// that is not metres per unit; for ROS files also a skewed or non-pinhole
+// camera matrix, a rectification that is not the identity (a stereo pair's
+// rectified view), and a distortion model gopla cannot undo.
+[[nodiscard]] CameraFile read_camera_file(const std::filesystem::path& file);
+
+}  // namespace gopla::geometry::detail
