@@ -63,6 +63,10 @@ if(GOPLA_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(plugins)
   add_subdirectory(apps)
+  # The command and its bundled plugins, without the tests and benchmarks:
+  # what `make demo` needs on a fresh machine.
+  get_property(gopla_plugin_targets GLOBAL PROPERTY GOPLA_PLUGIN_TARGETS)
+  add_custom_target(gopla_app DEPENDS gopla ${gopla_plugin_targets})
 endif()
 
 if(GOPLA_BUILD_TESTS OR GOPLA_FUZZ)

@@ -44,7 +44,11 @@ fuzz:
 
 # The bundled desk layout rendered into a scene, then a placement on it with the
 # offline pipeline: result JSON, picture and cloud in $(BUILD)/demo/.
-demo: deps build
+# Only the command and its plugins: `make test` builds the tests and
+# benchmarks later, reusing what this built.
+demo: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+	cmake --build $(BUILD) -j$(JOBS) --target gopla_app
 	$(GOPLA) demo --out $(BUILD)/demo
 
 # Regenerates the checked-in JSON Schema from the bundled plugins' descriptors.

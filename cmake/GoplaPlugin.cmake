@@ -26,6 +26,10 @@ function(gopla_add_plugin NAME)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
     INSTALL_RPATH "$ORIGIN/../..")
+  # The gopla tree's own plugins: what `make demo` builds (gopla_app).
+  if(DEFINED GOPLA_PLUGIN_OUTPUT_DIRECTORY AND NOT ARG_OUTPUT_DIR)
+    set_property(GLOBAL APPEND PROPERTY GOPLA_PLUGIN_TARGETS ${target})
+  endif()
   if(DEFINED GOPLA_INSTALL_PLUGIN_DIR AND NOT ARG_NO_INSTALL)
     install(TARGETS ${target} LIBRARY DESTINATION ${GOPLA_INSTALL_PLUGIN_DIR})
   endif()
