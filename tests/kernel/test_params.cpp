@@ -52,7 +52,9 @@ TEST(Params, WrongTypeThrowsNamingTheParameter) {
     (void)p.get<int>("label");
     FAIL();
   } catch (const gopla::Error& e) {
-    EXPECT_STREQ(e.what(), "parameter 'label' is not a int (value mug)");
+    EXPECT_STREQ(e.what(),
+                 "parameter 'label' is read as an int but holds a string (value mug): the plugin's get<T>() "
+                 "and its declaration disagree");
   }
   EXPECT_THROW((void)p.get<bool>("count"), gopla::Error);
   EXPECT_THROW((void)p.get<double>("label"), gopla::Error);

@@ -117,17 +117,26 @@ const Value& Params::value(const std::string& name) const {
 }
 
 namespace {
+// "an int", "a double", ...: what a value holds, as a message says it.
+const char* held(const Value& v) {
+  static const char* const names[] = {"a bool", "an int", "a double", "a string", "a list"};
+  return names[v.data.index()];
+}
+
+// `wanted` with its article ("an int"): a plugin reading a parameter as a
+// type its declaration does not give is the plugin's mistake, said so.
 template <typename T>
 const T& alternative(const Params& params, const std::string& name, const char* wanted) {
   const Value& v = params.value(name);
   if (const T* p = std::get_if<T>(&v.data)) return *p;
-  throw Error("parameter '" + name + "' is not a " + wanted + " (value " + v.str() + ")");
+  throw Error("parameter '" + name + "' is read as " + wanted + " but holds " + held(v) + " (value " +
+              v.str() + "): the plugin's get<T>() and its declaration disagree");
 }
 
 template <typename Element, typename Stored>
 std::vector<Element> list_of(const Params& params, const std::string& name, const char* wanted) {
   std::vector<Element> out;
-  for (const Value& item : alternative<ValueList>(params, name, "list")) {
+  for (const Value& item : alternative<ValueList>(params, name, "a list")) {
     if (const Stored* p = std::get_if<Stored>(&item.data)) {
       out.push_back(static_cast<Element>(*p));
     } else if constexpr (std::is_same_v<Element, double>) {
@@ -135,9 +144,9 @@ std::vector<Element> list_of(const Params& params, const std::string& name, cons
         out.push_back(static_cast<double>(*i));
         continue;
       }
-      throw Error("parameter '" + name + "' holds an element that is not a " + wanted);
+      throw Error("parameter '" + name + "' holds an element that is not " + wanted);
     } else {
-      throw Error("parameter '" + name + "' holds an element that is not a " + wanted);
+      throw Error("parameter '" + name + "' holds an element that is not " + wanted);
     }
   }
   return out;
@@ -146,21 +155,21 @@ std::vector<Element> list_of(const Params& params, const std::string& name, cons
 
 template <>
 bool Params::get<bool>(const std::string& name) const {
-  return alternative<bool>(*this, name, "bool");
+  return alternative<bool>(*this, name, "a bool");
 }
 template <>
 std::int64_t Params::get<std::int64_t>(const std::string& name) const {
-  return alternative<std::int64_t>(*this, name, "int");
+  return alternative<std::int64_t>(*this, name, "an int");
 }
 template <>
 int Params::get<int>(const std::string& name) const {
-  return static_cast<int>(alternative<std::int64_t>(*this, name, "int"));
+  return static_cast<int>(alternative<std::int64_t>(*this, name, "an int"));
 }
 template <>
 double Params::get<double>(const std::string& name) const {
   const Value& v = value(name);
   if (const auto* i = std::get_if<std::int64_t>(&v.data)) return static_cast<double>(*i);
-  return alternative<double>(*this, name, "double");
+  return alternative<double>(*this, name, "a double");
 }
 template <>
 float Params::get<float>(const std::string& name) const {
@@ -168,23 +177,23 @@ float Params::get<float>(const std::string& name) const {
 }
 template <>
 std::string Params::get<std::string>(const std::string& name) const {
-  return alternative<std::string>(*this, name, "string");
+  return alternative<std::string>(*this, name, "a string");
 }
 template <>
 std::filesystem::path Params::get<std::filesystem::path>(const std::string& name) const {
-  return alternative<std::string>(*this, name, "path");
+  return alternative<std::string>(*this, name, "a path");
 }
 template <>
 std::vector<double> Params::get<std::vector<double>>(const std::string& name) const {
-  return list_of<double, double>(*this, name, "double");
+  return list_of<double, double>(*this, name, "a double");
 }
 template <>
 std::vector<std::int64_t> Params::get<std::vector<std::int64_t>>(const std::string& name) const {
-  return list_of<std::int64_t, std::int64_t>(*this, name, "int");
+  return list_of<std::int64_t, std::int64_t>(*this, name, "an int");
 }
 template <>
 std::vector<std::string> Params::get<std::vector<std::string>>(const std::string& name) const {
-  return list_of<std::string, std::string>(*this, name, "string");
+  return list_of<std::string, std::string>(*this, name, "a string");
 }
 
 }  // namespace gopla
