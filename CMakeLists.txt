@@ -82,3 +82,7 @@ configure_package_config_file(cmake/goplaConfig.cmake.in ${PROJECT_BINARY_DIR}/g
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/goplaConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/goplaConfig.cmake ${PROJECT_BINARY_DIR}/goplaConfigVersion.cmake
   cmake/GoplaPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gopla)
+# pkg-config beside the CMake package (kernel, types, stages): `pkg-config --cflags --libs gopla`.
+file(RELATIVE_PATH GOPLA_PC_INCLUDE_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_INCLUDEDIR})
+configure_file(cmake/gopla.pc.in ${PROJECT_BINARY_DIR}/gopla.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/gopla.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

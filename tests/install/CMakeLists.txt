@@ -69,6 +69,12 @@ install_test(install.embed.invalid embed_invalid ${embed_args})
 set_tests_properties(install.embed.run install.embed.invalid
   PROPERTIES FIXTURES_REQUIRED "gopla_install_prefix;gopla_install_embed")
 
+# The same program built with pkg-config's flags only (no CMake package).
+install_test(install.pkgconfig pkgconfig -DPC_DIR=${prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
+  -DSOURCE=${examples}/embed/main.cpp -DBINARY=${work}/embed_pkgconfig -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+  -DSCENE=${PROJECT_SOURCE_DIR}/data/demo/desk.yaml)
+set_tests_properties(install.pkgconfig PROPERTIES FIXTURES_REQUIRED gopla_install_prefix)
+
 # Placement API program.
 set(place_build ${work}/place)
 install_test(install.place.build build -DSOURCE=${examples}/place -DBINARY=${place_build} ${build_args})
@@ -80,5 +86,6 @@ install_test(install.place.run place -DPROGRAM=${place_build}/place_example
 set_tests_properties(install.place.run PROPERTIES FIXTURES_REQUIRED "gopla_install_prefix;gopla_install_place")
 
 set(install_tests install.place.build install.place.run install.prefix install.plugin.build install.plugin.listed install.plugin.validate
-  install.plugin.invalid install.plugin.run install.embed.build install.embed.run install.embed.invalid)
+  install.plugin.invalid install.plugin.run install.embed.build install.embed.run install.embed.invalid
+  install.pkgconfig)
 set_tests_properties(${install_tests} PROPERTIES LABELS install TIMEOUT 300)

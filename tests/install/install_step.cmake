@@ -14,6 +14,9 @@
 #   STEP=place     PREFIX PROGRAM LAYOUT PIPELINE WORK_DIR
 #                                                 the installed gopla renders the layout; the place
 #                                                 example places a mug on it (exit 0, prints T_CO)
+#   STEP=pkgconfig PC_DIR SOURCE BINARY SCENE CXX_COMPILER
+#                                                 the embedding example built with pkg-config's
+#                                                 flags alone places the mug
 cmake_minimum_required(VERSION 3.20)
 
 function(fail)
@@ -220,6 +223,23 @@ elseif(STEP STREQUAL "embed")
   run_checked(embed_json 0 "${PROGRAM}" "${SCENE}" --json)
   json_get(pipeline "${embed_json_out}" pipeline)
   json_get(best_x "${embed_json_out}" outputs plan.placement value pose x)
+
+elseif(STEP STREQUAL "pkgconfig")
+  set(ENV{PKG_CONFIG_PATH} "${PC_DIR}")
+  run_checked(flags 0 pkg-config --cflags --libs gopla)
+  run_checked(libdir 0 pkg-config --variable=libdir gopla)
+  run_checked(plugins 0 pkg-config --variable=plugindir gopla)
+  string(STRIP "${flags_out}" flags)
+  string(STRIP "${libdir_out}" libdir)
+  string(STRIP "${plugins_out}" plugindir)
+  separate_arguments(flag_list UNIX_COMMAND "${flags}")
+  run_checked(compile 0 "${CXX_COMPILER}" -O1 "${SOURCE}" -o "${BINARY}" ${flag_list}
+              "-DGOPLA_INSTALLED_PLUGIN_DIR=\"${plugindir}\"" "-Wl,-rpath,${libdir}")
+  run_checked(embed 0 "${BINARY}" "${SCENE}")
+  string(FIND "${embed_out}" "placement: x=" at)
+  if(at LESS 0)
+    fail("the pkg-config build does not place:\n${embed_out}\n--- stderr\n${embed_err}")
+  endif()
 
 elseif(STEP STREQUAL "embed_invalid")
   set(broken "${WORK_DIR}/embed_broken.yaml")
