@@ -45,7 +45,7 @@ add_library(gopla_fuzz_readers STATIC
   ${geometry}/src/cloud_io.cpp ${geometry}/src/cloud_pcl2.cpp ${geometry}/src/pcd_header.cpp
   ${geometry}/src/scene_pcd.cpp ${geometry}/src/scene_directory.cpp ${geometry}/src/scene_objects.cpp
   ${geometry}/src/camera_file.cpp ${geometry}/src/image_headers.cpp ${geometry}/src/image_undistortion.cpp
-  ${geometry}/src/npy_file.cpp
+  ${geometry}/src/npy_file.cpp ${geometry}/src/scene_yaml.cpp
   ${geometry}/src/mesh_io.cpp ${geometry}/src/mesh_header.cpp
   ${PROJECT_SOURCE_DIR}/core/place/src/arrange_plan.cpp
   ${PROJECT_SOURCE_DIR}/plugins/translator/openai/reply.cpp)

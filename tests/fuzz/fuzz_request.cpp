@@ -7,9 +7,6 @@
 #include "gopla/types/request.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  gopla_fuzz::self_test_trap(data, size);
-  const auto file = gopla_fuzz::fresh_dir() / "request.yaml";
-  gopla_fuzz::write_file(file, {reinterpret_cast<const char*>(data), size});
-  gopla_fuzz::expect_input_errors_only(file.string(), [&] { (void)gopla::read_request(file); });
-  return 0;
+  return gopla_fuzz::read_input_as_file(data, size, "request.yaml",
+                                        [](const auto& file) { (void)gopla::read_request(file); });
 }

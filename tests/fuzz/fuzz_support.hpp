@@ -55,4 +55,15 @@ void expect_input_errors_only(const std::string& file, Read&& read) {
   }
 }
 
+// The shape of most targets: the input written to a fresh file `name`, then
+// read(file) under expect_input_errors_only.
+template <class Read>
+int read_input_as_file(const std::uint8_t* data, std::size_t size, const std::string& name, Read&& read) {
+  self_test_trap(data, size);
+  const std::filesystem::path file = fresh_dir() / name;
+  write_file(file, {reinterpret_cast<const char*>(data), size});
+  expect_input_errors_only(file.string(), [&] { read(file); });
+  return 0;
+}
+
 }  // namespace gopla_fuzz

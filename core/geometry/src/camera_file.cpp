@@ -12,6 +12,7 @@
 
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/input_limits.hpp"
+#include "scene_yaml.hpp"
 
 namespace gopla::geometry::detail {
 namespace {
@@ -274,16 +275,7 @@ bool CameraFile::distorted() const {
 }
 
 CameraFile read_camera_file(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
-  YAML::Node root;
-  try {
-    limits::check_file_size(limits::kYamlBytes, file.string());
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_scene_yaml(file);
   if (!root.IsMap()) {
     throw InputError(file.string() +
                      ": expected a map with fx fy cx cy width height, or a ROS camera_info YAML");

@@ -12,8 +12,17 @@ namespace gopla::geometry::detail {
 
 enum class Interpolation { Nearest, Linear };
 
-// `image` as the same camera without distortion; pixels that map outside the
-// image become 0 (invalid depth, no instance, black).
-[[nodiscard]] cv::Mat undistort(const cv::Mat& image, const CameraFile& camera, Interpolation how);
+// The maps of one camera, computed once for all the images of a scene.
+class Undistortion {
+ public:
+  explicit Undistortion(const CameraFile& camera);
+
+  // `image` as the same camera without distortion; pixels that map outside
+  // the image become 0 (invalid depth, no instance, black).
+  [[nodiscard]] cv::Mat apply(const cv::Mat& image, Interpolation how) const;
+
+ private:
+  cv::Mat map_x_, map_y_;
+};
 
 }  // namespace gopla::geometry::detail

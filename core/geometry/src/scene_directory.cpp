@@ -66,7 +66,8 @@ std::string describe(const cv::Mat& m) {
 
 // The depth image: exactly one of depth.png (uint16 depth units), depth.tiff
 // (float32 metres, ROS 32FC1) or depth.npy (float32 metres), in depth units.
-DepthImage read_depth(const fs::path& dir, const CameraIntrinsics& cam, const CameraFile& camera_file) {
+DepthImage read_depth(const fs::path& dir, const CameraIntrinsics& cam,
+                      const std::optional<Undistortion>& undistortion) {
   std::vector<fs::path> found;
   std::error_code ec;
   for (const char* name : {"depth.png", "depth.tiff", "depth.tif", "depth.npy"}) {
@@ -106,7 +107,7 @@ DepthImage read_depth(const fs::path& dir, const CameraIntrinsics& cam, const Ca
     }
     depth = units;
   }
-  if (camera_file.distorted()) depth = undistort(depth, camera_file, Interpolation::Nearest);
+  if (undistortion) depth = undistortion->apply(depth, Interpolation::Nearest);
   DepthImage out(cam.width, cam.height);
   for (int v = 0; v < cam.height; ++v) {
     const auto* row = depth.ptr<std::uint16_t>(v);
@@ -127,7 +128,9 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
   frame.camera = camera_file.camera;
   frame.T_world_camera = camera_file.T_world_camera;
   const CameraIntrinsics& cam = frame.camera;
-  frame.depth = read_depth(dir, cam, camera_file);
+  std::optional<Undistortion> undistortion;
+  if (camera_file.distorted()) undistortion.emplace(camera_file);
+  frame.depth = read_depth(dir, cam, undistortion);
 
   const fs::path rgb_file = dir / "rgb.png";
   std::error_code ec;
@@ -137,7 +140,7 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
       throw InputError(rgb_file.string() + ": expected an 8-bit grey, colour or colour+alpha image, got " +
                        describe(rgb));
     }
-    if (camera_file.distorted()) rgb = undistort(rgb, camera_file, Interpolation::Linear);
+    if (undistortion) rgb = undistortion->apply(rgb, Interpolation::Linear);
     frame.rgb = RgbImage(cam.width, cam.height, 3);
     for (int v = 0; v < cam.height; ++v) {
       const std::uint8_t* row = rgb.ptr<std::uint8_t>(v);
@@ -160,7 +163,7 @@ SceneFrame read_scene_directory(const fs::path& dir, const SceneReadOptions& opt
     }
     cv::Mat ids16;
     ids.convertTo(ids16, CV_16U);
-    if (camera_file.distorted()) ids16 = undistort(ids16, camera_file, Interpolation::Nearest);
+    if (undistortion) ids16 = undistortion->apply(ids16, Interpolation::Nearest);
     frame.instances = InstanceImage(cam.width, cam.height);
     for (int v = 0; v < cam.height; ++v) {
       const auto* row = ids16.ptr<std::uint16_t>(v);

@@ -5,8 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gopla/kernel/error.hpp"
-#include "gopla/kernel/input_limits.hpp"
 #include "scene_readers.hpp"
+#include "scene_yaml.hpp"
 
 namespace gopla::geometry::detail {
 namespace {
@@ -31,16 +31,7 @@ bool parse_int(const std::string& text, int& out) {
 }  // namespace
 
 ClassNames read_objects_yaml(const std::filesystem::path& file, const std::string& scene_name) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
-  YAML::Node root;
-  try {
-    limits::check_file_size(limits::kYamlBytes, file.string());
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_scene_yaml(file);
   ClassNames names;
   if (root.IsNull()) {
     names.found = true;

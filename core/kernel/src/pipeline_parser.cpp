@@ -427,8 +427,7 @@ PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const f
   YAML::Node extends, stages;
   SourceLocation extends_at;
   p.for_each_key(
-      root, {"gopla", "name", "description", "sources", "extends", "stages"}, "a pipeline",
-      [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+      root, top_level, "a pipeline", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
         if (key == "gopla") {
           has_version = true;
           int version = 0;

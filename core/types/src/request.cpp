@@ -54,7 +54,7 @@ Request read_request(const fs::path& file) {
       }
       continue;
     }
-    if (key != "instruction" && key != "scene" && key != "object" && key != "objects") {
+    if (fields.count(key) == 0) {
       throw InputError(where(kv.first) + ": error: unknown field '" + limits::excerpt(key) +
                        "' (expected instruction, scene, object, objects, options)");
     }
