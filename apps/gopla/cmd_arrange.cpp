@@ -3,11 +3,11 @@
 // Places the plan's objects one after another, each inserted into the scene
 // before the next (gopla/place/arrange.hpp). With --out DIR: DIR/arrangement.json,
 // DIR/steps/NN-ID/{result.json, scene/} and DIR/final-scene/; without it the
-// arrangement JSON goes to standard output and the scenes to a temporary folder.
+// arrangement JSON goes to standard output and no file is written (the steps'
+// scenes stay in memory).
 // Exit status: 0 every step placed, 3 some step not placed, 2 bad input, 1 failure.
 #include <fstream>
 #include <iostream>
-#include <random>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -31,30 +31,16 @@ void write_json(const nlohmann::json& j, const std::filesystem::path& file) {
   write_text_atomically(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
-// Removes the temporary scenes of a run without --out, whatever happens.
-struct TemporaryFolder {
-  std::filesystem::path path;
-  TemporaryFolder() {
-    std::random_device seed;
-    path = std::filesystem::temp_directory_path() / ("gopla-arrange-" + std::to_string(seed()));
-  }
-  ~TemporaryFolder() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  TemporaryFolder(const TemporaryFolder&) = delete;
-  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-};
-
 }  // namespace
 
 Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand(
       "arrange", "place several objects one after another (each inserted into the scene before the next)");
   auto args = std::make_shared<ArrangeArgs>();
-  cmd->add_option("--pipeline", args->pipeline, "pipeline YAML (e.g. pipelines/gopla-offline.yaml)")
+  cmd->add_option("--pipeline", args->pipeline,
+                  "pipeline YAML or name (e.g. pipelines/gopla-offline.yaml, gopla-offline)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(pipeline_file());
   cmd->add_option("--scene", args->scene, "scene directory or organized PCD file")->required();
   cmd->add_option("--plan", args->plan, "arrangement YAML: steps of {object, instruction, id}")->required();
   cmd->add_option("--out", args->out,
@@ -75,14 +61,8 @@ Command add_arrange_command(CLI::App& app, const GlobalOptions& options) {
     load.overrides = overrides_from(args->sets);
     Pipeline pipeline = Pipeline::load_file(registry, args->pipeline, load);
 
-    std::optional<TemporaryFolder> temporary;
     ArrangeOptions arrange_options;
-    if (args->out.empty()) {
-      temporary.emplace();
-      arrange_options.work_dir = temporary->path;
-    } else {
-      arrange_options.work_dir = args->out;
-    }
+    arrange_options.work_dir = args->out;  // empty: the steps' scenes stay in memory
     arrange_options.objects = args->objects;
     if (args->timeout_ms > 0) arrange_options.run.timeout = std::chrono::milliseconds(args->timeout_ms);
     const ArrangeResult result = arrange(pipeline, args->scene, plan, arrange_options);

@@ -84,16 +84,20 @@ Eigen::Isometry3d read_pose(const fs::path& file, const YAML::Node& node) {
   return T;
 }
 
-// Where each intrinsic came from, for the messages: "FILE:LINE:COL" and the
-// name the file gives it ("fx", or "camera_matrix[0]").
-struct Origin {
-  std::string at;
-  std::string name;
-};
+using Origin = IntrinsicOrigin;
 
-// The checks both forms share, each refusal at the value's place.
-CameraIntrinsics checked(double fx, double fy, double cx, double cy, double width, double height,
-                         const std::function<Origin(const std::string&)>& origin) {
+}  // namespace
+
+CameraIntrinsics checked_intrinsics(double fx, double fy, double cx, double cy, double width, double height,
+                                    const std::function<Origin(const std::string&)>& origin) {
+  for (const auto& [key, value] :
+       {std::pair{"fx", fx}, std::pair{"fy", fy}, std::pair{"cx", cx}, std::pair{"cy", cy},
+        std::pair{"width", width}, std::pair{"height", height}}) {
+    if (!std::isfinite(value)) {
+      const Origin o = origin(key);
+      throw InputError(o.at + ": '" + o.name + "' must be a finite number");
+    }
+  }
   for (const auto& [key, value] : {std::pair{"width", width}, std::pair{"height", height}}) {
     if (value < 1 || value > 65535 || value != std::floor(value)) {
       const Origin o = origin(key);
@@ -138,6 +142,8 @@ CameraIntrinsics checked(double fx, double fy, double cx, double cy, double widt
   return cam;
 }
 
+namespace {
+
 void refuse_unknown(const fs::path& file, const YAML::Node& root, const std::set<std::string>& known) {
   for (const auto& entry : root) {
     if (known.count(entry.first.Scalar()) == 0) {
@@ -172,7 +178,7 @@ CameraFile read_gopla_form(const fs::path& file, const YAML::Node& root) {
   const double fx = required("fx"), fy = required("fy"), cx = required("cx"), cy = required("cy");
   const double width = required("width"), height = required("height");
   CameraFile out;
-  out.camera = checked(fx, fy, cx, cy, width, height, [&](const std::string& key) {
+  out.camera = checked_intrinsics(fx, fy, cx, cy, width, height, [&](const std::string& key) {
     return Origin{where(file, root[key]), key};
   });
   read_extras(file, root, out);
@@ -222,19 +228,19 @@ CameraFile read_ros_form(const fs::path& file, const YAML::Node& root) {
   CameraFile out;
   const int index_of[] = {0, 4, 2, 5};  // fx fy cx cy in K
   const char* names[] = {"fx", "fy", "cx", "cy"};
-  out.camera =
-      checked(K[0], K[4], K[2], K[5], number(file, root["image_width"], "image_width"),
-              number(file, root["image_height"], "image_height"), [&](const std::string& key) {
-                if (key == "width") return Origin{where(file, root["image_width"]), "image_width"};
-                if (key == "height") return Origin{where(file, root["image_height"]), "image_height"};
-                for (int k = 0; k < 4; ++k) {
-                  if (key == names[k]) {
-                    return Origin{where(file, data[static_cast<std::size_t>(index_of[k])]),
-                                  "camera_matrix[" + std::to_string(index_of[k]) + "] (" + key + ")"};
-                  }
-                }
-                return Origin{file.string(), key};
-              });
+  out.camera = checked_intrinsics(
+      K[0], K[4], K[2], K[5], number(file, root["image_width"], "image_width"),
+      number(file, root["image_height"], "image_height"), [&](const std::string& key) {
+        if (key == "width") return Origin{where(file, root["image_width"]), "image_width"};
+        if (key == "height") return Origin{where(file, root["image_height"]), "image_height"};
+        for (int k = 0; k < 4; ++k) {
+          if (key == names[k]) {
+            return Origin{where(file, data[static_cast<std::size_t>(index_of[k])]),
+                          "camera_matrix[" + std::to_string(index_of[k]) + "] (" + key + ")"};
+          }
+        }
+        return Origin{file.string(), key};
+      });
   if (root["rectification_matrix"]) {
     const std::vector<double> R =
         ros_matrix(file, root["rectification_matrix"], "rectification_matrix", 3, 3);

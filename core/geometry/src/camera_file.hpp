@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,5 +33,20 @@ struct CameraFile {
 // camera matrix, a rectification that is not the identity (a stereo pair's
 // rectified view), and a distortion model gopla cannot undo.
 [[nodiscard]] CameraFile read_camera_file(const std::filesystem::path& file);
+
+// Where an intrinsic came from, for the messages: "FILE:LINE:COL" (or what
+// else names it) and the name the source gives it ("fx", "camera_matrix[0]").
+struct IntrinsicOrigin {
+  std::string at;
+  std::string name;
+};
+
+// The checks every camera passes, wherever it comes from: whole positive
+// sizes within limits::kImagePixels, finite positive focal lengths giving a
+// field of view of 2-175 degrees, the principal point inside the image.
+// Throws InputError at origin(key) of the first value refused.
+[[nodiscard]] CameraIntrinsics checked_intrinsics(
+    double fx, double fy, double cx, double cy, double width, double height,
+    const std::function<IntrinsicOrigin(const std::string&)>& origin);
 
 }  // namespace gopla::geometry::detail

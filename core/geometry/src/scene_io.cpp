@@ -12,8 +12,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "gopla/geometry/backproject.hpp"
-#include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 #include "png_writer.hpp"
 #include "scene_readers.hpp"
@@ -22,30 +20,6 @@ namespace gopla::geometry {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The support plane on the support instance's points where they are known
-// (and enough), else on the whole cloud.
-SupportFrame fit_scene_support(const Scene& scene) {
-  const PointCloud& cloud = scene.cloud;
-  if (scene.support_instance != 0 && cloud.has_instance()) {
-    std::vector<Eigen::Index> on_support;
-    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-      if (cloud.instance(i) == scene.support_instance) on_support.push_back(i);
-    }
-    if (static_cast<long>(on_support.size()) >= PlaneFitOptions{}.min_inliers) {
-      try {
-        return fit_support_plane(cloud.select(on_support));
-      } catch (const InputError&) {
-        // fall through to the whole cloud
-      }
-    }
-  }
-  try {
-    return fit_support_plane(cloud);
-  } catch (const InputError& e) {
-    throw InputError(scene.source + ": " + e.what());
-  }
-}
 
 void write_text(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
@@ -102,17 +76,8 @@ Scene read_scene(const fs::path& path, const SceneReadOptions& options) {
   } else {
     throw InputError(path.string() + ": no such scene (neither a directory nor a file)");
   }
-  Scene scene;
-  scene.source = path.string();
-  scene.frame = std::move(read.frame);
-  scene.support_instance = read.support_instance;
-  scene.cloud = backproject(scene.frame);
-  if (scene.cloud.empty()) {
-    throw InputError(path.string() +
-                     ": no depth within the usable range (0.05 .. 10 m) to make a cloud from");
-  }
-  if (options.fit_support) scene.support = fit_scene_support(scene);
-  return scene;
+  return detail::finish_scene(std::move(read.frame), read.support_instance, path.string(),
+                              options.fit_support);
 }
 
 std::map<int, std::string> read_class_names(const fs::path& file, const std::string& scene_name) {

@@ -29,6 +29,10 @@ struct ClassNames {
 void check_classes_present(const ClassNames& names, const InstanceImage& instances,
                            const std::filesystem::path& objects_file, const std::string& instances_what);
 
+// The finish of every scene: back-projected (InputError when no depth is
+// usable), the support plane fitted when asked.
+[[nodiscard]] Scene finish_scene(Frame frame, int support_instance, std::string source, bool fit_support);
+
 [[nodiscard]] SceneFrame read_scene_directory(const std::filesystem::path& dir,
                                               const SceneReadOptions& options);
 [[nodiscard]] SceneFrame read_scene_pcd(const std::filesystem::path& file, const SceneReadOptions& options);

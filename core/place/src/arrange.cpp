@@ -48,14 +48,14 @@ nlohmann::json ArrangeResult::to_json() const {
   j["complete"] = complete();
   j["placed"] = placed_count();
   j["T_CS"] = matrix_json(T_camera_support);
-  j["final_scene"] = final_scene.string();
+  if (!final_scene.empty()) j["final_scene"] = final_scene.string();
   nlohmann::json list = nlohmann::json::array();
   for (const ArrangedStep& s : steps) {
     nlohmann::json e = step_json(s.step);
     e["status"] = s.result.status;
     e["placed"] = s.placed();
     if (!s.result.note.empty()) e["note"] = s.result.note;
-    e["scene"] = s.scene.string();
+    if (!s.scene.empty()) e["scene"] = s.scene.string();
     if (s.placed()) {
       e["instance_id"] = s.instance_id;
       e["visible_pixels"] = s.visible_pixels;
@@ -86,7 +86,13 @@ nlohmann::json ArrangeResult::to_json() const {
 
 ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const ArrangePlan& plan,
                       const ArrangeOptions& options) {
-  if (options.work_dir.empty()) throw InputError("arrange: no work folder for the scenes of the steps");
+  geometry::SceneReadOptions read;
+  read.objects_file = options.objects;
+  return arrange(pipeline, geometry::read_scene(scene_path, read), plan, options);
+}
+
+ArrangeResult arrange(Pipeline& pipeline, Scene scene, const ArrangePlan& plan,
+                      const ArrangeOptions& options) {
   if (plan.steps.empty()) throw InputError(plan.source + ": the arrangement has no steps");
   // Every object first: a typo in step 4 should not cost three placements.
   std::vector<std::shared_ptr<const ObjectModel>> models;
@@ -97,16 +103,16 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
       throw InputError(step.where.str() + ": error: step '" + step.id + "': " + e.what());
     }
   }
-  geometry::SceneReadOptions read;
-  read.objects_file = options.objects;
-  Scene scene = geometry::read_scene(scene_path, read);
+  const bool write = !options.work_dir.empty();
 
   ArrangeResult result;
   result.source = plan.source;
   result.T_camera_support = scene.support.T_camera_support.matrix();
   const Eigen::Isometry3d T_support_camera = scene.support.T_camera_support.inverse();
-  fs::path current = scene_path;
-  fs::path objects = options.objects;  // the first scene's names; later scenes carry their own
+  // Each step places in the scene as the earlier steps left it, handed to the
+  // pipeline in memory; `current` is where that scene also lies on disk, if anywhere.
+  const std::string source = scene.source;
+  fs::path current = source;
   bool stopped = false;
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const ArrangeStep& step = plan.steps[k];
@@ -115,8 +121,9 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
       continue;
     }
     Request request;
-    request.scene = current;
-    request.objects = objects;
+    request.scene = current.empty() ? fs::path(source + " after step " + std::to_string(k)) : current;
+    request.frame = std::make_shared<const Frame>(scene.frame);
+    request.support_instance = scene.support_instance;
     request.object = step.object;
     request.instruction = step.instruction;
     request.object_model = models[k];
@@ -124,7 +131,7 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
     done.step = step;
     done.scene = current;
     done.model = models[k];
-    done.folder = options.work_dir / "steps" / step_folder(k + 1, step.id);
+    if (write) done.folder = options.work_dir / "steps" / step_folder(k + 1, step.id);
     done.result = place(pipeline, request, options.run);
     if (done.placed()) {
       // T_CO is the pose of the mesh file's frame: the file's mesh goes in at it.
@@ -140,16 +147,20 @@ ArrangeResult arrange(Pipeline& pipeline, const fs::path& scene_path, const Arra
       done.y = T_SM.translation().y();
       done.z = T_SM.translation().z();
       done.yaw = std::atan2(T_SM.linear()(1, 0), T_SM.linear()(0, 0));
-      current = done.folder / "scene";
-      geometry::write_scene(scene, current);
-      objects.clear();
+      current.clear();
+      if (write) {
+        current = done.folder / "scene";
+        geometry::write_scene(scene, current);
+      }
     } else if (plan.on_infeasible == OnInfeasible::Stop) {
       stopped = true;
     }
     result.steps.push_back(std::move(done));
   }
-  result.final_scene = options.work_dir / "final-scene";
-  geometry::write_scene(scene, result.final_scene);
+  if (write) {
+    result.final_scene = options.work_dir / "final-scene";
+    geometry::write_scene(scene, result.final_scene);
+  }
   result.scene = std::move(scene);
   return result;
 }

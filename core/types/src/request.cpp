@@ -82,6 +82,7 @@ void gopla_payload_to_json(const Request& request, nlohmann::json& out) {
          {"object", request.object},
          {"options", request.options}};
   if (!request.objects.empty()) out["objects"] = request.objects.string();
+  if (request.frame) out["frame"] = "in memory";
 }
 
 }  // namespace gopla

@@ -173,13 +173,13 @@ class EuclideanClustersDetector final : public Detector {
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
     const std::filesystem::path& file = in.request.scene;
-    if (file.empty()) throw InputError("euclidean_clusters: the request names no scene");
+    if (file.empty() && !in.request.frame) throw InputError("euclidean_clusters: the request names no scene");
     // Hints first: a broken hints file should fail before the work.
     const std::vector<ClassHint> hints =
         hints_.empty() ? std::vector<ClassHint>{} : read_hints(hints_, scene_name(file));
     geometry::SceneReadOptions read;
     read.fit_support = false;
-    Scene scene = geometry::read_scene(file, read);
+    Scene scene = geometry::read_request_scene(in.request, read);
     scene.frame.instances = {};
     scene.frame.classes.clear();
     scene.support_instance = kSupportId;
@@ -188,7 +188,7 @@ class EuclideanClustersDetector final : public Detector {
     try {
       scene.support = geometry::fit_support_plane(scene.cloud, plane);
     } catch (const InputError& e) {
-      throw InputError(file.string() + ": " + e.what());
+      throw InputError(scene.source + ": " + e.what());
     }
     ctx.check();
     label(scene);

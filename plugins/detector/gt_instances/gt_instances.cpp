@@ -21,6 +21,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/stages/detector.hpp"
+#include "gopla/types/scene.hpp"
 
 namespace gopla::detectors {
 
@@ -55,15 +56,19 @@ class GtInstancesDetector final : public Detector {
   }
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
-    const std::filesystem::path& file = in.request.scene;
-    if (file.empty()) throw InputError("gt_instances: the request names no scene");
+    if (in.request.scene.empty() && !in.request.frame)
+      throw InputError("gt_instances: the request names no scene");
     geometry::SceneReadOptions read;
-    read.objects_file = !in.request.objects.empty() ? in.request.objects : objects_;
+    // The request's names, else the frame's own, else the pipeline's default.
+    const bool frame_names = in.request.frame && !in.request.frame->classes.empty();
+    read.objects_file = !in.request.objects.empty() ? in.request.objects
+                        : frame_names               ? std::filesystem::path()
+                                                    : objects_;
     read.mosd_labels = mosd_labels_;
     read.fit_support = true;
-    Scene scene = geometry::read_scene(file, read);
+    Scene scene = geometry::read_request_scene(in.request, read);
     if (!scene.cloud.has_instance()) {
-      throw InputError(file.string() +
+      throw InputError(scene.source +
                        ": the scene carries no instance labels (gt_instances needs them; "
                        "euclidean_clusters segments unlabelled scenes)");
     }

@@ -155,13 +155,13 @@ class HttpOpenVocabDetector final : public Detector {
   }
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
-    const std::filesystem::path& file = in.request.scene;
-    if (file.empty()) throw InputError("http_open_vocab: the request names no scene");
+    if (in.request.scene.empty() && !in.request.frame)
+      throw InputError("http_open_vocab: the request names no scene");
     geometry::SceneReadOptions read;
     read.fit_support = false;
-    Scene scene = geometry::read_scene(file, read);
+    Scene scene = geometry::read_request_scene(in.request, read);
     if (scene.frame.rgb.empty())
-      throw InputError(file.string() +
+      throw InputError(scene.source +
                        ": the scene has no RGB image (http_open_vocab sends it to the detector)");
     scene.frame.instances = {};
     scene.frame.classes.clear();
@@ -170,7 +170,7 @@ class HttpOpenVocabDetector final : public Detector {
     try {
       scene.support = geometry::fit_support_plane(scene.cloud, plane);
     } catch (const InputError& e) {
-      throw InputError(file.string() + ": " + e.what());
+      throw InputError(scene.source + ": " + e.what());
     }
     ctx.check();
 

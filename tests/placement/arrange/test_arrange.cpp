@@ -153,6 +153,37 @@ steps:
   EXPECT_FALSE(stop.complete());
 }
 
+TEST(Arrange, WithoutAWorkFolderTheStepsPassTheSceneInMemoryAndWriteNothing) {
+  const fs::path plan = write_plan("in-memory", R"(steps:
+  - { object: plate, instruction: "put the plate in front of the vase" }
+  - { object: knife, instruction: "put the knife right of the plate" }
+)");
+  gopla::ArrangeOptions on_disk;
+  on_disk.work_dir = test_dir("in-memory-written");
+  const gopla::ArrangeResult written =
+      gopla::arrange(placer().pipeline(), dinner_table().dir, gopla::read_arrange_plan(plan), on_disk);
+  const fs::path scene_dir = dinner_table().dir;
+  const auto files_before = std::distance(fs::recursive_directory_iterator(scene_dir.parent_path()),
+                                          fs::recursive_directory_iterator());
+  const gopla::ArrangeResult in_memory = gopla::arrange(
+      placer().pipeline(), gopla::geometry::read_scene(scene_dir), gopla::read_arrange_plan(plan), {});
+  EXPECT_EQ(std::distance(fs::recursive_directory_iterator(scene_dir.parent_path()),
+                          fs::recursive_directory_iterator()),
+            files_before);
+  ASSERT_TRUE(written.complete());
+  ASSERT_TRUE(in_memory.complete());
+  EXPECT_TRUE(in_memory.final_scene.empty());
+  EXPECT_TRUE(in_memory.steps[1].scene.empty());
+  EXPECT_FALSE(in_memory.to_json().contains("final_scene"));
+  // The knife is placed beside the plate of step 1 in both: the scene in
+  // memory is the scene the files hold.
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_TRUE(in_memory.steps[k].T_camera_object.isApprox(written.steps[k].T_camera_object, 1e-9))
+        << "step " << k + 1;
+  }
+  EXPECT_EQ(in_memory.steps[1].result.plans->items.at(0).anchor_class, "plate");
+}
+
 TEST(Arrange, AnUnknownObjectFailsBeforeAnythingIsPlaced) {
   const fs::path plan = write_plan("unknown", R"(steps:
   - { object: plate, instruction: "put the plate in front of the vase" }

@@ -8,6 +8,10 @@
 
 #include "gopla/types/scene.hpp"
 
+namespace gopla {
+struct Request;
+}
+
 namespace gopla::geometry {
 
 struct SceneReadOptions {
@@ -34,6 +38,21 @@ struct SceneReadOptions {
 // and the support plane is fitted on the support instance's points where known,
 // else on the whole cloud. Throws InputError naming the file and the problem.
 [[nodiscard]] Scene read_scene(const std::filesystem::path& path, const SceneReadOptions& options = {});
+
+// The scene of a frame held in memory, checked as read_scene checks files:
+// valid intrinsics, depth (and colour, instances where given) of the camera's
+// size, some valid depth, classes and `support_instance` naming instances
+// with pixels, a rigid T_world_camera. `options.objects_file`, when given,
+// replaces the frame's class names (keyed by `source`'s stem if it is keyed
+// by scene). `source` names the frame in messages and in Scene::source.
+// Throws InputError.
+[[nodiscard]] Scene scene_from_frame(Frame frame, const std::string& source, int support_instance = 0,
+                                     const SceneReadOptions& options = {});
+
+// The scene of a request: its in-memory frame when it carries one
+// (scene_from_frame), else read_scene(request.scene). Every detector reads
+// its scene through this.
+[[nodiscard]] Scene read_request_scene(const Request& request, const SceneReadOptions& options = {});
 
 // Writes `scene.frame` as a scene directory (created if needed); objects.yaml
 // carries scene.support_instance as `support: id`. Throws Error on failure.

@@ -62,8 +62,10 @@ struct ArrangePlan {
 [[nodiscard]] ArrangePlan read_arrange_plan(const std::filesystem::path& file);
 
 struct ArrangeOptions {
-  // Each step's scene is written to work_dir/steps/NN-ID/scene, the final one to
-  // work_dir/final-scene (required; created when missing).
+  // When given, each step's scene is also written to work_dir/steps/NN-ID/scene
+  // and the final one to work_dir/final-scene (created when missing), for
+  // inspection; the steps themselves pass the scene in memory. Empty: no file
+  // is written.
   std::filesystem::path work_dir;
   std::filesystem::path objects;  // class names of the first scene's instances (like --objects)
   RunOptions run;                 // per step (timeout, cancellation)
@@ -72,7 +74,7 @@ struct ArrangeOptions {
 struct ArrangedStep {
   ArrangeStep step;
   PlaceResult result;            // the placement, in the scene as it was at that step
-  std::filesystem::path scene;   // that scene
+  std::filesystem::path scene;   // where that scene lies on disk (empty when it was not written)
   std::filesystem::path folder;  // work_dir/steps/NN-ID: the scene with the object goes to folder/scene
   std::shared_ptr<const ObjectModel> model;  // the object placed (the planner used the same)
   int instance_id = 0;                       // its id in the later scenes; 0 when not placed
@@ -86,11 +88,11 @@ struct ArrangedStep {
 };
 
 struct ArrangeResult {
-  std::string source;                // the plan file
-  std::vector<ArrangedStep> steps;   // the steps attempted, in order
-  std::vector<ArrangeStep> skipped;  // not attempted (after a stop)
-  Scene scene;                       // the final scene, every placed object inserted
-  std::filesystem::path final_scene;
+  std::string source;                 // the plan file
+  std::vector<ArrangedStep> steps;    // the steps attempted, in order
+  std::vector<ArrangeStep> skipped;   // not attempted (after a stop)
+  Scene scene;                        // the final scene, every placed object inserted
+  std::filesystem::path final_scene;  // work_dir/final-scene; empty when nothing was written
   Eigen::Matrix4d T_camera_support = Eigen::Matrix4d::Identity();  // of the first scene
 
   [[nodiscard]] std::size_t placed_count() const;
@@ -112,5 +114,10 @@ struct ArrangeResult {
 // as plan.on_infeasible says. Bad input and failures of a stage throw.
 [[nodiscard]] ArrangeResult arrange(Pipeline& pipeline, const std::filesystem::path& scene,
                                     const ArrangePlan& plan, const ArrangeOptions& options);
+
+// The same on a scene held in memory (geometry::scene_from_frame, or one read
+// earlier); options.objects is not used: the scene carries its class names.
+[[nodiscard]] ArrangeResult arrange(Pipeline& pipeline, Scene scene, const ArrangePlan& plan,
+                                    const ArrangeOptions& options);
 
 }  // namespace gopla

@@ -12,12 +12,19 @@
 
 namespace gopla {
 
+struct Frame;
 struct ObjectModel;
 
 struct Request {
   std::string instruction;      // free-form English
   std::filesystem::path scene;  // scene directory, PCD file or scene YAML
-  std::string object;           // mesh file or category name of the object to place
+  // The RGB-D frame itself, for callers that hold it in memory (a robot's
+  // camera, Python): when set, no scene file is read and `scene`, if given,
+  // only names the frame in messages and results (and keys per-scene files
+  // such as hints). Its `classes` name the instances of `frame->instances`.
+  std::shared_ptr<const Frame> frame;
+  int support_instance = 0;  // with `frame`: the support's instance id, 0 = unknown
+  std::string object;        // mesh file or category name of the object to place
   // Class names of the scene's instances (objects.yaml layout, DESIGN §5)
   // instead of those found beside the scene; empty = the scene's own.
   std::filesystem::path objects;
