@@ -23,7 +23,7 @@ add_executable(gopla
   gopla/cmd_bench.cpp
   gopla/bench_gallery.cpp
   gopla/confusion_picture.cpp)
-target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::plugin_common
   opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11 spdlog::spdlog)

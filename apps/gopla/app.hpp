@@ -46,6 +46,11 @@ std::vector<Override> overrides_from(const std::vector<std::string>& sets);
 inline constexpr long kMaxTimeoutMs = 30L * 24 * 3600 * 1000;
 CLI::Option* add_timeout_option(CLI::App* command, long& timeout_ms, const std::string& what);
 
+// A pipeline YAML file, or a pipeline's name ("gopla-offline",
+// "ablations/offline_no_collision") found in gopla's data folder; the option's value
+// becomes the file's path.
+CLI::Validator pipeline_file();
+
 // A subcommand: registers its options on `app` and returns the function that runs it.
 using Command = std::function<int()>;
 Command add_plugins_command(CLI::App& app, const GlobalOptions& options);

@@ -201,7 +201,7 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--pipeline", args->pipelines, "a placement pipeline YAML (repeatable: one row each)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(pipeline_file());
   cmd->add_option("--cases", args->cases, "cases per split (0: synthetic 100, real all of them)")
       ->default_val(0);
   cmd->add_option("--seed", args->seeds,

@@ -164,8 +164,10 @@ Command add_datagen_command(CLI::App& app, const GlobalOptions& options) {
   auto args = std::make_shared<DatagenArgs>();
   CLI::App* cmd =
       app.add_subcommand("datagen", "generate a synthetic placement data set with a data pipeline");
-  cmd->add_option("--pipeline", args->pipeline, "data-generation pipeline YAML (pipelines/datagen/*.yaml)")
-      ->required();
+  cmd->add_option("--pipeline", args->pipeline,
+                  "data-generation pipeline YAML or name (pipelines/datagen/*.yaml, e.g. datagen/default)")
+      ->required()
+      ->check(pipeline_file());
   cmd->add_option("--out", args->out, "data set folder (created; a rerun resumes)")->required();
   // CLI11 reads "-1" into an unsigned as 2^64 - 1 (then the run never ends): a range, checked on the text.
   cmd->add_option("--samples", args->samples, "number of samples (1 to 100000000)")

@@ -12,6 +12,7 @@
 #include "gopla/geometry/layout.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/install_paths.hpp"
 #include "gopla/place/placer.hpp"
 #include "output_files.hpp"
 #include "place_report.hpp"
@@ -30,20 +31,18 @@ struct DemoArgs {
 };
 
 // The folder holding data/ and pipelines/: --source, the current directory,
-// or the source tree this binary was built from.
+// or gopla's data folder beside its libraries (install::data_directory).
 fs::path project_root(const std::string& given) {
   std::vector<fs::path> candidates;
   if (!given.empty()) candidates.emplace_back(given);
   candidates.push_back(fs::current_path());
-#ifdef GOPLA_SOURCE_DIR
-  candidates.emplace_back(GOPLA_SOURCE_DIR);
-#endif
+  if (fs::path shared = install::data_directory(); !shared.empty()) candidates.push_back(shared);
   for (const fs::path& c : candidates) {
     if (fs::exists(c / "data/demo/desk.yaml") && fs::exists(c / "pipelines/gopla-offline.yaml")) return c;
   }
   throw InputError(
-      "demo: cannot find data/demo/desk.yaml and pipelines/gopla-offline.yaml; run from the gopla "
-      "source tree or give --source DIR");
+      "demo: cannot find data/demo/desk.yaml and pipelines/gopla-offline.yaml in the current directory "
+      "nor in gopla's data folder (PREFIX/share/gopla, or GOPLA_DATA_DIR); give --source DIR");
 }
 
 }  // namespace

@@ -51,9 +51,10 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand(
       "place", "place an object in an RGB-D scene as an instruction says; print the result JSON");
   auto args = std::make_shared<PlaceArgs>();
-  cmd->add_option("--pipeline", args->pipeline, "pipeline YAML (e.g. pipelines/gopla-offline.yaml)")
+  cmd->add_option("--pipeline", args->pipeline,
+                  "pipeline YAML or name (e.g. pipelines/gopla-offline.yaml, gopla-offline)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(pipeline_file());
   cmd->add_option("--request", args->request_file,
                   "request YAML to start from (the options below override it)");
   cmd->add_option("--scene", args->scene, "scene directory or organized PCD file");

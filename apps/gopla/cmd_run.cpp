@@ -43,7 +43,9 @@ void print_summary(const RunResult& result) {
 Command add_run_command(CLI::App& app, const GlobalOptions& options) {
   auto* cmd = app.add_subcommand("run", "run a pipeline on a request; print the result as JSON");
   auto args = std::make_shared<RunArgs>();
-  cmd->add_option("pipeline", args->pipeline, "pipeline YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("pipeline", args->pipeline, "pipeline YAML file or name")
+      ->required()
+      ->check(pipeline_file());
   cmd->add_option("--request", args->request_file, "request YAML (instruction, scene, object, options)");
   cmd->add_option("--instruction", args->instruction, "instruction (overrides the request file's)");
   cmd->add_option("--scene", args->scene, "scene path (overrides the request file's)");

@@ -12,7 +12,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto sets = std::make_shared<std::vector<std::string>>();
   auto graph = std::make_shared<bool>(false);
-  cmd->add_option("files", *files, "pipeline YAML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", *files, "pipeline YAML files or names")->required()->check(pipeline_file());
   cmd->add_option("--set", *sets,
                   "override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, STAGE.costs.COST.weight=W");
   cmd->add_flag("--graph", *graph, "print the stages, their wiring and parameters");

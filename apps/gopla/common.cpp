@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app.hpp"
+#include "gopla/kernel/error.hpp"
+#include "gopla/kernel/install_paths.hpp"
 #include "gopla/kernel/plugin_loader.hpp"
 
 namespace gopla::app {
@@ -28,6 +30,19 @@ CLI::Option* add_timeout_option(CLI::App* command, long& timeout_ms, const std::
       ->add_option("--timeout-ms", timeout_ms,
                    "cancel " + what + " after this many milliseconds (0: no timeout; at most 30 days)")
       ->check(CLI::Range(0L, kMaxTimeoutMs, "0 to 2592000000 (30 days)"));
+}
+
+CLI::Validator pipeline_file() {
+  return CLI::Validator(
+      [](std::string& value) {
+        try {
+          value = install::find_pipeline(value).string();
+          return std::string();
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+      },
+      "PIPELINE", "pipeline file or name");
 }
 
 }  // namespace gopla::app

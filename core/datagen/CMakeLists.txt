@@ -14,7 +14,6 @@ target_include_directories(gopla_datagen PUBLIC
 find_package(NLopt REQUIRED)
 target_link_libraries(gopla_datagen PUBLIC gopla::geometry PRIVATE NLopt::nlopt)
 # default_demo_index(): the demonstrations of the source tree.
-target_compile_definitions(gopla_datagen PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(TARGETS gopla_datagen EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

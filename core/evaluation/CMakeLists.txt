@@ -12,7 +12,6 @@ target_include_directories(gopla_evaluation PUBLIC
 target_link_libraries(gopla_evaluation PUBLIC gopla::geometry gopla::place
   PRIVATE gopla::datagen nlohmann_json::nlohmann_json yaml-cpp spdlog::spdlog)
 # The default pipelines/bench, data/bench and ../shared/data of the source tree.
-target_compile_definitions(gopla_evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(TARGETS gopla_evaluation EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -26,7 +26,7 @@ target_include_directories(gopla_geometry PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(gopla_geometry SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${WORDNET_INCLUDE_DIR})
 target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
-  GOPLA_WORDNET_DICT="/usr/share/wordnet" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  GOPLA_WORDNET_DICT="/usr/share/wordnet")
 target_link_libraries(gopla_geometry
   PUBLIC gopla::types
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d PNG::PNG fcl embree assimp::assimp

@@ -1,6 +1,7 @@
 add_library(gopla_kernel SHARED
   src/error.cpp
   src/input_limits.cpp
+  src/install_paths.cpp
   src/param.cpp
   src/payload.cpp
   src/descriptor.cpp

@@ -2,6 +2,7 @@
 #include "gopla/datagen/generation.hpp"
 
 #include "gopla/datagen/rng.hpp"
+#include "gopla/kernel/install_paths.hpp"
 
 namespace gopla::datagen {
 
@@ -10,11 +11,8 @@ std::uint64_t GenerationJob::stream(std::uint64_t stage_salt) const {
 }
 
 std::filesystem::path default_demo_index() {
-#ifdef GOPLA_SOURCE_DIR
-  const std::filesystem::path in_tree = std::filesystem::path(GOPLA_SOURCE_DIR) / "data/demos/index.yaml";
-  if (std::filesystem::exists(in_tree)) return in_tree;
-#endif
-  return "data/demos/index.yaml";
+  const std::filesystem::path shared = install::data_file("data/demos/index.yaml");
+  return shared.empty() ? std::filesystem::path("data/demos/index.yaml") : shared;
 }
 
 std::uint64_t salt_of(const std::string& text) {

@@ -17,6 +17,7 @@
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/input_limits.hpp"
+#include "gopla/kernel/install_paths.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,12 +25,11 @@ namespace gopla::evaluation {
 
 namespace {
 
-fs::path source_tree() {
-#ifdef GOPLA_SOURCE_DIR
-  return fs::path(GOPLA_SOURCE_DIR);
-#else
-  return fs::current_path();
-#endif
+// The folder holding data/ and pipelines/ (install::data_directory), else
+// the current directory.
+fs::path data_root() {
+  const fs::path shared = install::data_directory();
+  return shared.empty() ? fs::current_path() : shared;
 }
 
 std::shared_ptr<const ObjectModel> model_of(Mesh mesh, const std::string& category,
@@ -99,7 +99,9 @@ const std::vector<std::string>& split_names() {
 
 fs::path default_data_root() {
   if (const char* env = std::getenv("GOPLA_SHARED_DATA"); env != nullptr && *env != 0) return env;
-  return (source_tree() / ".." / "shared" / "data").lexically_normal();
+  // The build tree links it as shared-data when the checkout has one beside it.
+  const fs::path linked = install::data_file("shared-data");
+  return linked.empty() ? (fs::current_path() / ".." / "shared" / "data").lexically_normal() : linked;
 }
 
 fs::path default_cache_root() {
@@ -225,7 +227,7 @@ std::vector<BenchCase> load_split(const Registry& registry, const std::string& s
     throw InputError("unknown split '" + split + "' (syn-easy, syn-hard, real)");
   if (split == "real") {
     const fs::path file =
-        options.real_cases.empty() ? source_tree() / "data" / "bench" / "real.yaml" : options.real_cases;
+        options.real_cases.empty() ? data_root() / "data" / "bench" / "real.yaml" : options.real_cases;
     std::vector<BenchCase> cases =
         read_real_cases(file, options.data.empty() ? default_data_root() : options.data);
     if (options.cases > 0 && options.cases < cases.size()) {
@@ -245,9 +247,8 @@ std::vector<BenchCase> load_split(const Registry& registry, const std::string& s
   }
   const std::size_t count = options.cases > 0 ? options.cases : 100;
   datagen::DatasetOptions generate;
-  generate.pipeline =
-      (options.pipelines.empty() ? source_tree() / "pipelines" / "bench" : options.pipelines) /
-      (split + ".yaml");
+  generate.pipeline = (options.pipelines.empty() ? data_root() / "pipelines" / "bench" : options.pipelines) /
+                      (split + ".yaml");
   if (!fs::is_regular_file(generate.pipeline))
     throw InputError("no generator pipeline for split '" + split + "': " + generate.pipeline.string());
   generate.out = (options.cache.empty() ? default_cache_root() : options.cache) /

@@ -7,6 +7,7 @@
 #include "gopla/geometry/categories.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/input_limits.hpp"
+#include "gopla/kernel/install_paths.hpp"
 
 namespace gopla::geometry {
 
@@ -99,12 +100,9 @@ CategoryTable CategoryTable::load(const fs::path& path) {
 }
 
 fs::path CategoryTable::default_file() {
-  // The source tree (tests, `make demo`) or the installed share folder.
-#ifdef GOPLA_SOURCE_DIR
-  if (fs::exists(fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml"))
-    return fs::path(GOPLA_SOURCE_DIR) / "data/categories.yaml";
-#endif
-  return fs::path("data/categories.yaml");
+  // The data folder beside the libraries (installed, or the build tree's links).
+  const fs::path shared = install::data_file("data/categories.yaml");
+  return shared.empty() ? fs::path("data/categories.yaml") : shared;
 }
 
 const Category* CategoryTable::find(const std::string& name) const {

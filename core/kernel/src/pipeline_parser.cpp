@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gopla/kernel/input_limits.hpp"
+#include "gopla/kernel/install_paths.hpp"
 #include "gopla/kernel/pipeline_spec.hpp"
 
 namespace gopla {
@@ -364,9 +365,14 @@ PipelineSpec parse_file_impl(const fs::path& file, const SourceLocation& referen
   if (!fs::is_regular_file(file, ec)) {
     if (referenced_from.known()) {
       diag.error(referenced_from, "extended pipeline '" + name + "' not found");
-    } else {
-      diag.error({name, 0, 0}, "pipeline file not found");
+      return spec;
     }
+    // Not a file: a pipeline given by name ("gopla-offline") from gopla's data folder.
+    if (const fs::path by_name = install::pipeline_by_name(name); !by_name.empty()) {
+      return parse_file_impl(by_name, referenced_from, diag, chain);
+    }
+    diag.error({name, 0, 0},
+               "pipeline file not found, nor a pipeline of that name " + install::pipelines_known());
     return spec;
   }
   const fs::path canonical = fs::weakly_canonical(file, ec);

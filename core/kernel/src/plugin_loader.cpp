@@ -1,5 +1,7 @@
 #include "gopla/kernel/plugin_loader.hpp"
 
+#include "gopla/kernel/install_paths.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -187,15 +189,7 @@ void PluginLoader::load_directory(const fs::path& folder) {
 }
 
 fs::path PluginLoader::builtin_directory() {
-  std::error_code ec;
-  const fs::path exe = boost::dll::program_location(ec);
-  if (ec) return {};
-  // Installed: PREFIX/bin + PREFIX/LIBDIR/gopla/plugins (LIBDIR may be
-  // lib/x86_64-linux-gnu); build tree: build/bin + build/lib/gopla/plugins.
-  const fs::path prefix = exe.parent_path().parent_path();
-  const fs::path installed = prefix / GOPLA_INSTALL_LIBDIR / "gopla" / "plugins";
-  if (fs::is_directory(installed, ec)) return installed;
-  return prefix / "lib" / "gopla" / "plugins";
+  return install::plugin_directory();
 }
 
 std::vector<fs::path> PluginLoader::search_path(const std::vector<fs::path>& extra) {

@@ -12,8 +12,7 @@ gopla_add_plugin(euclidean_clusters
   SOURCES euclidean_clusters.cpp clustering.cpp convexity.cpp hints.cpp recognition.cpp
   LIBS ${GOPLA_CLUSTERS_LIBS})
 target_include_directories(gopla_plugin_euclidean_clusters SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE ${PCL_DEFINITIONS}
-  GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE ${PCL_DEFINITIONS})
 if(TARGET gopla_nn)
   target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE GOPLA_WITH_RECOGNISER)
 endif()

@@ -4,5 +4,3 @@ if(NOT TARGET gopla_nn)
   return()
 endif()
 gopla_add_plugin(perceiver SOURCES perceiver_mapper.cpp LIBS gopla::nn gopla::plugin_common)
-# learned_checkpoint.hpp: a relative checkpoint is also looked up in the source tree.
-target_compile_definitions(gopla_plugin_perceiver PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

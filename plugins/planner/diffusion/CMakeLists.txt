@@ -4,5 +4,3 @@ if(NOT TARGET gopla_nn)
   return()
 endif()
 gopla_add_plugin(diffusion SOURCES diffusion_planner.cpp LIBS gopla::nn gopla::plugin_common)
-# gopla/plugins/learned_checkpoint.hpp also looks a relative checkpoint up in the source tree.
-target_compile_definitions(gopla_plugin_diffusion PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

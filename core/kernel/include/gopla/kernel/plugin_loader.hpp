@@ -1,6 +1,6 @@
 // Finds and loads plugin libraries into a Registry.
 //
-// Search order: the built-in folder (lib/gopla/plugins next to the binary),
+// Search order: the built-in folder (gopla/plugins beside libgopla_kernel.so),
 // then GOPLA_PLUGIN_PATH (colon-separated), then folders given by the caller
 // (--plugin-path). Scanning a folder skips, with a warning, any .so that does
 // not export the gopla entry points; loading a file by name makes that an error.
@@ -38,7 +38,8 @@ class PluginLoader {
 
   [[nodiscard]] const std::vector<std::filesystem::path>& loaded() const { return loaded_; }
 
-  // lib/gopla/plugins beside the running executable's bin/ folder.
+  // gopla/plugins beside libgopla_kernel.so (install::plugin_directory()),
+  // whichever program loaded it.
   [[nodiscard]] static std::filesystem::path builtin_directory();
   // Folders in the order load_search_path would use them.
   [[nodiscard]] static std::vector<std::filesystem::path> search_path(

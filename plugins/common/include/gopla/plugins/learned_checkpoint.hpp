@@ -1,13 +1,14 @@
 // Where the learned stages' plugins (mapper `perceiver`, planner `diffusion`,
 // the recogniser of detector `euclidean_clusters`) find their checkpoint, all
-// the same way. Header-only: the including plugin compiles GOPLA_SOURCE_DIR in.
+// the same way.
 //
 // An absolute path is used as it is. A relative one (the default
 // "models/mapper.pt") is looked up, first match wins:
 //   1. against the current directory;
 //   2. when GOPLA_MODELS_DIR is set: against that folder, then its file name
 //      alone in that folder ($GOPLA_MODELS_DIR/mapper.pt);
-//   3. against the source tree's root (GOPLA_SOURCE_DIR, compiled in).
+//   3. against gopla's data folder (install::data_directory(): PREFIX/share/gopla,
+//      holding models/).
 // None there: InputError naming the file and every place looked in.
 #pragma once
 
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/install_paths.hpp"
 
 namespace gopla::plugins {
 
@@ -36,9 +38,7 @@ namespace gopla::plugins {
       tried.push_back(fs::path(dir) / given);
       if (given.has_parent_path()) tried.push_back(fs::path(dir) / given.filename());
     }
-#ifdef GOPLA_SOURCE_DIR
-    tried.push_back(fs::path(GOPLA_SOURCE_DIR) / given);
-#endif
+    if (const fs::path shared = install::data_directory(); !shared.empty()) tried.push_back(shared / given);
   }
   std::error_code ec;
   for (const fs::path& p : tried) {
