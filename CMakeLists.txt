@@ -58,6 +58,20 @@ if(GOPLA_BUILD_APPS AND NOT GOPLA_BUILD_GEOMETRY)
   message(FATAL_ERROR "GOPLA_BUILD_APPS needs GOPLA_BUILD_GEOMETRY (the gopla command reads scenes and meshes)")
 endif()
 
+# gopla's own data (gopla/kernel/install_paths.hpp): PREFIX/share/gopla once
+# installed; in the build tree, links into the checkout (edits need no
+# rebuild), plus `shared-data` to the reference data when it is there.
+set(GOPLA_DATA_FOLDERS pipelines data models schemas)
+set(GOPLA_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "the shared reference data")
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/gopla)
+foreach(folder ${GOPLA_DATA_FOLDERS})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${PROJECT_BINARY_DIR}/share/gopla/${folder} SYMBOLIC)
+endforeach()
+if(IS_DIRECTORY "${GOPLA_SHARED_DATA}")
+  file(CREATE_LINK ${GOPLA_SHARED_DATA} ${PROJECT_BINARY_DIR}/share/gopla/shared-data SYMBOLIC)
+endif()
+install(DIRECTORY ${GOPLA_DATA_FOLDERS} DESTINATION ${CMAKE_INSTALL_DATADIR}/gopla)
+
 add_subdirectory(core)
 if(GOPLA_BUILD_APPS)
   find_package(CLI11 REQUIRED)
@@ -67,6 +81,8 @@ if(GOPLA_BUILD_APPS)
   # what `make demo` needs on a fresh machine.
   get_property(gopla_plugin_targets GLOBAL PROPERTY GOPLA_PLUGIN_TARGETS)
   add_custom_target(gopla_app DEPENDS gopla ${gopla_plugin_targets})
+  # The Python package (pybind11), when pybind11 and Python 3 are there.
+  add_subdirectory(apps/python)
 endif()
 
 if(GOPLA_BUILD_TESTS OR GOPLA_FUZZ)

@@ -24,6 +24,8 @@ packages=(
   # CPU libtorch; libgloo-dev: the headers of its c10d Gloo backend (multi-process
   # training); OpenBLAS behind libblas.so.3 (reference BLAS is ~5x slower).
   libtorch-dev libgloo-dev libopenblas0-pthread
+  # The Python package `gopla` (pybind11) and its tests.
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

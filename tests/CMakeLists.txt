@@ -9,6 +9,7 @@
 #   evaluation/ the benchmark: metrics, ground truth, rates, `gopla bench` on a few cases
 #   nn/       the learned stages' library: blocks, models, checkpoints, training (with libtorch)
 #   install/  cmake --install, then the documented out-of-tree plugin and embedding examples
+#   python/   the Python package `gopla` through pytest
 #   bench/    Google Benchmark programs (built, not run, by ctest)
 if(GOPLA_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -33,6 +34,7 @@ if(GOPLA_BUILD_TESTS)
     add_subdirectory(placement)
     add_subdirectory(evaluation)
     add_subdirectory(nn)  # only with libtorch (it returns early without)
+    add_subdirectory(python)  # only with pybind11 (it returns early without)
   endif()
   if(GOPLA_BUILD_BENCHMARKS)
     set_directory_properties(PROPERTIES COMPILE_OPTIONS "${GOPLA_TESTS_BASE_OPTIONS}")

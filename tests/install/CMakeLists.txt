@@ -5,6 +5,8 @@
 #                                     through GOPLA_PLUGIN_PATH by the installed `gopla`
 #   docs/examples/embed               a program linking the kernel
 #   docs/examples/place               a program placing a mug through gopla::Placer
+# and the install on its own (install.relocated): copied elsewhere, run with
+# the checkout and the build tree hidden, the command and `import gopla`.
 # They need the complete build (the install copies what is built), so run them
 # after `cmake --build`:  ctest --test-dir BUILD -L install --output-on-failure
 set(work ${CMAKE_CURRENT_BINARY_DIR})
@@ -85,7 +87,15 @@ install_test(install.place.run place -DPROGRAM=${place_build}/place_example
   -DWORK_DIR=${work})
 set_tests_properties(install.place.run PROPERTIES FIXTURES_REQUIRED "gopla_install_prefix;gopla_install_place")
 
-set(install_tests install.place.build install.place.run install.prefix install.plugin.build install.plugin.listed install.plugin.validate
+# The install alone: moved elsewhere, source and build trees hidden (tests/install/relocated.sh).
+if(TARGET gopla_python)
+  add_test(NAME install.relocated COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/relocated.sh ${prefix}
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${GOPLA_PYTHON_EXECUTABLE})
+  set_tests_properties(install.relocated PROPERTIES FIXTURES_REQUIRED gopla_install_prefix)
+  set(relocated_test install.relocated)
+endif()
+
+set(install_tests ${relocated_test} install.place.build install.place.run install.prefix install.plugin.build install.plugin.listed install.plugin.validate
   install.plugin.invalid install.plugin.run install.embed.build install.embed.run install.embed.invalid
   install.pkgconfig)
 set_tests_properties(${install_tests} PROPERTIES LABELS install TIMEOUT 300)
