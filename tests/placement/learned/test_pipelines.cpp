@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/install_paths.hpp"
 #include "gopla/kernel/pipeline.hpp"
 #include "gopla/plugins/learned_checkpoint.hpp"
 #include "learned_fixture.hpp"
@@ -173,10 +174,13 @@ TEST(LearnedCheckpoint, RelativePathsAreLookedUpInOrder) {
       EXPECT_NE(m.find("lookup/cwd/models/z.pt"), std::string::npos) << m;
       EXPECT_NE(m.find("lookup/env/models/z.pt"), std::string::npos) << m;
       EXPECT_NE(m.find("lookup/env/z.pt"), std::string::npos) << m;
-      EXPECT_NE(m.find((fs::path(GOPLA_SOURCE_DIR) / "models/z.pt").lexically_normal().string()),
+      EXPECT_NE(m.find((install::data_directory() / "models/z.pt").lexically_normal().string()),
                 std::string::npos)
           << m;
     }
+    // Last, gopla's data folder: the shipped checkpoints.
+    EXPECT_TRUE(same(plugins::resolve_checkpoint("models/mapper.pt", "t", "mapper"),
+                     install::data_directory() / "models/mapper.pt"));
   }
   {
     // Without GOPLA_MODELS_DIR: the current directory, then the source tree.
