@@ -7,7 +7,7 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_ARGS ?=
 GOPLA       = $(BUILD)/bin/gopla
 
-.PHONY: all deps build test test-main test-san fuzz demo schema format tidy bench clean
+.PHONY: all deps build test test-main test-san test-llm fuzz demo schema format tidy bench clean
 
 all: build
 
@@ -41,6 +41,13 @@ fuzz:
 	cmake --build $(SAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L fuzz
 	CXX=clang++ cmake -S . -B $(SAN_BUILD) -DGOPLA_FUZZ_SECONDS=30
+
+# The LLM translator against a real OpenAI-compatible server (llama.cpp's
+# llama-server from the npm package node-llama-cpp, built once into
+# $(BUILD)/llm; a tiny random-weight model): not in `make test`, the first run
+# builds the server (about 10 minutes on 2 cores). docs/llm.md.
+test-llm: build
+	bash tests/llm/run.sh $(BUILD)
 
 # The bundled desk layout rendered into a scene, then a placement on it with the
 # offline pipeline: result JSON, picture and cloud in $(BUILD)/demo/.

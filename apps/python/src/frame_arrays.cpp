@@ -98,7 +98,7 @@ bool read_labels(const py::array& a, InstanceImage& out) {
       throw InputError("labels: instance id " + std::to_string(id) + " at pixel (" + std::to_string(x) +
                        ", " + std::to_string(y) + ") is outside 0 to 65535");
     }
-    out.at(x, y) = static_cast<std::uint16_t>(id);
+    out.at(x, y) = static_cast<std::uint16_t>(static_cast<std::int64_t>(id));
   });
   return true;
 }

@@ -181,7 +181,8 @@ PYBIND11_MODULE(_gopla, m) {
   static py::exception<gopla::Error> error(m, "Error", PyExc_RuntimeError);
   static py::exception<gopla::InputError> input_error(m, "InputError", error.ptr());
   // Most derived first: pybind11 tries the translators last-registered first.
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11 takes a plain function pointer of this signature.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const gopla::InputError& e) {

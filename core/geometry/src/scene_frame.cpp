@@ -101,8 +101,10 @@ void check_frame(const Frame& frame, int support_instance, const std::string& so
   auto present = [&](int id) { return id > 0 && id <= 65535 && seen[static_cast<std::size_t>(id)] != 0; };
   for (const auto& [id, name] : frame.classes) {
     if (!present(id)) {
-      throw InputError(source + ": class '" + name + "' names instance " + std::to_string(id) +
-                       ", which has no pixel in the instance image");
+      std::string message = source;
+      message += ": class '" + name + "' names instance " + std::to_string(id) +
+                 ", which has no pixel in the instance image";
+      throw InputError(message);
     }
   }
   if (support_instance != 0 && !present(support_instance)) {

@@ -42,7 +42,7 @@ fs::path data_directory() {
   prefixes.push_back(up);
   prefixes.push_back(lib.parent_path());
   for (const fs::path& prefix : prefixes) {
-    const fs::path share = prefix / "share" / "gopla";
+    fs::path share = prefix / "share" / "gopla";
     if (fs::is_directory(share, ec)) return share;
   }
   return {};
