@@ -87,11 +87,12 @@ std::vector<const Detection*> order_by(const std::vector<const Detection*>& memb
 }
 
 Resolver::Resolver(const Lexicon& lexicon, const Detections& detections, SimilarityOptions similarity,
-                   std::string object_category)
+                   std::string object_category, Ambiguity ambiguity)
     : lexicon_(lexicon),
       detections_(detections),
       similarity_(similarity),
-      object_category_(std::move(object_category)) {
+      object_category_(std::move(object_category)),
+      ambiguity_(ambiguity) {
   if ((detections.support_max - detections.support_min).minCoeff() > 0) {
     centre_ = (detections.support_min + detections.support_max) / 2;
   } else if (!detections.items.empty()) {
@@ -264,6 +265,18 @@ Resolved Resolver::resolve(const Reference& ref) const {
     throw InfeasibleError("anchor_not_found", "'" + ref.text + "' asks for number " +
                                                   std::to_string(ref.ordinal) + " but the scene has one " +
                                                   out.category + "; " + scene_listing());
+  }
+  if (!ref.plural && members.size() > 1 && ambiguity_ == Ambiguity::Report) {
+    std::ostringstream list;
+    list.precision(2);
+    list << std::fixed;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      list << (i == 0 ? "" : "; ") << describe(*members[i]) << " at x=" << members[i]->center.x()
+           << " y=" << members[i]->center.y();
+    }
+    throw InfeasibleError("ambiguous_anchor", "'" + ref.text + "' matches " +
+                                                  plural_text(out.category, members.size()) + ": " +
+                                                  list.str() + "; say which (e.g. 'the left one')");
   }
   if (!ref.plural && members.size() > 1) {
     const Detection* chosen = nearest_centre(members);

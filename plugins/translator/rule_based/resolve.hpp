@@ -24,13 +24,21 @@ struct Resolved {
   bool refined_by_position = false;  // the reference's position picked among several
 };
 
+// What to do when a singular reference ("the white bowl") matches several
+// detections equally well.
+enum class Ambiguity {
+  NearestMiddle,  // take the one nearest the middle of the support, and say so in the notes
+  Report,         // InfeasibleError("ambiguous_anchor") listing the candidates: a robot can ask back
+};
+
 class Resolver {
  public:
   // `object_category`: the category of the object being placed ("the others"); may be empty.
   Resolver(const Lexicon& lexicon, const Detections& detections, SimilarityOptions similarity,
-           std::string object_category);
+           std::string object_category, Ambiguity ambiguity = Ambiguity::NearestMiddle);
 
   // Throws InfeasibleError("anchor_not_found", ...) when the scene has no such object,
+  // InfeasibleError("ambiguous_anchor", ...) for several equal matches under Ambiguity::Report,
   // InputError for "the others" when the object's category is unknown.
   [[nodiscard]] Resolved resolve(const Reference& ref) const;
 
@@ -56,6 +64,7 @@ class Resolver {
   const Detections& detections_;
   SimilarityOptions similarity_;
   std::string object_category_;
+  Ambiguity ambiguity_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();
 };
 

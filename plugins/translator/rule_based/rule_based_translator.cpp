@@ -27,7 +27,9 @@ RuleBasedTranslator::RuleBasedTranslator(const StageConfig& config)
       synonym_threshold_(config.params.get<double>("synonym_threshold")),
       unknown_word_threshold_(config.params.get<double>("unknown_word_threshold")),
       near_preference_(near_order(config.params.get<std::string>("default_relation_for_near"))),
-      work_objects_(config.params.get<std::vector<std::string>>("work_objects")) {}
+      work_objects_(config.params.get<std::vector<std::string>>("work_objects")),
+      ambiguity_(config.params.get<std::string>("ambiguous") == "report" ? Ambiguity::Report
+                                                                         : Ambiguity::NearestMiddle) {}
 
 PluginDescriptor RuleBasedTranslator::describe() {
   ValueList work;
@@ -58,7 +60,12 @@ PluginDescriptor RuleBasedTranslator::describe() {
           ParamSpec::list("work_objects", ParamType::String)
               .def(work)
               .describe("handedness anchors by priority ('I am left-handed' -> left of the first present); "
-                        "none present: the object nearest the support's centre"));
+                        "none present: the object nearest the support's centre"))
+      .param(ParamSpec::enumeration("ambiguous", {"nearest_middle", "report"})
+                 .def("nearest_middle")
+                 .describe("a singular reference matching several objects ('the bowl' with two bowls): take "
+                           "the one nearest the support's middle (noted in the rationale), or report: the "
+                           "infeasible answer ambiguous_anchor listing them, so a robot can ask back"));
 }
 
 Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
@@ -92,7 +99,8 @@ Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*c
       }
     }
   }
-  const Resolver resolver(lexicon, in.detections, {synonym_threshold_, unknown_word_threshold_}, category);
+  const Resolver resolver(lexicon, in.detections, {synonym_threshold_, unknown_word_threshold_}, category,
+                          ambiguity_);
   BuildOptions options{near_preference_, work_objects_, object_planar_size(in.request, category, lexicon)};
   return build_plans(parsed, resolver, in.detections, options, instruction);
 }

@@ -11,6 +11,7 @@
 
 #include "gopla/geometry/categories.hpp"
 #include "gopla/stages/translator.hpp"
+#include "resolve.hpp"
 
 namespace gopla::rule_based {
 
@@ -28,6 +29,7 @@ class RuleBasedTranslator final : public Translator {
   double unknown_word_threshold_;
   std::vector<Relation> near_preference_;
   std::vector<std::string> work_objects_;
+  Ambiguity ambiguity_;
 };
 
 }  // namespace gopla::rule_based

@@ -109,6 +109,32 @@ TEST_F(References, ColoursSynonymsAndAmbiguity) {
   EXPECT_EQ(group.members.front()->id, 6);
 }
 
+TEST_F(References, SeveralEqualMatchesAreChosenByTheStatedRuleOrReported) {
+  // Three books: the one nearest the middle, and the choice is said.
+  const Resolved chosen = resolver_.resolve(ref("the book"));
+  ASSERT_EQ(chosen.members.size(), 1u);
+  EXPECT_EQ(chosen.members.front()->id, 2);
+  ASSERT_EQ(chosen.notes.size(), 1u);
+  EXPECT_NE(chosen.notes.front().find("the one nearest the middle of the support"), std::string::npos)
+      << chosen.notes.front();
+
+  const Resolver asking(lexicon_, scene_, SimilarityOptions{}, "pen", Ambiguity::Report);
+  try {
+    (void)asking.resolve(ref("the book"));
+    FAIL() << "no ambiguous_anchor";
+  } catch (const InfeasibleError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.reason(), "ambiguous_anchor");
+    EXPECT_NE(m.find("'the book' matches 3 books"), std::string::npos) << m;
+    EXPECT_NE(m.find("book #1 (red) at x=-0.30 y=0.00"), std::string::npos) << m;
+    EXPECT_NE(m.find("book #3 (blue) at x=0.30 y=-0.20"), std::string::npos) << m;
+  }
+  // What picks one is not ambiguous: a colour, an ordinal, a plural.
+  EXPECT_EQ(asking.resolve(ref("the blue book")).members.front()->id, 3);
+  EXPECT_EQ(asking.resolve(ref("the second book from the left")).members.front()->id, 2);
+  EXPECT_EQ(asking.resolve(ref("the books")).members.size(), 3u);
+}
+
 TEST_F(References, ClausesOfAnInstruction) {
   const auto parsed =
       parse_instruction(tokenize("put the pen left of the mug and in front of the laptop"), context_);
