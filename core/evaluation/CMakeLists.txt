@@ -11,7 +11,6 @@ target_include_directories(gopla_evaluation PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gopla_evaluation PUBLIC gopla::geometry gopla::place
   PRIVATE gopla::datagen nlohmann_json::nlohmann_json yaml-cpp spdlog::spdlog)
-# The default pipelines/bench, data/bench and ../shared/data of the source tree.
 
 install(TARGETS gopla_evaluation EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -72,7 +72,11 @@ class Result:
         self.timings = {t["stage"]: t["ms"] for t in j.get("timings", [])}
         self.total_ms = j.get("total_ms", 0.0)
         self.T_CS = _np.array(j["T_CS"], dtype=float) if "T_CS" in j else None
+        # The plans the pose does not satisfy (planner on_unsatisfiable), in words.
+        self.unsatisfied = j.get("unsatisfied", [])
         self._pose = Pose(j["pose"]) if self.placed and "pose" in j else None
+        # Not placed, but a pose anyway: "unsatisfiable" keeps the best partial one.
+        self.partial_pose = Pose(j["pose"]) if not self.placed and "pose" in j else None
 
     @property
     def pose(self):

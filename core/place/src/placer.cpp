@@ -57,6 +57,7 @@ nlohmann::json PlaceResult::to_json() const {
     if (p.contains("pose")) j["pose"] = p["pose"];
     j["T_CS"] = p["T_CS"];
     j["candidates"] = p["candidates"];
+    if (p.contains("unsatisfied")) j["unsatisfied"] = p["unsatisfied"];
     j["cost_terms"] = p["cost_terms"];
   }
   if (plans != nullptr) j["plans"] = json_of(plans);

@@ -132,6 +132,7 @@ void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {
         {{"x", c.pose.x}, {"y", c.pose.y}, {"yaw", c.pose.yaw}, {"cost", c.cost}, {"costs", breakdown}});
   }
   out["candidates"] = candidates;
+  if (!placement.unsatisfied.empty()) out["unsatisfied"] = placement.unsatisfied;
   if (placement.chosen) {
     out["pose"] = chosen_pose_json(*placement.chosen);
   } else if (const auto* best = placement.best()) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 
+#include "gopla/geometry/plan_check.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
 
@@ -25,7 +27,13 @@ PluginDescriptor with_check_params(PluginDescriptor d) {
                  .def(1000)
                  .range(1, 100000)
                  .describe("candidates checked exactly, best first"))
-      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"));
+      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+      .param(ParamSpec::enumeration("on_unsatisfiable", {"best_effort", "infeasible"})
+                 .def("best_effort")
+                 .describe("when the chosen pose does not satisfy every plan (relation sector +-45 deg, gap "
+                           "<= 0.20 m, `on` over the top): best_effort returns it and names the plans in "
+                           "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
+                           "partial one"));
 }
 
 CheckParams check_params(const Params& params) {
@@ -34,6 +42,7 @@ CheckParams check_params(const Params& params) {
   out.validation.max_checked = params.get<int>("max_checked");
   out.keep = params.get<int>("keep");
   out.exact_check = params.get<bool>("exact_check");
+  out.validation.unsatisfied_is_infeasible = params.get<std::string>("on_unsatisfiable") == "infeasible";
   return out;
 }
 
@@ -164,6 +173,72 @@ void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int 
   for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
 }
 
+namespace {
+
+// The footprints of the plans' anchors in the support frame, from the
+// detections' scene (instance ids = detection ids), in one pass over the cloud.
+std::map<int, geometry::Footprint> anchor_footprints(const Scene& scene, const Plans& plans) {
+  std::map<int, std::vector<Eigen::Vector3d>> points;
+  for (const Plan& p : plans.items) points[p.anchor_id];
+  const PointCloud& cloud = scene.cloud;
+  std::map<int, geometry::Footprint> out;
+  if (!cloud.has_instance()) return out;
+  const Eigen::Isometry3d T_support_camera = scene.support.T_camera_support.inverse();
+  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+    const auto it = points.find(cloud.instance(i));
+    if (it == points.end()) continue;
+    const Eigen::Vector3d p = T_support_camera * cloud.xyz.col(i).cast<double>();
+    if (p.z() >= -0.02) it->second.push_back(p);  // below the plane: noise, as the benchmark leaves out
+  }
+  for (const auto& [id, list] : points) {
+    if (list.empty()) continue;
+    Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(list.size()));
+    for (std::size_t k = 0; k < list.size(); ++k) m.col(static_cast<Eigen::Index>(k)) = list[k];
+    out.emplace(id, geometry::footprint_of(m));
+  }
+  return out;
+}
+
+std::string plan_text(const Plan& plan) {
+  return std::string(to_string(plan.relation)) + " " +
+         (plan.anchor_class.empty() ? std::string("#") : plan.anchor_class + " #") +
+         std::to_string(plan.anchor_id);
+}
+
+// The chosen pose judged against every plan; the ones that do not hold, in words.
+std::vector<std::string> unsatisfied_plans(const Placement& placement, const PlannerInputs& in) {
+  std::vector<std::string> out;
+  if (!placement.chosen || in.plans == nullptr || in.plans->items.empty() || in.detections.scene == nullptr ||
+      !in.detections.scene->support.valid())
+    return out;
+  const ObjectModel& model = *object_model_for(in.request);
+  const Eigen::Isometry3d T = support_T_object(placement.chosen->pose, placement.chosen->z);
+  const geometry::Footprint object = geometry::footprint_of(T * model.mesh.vertices.cast<double>());
+  const std::map<int, geometry::Footprint> anchors = anchor_footprints(*in.detections.scene, *in.plans);
+  for (const Plan& plan : in.plans->items) {
+    const auto it = anchors.find(plan.anchor_id);
+    if (it == anchors.end()) continue;  // no points of it to judge by
+    const geometry::PlanCheck check = geometry::check_plan(it->second, object, plan);
+    if (check.holds) continue;
+    std::ostringstream why;
+    why.precision(2);
+    why << std::fixed << plan_text(plan) << ": ";
+    if (check.why == "direction") {
+      why << check.angle_error_deg << " deg off its direction (at most 45)";
+    } else if (check.why == "gap") {
+      why << check.gap << " m from it (at most 0.20)";
+    } else if (check.why == "not_over_anchor") {
+      why << "not over it";
+    } else {
+      why << "not resting on its top";
+    }
+    out.push_back(why.str());
+  }
+  return out;
+}
+
+}  // namespace
+
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
                       int keep, bool exact_check) {
   if (exact_check) {
@@ -180,6 +255,15 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
     placement.chosen->candidate = static_cast<int>(limit - 1);
   }
   if (placement.candidates.size() > limit) placement.candidates.resize(limit);
+  placement.unsatisfied = unsatisfied_plans(placement, in);
+  if (!placement.unsatisfied.empty() && options.unsatisfied_is_infeasible && placement.feasible) {
+    placement.feasible = false;
+    placement.reason = "unsatisfiable";
+    std::string note = "no pose found where every plan holds; the best one (kept as the pose) misses ";
+    for (std::size_t i = 0; i < placement.unsatisfied.size(); ++i)
+      note += (i == 0 ? "" : "; ") + placement.unsatisfied[i];
+    placement.note = note;
+  }
 }
 
 void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {

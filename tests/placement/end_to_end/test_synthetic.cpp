@@ -48,6 +48,7 @@ TEST_P(EveryRelation, PlacesTheMugInTheRelationsSectorWithoutCollision) {
   EXPECT_GT(clearance_to_layout(r, sparse()), 0.0);
   EXPECT_FALSE(collides_with_cloud(r));
   EXPECT_NEAR(r.pose().z, 0.0, 1e-9);
+  EXPECT_TRUE(r.placement->unsatisfied.empty()) << r.placement->unsatisfied.front();
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -151,6 +152,54 @@ TEST(Offline, AnAnchorThatIsNotInTheSceneIsReportedWithTheObjectsThatAre) {
   EXPECT_EQ(r.status, "anchor_not_found");
   EXPECT_NE(r.note.find("bottle"), std::string::npos) << r.note;  // lists what is there
   ASSERT_NE(r.detections, nullptr);  // the stages before the translator still report
+}
+
+// Two boxes 0.6 m apart: left of the left one and right of the right one
+// cannot both hold.
+const RenderedScene& apart() {
+  static const RenderedScene scene = render_scene("apart", R"(
+support: { size: [1.2, 0.8] }
+objects:
+  - { id: 2, class: box, position: [-0.3, 0.05], size: [0.12, 0.12, 0.10], colour: red }
+  - { id: 3, class: box, position: [0.3, 0.05], size: [0.12, 0.12, 0.10], colour: blue }
+)");
+  return scene;
+}
+
+TEST(Offline, PlansThatCannotAllHoldAreNamedOrAnsweredUnsatisfiable) {
+  const std::string instruction = "put the mug to the left of the red box and to the right of the blue box";
+  const gopla::PlaceResult best_effort = place(apart().dir, "mug", instruction);
+  ASSERT_EQ(best_effort.plans->items.size(), 2u);
+  ASSERT_TRUE(best_effort.placed()) << best_effort.status;
+  ASSERT_FALSE(best_effort.placement->unsatisfied.empty());
+  const std::string missed = best_effort.placement->unsatisfied.front();
+  EXPECT_TRUE(missed.rfind("left box #2: ", 0) == 0 || missed.rfind("right box #3: ", 0) == 0) << missed;
+  EXPECT_EQ(best_effort.to_json()["unsatisfied"].size(), best_effort.placement->unsatisfied.size());
+
+  gopla::PlacerOptions options;
+  options.plugin_paths = {GOPLA_PLUGIN_DIR};
+  options.overrides = {{"plan.on_unsatisfiable=infeasible", 1}};
+  gopla::Placer strict(fs::path(GOPLA_SOURCE_DIR) / "pipelines/gopla-offline.yaml", options);
+  gopla::Request request;
+  request.scene = apart().dir;
+  request.object = "mug";
+  request.instruction = instruction;
+  const gopla::PlaceResult r = strict.place(request);
+  EXPECT_FALSE(r.placed());
+  EXPECT_EQ(r.status, "unsatisfiable");
+  EXPECT_NE(r.note.find("no pose found where every plan holds"), std::string::npos) << r.note;
+  // The best partial pose is still there, the same one best effort returns.
+  ASSERT_TRUE(r.placement->chosen.has_value());
+  EXPECT_TRUE(r.placement->chosen->T_camera_object.isApprox(best_effort.pose().T_camera_object, 1e-9));
+  EXPECT_TRUE(r.to_json().contains("pose"));
+
+  // A request every plan of which holds is placed as before.
+  const gopla::PlaceResult fine = strict.place([&] {
+    gopla::Request ok = request;
+    ok.instruction = "put the mug to the right of the red box";
+    return ok;
+  }());
+  EXPECT_TRUE(fine.placed()) << fine.status << ": " << fine.note;
 }
 
 TEST(Offline, TheSameRequestGivesTheSamePose) {

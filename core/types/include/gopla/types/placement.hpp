@@ -83,6 +83,9 @@ struct Placement {
   std::string reason;                 // machine-readable, when infeasible ("no_free_space", ...)
   std::string note;                   // why not, in words, when infeasible
   std::optional<ChosenPose> chosen;
+  // The plans the chosen pose does not satisfy (the benchmark's definition,
+  // gopla/geometry/plan_check.hpp), in words; empty when every plan holds.
+  std::vector<std::string> unsatisfied;
   Eigen::Matrix4d T_camera_support = Eigen::Matrix4d::Identity();
   std::vector<CostTermStats> cost_stats;
 

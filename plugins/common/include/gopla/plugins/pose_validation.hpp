@@ -20,6 +20,10 @@ struct ValidationOptions {
   Eigen::Index object_samples = 2048;  // at least; more on large objects (one per (tolerance/2)^2 of surface)
   bool require_on_support = true;      // the footprint's corners inside the support's extent
   int max_checked = 1000;              // candidates checked, best first
+  // A chosen pose where some plan does not hold: still returned, the plans
+  // named in Placement::unsatisfied (false), or the infeasible answer
+  // "unsatisfiable" with that pose as the best partial one (true).
+  bool unsatisfied_is_infeasible = false;
 };
 
 class PoseValidator {

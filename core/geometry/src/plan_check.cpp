@@ -1,16 +1,17 @@
-#include "gopla/evaluation/metrics.hpp"
+#include "gopla/geometry/plan_check.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace gopla::evaluation {
+namespace gopla::geometry {
 
 double angle_between_deg(double a_radians, double b_radians) {
   double d = std::remainder(a_radians - b_radians, 2 * std::numbers::pi);
   return std::abs(d) * 180 / std::numbers::pi;
 }
 
-bool inside_convex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p, double tolerance) {
+bool inside_convex_hull(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p,
+                        double tolerance) {
   if (hull.empty()) return false;
   if (hull.size() == 1) return (hull[0] - p).norm() <= tolerance;
   for (std::size_t i = 0; i < hull.size(); ++i) {
@@ -26,13 +27,13 @@ bool inside_convex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector
   return true;
 }
 
-PlanCheck check_plan(const geometry::Footprint& anchor, const geometry::Footprint& object, const Plan& plan,
-                     const AccuracyOptions& options) {
+PlanCheck check_plan(const Footprint& anchor, const Footprint& object, const Plan& plan,
+                     const PlanCheckOptions& options) {
   PlanCheck check;
   check.plan = plan;
-  check.gap = geometry::polygon_distance(anchor.hull, object.hull);
+  check.gap = polygon_distance(anchor.hull, object.hull);
   if (plan.relation == Relation::On) {
-    if (!inside_convex(anchor.hull, object.center, 1e-6)) {
+    if (!inside_convex_hull(anchor.hull, object.center, 1e-6)) {
       check.why = "not_over_anchor";
     } else if (std::abs(object.min_z - anchor.max_z) > options.on_tolerance) {
       check.why = "not_on_top";
@@ -53,4 +54,4 @@ PlanCheck check_plan(const geometry::Footprint& anchor, const geometry::Footprin
   return check;
 }
 
-}  // namespace gopla::evaluation
+}  // namespace gopla::geometry
