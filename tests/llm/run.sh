@@ -28,8 +28,9 @@ if [[ ! -x $server ]]; then
   echo "test-llm: building llama-server (once; about 10 minutes on 2 cores)"
   cmake -S "$llm/src" -B "$llm/build" -DCMAKE_BUILD_TYPE=Release -DGGML_NATIVE=OFF -DLLAMA_CURL=OFF \
     -DLLAMA_OPENSSL=OFF -DLLAMA_BUILD_TESTS=OFF -DLLAMA_BUILD_EXAMPLES=OFF -DBUILD_SHARED_LIBS=OFF \
-    > "$llm/configure.log"
-  cmake --build "$llm/build" -j"$jobs" --target llama-server > "$llm/build.log"
+    > "$llm/configure.log" 2>&1 || { echo "test-llm: configuring llama.cpp failed:"; tail -20 "$llm/configure.log"; exit 1; }
+  cmake --build "$llm/build" -j"$jobs" --target llama-server > "$llm/build.log" 2>&1 ||
+    { echo "test-llm: building llama-server failed:"; tail -20 "$llm/build.log"; exit 1; }
 fi
 
 model=$llm/tiny-random.gguf
