@@ -21,4 +21,4 @@ gopla_kernel_test(gopla-test-executor test_executor.cpp test_cost_set.cpp test_s
 gopla_kernel_test(gopla-test-params test_params.cpp)
 gopla_kernel_test(gopla-test-schema test_schema.cpp)
 gopla_kernel_test(gopla-test-loader test_loader.cpp test_lifetime.cpp)
-gopla_kernel_test(gopla-test-registry test_registry.cpp test_payload.cpp)
+gopla_kernel_test(gopla-test-registry test_registry.cpp test_payload.cpp test_install_paths.cpp)

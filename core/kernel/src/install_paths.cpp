@@ -62,7 +62,12 @@ fs::path pipeline_by_name(const std::string& name) {
   if (name.empty() || given.is_absolute() || name.find("..") != std::string::npos) return {};
   const fs::path root = data_directory();
   if (root.empty()) return {};
-  fs::path file = root / "pipelines" / given;
+  // "pipelines/gopla-offline.yaml", the checkout's path, names the same file
+  // from any folder, installed trees included.
+  fs::path relative = given;
+  if (auto first = relative.begin(); first != relative.end() && *first == "pipelines")
+    relative = relative.lexically_relative("pipelines");
+  fs::path file = root / "pipelines" / relative;
   if (file.extension() != ".yaml") file += ".yaml";
   std::error_code ec;
   return fs::is_regular_file(file, ec) ? file : fs::path();

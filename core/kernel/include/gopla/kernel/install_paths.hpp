@@ -31,7 +31,8 @@ namespace gopla::install {
 [[nodiscard]] std::filesystem::path data_file(const std::filesystem::path& relative);
 
 // The pipeline called `name` ("gopla-offline", "ablations/offline_no_collision", with
-// or without .yaml) in data_directory()/pipelines; empty when there is none.
+// or without .yaml, with or without a leading "pipelines/") in
+// data_directory()/pipelines; empty when there is none.
 [[nodiscard]] std::filesystem::path pipeline_by_name(const std::string& name);
 
 // Where names are looked up and which there are, for messages: "in
