@@ -60,10 +60,7 @@ DepthImage depth_image(const py::array& a, double depth_scale) {
     return out;
   }
   // Metres to depth units; NaN, non-positive and out-of-range depth is invalid (0).
-  auto metres = [&](int x, int y, double m) {
-    const double d = std::round(m / depth_scale);
-    put(x, y, std::isfinite(d) && d >= 1 && d <= 65535 ? static_cast<std::uint16_t>(d) : 0);
-  };
+  auto metres = [&](int x, int y, double m) { put(x, y, depth_units(m, depth_scale)); };
   if (is_dtype<float>(a)) {
     for_each_pixel<float>(a, [&](int x, int y, float m) { metres(x, y, m); });
   } else if (is_dtype<double>(a)) {

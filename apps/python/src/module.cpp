@@ -124,22 +124,22 @@ class PythonPlacer {
   std::unique_ptr<Placer> placer_;
 };
 
-Registry& registry_with(const std::vector<std::filesystem::path>& plugin_path, Registry& registry) {
-  PluginLoader loader(registry, [](const std::string&) {});
-  loader.load_search_path(plugin_path);
-  return registry;
+// The built-in folder, $GOPLA_PLUGIN_PATH, then `plugin_path`; warnings unshown.
+void load_plugins(Registry& registry, const std::vector<std::filesystem::path>& plugin_path) {
+  PluginLoader(registry, [](const std::string&) {}).load_search_path(plugin_path);
 }
 
 std::string plugins_json(const std::vector<std::filesystem::path>& plugin_path) {
   Registry registry;
-  return dump(describe_plugins(registry_with(plugin_path, registry)));
+  load_plugins(registry, plugin_path);
+  return dump(describe_plugins(registry));
 }
 
 std::string validate_json(const std::string& pipeline, const py::dict& set,
                           const std::vector<std::filesystem::path>& plugin_path) {
   const std::filesystem::path file = install::find_pipeline(pipeline);
   Registry registry;
-  registry_with(plugin_path, registry);
+  load_plugins(registry, plugin_path);
   LoadOptions load;
   load.overrides = overrides_of(set);
   const Diagnostics diagnostics = Pipeline::validate_file(registry, file, load);

@@ -71,15 +71,13 @@ Eigen::Isometry3d read_pose(const fs::path& file, const YAML::Node& node) {
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) m(r, c) = v[static_cast<std::size_t>(4 * r + c)];
   }
-  const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
-  if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9 ||
-      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4 || R.determinant() < 0) {
+  if (!is_rigid(m)) {
     throw InputError(
         where(file, node) +
         ": 'T_world_camera' is not a rigid transform (rotation not orthonormal or last row not 0 0 0 1)");
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
+  T.linear() = m.topLeftCorner<3, 3>();
   T.translation() = m.topRightCorner<3, 1>();
   return T;
 }
@@ -87,6 +85,13 @@ Eigen::Isometry3d read_pose(const fs::path& file, const YAML::Node& node) {
 using Origin = IntrinsicOrigin;
 
 }  // namespace
+
+bool is_rigid(const Eigen::Matrix4d& m) {
+  const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
+  return m.allFinite() && (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() <= 1e-9 &&
+         (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-4 &&
+         R.determinant() >= 0;
+}
 
 CameraIntrinsics checked_intrinsics(double fx, double fy, double cx, double cy, double width, double height,
                                     const std::function<Origin(const std::string&)>& origin) {

@@ -34,6 +34,10 @@ struct CameraFile {
 // rectified view), and a distortion model gopla cannot undo.
 [[nodiscard]] CameraFile read_camera_file(const std::filesystem::path& file);
 
+// A rigid transform: finite, rotation orthonormal (to 1e-4) and proper, last
+// row 0 0 0 1 (to 1e-9).
+[[nodiscard]] bool is_rigid(const Eigen::Matrix4d& m);
+
 // Where an intrinsic came from, for the messages: "FILE:LINE:COL" (or what
 // else names it) and the name the source gives it ("fx", "camera_matrix[0]").
 struct IntrinsicOrigin {

@@ -190,13 +190,14 @@ RelationMeasure relation_between(const Footprint& anchor, const Footprint& objec
   return m;
 }
 
-std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene) {
+std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene, const std::set<int>& only) {
   const PointCloud& cloud = scene.cloud;
   if (!cloud.has_instance()) return {};
   std::map<int, std::vector<Eigen::Index>> members;
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {
     const int id = cloud.instance(i);
-    if (id != 0 && id != scene.support_instance) members[id].push_back(i);
+    const bool wanted = only.empty() ? id != 0 && id != scene.support_instance : only.count(id) > 0;
+    if (wanted) members[id].push_back(i);
   }
   std::map<int, Eigen::Matrix3Xd> out;
   for (const auto& [id, indices] : members) {
@@ -208,11 +209,12 @@ std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene) {
   return out;
 }
 
-std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below) {
+std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below,
+                                                   const std::set<int>& only) {
   if (!scene.support.valid())
     throw InputError("instance_footprints: the scene '" + scene.source + "' has no support plane");
   std::vector<InstanceFootprint> out;
-  for (const auto& [id, s] : instance_points(scene)) {
+  for (const auto& [id, s] : instance_points(scene, only)) {
     std::vector<Eigen::Index> kept;
     for (Eigen::Index k = 0; k < s.cols(); ++k) {
       if (s(2, k) >= -below) kept.push_back(k);

@@ -100,10 +100,7 @@ DepthImage read_depth(const fs::path& dir, const CameraIntrinsics& cam,
     for (int v = 0; v < depth.rows; ++v) {
       const float* in = depth.ptr<float>(v);
       auto* out = units.ptr<std::uint16_t>(v);
-      for (int u = 0; u < depth.cols; ++u) {
-        const double d = std::round(static_cast<double>(in[u]) / cam.depth_scale);
-        out[u] = std::isfinite(d) && d >= 1 && d <= 65535 ? static_cast<std::uint16_t>(d) : 0;
-      }
+      for (int u = 0; u < depth.cols; ++u) out[u] = depth_units(in[u], cam.depth_scale);
     }
     depth = units;
   }

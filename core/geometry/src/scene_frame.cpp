@@ -76,13 +76,8 @@ void check_frame(const Frame& frame, int support_instance, const std::string& so
   if (std::all_of(frame.depth.data.begin(), frame.depth.data.end(), [](std::uint16_t d) { return d == 0; })) {
     throw InputError(source + ": no valid depth (every pixel is 0)");
   }
-  if (frame.T_world_camera) {
-    const Eigen::Matrix4d m = frame.T_world_camera->matrix();
-    const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
-    if (!m.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4 ||
-        R.determinant() < 0) {
-      throw InputError(source + ": 'T_world_camera' is not a rigid transform");
-    }
+  if (frame.T_world_camera && !detail::is_rigid(frame.T_world_camera->matrix())) {
+    throw InputError(source + ": 'T_world_camera' is not a rigid transform");
   }
   if (frame.instances.empty()) {
     if (!frame.classes.empty()) {

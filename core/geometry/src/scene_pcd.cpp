@@ -82,9 +82,9 @@ SceneFrame read_scene_pcd(const fs::path& file, const SceneReadOptions& options)
   long valid = 0;
   for (Eigen::Index i = 0; i < grid.size(); ++i) {
     const float z = grid.xyz(2, i);
-    const double units = std::round(z / frame.camera.depth_scale);
-    if (grid.xyz.col(i).allFinite() && units >= 1 && units <= 65535) {
-      frame.depth.data[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(units);
+    const std::uint16_t units = depth_units(z, frame.camera.depth_scale);
+    if (grid.xyz.col(i).allFinite() && units != 0) {
+      frame.depth.data[static_cast<std::size_t>(i)] = units;
       ++valid;
     }
   }

@@ -79,11 +79,9 @@ std::string pipelines_known() {
   const fs::path folder = root / "pipelines";
   std::vector<std::string> names;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(folder, ec);
-       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->path().extension() == ".yaml" && it->path().parent_path() == folder) {
-      names.push_back(it->path().stem().string());
-    }
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    if (it->path().extension() == ".yaml") names.push_back(it->path().stem().string());
   }
   std::sort(names.begin(), names.end());
   std::string list;

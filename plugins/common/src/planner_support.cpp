@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 #include "gopla/geometry/plan_check.hpp"
@@ -175,30 +176,6 @@ void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int 
 
 namespace {
 
-// The footprints of the plans' anchors in the support frame, from the
-// detections' scene (instance ids = detection ids), in one pass over the cloud.
-std::map<int, geometry::Footprint> anchor_footprints(const Scene& scene, const Plans& plans) {
-  std::map<int, std::vector<Eigen::Vector3d>> points;
-  for (const Plan& p : plans.items) points[p.anchor_id];
-  const PointCloud& cloud = scene.cloud;
-  std::map<int, geometry::Footprint> out;
-  if (!cloud.has_instance()) return out;
-  const Eigen::Isometry3d T_support_camera = scene.support.T_camera_support.inverse();
-  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-    const auto it = points.find(cloud.instance(i));
-    if (it == points.end()) continue;
-    const Eigen::Vector3d p = T_support_camera * cloud.xyz.col(i).cast<double>();
-    if (p.z() >= -0.02) it->second.push_back(p);  // below the plane: noise, as the benchmark leaves out
-  }
-  for (const auto& [id, list] : points) {
-    if (list.empty()) continue;
-    Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(list.size()));
-    for (std::size_t k = 0; k < list.size(); ++k) m.col(static_cast<Eigen::Index>(k)) = list[k];
-    out.emplace(id, geometry::footprint_of(m));
-  }
-  return out;
-}
-
 std::string plan_text(const Plan& plan) {
   return std::string(to_string(plan.relation)) + " " +
          (plan.anchor_class.empty() ? std::string("#") : plan.anchor_class + " #") +
@@ -214,7 +191,12 @@ std::vector<std::string> unsatisfied_plans(const Placement& placement, const Pla
   const ObjectModel& model = *object_model_for(in.request);
   const Eigen::Isometry3d T = support_T_object(placement.chosen->pose, placement.chosen->z);
   const geometry::Footprint object = geometry::footprint_of(T * model.mesh.vertices.cast<double>());
-  const std::map<int, geometry::Footprint> anchors = anchor_footprints(*in.detections.scene, *in.plans);
+  // The anchors' footprints from the detections' scene (instance ids = detection ids).
+  std::set<int> ids;
+  for (const Plan& plan : in.plans->items) ids.insert(plan.anchor_id);
+  std::map<int, geometry::Footprint> anchors;
+  for (auto& f : geometry::instance_footprints(*in.detections.scene, 0.02, ids))
+    anchors.emplace(f.id, std::move(f.footprint));
   for (const Plan& plan : in.plans->items) {
     const auto it = anchors.find(plan.anchor_id);
     if (it == anchors.end()) continue;  // no points of it to judge by

@@ -14,6 +14,7 @@
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/arrange.hpp"
+#include "input_error.hpp"
 
 namespace gopla_testing {
 namespace {
@@ -39,15 +40,6 @@ fs::path write_plan(const std::string& name, const std::string& text) {
   const fs::path file = test_dir("plans-" + name) / "plan.yaml";
   std::ofstream(file) << text;
   return file;
-}
-
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const gopla::InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 TEST(Arrange, SetsTheDinnerTableEachObjectClearOfTheSceneAndTheEarlierOnes) {

@@ -13,6 +13,7 @@
 #include "e2e_support.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
+#include "input_error.hpp"
 
 namespace gopla_testing {
 namespace {
@@ -43,15 +44,6 @@ gopla::Request request_for(std::shared_ptr<const gopla::Frame> frame, int suppor
   request.object = "mug";
   request.instruction = "put the mug to the right of the red box";
   return request;
-}
-
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const gopla::InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 TEST(InMemory, AFrameGivesThePoseItsFilesGive) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,11 +60,15 @@ struct InstanceFootprint {
 // The points of every labelled instance of `scene` except the support (ids
 // other than 0 and scene.support_instance), in the support frame, by id;
 // empty when the cloud has no instance ids. The scene must have a support.
-[[nodiscard]] std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene);
+// With `only`, exactly the instances it names (the support too, if named).
+[[nodiscard]] std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene,
+                                                              const std::set<int>& only = {});
 
-// Footprints of every labelled instance of `scene` except the support, by id.
-// Points more than `below` metres under the plane are left out (sensor noise
-// and mislabelled background). Throws InputError when the scene has no support.
-[[nodiscard]] std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below = 0.02);
+// Footprints of every labelled instance of `scene` except the support (or of
+// those `only` names), by id. Points more than `below` metres under the plane
+// are left out (sensor noise and mislabelled background). Throws InputError
+// when the scene has no support.
+[[nodiscard]] std::vector<InstanceFootprint> instance_footprints(const Scene& scene, double below = 0.02,
+                                                                 const std::set<int>& only = {});
 
 }  // namespace gopla::geometry

@@ -1,6 +1,9 @@
 // Pinhole camera intrinsics (OpenCV convention: x right, y down, z forward).
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+
 #include <Eigen/Core>
 
 namespace gopla {
@@ -21,5 +24,12 @@ struct CameraIntrinsics {
     return {(u - cx) * z / fx, (v - cy) * z / fy, z};
   }
 };
+
+// A depth in metres as depth units of `depth_scale` metres (DepthImage), 0
+// (invalid) when it is NaN, infinite, non-positive or beyond 65535 units.
+[[nodiscard]] inline std::uint16_t depth_units(double metres, double depth_scale) {
+  const double d = std::round(metres / depth_scale);
+  return std::isfinite(d) && d >= 1 && d <= 65535 ? static_cast<std::uint16_t>(d) : 0;
+}
 
 }  // namespace gopla
