@@ -150,6 +150,11 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   if (const std::string recognition = evaluation::recognition_markdown(runs); !recognition.empty())
     table += "\nNames of the real frames' objects (against objects.yaml; a missed object is wrong):\n\n" +
              recognition;
+  if (const std::string colours = evaluation::colour_markdown(runs); !colours.empty())
+    table +=
+        "\nColour names of the real frames' objects (against data/bench/real_colours.yaml, objects found at "
+        "IoU ≥ 0.5):\n\n" +
+        colours;
   std::cout << table;
   for (const evaluation::PipelineRun& run : runs) {
     const evaluation::Rates all = evaluation::rates_of(run.outcomes);

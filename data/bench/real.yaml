@@ -21,6 +21,7 @@
 #                (each direction binned in 45-degree sectors from the footprint centres).
 gopla_bench_cases: 1
 split: real
+colours: real_colours.yaml   # a person's colour names of every object (scores the detectors' colours)
 cases:
   # test44: 2 tin, 3 cereal box, 6 canister
   - id: test44-01

@@ -4,8 +4,9 @@
 # ctest names: evaluation.<Suite>.<Test>.
 set_property(DIRECTORY APPEND PROPERTY LABELS evaluation)
 add_executable(gopla-test-evaluation test_metrics.cpp test_plausibility.cpp test_ground_truth.cpp test_real_cases.cpp
-  test_segmentation.cpp test_recognition.cpp)
+  test_segmentation.cpp test_recognition.cpp test_colour_naming.cpp)
 target_link_libraries(gopla-test-evaluation PRIVATE gopla::evaluation GTest::gtest_main)
+target_include_directories(gopla-test-evaluation PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 # test_real_cases: data/bench/real.yaml against the frames in GOPLA_SHARED_DATA.
 target_compile_definitions(gopla-test-evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")

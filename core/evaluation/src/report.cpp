@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -138,6 +139,39 @@ std::string recognition_markdown(const std::vector<PipelineRun>& runs) {
   return "| pipeline | objects | top-1 % | top-3 % | top-1 per class |\n|---|---:|---:|---:|---|\n" + out;
 }
 
+ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes) {
+  ColourSummary sum;
+  for (const CaseOutcome* o : frame_scores(outcomes))
+    if (o->colours) sum.add(*o->colours);
+  return sum;
+}
+
+std::string colour_markdown(const std::vector<PipelineRun>& runs) {
+  std::string out;
+  for (const PipelineRun& run : runs) {
+    const ColourSummary c = colours_of(run.outcomes);
+    if (c.found == 0) continue;
+    // The commonest wrong names, "main -> given × count", most frequent first.
+    std::vector<std::tuple<std::size_t, std::string, std::string>> wrong;
+    for (const auto& [truth, row] : c.confusion)
+      for (const auto& [given, n] : row)
+        if (given != truth) wrong.emplace_back(n, truth, given.empty() ? "(none)" : given);
+    std::stable_sort(wrong.begin(), wrong.end(),
+                     [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+    std::string confusions;
+    for (std::size_t k = 0; k < std::min<std::size_t>(4, wrong.size()); ++k)
+      confusions += fmt::format("{}{} → {} ×{}", k == 0 ? "" : ", ", std::get<1>(wrong[k]),
+                                std::get<2>(wrong[k]), std::get<0>(wrong[k]));
+    out += fmt::format("| {} | {}/{} | {:.1f} | {:.1f} | {} |\n", run.name, c.found, c.objects,
+                       ColourSummary::percent(c.main, c.found), ColourSummary::percent(c.accepted, c.found),
+                       confusions);
+  }
+  if (out.empty()) return out;
+  return "| pipeline | objects found | main colour % | accepted % | commonest confusions |\n"
+         "|---|---:|---:|---:|---|\n" +
+         out;
+}
+
 std::string segmentation_markdown(const std::vector<PipelineRun>& runs) {
   std::string out;
   for (const PipelineRun& run : runs) {
@@ -239,6 +273,17 @@ nlohmann::json outcome_json(const CaseOutcome& o) {
           {{"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1}, {"top3", r.top3}});
     j["recognition"] = objects;
   }
+  if (o.colours) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const NamedColour& n : o.colours->objects)
+      objects.push_back({{"id", n.id},
+                         {"colours", n.truth},
+                         {"predicted", n.predicted},
+                         {"found", n.found},
+                         {"main", n.main},
+                         {"accepted", n.accepted}});
+    j["colours"] = objects;
+  }
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, ms] : o.stage_ms) stages[stage] = ms;
   j["stage_ms"] = stages;
@@ -290,6 +335,18 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
                               {"top3_percent", RecognitionSummary::percent(rec.top3, rec.objects)},
                               {"per_class", per_class},
                               {"confusion", confusion}};
+    }
+    if (const ColourSummary col = colours_of(run.outcomes); col.objects > 0) {
+      nlohmann::json confusion = nlohmann::json::object();
+      for (const auto& [truth, row] : col.confusion)
+        for (const auto& [predicted, n] : row) confusion[truth][predicted.empty() ? "(none)" : predicted] = n;
+      entry["colour_naming"] = {{"objects", col.objects},
+                                {"found", col.found},
+                                {"main", col.main},
+                                {"accepted", col.accepted},
+                                {"main_percent", ColourSummary::percent(col.main, col.found)},
+                                {"accepted_percent", ColourSummary::percent(col.accepted, col.found)},
+                                {"confusion", confusion}};
     }
     pipelines.push_back(entry);
   }

@@ -49,6 +49,8 @@ CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const Ground
     out.segmentation = score_detections(result, truth);
     if (out.segmentation)
       out.recognition = score_recognition(*out.segmentation, truth.object_classes(), *result.detections);
+    if (out.segmentation && !bench_case.colours.empty())
+      out.colours = score_colours(*out.segmentation, bench_case.colours, *result.detections);
     out.status = result.status;
     out.note = result.note;
     if (result.placed()) {

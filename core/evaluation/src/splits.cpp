@@ -177,6 +177,14 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
   if (!fs::is_directory(mosd))
     throw InputError("the real split needs the mOSD frames in " + mosd.string() +
                      " (set GOPLA_SHARED_DATA or --data to the shared data folder)");
+  // `colours: FILE`, beside the cases file: a person's colour names of the
+  // frames' objects (colour_naming.hpp), optional.
+  std::map<std::string, ColourAnnotation> colours;
+  if (const YAML::Node n = root["colours"]) {
+    if (!n.IsScalar() || n.Scalar().empty())
+      throw InputError(at(file, n) + "'colours' names the colour annotation file (a path beside this one)");
+    colours = read_colour_annotations(file.parent_path() / n.Scalar());
+  }
   std::vector<BenchCase> cases;
   std::set<std::string> ids;
   for (const YAML::Node& node : root["cases"]) {
@@ -192,6 +200,7 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
     if (!fs::is_regular_file(c.scene))
       throw InputError(at(file, node["frame"]) + "no frame '" + frame + "' (" + c.scene.string() + ")");
     c.objects = mosd / "objects.yaml";
+    if (const auto annotated = colours.find(frame); annotated != colours.end()) c.colours = annotated->second;
     c.object = scalar(file, node, "object");
     c.instruction = scalar(file, node, "instruction");
     const YAML::Node plans = node["plans"];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gopla/evaluation/colour_naming.hpp"
 #include "gopla/geometry/layout.hpp"
 #include "gopla/types/mesh.hpp"
 #include "gopla/types/plans.hpp"
@@ -27,6 +28,9 @@ struct BenchCase {
   std::shared_ptr<const ObjectModel> model;  // the object, in its own frame (resting on z = 0)
   std::string instruction;
   std::vector<Plan> plans;  // ground truth
+  // Real cases: a person's colour names of the frame's objects (the cases
+  // file's `colours:`), to score the detector's colours; empty otherwise.
+  ColourAnnotation colours;
   // Synthetic cases: the scene shown (without the object), table frame, with
   // its camera. Real cases judge against `scene` itself.
   std::optional<geometry::Layout> layout;

@@ -81,6 +81,15 @@ struct SegmentationSummary {
 // hits per class (GitHub markdown); empty when no pipeline has any.
 [[nodiscard]] std::string recognition_markdown(const std::vector<PipelineRun>& runs);
 
+// The colours of the real frames' objects (CaseOutcome::colours), each frame
+// counted once (its first case).
+[[nodiscard]] ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes);
+
+// Rows = pipelines with annotated frames: objects found, main colour and
+// accepted colour percent, the commonest confusions (GitHub markdown); empty
+// when no pipeline has any.
+[[nodiscard]] std::string colour_markdown(const std::vector<PipelineRun>& runs);
+
 // Rows = pipelines with scored frames: frames, overlap P / R / F, objects
 // found at IoU >= 0.5 (GitHub markdown); empty when no pipeline has any.
 [[nodiscard]] std::string segmentation_markdown(const std::vector<PipelineRun>& runs);
@@ -100,9 +109,11 @@ struct ReportInfo {
 // {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
 //  rates: {split: {...}}, failures: {split: {reason: count}}, segmentation (real frames scored: {frames,
 //  precision, recall, f_measure, objects, found, found_percent}), recognition (their names: {objects, top1,
-//  top3, top1_percent, top3_percent, per_class, confusion: {true: {predicted: n}}}), latency_ms: [...],
+//  top3, top1_percent, top3_percent, per_class, confusion: {true: {predicted: n}}}), colour_naming (their
+//  colours: {objects, found, main, accepted, main_percent, accepted_percent, confusion}), latency_ms: [...],
 //  cases: [{id, split, status, success, accurate, plausible, failure, plans: [...], colliding, pose,
-//  predicted, segmentation, recognition: [{id, class, predicted, top1, top3}], stage_ms, total_ms}]}]}
+//  predicted, segmentation, recognition: [{id, class, predicted, top1, top3}], colours: [{id, colours,
+//  predicted, found, main, accepted}], stage_ms, total_ms}]}]}
 // Timings aside, the same cases and deterministic pipelines give the same report.
 [[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "gopla/evaluation/bench_case.hpp"
+#include "gopla/evaluation/colour_naming.hpp"
 #include "gopla/evaluation/ground_truth.hpp"
 #include "gopla/evaluation/recognition.hpp"
 #include "gopla/evaluation/segmentation.hpp"
@@ -36,6 +37,9 @@ struct CaseOutcome {
   std::optional<SegmentationScore> segmentation;
   // Their class names against the frame's (recognition.hpp), with the segmentation.
   std::optional<RecognitionScore> recognition;
+  // Their colours against a person's annotation (colour_naming.hpp), with the
+  // segmentation, when the case has one.
+  std::optional<ColourScore> colours;
 
   [[nodiscard]] bool placed() const { return status == "placed"; }
   [[nodiscard]] bool accurate() const { return placed() && verdict.accurate; }
