@@ -234,6 +234,8 @@ struct RenderJob {
   const float* row_y;     // (v - cy) / fy per row
   float tfar;
   float inv_scale;
+  bool headlight;         // the light at the camera (no light_direction)
+  Eigen::Vector3f light;  // towards the light, world frame, unit
 };
 
 // Rays through pixel centres (u, v) with direction (x, y, 1) in the camera
@@ -310,8 +312,27 @@ void trace_tiles(const RenderJob& job, int first_tile_row, int tile_row_step) {
             in.rotation * Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
         const Eigen::Vector3f d(dir[0][k], dir[1][k], dir[2][k]);
         const float norms2 = n.squaredNorm() * d.squaredNorm();
-        const float cosine = norms2 > 0 ? std::abs(n.dot(d)) / std::sqrt(norms2) : 1.0f;
-        const Eigen::Vector3f shaded = colour * (options.ambient + options.diffuse * cosine);
+        Eigen::Vector3f shaded;
+        if (job.headlight && options.specular == 0) {
+          const float cosine = norms2 > 0 ? std::abs(n.dot(d)) / std::sqrt(norms2) : 1.0f;
+          shaded = colour * (options.ambient + options.diffuse * cosine);
+        } else {
+          // The normal turned towards the viewer; light and view unit vectors.
+          const Eigen::Vector3f view =
+              norms2 > 0 ? Eigen::Vector3f(-d.normalized()) : Eigen::Vector3f::UnitZ();
+          Eigen::Vector3f normal = norms2 > 0 ? Eigen::Vector3f(n.normalized()) : view;
+          if (normal.dot(view) < 0) normal = -normal;
+          const Eigen::Vector3f light = job.headlight ? view : job.light;
+          const float cosine = std::max(0.0f, normal.dot(light));
+          float highlight = 0;
+          if (options.specular > 0 && cosine > 0) {
+            const Eigen::Vector3f half = (light + view).normalized();
+            highlight = options.specular * std::pow(std::max(0.0f, normal.dot(half)), options.shininess);
+          }
+          shaded = colour * (options.ambient + options.diffuse * cosine) +
+                   Eigen::Vector3f::Constant(255.0f * highlight);
+        }
+        shaded = shaded.cwiseProduct(options.illuminant);
         for (int c = 0; c < 3; ++c) {
           frame.rgb.data[3 * pixel + c] =
               static_cast<std::uint8_t>(std::clamp(shaded[c] + 0.5f, 0.0f, 255.0f));
@@ -354,6 +375,8 @@ void Renderer::render_into(Frame& frame, const CameraIntrinsics& camera,
   job.options = &options;
   job.frame = &frame;
   const Eigen::Matrix3d R = T_world_camera.rotation();
+  job.headlight = !options.light_direction || options.light_direction->squaredNorm() == 0;
+  if (!job.headlight) job.light = (R.cast<float>() * *options.light_direction).normalized();
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) job.r[3 * i + j] = static_cast<float>(R(i, j));
     job.origin[i] = static_cast<float>(T_world_camera.translation()[i]);

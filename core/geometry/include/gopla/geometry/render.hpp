@@ -25,9 +25,18 @@ struct RenderOptions {
   bool rgb = true;
   bool depth = true;
   bool instances = true;
-  // Lambert shading with the light at the camera: colour * (ambient + diffuse * |cos|).
+  // Lambert shading: colour * (ambient + diffuse * cos), cos between the
+  // surface normal and the light, with the light at the camera unless
+  // `light_direction` is set; plus a Blinn-Phong highlight of strength
+  // `specular` (0: none); all of it times the light's colour `illuminant`
+  // (per-channel gains: 1, 1, 1 is white light; a warm lamp is > 1 in red).
   float ambient = 0.3f;
   float diffuse = 0.7f;
+  std::optional<Eigen::Vector3f>
+      light_direction;  // towards the light, camera frame (x right, y down, z forward)
+  float specular = 0.0f;
+  float shininess = 32.0f;
+  Eigen::Vector3f illuminant{1.0f, 1.0f, 1.0f};
   Rgb background{0, 0, 0};
   double max_depth = 10.0;  // metres along the optical axis; farther hits are "no hit"
   int threads = 2;          // rows of ray packets interleaved over this many threads (1: the calling thread)
