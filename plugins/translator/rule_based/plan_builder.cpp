@@ -194,6 +194,14 @@ class Builder {
       const Resolved rb = resolve(c.anchors[1]);
       b = rb.members.front();
       if (a == b && rb.members.size() > 1) b = rb.members[1];
+      // The same words twice is the instruction's fault; two different
+      // references ("the leftmost and the rightmost glasses case") that find
+      // one object are the scene's: it has only one.
+      if (a == b && c.anchors[0].text != c.anchors[1].text) {
+        throw InfeasibleError("anchor_not_found",
+                              "'" + c.phrase + " " + c.anchors[0].text + " and " + c.anchors[1].text +
+                                  "' needs two objects, but both name " + describe(*a) + " in this scene");
+      }
       if (a == b) {
         throw InputError("'" + c.phrase + " " + c.anchors[0].text + " and " + c.anchors[1].text +
                          "' names the same object twice; name two different objects");

@@ -209,6 +209,9 @@ cases:
   - {scene: office, object: pen, instruction: "hello there", error: input}
   - {scene: office, object: pen, instruction: "put the pen down", error: input}
   - {scene: office, object: pen, instruction: "left of the sofa", error: anchor_not_found}
+  # two references that find the scene's only bottle: the scene's fault; the same words twice: the instruction's
+  - {scene: office, object: pen, instruction: "put the pen between the leftmost bottle and the rightmost bottle", error: anchor_not_found}
+  - {scene: office, object: pen, instruction: "put the pen between the lamp and the lamp", error: input}
   - {scene: office, object: pen, instruction: "put it to the left", error: input}
   - {scene: office, object: pen, instruction: "on the desk", error: input}
   - {scene: office, object: pen, instruction: "next to the purple mug", error: anchor_not_found}
