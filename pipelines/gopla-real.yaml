@@ -4,7 +4,10 @@
 # category recogniser trained on generated scenes only (models/recogniser.pt,
 # models/README.md); a segment it is unsure of stays "object" with its
 # guesses and colour, and the translator matches an instruction's words
-# against every guess.
+# against every guess: where no segment is named as the category asked for,
+# the segments whose guesses give it at least 1 % stand for it (least_guess,
+# chosen on generated scenes: syn-hard dev seed 1, SR 44 at 5 %, 48 at 1 %,
+# 48 at 0.1 %; docs/results.md).
 #   gopla place --pipeline pipelines/gopla-real.yaml --scene frame.pcd \
 #     --object mug.obj --instruction "put the mug in front of the bowl"
 gopla: 1
@@ -13,3 +16,5 @@ name: gopla-real
 stages:
   - id: detect
     params: { recogniser: models/recogniser.pt, min_score: 0.5, top_k: 3 }
+  - id: translate
+    params: { least_guess: 0.01 }

@@ -29,6 +29,9 @@ struct Substitute {
 struct SimilarityOptions {
   double synonym_threshold = 0.55;      // WordNet x size affinity, for words of the table
   double unknown_word_threshold = 0.9;  // WordNet alone, for words outside the table
+  // A recogniser's guess that lets a detection named otherwise (or "object")
+  // stand for the category asked for, when no detection is named so.
+  double least_guess = 0.05;
 };
 
 class Lexicon {

@@ -114,20 +114,29 @@ void Resolver::recognised_first(const std::string& category, std::vector<const D
     return;
   }
   if (!members.empty()) return;
-  // None named so: the detection whose guesses rank the category highest,
-  // if any gives it a real chance (a 1 % third guess names nothing).
-  constexpr double kLeast = 0.05;
+  // None named so: the detections whose guesses rank the category highest,
+  // if one gives it a real chance (least_guess), with those nearly as likely
+  // (the same rule as above), so that "the left canister" can still choose.
   const Detection* likeliest = nullptr;
   for (const auto& d : detections_.items) {
     const double score = guess_score(d, category, lexicon_);
-    if (score >= kLeast && (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
+    if (score >= similarity_.least_guess &&
+        (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
       likeliest = &d;
   }
   if (likeliest == nullptr) return;
-  members = {likeliest};
-  out.notes.push_back("nothing was recognised as " + category + " outright; took " + describe(*likeliest) +
-                      ", whose guesses give " + category + " " +
-                      two_decimals(guess_score(*likeliest, category, lexicon_)));
+  const double top = guess_score(*likeliest, category, lexicon_);
+  for (const auto& d : detections_.items)
+    if (guess_score(d, category, lexicon_) >= top / 2) members.push_back(&d);
+  std::stable_sort(members.begin(), members.end(), [&](const Detection* a, const Detection* b) {
+    return guess_score(*a, category, lexicon_) > guess_score(*b, category, lexicon_);
+  });
+  out.by_guess = true;
+  std::string names;
+  for (const auto* d : members) names += (names.empty() ? "" : ", ") + describe(*d);
+  out.notes.push_back("nothing was recognised as " + category + " outright; took " + names +
+                      ", whose guesses give " + category + " " + two_decimals(top) +
+                      (members.size() > 1 ? " at most" : ""));
 }
 
 std::vector<const Detection*> Resolver::of_category(const std::string& category) const {
@@ -265,6 +274,11 @@ Resolved Resolver::resolve(const Reference& ref) const {
     throw InfeasibleError("anchor_not_found", "'" + ref.text + "' asks for number " +
                                                   std::to_string(ref.ordinal) + " but the scene has one " +
                                                   out.category + "; " + scene_listing());
+  }
+  if (!ref.plural && members.size() > 1 && out.by_guess) {
+    // Guessed, not named: the likeliest of those left (they are in that order).
+    out.notes.push_back("took the likeliest " + out.category + ", " + describe(*members.front()));
+    members.erase(members.begin() + 1, members.end());
   }
   if (!ref.plural && members.size() > 1 && ambiguity_ == Ambiguity::Report) {
     std::ostringstream list;

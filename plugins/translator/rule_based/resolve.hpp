@@ -22,6 +22,9 @@ struct Resolved {
   // an ambiguous choice), for the rationale; empty when nothing.
   std::vector<std::string> notes;
   bool refined_by_position = false;  // the reference's position picked among several
+  // The members stand for the category by a recogniser's guesses only,
+  // likeliest first: without a qualifier that chooses, the likeliest is taken.
+  bool by_guess = false;
 };
 
 // What to do when a singular reference ("the white bowl") matches several

@@ -26,6 +26,7 @@ RuleBasedTranslator::RuleBasedTranslator(const StageConfig& config)
                                                : geometry::CategoryTable::default_file())),
       synonym_threshold_(config.params.get<double>("synonym_threshold")),
       unknown_word_threshold_(config.params.get<double>("unknown_word_threshold")),
+      least_guess_(config.params.get<double>("least_guess")),
       near_preference_(near_order(config.params.get<std::string>("default_relation_for_near"))),
       work_objects_(config.params.get<std::vector<std::string>>("work_objects")),
       ambiguity_(config.params.get<std::string>("ambiguous") == "report" ? Ambiguity::Report
@@ -51,6 +52,13 @@ PluginDescriptor RuleBasedTranslator::describe() {
                  .range(0.0, 1.0)
                  .describe("WordNet similarity a word outside the category table needs to stand for a scene "
                            "category ('goblet' -> a cup or glass; 'teapot' stays not found)"))
+      .param(
+          ParamSpec::real("least_guess")
+              .def(0.05)
+              .range(0.0, 1.0)
+              .describe("when no detection is named as the category asked for, a recogniser's guess of at "
+                        "least this lets a detection stand for it (the likeliest, with those at least half "
+                        "as likely); below it the anchor is not found"))
       .param(
           ParamSpec::enumeration("default_relation_for_near", {"right", "left", "front", "behind"})
               .def("right")
@@ -99,8 +107,8 @@ Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*c
       }
     }
   }
-  const Resolver resolver(lexicon, in.detections, {synonym_threshold_, unknown_word_threshold_}, category,
-                          ambiguity_);
+  const Resolver resolver(lexicon, in.detections, {synonym_threshold_, unknown_word_threshold_, least_guess_},
+                          category, ambiguity_);
   BuildOptions options{near_preference_, work_objects_, object_planar_size(in.request, category, lexicon)};
   return build_plans(parsed, resolver, in.detections, options, instruction);
 }

@@ -27,6 +27,7 @@ class RuleBasedTranslator final : public Translator {
   geometry::CategoryTable table_;
   double synonym_threshold_;
   double unknown_word_threshold_;
+  double least_guess_;
   std::vector<Relation> near_preference_;
   std::vector<std::string> work_objects_;
   Ambiguity ambiguity_;

@@ -219,5 +219,51 @@ TEST_F(RecognisedReferences, NotFoundListsTheGuesses) {
   }
 }
 
+// Guessed only: two unnamed segments both give "canister" a little; the
+// likeliest stands for it, a position chooses between them, and a guess
+// under least_guess names nothing.
+TEST(GuessedReferences, APositionChoosesAmongGuessesElseTheLikeliest) {
+  const auto table = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
+  Detections scene;
+  scene.support_min = {-0.5, -0.4};
+  scene.support_max = {0.5, 0.4};
+  auto detection = [](int id, const std::string& cls, double x, std::vector<CategoryScore> guesses) {
+    Detection d = object(id, cls, "white", x, 0);
+    d.guesses = std::move(guesses);
+    return d;
+  };
+  scene.items = {detection(2, "object", -0.3, {{"can", 0.6}, {"canister", 0.03}}),
+                 detection(3, "object", 0.3, {{"can", 0.5}, {"canister", 0.04}}),
+                 detection(4, "box", 0.0, {{"box", 0.9}, {"canister", 0.001}})};
+  const Lexicon lexicon(table, scene);
+  SimilarityOptions options;
+  options.least_guess = 0.01;
+  const Resolver resolver(lexicon, scene, options, "");
+  const ReferenceContext context{lexicon, [&](const std::string& c) { return resolver.count(c); }};
+  auto resolve = [&](const std::string& text) {
+    const auto r = parse_reference(tokenize(text), 0, context);
+    EXPECT_TRUE(r.has_value()) << text;
+    return resolver.resolve(r.value_or(Reference{}));
+  };
+  const Resolved plain = resolve("the canister");
+  ASSERT_EQ(plain.members.size(), 1u);
+  EXPECT_EQ(plain.members.front()->id, 3);  // 0.04 against 0.03; the box's 0.001 is under half
+  EXPECT_TRUE(plain.by_guess);
+  EXPECT_EQ(resolve("the left canister").members.front()->id, 2);
+  EXPECT_EQ(resolve("the right canister").members.front()->id, 3);
+
+  options.least_guess = 0.05;  // the default: no segment gives canister that much
+  const Resolver strict(lexicon, scene, options, "");
+  const ReferenceContext strict_context{lexicon, [&](const std::string& c) { return strict.count(c); }};
+  const auto r = parse_reference(tokenize("the canister"), 0, strict_context);
+  ASSERT_TRUE(r.has_value());
+  bool guessed = false;  // not found, or another category by WordNet: no guess stands for it
+  try {
+    guessed = strict.resolve(*r).by_guess;
+  } catch (const InfeasibleError&) {
+  }
+  EXPECT_FALSE(guessed);
+}
+
 }  // namespace
 }  // namespace gopla::rule_based
