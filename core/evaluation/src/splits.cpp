@@ -70,9 +70,9 @@ void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, 
   }
 }
 
-// FNV-1a of the split's generator pipeline and every file it extends: the
-// cache folder changes when the pipeline does, so that an edited generator
-// never serves stale cases.
+// FNV-1a of the split's generator pipeline and every file it extends, and of
+// the generator's revision: the cache folder changes when the pipeline or the
+// generator's code does, so that neither serves stale cases.
 std::uint64_t pipeline_fingerprint(const fs::path& file, int depth = 0) {
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -87,6 +87,7 @@ std::uint64_t pipeline_fingerprint(const fs::path& file, int depth = 0) {
       // generate_dataset reports the malformed file with its line.
     }
   }
+  if (depth == 0) h = (h ^ static_cast<std::uint64_t>(datagen::kGeneratorRevision)) * 1099511628211ull;
   return h;
 }
 

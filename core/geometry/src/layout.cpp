@@ -208,7 +208,8 @@ RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& op
   render_options.threads = options.threads;
   scene.frame = renderer.render(layout.camera.intrinsics, out.T_world_camera, render_options);
   if (options.depth_noise)
-    add_depth_noise(scene.frame.depth, layout.camera.intrinsics, *options.depth_noise, options.noise_seed);
+    add_depth_noise(scene.frame.depth, layout.camera.intrinsics, *options.depth_noise, options.noise_seed,
+                    &scene.frame.instances);
   // The scene names the objects the camera sees: one hidden behind another or
   // out of view keeps its mesh and pose in `models`, not a class without pixels.
   if (!scene.frame.instances.empty()) {

@@ -163,6 +163,35 @@ TEST(DepthNoise, DeterministicFromTheSeed) {
   EXPECT_FALSE(a.data == c.data);
 }
 
+TEST(DepthNoise, InstanceIdsMoveWithTheirDepth) {
+  // An object (id 5) at 1 m on the left half, the background (id 0) at 2 m:
+  // after lateral noise every valid pixel's id names the surface whose depth
+  // it reads; the depth is exactly as without the instance image.
+  DepthImage depth(640, 480, 1, 2000);
+  InstanceImage ids(640, 480, 1, 0);
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 320; ++u) {
+      depth.data[static_cast<std::size_t>(v) * 640 + u] = 1000;
+      ids.data[static_cast<std::size_t>(v) * 640 + u] = 5;
+    }
+  DepthNoiseOptions o;
+  o.edge_dropout = 0;
+  DepthImage alone = depth;
+  add_depth_noise(alone, camera(), o, 9);
+  add_depth_noise(depth, camera(), o, 9, &ids);
+  EXPECT_TRUE(alone.data == depth.data);
+  int moved = 0;
+  for (std::size_t p = 0; p < depth.data.size(); ++p) {
+    if (depth.data[p] == 0) continue;
+    const bool near = depth.data[p] < 1500;
+    ASSERT_EQ(ids.data[p], near ? 5 : 0) << "pixel " << p << " depth " << depth.data[p];
+    moved += (p % 640 >= 320) == near ? 1 : 0;  // read across the boundary
+  }
+  EXPECT_GT(moved, 100);  // the boundary is jagged: the test exercises the move
+  InstanceImage wrong(320, 240, 1, 0);
+  EXPECT_THROW(add_depth_noise(depth, camera(), o, 9, &wrong), InputError);
+}
+
 TEST(DepthNoise, RejectsAMismatchedImage) {
   DepthImage small(320, 240, 1, 1000);
   EXPECT_THROW(add_depth_noise(small, camera(), DepthNoiseOptions{}, 1), InputError);

@@ -32,6 +32,12 @@
 
 namespace gopla::datagen {
 
+// Raised whenever the same pipeline and seed start to generate other data
+// (rendering, noise, labels), so that caches keyed by a pipeline (the
+// benchmark's synthetic splits) do not serve scenes of an older generator.
+//   2: instance ids follow the lateral depth noise (depth_noise.hpp).
+inline constexpr int kGeneratorRevision = 2;
+
 struct Shard {
   std::uint64_t index = 0;  // I of I/N, 0-based
   std::uint64_t count = 1;  // N

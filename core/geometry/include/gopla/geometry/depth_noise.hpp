@@ -50,9 +50,13 @@ struct DepthNoiseOptions {
 [[nodiscard]] double quantise_depth(const DepthNoiseOptions& options, double z);
 
 // Applies the model to a depth image in the camera's depth units (0 = invalid),
-// deterministically from `seed`. Throws InputError when the image does not
-// match the camera.
+// deterministically from `seed`. With `instances` (the same size), each
+// pixel's instance id moves with its depth: a pixel that reads a neighbour's
+// depth (lateral noise) sees that neighbour's surface, so its label names
+// that surface, as a person labelling the cloud would (without this, an
+// object's boundary pixels carry the table's depth with the object's id).
+// Throws InputError when an image does not match the camera.
 void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const DepthNoiseOptions& options,
-                     std::uint64_t seed);
+                     std::uint64_t seed, InstanceImage* instances = nullptr);
 
 }  // namespace gopla::geometry
