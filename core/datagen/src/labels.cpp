@@ -158,14 +158,15 @@ nlohmann::json xyyaw_json(const Eigen::Vector3d& p) {
 }
 
 // The colour name of each instance as a detector sees it: the majority
-// colour of its pixels, relative to the frame's white level (the scene-reading
-// detectors' rule, geometry/colour_names.hpp).
+// colour of its pixels, relative to the frame's white level and light (the
+// scene-reading detectors' rule, geometry/colour_names.hpp).
 Appearance rendered_colours(const Scene& scene) {
   Appearance out;
   const RgbImage& rgb = scene.frame.rgb;
   const InstanceImage& ids = scene.frame.instances;
   if (rgb.channels != 3 || ids.data.size() * 3 != rgb.data.size()) return out;
   const double white = geometry::white_level(rgb.data);
+  const geometry::LightBalance light = geometry::light_balance(rgb.data);
   std::map<int, std::vector<std::size_t>> pixels;
   for (std::size_t p = 0; p < ids.data.size(); ++p)
     if (ids.data[p] != 0 && ids.data[p] != scene.support_instance) pixels[ids.data[p]].push_back(p);
@@ -174,7 +175,7 @@ Appearance rendered_colours(const Scene& scene) {
     for (std::size_t k = 0; k < list.size(); ++k)
       for (int c = 0; c < 3; ++c)
         colours(c, static_cast<Eigen::Index>(k)) = rgb.data[list[k] * 3 + std::size_t(c)];
-    out[id] = geometry::dominant_colour(colours, white);
+    out[id] = geometry::dominant_colour(colours, white, light);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include <opencv2/core.hpp>
@@ -95,6 +96,61 @@ double white_level(const std::vector<std::uint8_t>& rgb) {
     }
   }
   return std::clamp(level / 255.0, 0.25, 1.0);
+}
+
+LightBalance light_balance(const std::vector<std::uint8_t>& rgb) {
+  LightBalance out;
+  const std::size_t n = rgb.size() / 3;
+  if (n == 0) return out;
+  auto sum = [&](std::size_t i) { return std::size_t{rgb[3 * i]} + rgb[3 * i + 1] + rgb[3 * i + 2]; };
+  auto clipped = [&](std::size_t i) { return std::max({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]}) >= 250; };
+  std::array<std::size_t, 766> histogram{};
+  std::size_t usable = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (clipped(i)) continue;
+    ++histogram[sum(i)];
+    ++usable;
+  }
+  if (usable == 0) return out;
+  const auto target = static_cast<std::size_t>(0.98 * static_cast<double>(usable));
+  std::size_t seen = 0, threshold = histogram.size() - 1;
+  for (std::size_t v = 0; v < histogram.size(); ++v) {
+    seen += histogram[v];
+    if (seen > target) {
+      threshold = v;
+      break;
+    }
+  }
+  Eigen::Vector3d light = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (clipped(i) || sum(i) < threshold) continue;
+    light += Eigen::Vector3d(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
+    ++count;
+  }
+  if (count == 0 || light.minCoeff() <= 0) return out;
+  light /= light.maxCoeff();
+  const double tolerance = 0.03;
+  const bool warm = light[0] + tolerance >= light[1] && light[1] + tolerance >= light[2];
+  const bool cool = light[2] + tolerance >= light[1] && light[1] + tolerance >= light[0];
+  if (light.minCoeff() < 0.5 || !(warm || cool)) return out;
+  // Half-way (the square root of the full gains): the brightest pixels may
+  // be a cream object under white light as well as a white one under a warm
+  // light; halving the correction did best on rendered desks (80.3 % of
+  // objects named right, against 78.5 % for the full one and 77.5 % for
+  // none; geometry.mesh.ColourLighting).
+  for (int c = 0; c < 3; ++c) out.gain[c] = static_cast<float>(std::sqrt(1.0 / light[c]));
+  return out;
+}
+
+std::string dominant_colour(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb, double white_level,
+                            const LightBalance& light) {
+  Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> balanced(3, rgb.cols());
+  for (Eigen::Index i = 0; i < rgb.cols(); ++i)
+    for (int c = 0; c < 3; ++c)
+      balanced(c, i) = static_cast<std::uint8_t>(
+          std::min(255.0f, std::round(static_cast<float>(rgb(c, i)) * light.gain[c])));
+  return dominant_colour(balanced, white_level);
 }
 
 }  // namespace gopla::geometry

@@ -70,13 +70,14 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
   }
   if (!(camera.depth_scale > 0)) throw InputError("add_depth_noise: the depth scale must be positive");
   if (instances != nullptr && instances->empty()) instances = nullptr;
-  if (instances != nullptr && (instances->width != camera.width || instances->height != camera.height ||
-                               instances->channels != 1)) {
+  if (instances != nullptr &&
+      (instances->width != camera.width || instances->height != camera.height || instances->channels != 1)) {
     throw InputError("add_depth_noise: the instance image is " + std::to_string(instances->width) + "x" +
                      std::to_string(instances->height) + "x" + std::to_string(instances->channels) +
                      ", the camera " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
   }
-  const std::vector<std::uint16_t> clean_ids = instances != nullptr ? instances->data : std::vector<std::uint16_t>{};
+  const std::vector<std::uint16_t> clean_ids =
+      instances != nullptr ? instances->data : std::vector<std::uint16_t>{};
   const int w = depth.width, h = depth.height;
   const std::vector<std::uint16_t> clean = depth.data;
   auto at = [&](int u, int v) { return clean[static_cast<std::size_t>(v) * w + u]; };
@@ -112,7 +113,8 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
         sv = std::clamp(v + static_cast<int>(std::lround(lateral * normal(bits >> 24))), 0, h - 1);
       }
       if (instances != nullptr)
-        instances->data[static_cast<std::size_t>(v) * w + u] = clean_ids[static_cast<std::size_t>(sv) * w + su];
+        instances->data[static_cast<std::size_t>(v) * w + u] =
+            clean_ids[static_cast<std::size_t>(sv) * w + su];
       if (at(su, sv) == 0) {
         out = 0;
         continue;

@@ -4,11 +4,12 @@
 // light, at full to half exposure, from the camera or from the side, with and
 // without specular highlights, with and without a white wall behind. Each
 // object's pixels (its instance mask) must be named with the colour it was
-// painted. The figure is printed per light; docs/results.md records it and
-// the candidates measured against it here (CIELAB nearest named colour, a
-// bright-pixel white balance: both named fewer objects right). Generated
-// scenes only, never real frames. The floor guards what was measured: 335 of
-// 432 (77.5 %), warm 2700 K light the hardest (54-59 %).
+// painted. Printed per light, with and without the light's balance that the
+// detectors use (light_balance); docs/results.md records the figures and the
+// candidates measured here and not adopted (CIELAB nearest named colour,
+// full white-patch balances). Generated scenes only, never real frames. The
+// floors guard what was measured: 335 of 432 (77.5 %) without the balance,
+// 347 (80.3 %) with it, and neutral headlight 93 % or more.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -71,8 +72,8 @@ TEST(ColourLighting, PaintedObjectsKeepTheirNamesUnderVariedLight) {
   std::mt19937 rng(7);  // the scenes are fixed: the same figures every run
   std::uniform_real_distribution<float> jitter(0.92f, 1.08f), unit(0.0f, 1.0f);
 
-  Tally total;
-  std::map<std::string, Tally> by_condition;
+  Tally total, total_balanced;
+  std::map<std::string, Tally> by_condition, by_condition_balanced;
   int scene = 0;
   for (const Light& light : kLights) {
     for (const float exposure : {1.0f, 0.75f, 0.5f}) {
@@ -119,6 +120,7 @@ TEST(ColourLighting, PaintedObjectsKeepTheirNamesUnderVariedLight) {
           const std::string condition =
               std::string(light.name) + (side_light ? " side+specular" : " headlight");
           const double white = white_level(frame.rgb.data);
+          const LightBalance light_of_frame = light_balance(frame.rgb.data);
           for (const auto& [id, list] : pixels) {
             if (list.size() < 50) continue;  // hidden behind another object
             Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> rgb(3, static_cast<Eigen::Index>(list.size()));
@@ -129,6 +131,11 @@ TEST(ColourLighting, PaintedObjectsKeepTheirNamesUnderVariedLight) {
             const bool right = dominant_colour(rgb, white) == painted.at(id);
             for (Tally* t : {&total, &by_condition[condition]}) {
               t->right += right ? 1 : 0;
+              ++t->objects;
+            }
+            const bool balanced = dominant_colour(rgb, white, light_of_frame) == painted.at(id);
+            for (Tally* t : {&total_balanced, &by_condition_balanced[condition]}) {
+              t->right += balanced ? 1 : 0;
               ++t->objects;
             }
           }
@@ -142,9 +149,17 @@ TEST(ColourLighting, PaintedObjectsKeepTheirNamesUnderVariedLight) {
   for (const auto& [condition, c] : by_condition)
     std::printf(" %s %.0f", condition.c_str(), 100.0 * c.right / c.objects);
   std::printf("\n");
+  std::printf("after the light's balance: %d / %d = %.1f %% |", total_balanced.right, total_balanced.objects,
+              100.0 * total_balanced.right / total_balanced.objects);
+  for (const auto& [condition, c] : by_condition_balanced)
+    std::printf(" %s %.0f", condition.c_str(), 100.0 * c.right / c.objects);
+  std::printf("\n");
   ASSERT_GT(total.objects, 300);
   EXPECT_GE(100.0 * total.right / total.objects, 75.0);
-  EXPECT_GE(100.0 * by_condition["5500K headlight"].right / by_condition["5500K headlight"].objects, 90.0);
+  EXPECT_GE(total_balanced.right, total.right);  // the balance earns its place
+  EXPECT_GE(100.0 * total_balanced.right / total_balanced.objects, 79.0);
+  const Tally& neutral = by_condition_balanced["5500K headlight"];
+  EXPECT_GE(100.0 * neutral.right / neutral.objects, 90.0);
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace gopla::detectors {
 using geometry::colour_name;
 using geometry::colour_palette;
 using geometry::dominant_colour;
+using geometry::light_balance;
+using geometry::LightBalance;
 using geometry::min_area_rect;
 using geometry::OrientedRect;
 using geometry::white_level;
@@ -61,6 +63,35 @@ TEST(ColourNames, WhiteLevelForUnderExposedFrames) {
   EXPECT_EQ(white_level({}), 1.0);
   EXPECT_EQ(white_level(std::vector<std::uint8_t>(300, 10)),
             0.25);  // a dark frame is not stretched without bound
+}
+
+TEST(ColourNames, TheLightsBalanceMakesAWarmLitWallWhite) {
+  // A white wall under a warm (about 3000 K) light, and a blue box: the
+  // brightest pixels are the wall's, warm (R > G > B), so they are taken for
+  // the light, and half of its cast is corrected.
+  std::vector<std::uint8_t> image;
+  for (int i = 0; i < 1000; ++i) image.insert(image.end(), {240, 204, 156});
+  for (int i = 0; i < 1000; ++i) image.insert(image.end(), {30, 50, 150});
+  const LightBalance light = light_balance(image);
+  EXPECT_FLOAT_EQ(light.gain[0], 1.0f);
+  EXPECT_NEAR(light.gain[2], std::sqrt(240.0 / 156.0), 1e-4);
+  Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> wall(3, 4);
+  for (int i = 0; i < 4; ++i) wall.col(i) << 240, 204, 156;
+  EXPECT_EQ(dominant_colour(wall, 1.0), "brown");  // as the camera saw it
+  EXPECT_EQ(dominant_colour(wall, 1.0, light), "white");
+}
+
+TEST(ColourNames, ABrightColouredObjectIsNotTakenForTheLight) {
+  // The brightest pixels are a yellow box's (saturation 0.8): no correction.
+  std::vector<std::uint8_t> image;
+  for (int i = 0; i < 1000; ++i) image.insert(image.end(), {230, 210, 40});
+  for (int i = 0; i < 1000; ++i) image.insert(image.end(), {60, 60, 60});
+  EXPECT_TRUE(light_balance(image).gain.isApproxToConstant(1.0f));
+  EXPECT_TRUE(light_balance({}).gain.isApproxToConstant(1.0f));
+  // A magenta "light" is no light either (neither warm nor cool).
+  std::vector<std::uint8_t> magenta;
+  for (int i = 0; i < 100; ++i) magenta.insert(magenta.end(), {240, 180, 230});
+  EXPECT_TRUE(light_balance(magenta).gain.isApproxToConstant(1.0f));
 }
 
 TEST(ColourNames, MajorityVoteNotMean) {

@@ -106,8 +106,12 @@ Detections detections_from_scene(Scene scene, const DetectionOptions& options) {
   const std::map<int, Box2D> boxes = image_boxes(scene.frame.instances, kept);
 
   // Under-exposed frames (the mOSD ones) are named relative to their brightest surfaces.
-  const double white =
-      white_level(scene.frame.rgb.channels == 3 ? scene.frame.rgb.data : std::vector<std::uint8_t>{});
+  // Tinted light (a warm lamp, a camera's cool cast) is half corrected from
+  // the frame's brightest pixels when they look like a light.
+  const std::vector<std::uint8_t> no_image;
+  const std::vector<std::uint8_t>& image = scene.frame.rgb.channels == 3 ? scene.frame.rgb.data : no_image;
+  const double white = white_level(image);
+  const geometry::LightBalance light = geometry::light_balance(image);
   Detections out;
   for (const auto& f : footprints) {
     Detection d;
@@ -119,7 +123,7 @@ Detections detections_from_scene(Scene scene, const DetectionOptions& options) {
       Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic> rgb(3, static_cast<Eigen::Index>(idx.size()));
       for (std::size_t k = 0; k < idx.size(); ++k)
         rgb.col(static_cast<Eigen::Index>(k)) = cloud.rgb.col(idx[k]);
-      d.colour = dominant_colour(rgb, white);
+      d.colour = dominant_colour(rgb, white, light);
     }
     d.score = 1.0;
     if (const auto box = boxes.find(f.id); box != boxes.end()) d.box = box->second;

@@ -36,7 +36,8 @@ namespace gopla::datagen {
 // (rendering, noise, labels), so that caches keyed by a pipeline (the
 // benchmark's synthetic splits) do not serve scenes of an older generator.
 //   2: instance ids follow the lateral depth noise (depth_noise.hpp).
-inline constexpr int kGeneratorRevision = 2;
+//   3: instructions name colours after the light's balance (colour_names.hpp).
+inline constexpr int kGeneratorRevision = 3;
 
 struct Shard {
   std::uint64_t index = 0;  // I of I/N, 0-based
