@@ -6,59 +6,43 @@
 
 #include "gopla/geometry/colour_names.hpp"
 #include "gopla/kernel/error.hpp"
-#include "gopla/kernel/input_limits.hpp"
+#include "yaml_file.hpp"
 
 namespace gopla::evaluation {
 
-namespace {
-
-std::string at(const std::filesystem::path& file, const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": error: ";
-}
-
-}  // namespace
-
 std::map<std::string, ColourAnnotation> read_colour_annotations(const std::filesystem::path& file) {
-  YAML::Node root;
-  try {
-    limits::check_file_size(limits::kYamlBytes, file.string());
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string() + ": cannot read the colour annotation file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": error: invalid YAML: " + e.msg);
-  }
+  using detail::yaml_at;
+  const YAML::Node root = detail::load_yaml_file(file, "colour annotation file");
   if (!root.IsMap() || !root["gopla_colour_annotations"] || !root["frames"] || !root["frames"].IsMap())
     throw InputError(file.string() +
                      ":1:1: error: a colour annotation file needs 'gopla_colour_annotations: 1' and "
                      "'frames' (a map of frame -> {instance id: [colours]})");
   if (root["gopla_colour_annotations"].as<std::string>() != "1")
-    throw InputError(at(file, root["gopla_colour_annotations"]) + "unsupported format version " +
+    throw InputError(yaml_at(file, root["gopla_colour_annotations"]) + "unsupported format version " +
                      root["gopla_colour_annotations"].as<std::string>() + " (this build reads 1)");
   const std::vector<std::string>& palette = geometry::colour_palette();
   std::map<std::string, ColourAnnotation> out;
   for (const auto& frame : root["frames"]) {
     const std::string name = frame.first.as<std::string>();
     if (!frame.second.IsMap())
-      throw InputError(at(file, frame.second) + "frame '" + name + "' needs a map {instance id: [colours]}");
+      throw InputError(yaml_at(file, frame.second) + "frame '" + name +
+                       "' needs a map {instance id: [colours]}");
     ColourAnnotation& annotation = out[name];
     for (const auto& instance : frame.second) {
       int id = 0;
       try {
         id = instance.first.as<int>();
       } catch (const YAML::Exception&) {
-        throw InputError(at(file, instance.first) + "an instance id is an integer (PCD label / 10)");
+        throw InputError(yaml_at(file, instance.first) + "an instance id is an integer (PCD label / 10)");
       }
       if (!instance.second.IsSequence() || instance.second.size() == 0)
-        throw InputError(at(file, instance.second) + "instance " + std::to_string(id) +
+        throw InputError(yaml_at(file, instance.second) + "instance " + std::to_string(id) +
                          " needs a non-empty list of colour names, main first");
       std::vector<std::string>& names = annotation[id];
       for (const auto& colour : instance.second) {
         const std::string c = colour.IsScalar() ? colour.Scalar() : std::string{};
         if (std::find(palette.begin(), palette.end(), c) == palette.end())
-          throw InputError(at(file, colour) + "'" + c +
+          throw InputError(yaml_at(file, colour) + "'" + c +
                            "' is not a palette colour (red, orange, yellow, green, blue, purple, pink, "
                            "brown, black, white, grey)");
         names.push_back(c);

@@ -16,14 +16,16 @@
 #include "gopla/geometry/mesh_io.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
-#include "gopla/kernel/input_limits.hpp"
 #include "gopla/kernel/install_paths.hpp"
+#include "yaml_file.hpp"
 
 namespace fs = std::filesystem;
 
 namespace gopla::evaluation {
 
 namespace {
+
+using detail::yaml_at;
 
 // The folder holding data/ and pipelines/ (install::data_directory), else
 // the current directory.
@@ -38,15 +40,10 @@ std::shared_ptr<const ObjectModel> model_of(Mesh mesh, const std::string& catego
       geometry::make_object_model(std::move(mesh), category, source, 512, 0));
 }
 
-std::string at(const fs::path& file, const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": error: ";
-}
-
 std::string scalar(const fs::path& file, const YAML::Node& parent, const char* key) {
   const YAML::Node n = parent[key];
   if (!n || !n.IsScalar() || n.Scalar().empty())
-    throw InputError(at(file, parent) + "a case needs '" + key + "' (a non-empty string)");
+    throw InputError(yaml_at(file, parent) + "a case needs '" + key + "' (a non-empty string)");
   return n.Scalar();
 }
 
@@ -56,8 +53,8 @@ void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, 
     const std::string name = c.object.substr(4);
     const fs::path mesh = data / "meshes" / "ycb" / name / "mesh.obj";
     if (!fs::is_regular_file(mesh))
-      throw InputError(at(file, node["object"]) + "no YCB mesh '" + name + "' (looked for " + mesh.string() +
-                       ")");
+      throw InputError(yaml_at(file, node["object"]) + "no YCB mesh '" + name + "' (looked for " +
+                       mesh.string() + ")");
     c.model = model_of(geometry::load_mesh(mesh, [](const std::string&) {}), name, mesh.string());
     return;
   }
@@ -65,7 +62,7 @@ void resolve_object(BenchCase& c, const fs::path& file, const YAML::Node& node, 
     c.model =
         model_of(geometry::make_procedural_mesh(c.object, 0), c.object, "procedural:" + c.object + ":0");
   } catch (const InputError& e) {
-    throw InputError(at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " +
+    throw InputError(yaml_at(file, node["object"]) + "object '" + c.object + "' is neither ycb/<name> nor " +
                      e.what());
   }
 }
@@ -158,21 +155,12 @@ std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::
 }
 
 std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& data) {
-  YAML::Node root;
-  try {
-    limits::check_file_size(limits::kYamlBytes, file.string());
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string() + ": cannot read the cases file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": error: invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::load_yaml_file(file, "cases file");
   if (!root.IsMap() || !root["gopla_bench_cases"] || !root["cases"] || !root["cases"].IsSequence())
     throw InputError(file.string() +
                      ":1:1: error: a cases file needs 'gopla_bench_cases: 1' and 'cases' (a list)");
   if (root["gopla_bench_cases"].as<std::string>() != "1")
-    throw InputError(at(file, root["gopla_bench_cases"]) + "unsupported cases format version " +
+    throw InputError(yaml_at(file, root["gopla_bench_cases"]) + "unsupported cases format version " +
                      root["gopla_bench_cases"].as<std::string>() + " (this build reads 1)");
   const fs::path mosd = data / "real" / "mosd";
   if (!fs::is_directory(mosd))
@@ -183,43 +171,45 @@ std::vector<BenchCase> read_real_cases(const fs::path& file, const fs::path& dat
   std::map<std::string, ColourAnnotation> colours;
   if (const YAML::Node n = root["colours"]) {
     if (!n.IsScalar() || n.Scalar().empty())
-      throw InputError(at(file, n) + "'colours' names the colour annotation file (a path beside this one)");
+      throw InputError(yaml_at(file, n) +
+                       "'colours' names the colour annotation file (a path beside this one)");
     colours = read_colour_annotations(file.parent_path() / n.Scalar());
   }
   std::vector<BenchCase> cases;
   std::set<std::string> ids;
   for (const YAML::Node& node : root["cases"]) {
     if (!node.IsMap())
-      throw InputError(at(file, node) + "each case is a map (id, frame, object, instruction, plans)");
+      throw InputError(yaml_at(file, node) + "each case is a map (id, frame, object, instruction, plans)");
     BenchCase c;
     c.split = "real";
     const std::string id = scalar(file, node, "id");
-    if (!ids.insert(id).second) throw InputError(at(file, node["id"]) + "case id '" + id + "' is used twice");
+    if (!ids.insert(id).second)
+      throw InputError(yaml_at(file, node["id"]) + "case id '" + id + "' is used twice");
     c.id = "real/" + id;
     const std::string frame = scalar(file, node, "frame");
     c.scene = mosd / (frame + ".pcd");
     if (!fs::is_regular_file(c.scene))
-      throw InputError(at(file, node["frame"]) + "no frame '" + frame + "' (" + c.scene.string() + ")");
+      throw InputError(yaml_at(file, node["frame"]) + "no frame '" + frame + "' (" + c.scene.string() + ")");
     c.objects = mosd / "objects.yaml";
     if (const auto annotated = colours.find(frame); annotated != colours.end()) c.colours = annotated->second;
     c.object = scalar(file, node, "object");
     c.instruction = scalar(file, node, "instruction");
     const YAML::Node plans = node["plans"];
     if (!plans || !plans.IsSequence() || plans.size() == 0)
-      throw InputError(at(file, node) + "a case needs 'plans': a list of {anchor: ID, relation: NAME}");
+      throw InputError(yaml_at(file, node) + "a case needs 'plans': a list of {anchor: ID, relation: NAME}");
     for (const YAML::Node& p : plans) {
       Plan plan;
       if (!p.IsMap() || !p["anchor"] || !p["relation"])
-        throw InputError(at(file, p) + "a plan is {anchor: ID, relation: NAME}");
+        throw InputError(yaml_at(file, p) + "a plan is {anchor: ID, relation: NAME}");
       try {
         plan.anchor_id = p["anchor"].as<int>();
       } catch (const YAML::Exception&) {
-        throw InputError(at(file, p["anchor"]) + "'anchor' must be an instance id (an integer)");
+        throw InputError(yaml_at(file, p["anchor"]) + "'anchor' must be an instance id (an integer)");
       }
       const auto relation = parse_relation(p["relation"].as<std::string>());
       if (!relation)
         throw InputError(
-            at(file, p["relation"]) + "unknown relation '" + p["relation"].as<std::string>() +
+            yaml_at(file, p["relation"]) + "unknown relation '" + p["relation"].as<std::string>() +
             "' (left, right, front, behind, left-front, left-behind, right-front, right-behind, on)");
       plan.relation = *relation;
       c.plans.push_back(plan);

@@ -80,22 +80,29 @@ std::string dominant_colour(const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>
   return colour_palette()[best];
 }
 
+namespace {
+
+// The first bin below which more than `share` of the `n` counted samples
+// lie; the last bin when none is.
+template <std::size_t Bins>
+std::size_t percentile_bin(const std::array<std::size_t, Bins>& histogram, std::size_t n, double share) {
+  const auto target = static_cast<std::size_t>(share * static_cast<double>(n));
+  std::size_t seen = 0;
+  for (std::size_t v = 0; v < Bins; ++v) {
+    seen += histogram[v];
+    if (seen > target) return v;
+  }
+  return Bins - 1;
+}
+
+}  // namespace
+
 double white_level(const std::vector<std::uint8_t>& rgb) {
   const std::size_t n = rgb.size() / 3;
   if (n == 0) return 1.0;
   std::array<std::size_t, 256> histogram{};
   for (std::size_t i = 0; i < n; ++i) ++histogram[std::max({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]})];
-  const auto target = static_cast<std::size_t>(0.98 * static_cast<double>(n));
-  std::size_t seen = 0;
-  int level = 255;
-  for (int v = 0; v < 256; ++v) {
-    seen += histogram[static_cast<std::size_t>(v)];
-    if (seen > target) {
-      level = v;
-      break;
-    }
-  }
-  return std::clamp(level / 255.0, 0.25, 1.0);
+  return std::clamp(static_cast<double>(percentile_bin(histogram, n, 0.98)) / 255.0, 0.25, 1.0);
 }
 
 LightBalance light_balance(const std::vector<std::uint8_t>& rgb) {
@@ -112,15 +119,7 @@ LightBalance light_balance(const std::vector<std::uint8_t>& rgb) {
     ++usable;
   }
   if (usable == 0) return out;
-  const auto target = static_cast<std::size_t>(0.98 * static_cast<double>(usable));
-  std::size_t seen = 0, threshold = histogram.size() - 1;
-  for (std::size_t v = 0; v < histogram.size(); ++v) {
-    seen += histogram[v];
-    if (seen > target) {
-      threshold = v;
-      break;
-    }
-  }
+  const std::size_t threshold = percentile_bin(histogram, usable, 0.98);
   Eigen::Vector3d light = Eigen::Vector3d::Zero();
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
