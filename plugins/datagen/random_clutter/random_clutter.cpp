@@ -5,7 +5,11 @@
 // none of the habits of a human arrangement. With `lying` > 0, boxes of the
 // `lying_categories` rest on another face with that probability (a cereal
 // box flat on the table, a book on its edge): their size's height is swapped
-// with a side, which is all a box-shaped mesh needs.
+// with a side, which is all a box-shaped mesh needs. With `stack` > 0, an
+// object rests on top of a box-shaped object already on the table
+// (`stack_bases`: a book on a book, a tin on a cereal box lying flat) with
+// that probability, its centre over the base's top, as objects are
+// piled on real desks; one level, as the layout allows.
 //
 //   - id: source
 //     kind: layout_source
@@ -13,6 +17,8 @@
 //     params: { objects: [5, 12], support_x: [0.8, 1.6], support_y: [0.5, 0.9] }
 #include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "gopla/datagen/mutation.hpp"
 #include "gopla/datagen/rectangles.hpp"
@@ -32,7 +38,9 @@ class RandomClutterSource final : public LayoutSource {
         clearance_(config.params.get<double>("clearance")),
         tries_(config.params.get<int>("tries")),
         lying_(config.params.get<double>("lying")),
-        lying_categories_(config.params.get<std::vector<std::string>>("lying_categories")) {
+        lying_categories_(config.params.get<std::vector<std::string>>("lying_categories")),
+        stack_(config.params.get<double>("stack")),
+        stack_bases_(config.params.get<std::vector<std::string>>("stack_bases")) {
     const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");
     if (n.size() != 2 || n[0] > n[1] || n[0] < 1)
       throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
@@ -67,7 +75,14 @@ class RandomClutterSource final : public LayoutSource {
         .param(ParamSpec::list("lying_categories", ParamType::String)
                    .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
                                   std::string("dvd box"), std::string("cd case"), std::string("tissue box")})
-                   .describe("box-shaped categories that may lie on another face (`lying`)"));
+                   .describe("box-shaped categories that may lie on another face (`lying`)"))
+        .param(ParamSpec::real("stack").def(0.0).range(0, 1).describe(
+            "probability that an object rests on top of a stack_bases object instead of the table"))
+        .param(ParamSpec::list("stack_bases", ParamType::String)
+                   .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
+                                  std::string("dvd box"), std::string("cd case"), std::string("tissue box"),
+                                  std::string("notebook")})
+                   .describe("box-shaped categories whose top may carry another object (`stack`)"));
   }
 
   GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
@@ -98,6 +113,11 @@ class RandomClutterSource final : public LayoutSource {
       o.size = size;
       o.seed = rng.below(1000);
       const Eigen::Vector2d half = 0.5 * size.head<2>();
+      // Drawn only when stacking is asked for, so that layouts without it keep their draws.
+      if (stack_ > 0 && rng.uniform(0.0, 1.0) < stack_ && place_on_a_base(layout, o, half, rng)) {
+        layout.objects.push_back(o);
+        continue;
+      }
       for (int t = 0; t < tries_; ++t) {
         const double yaw = rng.uniform(-3.14159265358979323846, 3.14159265358979323846);
         const Eigen::Vector2d limit = 0.5 * layout.support_size;
@@ -124,6 +144,48 @@ class RandomClutterSource final : public LayoutSource {
   }
 
  private:
+  // Puts `o` on top of a random stack_bases object of the table, its centre
+  // over the base's top (1 cm in, so it does not tip) and its footprint
+  // `clearance` away from every other object. False when no base takes it in
+  // `tries` draws.
+  bool place_on_a_base(const geometry::Layout& layout, geometry::LayoutObject& o, const Eigen::Vector2d& half,
+                       Rng& rng) const {
+    std::vector<const geometry::LayoutObject*> bases;
+    for (const geometry::LayoutObject& b : layout.objects)
+      if (b.on == 0 && b.size &&
+          std::find(stack_bases_.begin(), stack_bases_.end(), b.category) != stack_bases_.end())
+        bases.push_back(&b);
+    if (bases.empty()) return false;
+    constexpr double kInset = 0.01;
+    const double pi = 3.14159265358979323846;
+    for (int t = 0; t < tries_; ++t) {
+      const geometry::LayoutObject& base = *bases[rng.below(bases.size())];
+      const Eigen::Vector2d top = 0.5 * base.size->head<2>() - Eigen::Vector2d::Constant(kInset);
+      if (top.minCoeff() <= 0) continue;
+      const double yaw = rng.uniform(-pi, pi);
+      const Eigen::Vector2d local(rng.uniform(-top.x(), top.x()), rng.uniform(-top.y(), top.y()));
+      const Eigen::Rotation2Dd to_world(base.yaw);
+      const Eigen::Vector2d c = base.position + to_world * local;
+      const RectCorners f = rect_corners(c, half, yaw);
+      // It may overhang (a book on a smaller box), but not over a neighbour:
+      // clear of every other object on the table and on this base.
+      bool ok = true;
+      for (const geometry::LayoutObject& other : layout.objects)
+        if (ok && other.id != base.id && (other.on == 0 || other.on == base.id) && other.size)
+          ok = !rects_overlap(f, rect_corners(other.position, 0.5 * other.size->head<2>(), other.yaw),
+                              clearance_);
+      const Eigen::Vector2d limit = 0.5 * layout.support_size;
+      for (const Eigen::Vector2d& p : f)
+        ok = ok && std::abs(p.x()) <= limit.x() && std::abs(p.y()) <= limit.y();
+      if (!ok) continue;
+      o.position = c;
+      o.yaw = yaw;
+      o.on = base.id;
+      return true;
+    }
+    return false;
+  }
+
   std::string id_;
   geometry::CategoryTable table_;
   std::pair<double, double> support_x_, support_y_;
@@ -133,6 +195,8 @@ class RandomClutterSource final : public LayoutSource {
   int tries_;
   double lying_;
   std::vector<std::string> lying_categories_;
+  double stack_;
+  std::vector<std::string> stack_bases_;
 };
 
 }  // namespace gopla::datagen

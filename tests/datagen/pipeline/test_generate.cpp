@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
+
+#include <Eigen/Geometry>
 
 #include <nlohmann/json.hpp>
 
@@ -255,6 +258,48 @@ TEST(Generate, RandomClutterHasNoDemonstration) {
   EXPECT_EQ(index["entries"].size(), 3u) << index["failed"].dump();
   for (const fs::path& dir : sample_dirs(out))
     EXPECT_EQ(dg::read_sample_json(dir)["source"], "random_clutter");
+}
+
+// `stack`: objects rest on top of boxes, books and cases, centre over the
+// base's top, clear of the other objects, one level deep; without it nothing
+// is stacked.
+TEST(Generate, RandomClutterStacksOnBoxShapedBases) {
+  const std::set<std::string> bases{"book",    "box",        "cereal box", "dvd box",
+                                    "cd case", "tissue box", "notebook"};
+  auto layouts_of = [](const fs::path& out) {
+    std::vector<gopla::geometry::Layout> layouts;
+    for (const fs::path& dir : sample_dirs(out))
+      layouts.push_back(gopla::geometry::read_layout(dir / "layout.yaml"));
+    return layouts;
+  };
+  const fs::path plain = scratch_dir("d2-plain");
+  dg::DatasetOptions without = small_run("recogniser.yaml", plain, 4);
+  without.overrides = {{"source.stack=0", 1}};
+  dg::generate_dataset(datagen_registry(), without);
+  for (const auto& layout : layouts_of(plain))
+    for (const auto& o : layout.objects) EXPECT_EQ(o.on, 0) << o.id;
+
+  const fs::path piled = scratch_dir("d2-stack");
+  dg::DatasetOptions options = small_run("recogniser.yaml", piled, 4);
+  options.overrides = {{"source.stack=1", 1}};
+  dg::generate_dataset(datagen_registry(), options);
+  int stacked = 0;
+  for (const auto& layout : layouts_of(piled)) {
+    for (const auto& o : layout.objects) {
+      if (o.on == 0) continue;
+      ++stacked;
+      const auto base = std::find_if(layout.objects.begin(), layout.objects.end(),
+                                     [&](const auto& b) { return b.id == o.on; });
+      ASSERT_NE(base, layout.objects.end()) << o.id;
+      EXPECT_EQ(base->on, 0) << "one level only";
+      EXPECT_TRUE(bases.count(base->category)) << base->category;
+      ASSERT_TRUE(base->size);
+      const Eigen::Vector2d local = Eigen::Rotation2Dd(-base->yaw) * (o.position - base->position);
+      EXPECT_LE(std::abs(local.x()), 0.5 * base->size->x()) << o.id << " is not over its base";
+      EXPECT_LE(std::abs(local.y()), 0.5 * base->size->y()) << o.id << " is not over its base";
+    }
+  }
+  EXPECT_GE(stacked, 2);
 }
 
 TEST(Generate, BadDemonstrationIndexNamesTheFile) {
