@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dataset_drawing.hpp"
+#include "gopla/datagen/labels.hpp"
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
@@ -42,27 +43,6 @@ std::string file_of(const DatasetSample& s) {
   return (s.dir / "sample.json").string();
 }
 
-Eigen::Isometry3d matrix_from(const DatasetSample& s, const std::string& pointer) {
-  const nlohmann::json& j = sample_field(s, pointer);
-  Eigen::Matrix4d m;
-  try {
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        m(r, c) = j.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(fmt::format("{}: {} is not a 4x4 matrix (rows of 4 numbers)", file_of(s), pointer));
-  }
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.matrix() = m;
-  return T;
-}
-
-double number_from(const DatasetSample& s, const std::string& pointer) {
-  const nlohmann::json& j = sample_field(s, pointer);
-  if (!j.is_number()) throw InputError(fmt::format("{}: {} is not a number", file_of(s), pointer));
-  return j.get<double>();
-}
-
 // What the sheet shows of a sample, read and checked once.
 struct SampleView {
   Scene scene;        // the rendered frame (no plane fit: the sample's own support frame is used)
@@ -73,7 +53,7 @@ struct SampleView {
   Eigen::Vector3d target_support;
   Eigen::VectorXf affordance;  // per scene point, the one the sheet colours by
   std::string affordance_name;
-  nlohmann::json plans, subsets, instructions;
+  datagen::Sample labels;  // sample.json, typed
 };
 
 SampleView read_view(const DatasetSample& s, const SheetOptions& options) {
@@ -83,25 +63,16 @@ SampleView read_view(const DatasetSample& s, const SheetOptions& options) {
   v.scene = geometry::read_scene(s.dir, read);
   v.points = geometry::read_point_cloud(s.dir / "points.pcd");
   if (fs::exists(s.dir / "object.pcd")) v.object = geometry::read_point_cloud(s.dir / "object.pcd");
-  v.T_CO = matrix_from(s, "/pose/T_CO");
-  v.T_support_object = matrix_from(s, "/pose/T_support_object");
+  v.labels = datagen::sample_from_json(s.sample, file_of(s));
+  v.T_CO = v.labels.T_CO;
+  v.T_support_object = v.labels.T_support_object;
   // T_support_object = inverse(T_camera_support) * T_CO (labels.hpp), hence:
   v.T_camera_support = v.T_CO * v.T_support_object.inverse();
-  v.pose_support = {number_from(s, "/pose/support/x"), number_from(s, "/pose/support/y"),
-                    number_from(s, "/pose/support/yaw")};
-  v.target_support = v.T_support_object.translation();
-  if (s.sample.contains(nlohmann::json::json_pointer("/pose/target_support"))) {
-    const nlohmann::json& t = s.sample.at(nlohmann::json::json_pointer("/pose/target_support"));
-    if (t.is_array() && t.size() == 3)
-      v.target_support = {t[0].get<double>(), t[1].get<double>(), t[2].get<double>()};
-  }
-  v.plans = sample_field(s, "/plans");
-  v.subsets = s.sample.value("subsets", nlohmann::json::array());
-  v.instructions = s.sample.value("instructions", nlohmann::json::array());
-  if (!v.plans.is_array()) throw InputError(file_of(s) + ": /plans is not a list");
+  v.pose_support = v.labels.pose_support;
+  v.target_support = v.labels.target_support;
 
   const std::string pcd = (s.dir / "points.pcd").string();
-  const auto plan_count = v.plans.size();
+  const auto plan_count = v.labels.plans.size();
   if (options.plan && *options.plan >= plan_count)
     throw InputError(fmt::format("{}: --plan {}: the sample has {} plans (0..{})", file_of(s), *options.plan,
                                  plan_count, plan_count == 0 ? 0 : plan_count - 1));
@@ -124,9 +95,9 @@ std::string class_of(const Scene& scene, int id) {
   return it == scene.frame.classes.end() ? fmt::format("#{}", id) : it->second;
 }
 
-std::string plan_text(const nlohmann::json& p) {
-  return fmt::format("{} {} #{}", p.value("relation", std::string("?")),
-                     p.value("anchor_class", std::string("?")), p.value("anchor_id", -1));
+std::string plan_text(const Plan& p) {
+  return fmt::format("{} {} #{}", to_string(p.relation), p.anchor_class.empty() ? "?" : p.anchor_class,
+                     p.anchor_id);
 }
 
 cv::Mat rgb_image(const Scene& scene) {
@@ -432,16 +403,14 @@ struct TextWriter {
 cv::Mat text_panel(const DatasetSample& s, const SampleView& v) {
   cv::Mat canvas(kPanel, CV_8UC3, kBackground);
   TextWriter w{canvas, 14, kPanelWidth - 28, kPanelHeight - 6, 26};
-  const nlohmann::json object = s.sample.value("object", nlohmann::json::object());
+  const datagen::Sample& labels = v.labels;
   const cv::Scalar heading(255, 220, 150);
-  w.line(fmt::format("object to place: {} #{}", object.value("category", std::string("?")),
-                     object.value("id", -1)),
+  w.line(fmt::format("object to place: {} #{}", labels.object_category, labels.object_id),
          cv::Scalar(255, 160, 255));
-  if (object.contains("size") && object["size"].is_array() && object["size"].size() == 3)
-    w.line(fmt::format("size {:.3f} x {:.3f} x {:.3f} m   model {}", object["size"][0].get<double>(),
-                       object["size"][1].get<double>(), object["size"][2].get<double>(),
-                       object.value("model", std::string("?"))),
-           cv::Scalar(235, 235, 235), 16);
+  w.line(fmt::format("size {:.3f} x {:.3f} x {:.3f} m   model {}", labels.object_size.x(),
+                     labels.object_size.y(), labels.object_size.z(),
+                     labels.object_model.empty() ? "?" : labels.object_model),
+         cv::Scalar(235, 235, 235), 16);
   w.line(fmt::format("ground truth (support frame): x {:.3f} m, y {:.3f} m, yaw {:.1f} deg",
                      v.pose_support.x(), v.pose_support.y(), v.pose_support.z() * kDegreesPerRadian),
          cv::Scalar(235, 235, 235), 16);
@@ -459,15 +428,14 @@ cv::Mat text_panel(const DatasetSample& s, const SampleView& v) {
     w.line("refinement: no refiner", cv::Scalar(235, 235, 235), 16);
   }
   w.gap();
-  w.line(fmt::format("plans ({}): every relation the ground truth satisfies", v.plans.size()), heading);
-  for (std::size_t k = 0; k < v.plans.size(); ++k)
-    w.line(fmt::format("P{}  {}", k, plan_text(v.plans[k])), cv::Scalar(235, 235, 235), 16);
+  w.line(fmt::format("plans ({}): every relation the ground truth satisfies", labels.plans.size()), heading);
+  for (std::size_t k = 0; k < labels.plans.size(); ++k)
+    w.line(fmt::format("P{}  {}", k, plan_text(labels.plans[k])), cv::Scalar(235, 235, 235), 16);
   w.gap();
-  w.line(fmt::format("plan subsets ({}): the structured-plan inputs", v.subsets.size()), heading);
-  for (std::size_t k = 0; k < v.subsets.size(); ++k) {
+  w.line(fmt::format("plan subsets ({}): the structured-plan inputs", labels.subsets.size()), heading);
+  for (std::size_t k = 0; k < labels.subsets.size(); ++k) {
     std::string items;
-    for (const nlohmann::json& p : v.subsets[k].value("plans", nlohmann::json::array()))
-      items += (items.empty() ? "" : " + ") + plan_text(p);
+    for (const Plan& p : labels.subsets[k].plans) items += (items.empty() ? "" : " + ") + plan_text(p);
     w.line(fmt::format("S{}  {}", k, items), cv::Scalar(235, 235, 235), 16);
   }
   return canvas;
@@ -476,11 +444,11 @@ cv::Mat text_panel(const DatasetSample& s, const SampleView& v) {
 cv::Mat instructions_band(const SampleView& v) {
   cv::Mat canvas(kInstructionsHeight - kTitleHeight, kSheetWidth, CV_8UC3, kBackground);
   TextWriter w{canvas, 14, kSheetWidth - 28, canvas.rows - 4, 28, 0.6};
-  if (v.instructions.empty()) w.line("no instructions in this sample");
-  for (const nlohmann::json& in : v.instructions)
-    w.line(fmt::format("S{} ({}):  \"{}\"", in.value("subset", -1), in.value("form", std::string("?")),
-                       in.value("text", std::string())));
-  return sheet::titled(canvas, fmt::format("instructions ({}), by plan subset", v.instructions.size()),
+  const std::vector<datagen::Instruction>& instructions = v.labels.instructions;
+  if (instructions.empty()) w.line("no instructions in this sample");
+  for (const datagen::Instruction& in : instructions)
+    w.line(fmt::format("S{} ({}):  \"{}\"", in.subset, in.form.empty() ? "?" : in.form, in.text));
+  return sheet::titled(canvas, fmt::format("instructions ({}), by plan subset", instructions.size()),
                        kTitleHeight);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "example_plugins.hpp"
+#include "gopla/types/affordance_label.hpp"
 #include "tabletop.hpp"
 
 namespace gopla::examples {
@@ -38,7 +39,6 @@ AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
           0.0;
     }
   }
-  const double radius_mm = radius_ * 1000.0;
   const Eigen::Vector3d object = object_size(in.request);
   for (const Plan& plan : in.plans->items) {
     ctx.check();
@@ -57,8 +57,7 @@ AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
     }
     Eigen::VectorXd values(field.size());
     for (Eigen::Index k = 0; k < field.size(); ++k) {
-      const double d_mm = (field.points.col(k).head<2>() - target).norm() * 1000.0;
-      values(k) = 1.0 - std::min(std::pow(d_mm, 0.95), radius_mm) / radius_mm;
+      values(k) = affordance_label((field.points.col(k).head<2>() - target).norm(), radius_);
     }
     field.per_plan.push_back(std::move(values));
   }

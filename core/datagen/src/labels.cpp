@@ -16,6 +16,8 @@
 #include "gopla/geometry/sampling.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/types/affordance_label.hpp"
+#include "gopla/types/relation.hpp"
 
 namespace gopla::datagen {
 namespace {
@@ -157,6 +159,41 @@ nlohmann::json xyyaw_json(const Eigen::Vector3d& p) {
   return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.z()}};
 }
 
+// The readers of the three above (nlohmann's exceptions name the key; the
+// caller adds the file and the field).
+Plan plan_from_json(const nlohmann::json& j) {
+  Plan p;
+  p.anchor_id = j.at("anchor_id").get<int>();
+  p.anchor_class = j.value("anchor_class", "");
+  const std::string relation = j.at("relation").get<std::string>();
+  const auto parsed = parse_relation(relation);
+  if (!parsed) throw InputError("unknown relation '" + relation + "'");
+  p.relation = *parsed;
+  return p;
+}
+
+Eigen::Isometry3d matrix_from_json(const nlohmann::json& rows) {
+  if (!rows.is_array() || rows.size() != 4) throw InputError("not a 4x4 matrix (rows of 4 numbers)");
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    const nlohmann::json& row = rows.at(static_cast<std::size_t>(r));
+    if (!row.is_array() || row.size() != 4) throw InputError("not a 4x4 matrix (rows of 4 numbers)");
+    for (int c = 0; c < 4; ++c) m(r, c) = row.at(static_cast<std::size_t>(c)).get<double>();
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.matrix() = m;
+  return T;
+}
+
+Eigen::Vector3d xyyaw_from_json(const nlohmann::json& j) {
+  return {j.at("x").get<double>(), j.at("y").get<double>(), j.at("yaw").get<double>()};
+}
+
+Eigen::Vector3d vector3_from_json(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 3) throw InputError("not a list of 3 numbers");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
 // The colour name of each instance as a detector sees it: the majority
 // colour of its pixels, relative to the frame's white level and light (the
 // scene-reading detectors' rule, geometry/colour_names.hpp).
@@ -275,16 +312,6 @@ std::vector<Plan> consistent_plans(const geometry::Layout& layout, int object_id
   return consistent_plans(layout, layout_poses(layout, 16), object_id, gap_limit);
 }
 
-Eigen::VectorXd affordance_label(const Eigen::Matrix3Xf& points, const Eigen::Vector3d& target,
-                                 double radius_mm) {
-  Eigen::VectorXd out(points.cols());
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const double d = (points.col(i).cast<double>() - target).norm() * 1000.0;
-    out[i] = 1.0 - std::min(std::pow(d, 0.95), radius_mm) / radius_mm;
-  }
-  return out;
-}
-
 Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const LabelOptions& options) {
   const LayoutPoses poses = layout_poses(layout, options.object_points);
   const Eigen::Isometry3d viewer =
@@ -359,7 +386,7 @@ Sample make_sample(const geometry::Layout& layout, std::uint64_t seed, const Lab
         scene.cloud.has_instance() ? scene.cloud.instance[finite[static_cast<std::size_t>(picked[k])]] : 0;
   }
   s.scene_points = geometry::to_support_frame(scene.support, chosen).cast<float>();
-  const Eigen::VectorXd label = affordance_label(s.scene_points, s.target_support, options.radius_mm);
+  const Eigen::VectorXd label = affordance_labels(s.scene_points, s.target_support);
   s.affordance.assign(s.plans.size(), label);
   s.object_points = removal.model.surface;
 
@@ -402,9 +429,64 @@ nlohmann::json sample_to_json(const Sample& s) {
   j["arrays"] = {{"scene_points", s.scene_points.cols()},
                  {"object_points", s.object_points.cols()},
                  {"affordance", s.affordance.size()}};
-  j["label"] = {
-      {"formula", "1 - min(d_mm^0.95, R)/R"}, {"R_mm", 200}, {"centre", "ground-truth object origin"}};
+  j["label"] = {{"formula", "1 - min(d_mm^0.95, R)/R"},
+                {"R_mm", static_cast<int>(std::lround(kAffordanceRadius * 1000))},
+                {"centre", "ground-truth object origin"}};
   return j;
+}
+
+Sample sample_from_json(const nlohmann::json& j, const std::string& where) {
+  Sample s;
+  std::string field;  // what is being read, for the error
+  try {
+    field = "seed";
+    s.seed = j.at("seed").get<std::uint64_t>();
+    field = "source";
+    s.source = j.at("source").get<std::string>();
+    field = "object";
+    const nlohmann::json& object = j.at("object");
+    s.object_id = object.at("id").get<int>();
+    s.object_category = object.at("category").get<std::string>();
+    s.object_model = object.value("model", "");
+    if (object.contains("size")) s.object_size = vector3_from_json(object.at("size"));
+    field = "pose";
+    const nlohmann::json& pose = j.at("pose");
+    field = "pose.table";
+    s.pose_table = xyyaw_from_json(pose.at("table"));
+    field = "pose.support";
+    s.pose_support = xyyaw_from_json(pose.at("support"));
+    for (auto [key, T] :
+         {std::pair{"T_world_object", &s.T_world_object}, std::pair{"T_world_camera", &s.T_world_camera},
+          std::pair{"T_CO", &s.T_CO}, std::pair{"T_support_object", &s.T_support_object}}) {
+      field = std::string("pose.") + key;
+      *T = matrix_from_json(pose.at(key));
+    }
+    field = "pose.target_support";
+    s.target_support = vector3_from_json(pose.at("target_support"));
+    field = "plans";
+    for (const nlohmann::json& p : j.at("plans")) s.plans.push_back(plan_from_json(p));
+    field = "subsets";
+    for (const nlohmann::json& sub : j.at("subsets")) {
+      PlanSubset subset;
+      subset.indices = sub.at("indices").get<std::vector<std::size_t>>();
+      for (const nlohmann::json& p : sub.at("plans")) subset.plans.push_back(plan_from_json(p));
+      s.subsets.push_back(std::move(subset));
+    }
+    field = "instructions";
+    for (const nlohmann::json& in : j.at("instructions")) {
+      Instruction instruction{in.at("text").get<std::string>(), in.at("subset").get<std::size_t>(),
+                              in.value("form", "")};
+      if (instruction.subset >= s.subsets.size())
+        throw InputError("subset " + std::to_string(instruction.subset) + " of " +
+                         std::to_string(s.subsets.size()));
+      s.instructions.push_back(std::move(instruction));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(where + ": " + field + ": " + e.what() + " (not a gopla sample?)");
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + field + ": " + e.what());
+  }
+  return s;
 }
 
 }  // namespace gopla::datagen

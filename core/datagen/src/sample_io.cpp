@@ -69,4 +69,8 @@ nlohmann::json read_sample_json(const std::filesystem::path& directory) {
   }
 }
 
+Sample read_sample(const std::filesystem::path& directory) {
+  return sample_from_json(read_sample_json(directory), (directory / "sample.json").string());
+}
+
 }  // namespace gopla::datagen

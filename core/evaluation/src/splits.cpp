@@ -117,28 +117,16 @@ std::vector<BenchCase> read_generated_cases(const fs::path& dataset, const std::
   for (const nlohmann::json& entry : index.at("entries")) {
     if (limit > 0 && cases.size() >= limit) break;
     const fs::path dir = dataset / entry.at("dir").get<std::string>();
-    const nlohmann::json sample = datagen::read_sample_json(dir);
+    const datagen::Sample sample = datagen::read_sample(dir);
     BenchCase c;
     c.split = split;
     c.id = split + "/" + dir.filename().string();
     c.scene = dir;
-    const nlohmann::json& instructions = sample.at("instructions");
-    if (instructions.empty())
+    if (sample.instructions.empty())
       throw InputError((dir / "sample.json").string() + ": the sample has no instruction");
-    c.instruction = instructions.at(0).at("text").get<std::string>();
-    const nlohmann::json& subset =
-        sample.at("subsets").at(instructions.at(0).at("subset").get<std::size_t>());
-    for (const nlohmann::json& p : subset.at("plans")) {
-      Plan plan;
-      plan.anchor_id = p.at("anchor_id").get<int>();
-      plan.anchor_class = p.value("anchor_class", "");
-      const auto relation = parse_relation(p.at("relation").get<std::string>());
-      if (!relation)
-        throw InputError((dir / "sample.json").string() + ": unknown relation " + p.at("relation").dump());
-      plan.relation = *relation;
-      c.plans.push_back(plan);
-    }
-    const int object_id = sample.at("object").at("id").get<int>();
+    c.instruction = sample.instructions.front().text;
+    c.plans = sample.subsets.at(sample.instructions.front().subset).plans;  // read_sample checked the index
+    const int object_id = sample.object_id;
     geometry::Layout layout = geometry::read_layout(dir / "layout.yaml");
     const auto it = std::find_if(layout.objects.begin(), layout.objects.end(),
                                  [&](const geometry::LayoutObject& o) { return o.id == object_id; });

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gopla/datagen/sample_io.hpp"
 #include "gopla/geometry/cloud_io.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
@@ -39,30 +40,15 @@ nlohmann::json read_json(const std::filesystem::path& file) {
   }
 }
 
-TrainingSample read_sample(const std::filesystem::path& dir, std::uint64_t index) {
+TrainingSample read_training_sample(const std::filesystem::path& dir, std::uint64_t index) {
   TrainingSample s;
   s.index = index;
   s.dir = dir;
-  const std::filesystem::path json_file = dir / "sample.json";
-  const nlohmann::json j = read_json(json_file);
-  try {
-    for (const auto& p : j.at("plans")) {
-      Plan plan;
-      plan.anchor_id = p.at("anchor_id").get<int>();
-      plan.anchor_class = p.at("anchor_class").get<std::string>();
-      const auto relation = parse_relation(p.at("relation").get<std::string>());
-      if (!relation) throw InputError(json_file.string() + ": unknown relation " + p.at("relation").dump());
-      plan.relation = *relation;
-      s.plans.push_back(plan);
-    }
-    const auto& pose = j.at("pose").at("support");
-    s.pose = {pose.at("x").get<double>(), pose.at("y").get<double>(), pose.at("yaw").get<double>()};
-    s.object_category = j.at("object").at("category").get<std::string>();
-    for (const auto& i : j.value("instructions", nlohmann::json::array()))
-      s.instructions.push_back(i.at("text").get<std::string>());
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(json_file.string() + ": not a gopla sample: " + e.what());
-  }
+  datagen::Sample labels = datagen::read_sample(dir);
+  s.plans = std::move(labels.plans);
+  s.pose = {labels.pose_support.x(), labels.pose_support.y(), labels.pose_support.z()};
+  s.object_category = std::move(labels.object_category);
+  for (datagen::Instruction& i : labels.instructions) s.instructions.push_back(std::move(i.text));
   const PointCloud scene = geometry::read_point_cloud(dir / "points.pcd");
   if (scene.size() == 0) throw InputError((dir / "points.pcd").string() + ": no points");
   if (!scene.xyz.allFinite()) throw InputError((dir / "points.pcd").string() + ": a point is not finite");
@@ -112,7 +98,7 @@ TrainingData read_training_data(const std::filesystem::path& dir, std::optional<
       for (std::size_t i = static_cast<std::size_t>(w); i < entries.size();
            i += static_cast<std::size_t>(workers)) {
         try {
-          data.samples[i] = read_sample(entries[i].second, entries[i].first);
+          data.samples[i] = read_training_sample(entries[i].second, entries[i].first);
         } catch (const std::exception& e) {
           errors[i] = e.what();
         }

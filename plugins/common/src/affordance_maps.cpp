@@ -10,12 +10,6 @@
 
 namespace gopla::plugins {
 
-double affordance_label(double distance_m, double radius_m, double exponent) {
-  const double r_mm = radius_m * 1000.0;
-  const double d_mm = std::max(0.0, distance_m) * 1000.0;
-  return 1.0 - std::min(std::pow(d_mm, exponent), r_mm) / r_mm;
-}
-
 double half_extent_along(const Detection& d, const Eigen::Vector2d& direction) {
   const Eigen::Vector2d u(std::cos(d.yaw), std::sin(d.yaw));
   const Eigen::Vector2d v(-u.y(), u.x());

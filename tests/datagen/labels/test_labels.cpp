@@ -16,6 +16,7 @@
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/layout.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/types/affordance_label.hpp"
 
 namespace fs = std::filesystem;
 using namespace gopla;
@@ -151,7 +152,9 @@ void check_subsets(const Sample& s) {
     ASSERT_EQ(sub.indices.size(), sub.plans.size());
     for (std::size_t k = 0; k < sub.indices.size(); ++k) {
       ASSERT_LT(sub.indices[k], s.plans.size());
-      if (k > 0) EXPECT_LT(sub.indices[k - 1], sub.indices[k]);
+      if (k > 0) {
+        EXPECT_LT(sub.indices[k - 1], sub.indices[k]);
+      }
       EXPECT_EQ(sub.plans[k].anchor_id, s.plans[sub.indices[k]].anchor_id);
       EXPECT_EQ(sub.plans[k].relation, s.plans[sub.indices[k]].relation);
     }
@@ -176,7 +179,7 @@ void check_arrays(const Sample& s) {
   EXPECT_EQ(s.scene_instances.size(), 2048);
   EXPECT_EQ(s.object_points.cols(), 512);
   ASSERT_EQ(s.affordance.size(), s.plans.size());
-  const Eigen::VectorXd expect = affordance_label(s.scene_points, s.target_support);
+  const Eigen::VectorXd expect = gopla::affordance_labels(s.scene_points, s.target_support);
   for (const Eigen::VectorXd& a : s.affordance) {
     ASSERT_EQ(a.size(), 2048);
     EXPECT_LE((a - expect).cwiseAbs().maxCoeff(), 1e-12);
@@ -282,12 +285,14 @@ TEST(Affordance, FormulaAndPeakAtTheGroundTruth) {
     }
     // Points 20 cm away or more are 0; the table under a table placement is at the target's height.
     EXPECT_EQ(s.affordance[0].minCoeff(), 0.0);
-    if (s.plans[0].relation != Relation::On) EXPECT_NEAR(s.target_support.z(), 0.0, 0.01);
+    if (s.plans[0].relation != Relation::On) {
+      EXPECT_NEAR(s.target_support.z(), 0.0, 0.01);
+    }
   }
   // A point at the target is 1, one at 200^(1/0.95) mm is 0.
   Eigen::Matrix3Xf pts(3, 3);
   pts << 0, 0.01, std::pow(200.0f, 1.0f / 0.95f) / 1000.0f, 0, 0, 0, 0, 0, 0;
-  const Eigen::VectorXd a = affordance_label(pts, Eigen::Vector3d::Zero());
+  const Eigen::VectorXd a = gopla::affordance_labels(pts, Eigen::Vector3d::Zero());
   EXPECT_DOUBLE_EQ(a[0], 1.0);
   EXPECT_NEAR(a[1], 1.0 - std::pow(10.0, 0.95) / 200.0, 1e-7);  // 0.01f
   EXPECT_NEAR(a[2], 0.0, 1e-6);

@@ -79,7 +79,6 @@ struct LabelOptions {
   int instructions_per_subset = 2;   // natural-language instructions per subset
   Eigen::Index scene_points = 2048;  // farthest-point sampled
   Eigen::Index object_points = 512;  // surface samples of the object's mesh
-  double radius_mm = 200;            // R of the label
   bool viewer_frame = true;          // relations in the camera's heading frame (else the table frame)
   // How the scene is rendered: depth noise (its seed is derived from the
   // sample's seed, not taken from here) and render threads.
@@ -119,10 +118,6 @@ struct Removal {
 [[nodiscard]] std::vector<Plan> consistent_plans(const geometry::Layout& layout, const LayoutPoses& poses,
                                                  int object_id, double gap_limit = 0.25);
 
-// 1 − min(d^0.95, R)/R of each point's distance d (mm) to `target` (points and target in metres).
-[[nodiscard]] Eigen::VectorXd affordance_label(const Eigen::Matrix3Xf& points, const Eigen::Vector3d& target,
-                                               double radius_mm = 200);
-
 struct Sample {
   std::uint64_t seed = 0;
   std::string source;       // the layout's source
@@ -160,5 +155,10 @@ struct Sample {
 // itself): seed, source, object, poses (4x4 row-major and x/y/yaw), plans,
 // subsets, instructions and the array sizes.
 [[nodiscard]] nlohmann::json sample_to_json(const Sample& sample);
+
+// The inverse of sample_to_json: the fields it writes, typed (layout, scene
+// and arrays stay empty: they live in the sample folder's other files).
+// Throws InputError naming `where` and the field that is missing or malformed.
+[[nodiscard]] Sample sample_from_json(const nlohmann::json& json, const std::string& where);
 
 }  // namespace gopla::datagen

@@ -32,4 +32,8 @@ nlohmann::json write_sample(const GeneratedSample& sample, const GenerationJob& 
 // sample.json of a sample folder. Throws InputError naming the file.
 [[nodiscard]] nlohmann::json read_sample_json(const std::filesystem::path& directory);
 
+// The labels of sample.json, typed (sample_from_json): the one reader of the
+// format for the trainers, the benchmark and the data-set sheets.
+[[nodiscard]] Sample read_sample(const std::filesystem::path& directory);
+
 }  // namespace gopla::datagen

@@ -10,14 +10,13 @@
 
 #include "gopla/kernel/descriptor.hpp"
 #include "gopla/kernel/param.hpp"
+#include "gopla/types/affordance_label.hpp"
 #include "gopla/types/detections.hpp"
 #include "gopla/types/plans.hpp"
 
 namespace gopla::plugins {
 
-// 1 − min(d^exponent, R)/R with d and R in millimetres: 1 at the target, 0 from
-// about R away (DESIGN §7: exponent 0.95, R = 200 mm).
-[[nodiscard]] double affordance_label(double distance_m, double radius_m = 0.2, double exponent = 0.95);
+using gopla::affordance_label;  // the label shape, gopla/types/affordance_label.hpp
 
 // Half the extent of a detection's footprint box along the unit direction `d`
 // (support frame): the box's support function.
