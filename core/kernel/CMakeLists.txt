@@ -8,8 +8,12 @@ add_library(gopla_kernel SHARED
   src/stage.cpp
   src/registry.cpp
   src/plugin_loader.cpp
-  src/pipeline_parser.cpp
+  src/pipeline_spec.cpp
+  src/pipeline_extends.cpp
+  src/pipeline_overrides.cpp
   src/resolve.cpp
+  src/param_conversion.cpp
+  src/suggestions.cpp
   src/pipeline.cpp
   src/schema.cpp
   src/stage_runner.cpp)

@@ -774,3 +774,52 @@ stages:
 
 }  // namespace
 }  // namespace gopla_test
+
+namespace gopla_test {
+namespace {
+
+// A plugin whose constructor reads its parameter with the wrong type (an
+// out-of-tree author's slip): its YAML is valid, its construction is not.
+class MisreadsItsParameter final : public gopla::Detector {
+ public:
+  explicit MisreadsItsParameter(const gopla::StageConfig& config)
+      : gap_(config.params.get<std::int64_t>("gap")) {}
+
+  static gopla::PluginDescriptor describe() {
+    return Detector::describe_kind("misreads", "1.0.0", "reads a double parameter as an int")
+        .param(gopla::ParamSpec::real("gap").def(0.5).describe("a distance"));
+  }
+
+  gopla::Detections detect(const gopla::DetectorInputs& /*in*/, gopla::RunContext& /*ctx*/) override {
+    return {};
+  }
+
+ private:
+  std::int64_t gap_;
+};
+
+TEST(ValidationConstructs, AConstructorThatRefusesItsParametersIsAnErrorAtTheStage) {
+  gopla::Registry registry = fixture_registry();
+  registry.add_type<MisreadsItsParameter>();
+  const std::string text = yaml(R"(
+gopla: 1
+stages:
+  - id: detect
+    kind: detector
+    plugin: boxes
+  - id: odd
+    kind: detector
+    plugin: misreads
+)");
+  const Diagnostics d = Pipeline::validate_string(registry, text, "p.yaml");
+  EXPECT_TRUE(OnlyError(d, "p.yaml:6:5", "stage 'odd' (plugin misreads): construction failed")) << d.str();
+  EXPECT_THROW((void)Pipeline::load_string(registry, text, "p.yaml"), gopla::Error);
+}
+
+TEST(ValidationConstructs, ACleanPipelineStaysClean) {
+  const gopla::Registry registry = fixture_registry();
+  EXPECT_TRUE(Clean(Pipeline::validate_string(registry, kBasePipeline, "p.yaml")));
+}
+
+}  // namespace
+}  // namespace gopla_test

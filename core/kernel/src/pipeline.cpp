@@ -49,7 +49,12 @@ PipelineSpec parse(const std::filesystem::path* file, const std::string* yaml, c
   return spec;
 }
 
-std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::ResolvedPipeline graph) {
+// Constructs every stage and cost term of `graph`. A constructor's exception
+// propagates as it is; with `report`, it becomes an error at the stage's or
+// cost term's place in the file instead, and nothing is returned (validation:
+// a plugin that refuses its parameters fails `gopla validate`, not the first run).
+std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::ResolvedPipeline graph,
+                                      Diagnostics* report = nullptr) {
   auto impl = std::make_unique<Pipeline::Impl>();
   impl->graph = std::move(graph);
   auto own = [&](const RegisteredPlugin*& plugin) {
@@ -72,12 +77,25 @@ std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::Resolved
   for (std::size_t i = 0; i < g.stages.size(); ++i) {
     const auto& s = g.stages[i];
     StageConfig config{s.id, s.plugin->descriptor.name, s.params, {}};
+    // The constructor's exception, or null with `report` (the error recorded there).
+    auto create = [&](const RegisteredPlugin& plugin, const StageConfig& cfg,
+                      const SourceLocation& where) -> std::shared_ptr<PluginObject> {
+      if (report == nullptr) return registry.create(plugin, cfg);
+      try {
+        return registry.create(plugin, cfg);
+      } catch (const std::exception& e) {
+        report->error(where, e.what());
+        return nullptr;
+      }
+    };
     for (const auto& c : s.costs) {
       StageConfig cost_config{s.id + "." + c.id, c.plugin->descriptor.name, c.params, {}};
-      auto object = registry.create(*c.plugin, cost_config);
+      auto object = create(*c.plugin, cost_config, c.where);
+      if (object == nullptr) return nullptr;
       config.costs.push_back({c.id, c.plugin->descriptor.name, c.weight, c.enabled, std::move(object)});
     }
-    auto object = registry.create(*s.plugin, config);
+    auto object = create(*s.plugin, config, s.where);
+    if (object == nullptr) return nullptr;
     auto* stage = dynamic_cast<Stage*>(object.get());
     if (stage == nullptr) {
       throw Error("stage '" + s.id + "' (plugin " + s.plugin->descriptor.name +
@@ -117,7 +135,8 @@ Diagnostics Pipeline::validate_file(const Registry& registry, const std::filesys
   Diagnostics diagnostics;
   PipelineSpec spec = parse(&file, nullptr, {}, options, diagnostics);
   if (!spec.stages.empty() || !diagnostics.has_errors()) {
-    detail::resolve(spec, registry, options.sources, diagnostics);
+    auto graph = detail::resolve(spec, registry, options.sources, diagnostics);
+    if (!diagnostics.has_errors()) (void)build(registry, std::move(graph), &diagnostics);
   }
   return diagnostics;
 }
@@ -127,7 +146,8 @@ Diagnostics Pipeline::validate_string(const Registry& registry, const std::strin
   Diagnostics diagnostics;
   PipelineSpec spec = parse(nullptr, &yaml, name, options, diagnostics);
   if (!spec.stages.empty() || !diagnostics.has_errors()) {
-    detail::resolve(spec, registry, options.sources, diagnostics);
+    auto graph = detail::resolve(spec, registry, options.sources, diagnostics);
+    if (!diagnostics.has_errors()) (void)build(registry, std::move(graph), &diagnostics);
   }
   return diagnostics;
 }

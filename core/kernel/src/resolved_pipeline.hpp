@@ -13,6 +13,7 @@ inline constexpr const char* kRequestProducer = "request";
 
 struct ResolvedCost {
   std::string id;
+  SourceLocation where;  // of its entry under `costs:`
   const RegisteredPlugin* plugin = nullptr;
   double weight = 1.0;
   bool enabled = true;
@@ -30,6 +31,7 @@ struct Wire {
 
 struct ResolvedStage {
   std::string id;
+  SourceLocation where;  // of its entry under `stages:`
   const RegisteredPlugin* plugin = nullptr;
   Params params;
   std::vector<ResolvedCost> costs;

@@ -148,7 +148,8 @@ std::string planner_load_error(const std::string& checkpoint) {
       "  - { id: map, kind: mapper, plugin: relation_field }\n"
       "  - { id: plan, kind: planner, plugin: diffusion, params: { checkpoint: '" +
       checkpoint + "' } }\n";
-  EXPECT_FALSE(Pipeline::validate_string(placement_registry(), yaml).has_errors());
+  // Validation constructs the stage, so it refuses the checkpoint too, at the stage's line.
+  EXPECT_TRUE(Pipeline::validate_string(placement_registry(), yaml).has_errors());
   try {
     (void)Pipeline::load_string(placement_registry(), yaml);
   } catch (const InputError& e) {

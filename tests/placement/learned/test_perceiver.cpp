@@ -105,7 +105,7 @@ TEST(PerceiverMapper, AnInstructionCheckpointMapsTheRawInstructionWithoutPlans) 
   }
 }
 
-// The checkpoint is loaded with the pipeline: a bad one fails at load, naming the file.
+// The checkpoint is loaded with the pipeline: a bad one fails at validation and at load, naming the file.
 std::string load_error(const std::string& checkpoint) {
   const std::string yaml =
       "gopla: 1\nstages:\n"
@@ -113,7 +113,8 @@ std::string load_error(const std::string& checkpoint) {
       "  - { id: translate, kind: translator, plugin: rule_based }\n"
       "  - { id: map, kind: mapper, plugin: perceiver, params: { checkpoint: '" +
       checkpoint + "' } }\n";
-  EXPECT_FALSE(Pipeline::validate_string(placement_registry(), yaml).has_errors());
+  // Validation constructs the stage, so it refuses the checkpoint too, at the stage's line.
+  EXPECT_TRUE(Pipeline::validate_string(placement_registry(), yaml).has_errors());
   try {
     (void)Pipeline::load_string(placement_registry(), yaml);
   } catch (const InputError& e) {

@@ -80,7 +80,9 @@ class Pipeline {
   static Pipeline load_string(const Registry& registry, const std::string& yaml,
                               const std::string& name = "<string>", const LoadOptions& options = {});
 
-  // Parse and validate only; constructs nothing. Returns every diagnostic.
+  // Parse, validate and construct every stage and cost term (then drop them),
+  // so that a constructor refusing its parameters is an error here too, at
+  // the stage's place in the file; runs nothing. Returns every diagnostic.
   static Diagnostics validate_file(const Registry& registry, const std::filesystem::path& file,
                                    const LoadOptions& options = {});
   static Diagnostics validate_string(const Registry& registry, const std::string& yaml,
