@@ -54,7 +54,7 @@ void write_arrangement_image(const ArrangeResult& result, const std::filesystem:
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const ArrangedStep& s = result.steps[k];
     const std::string text =
-        std::to_string(k + 1) + " " + s.step.id + (s.placed() ? "" : " - not placed: " + s.result.status);
+        std::to_string(k + 1) + " " + s.step.id + (s.placed() ? "" : " - not placed: " + s.result.reason);
     label(img, text, {10, y}, s.placed() ? step_colour(k) : cv::Scalar(80, 80, 255));
     y += 20;
   }
@@ -79,7 +79,7 @@ void print_arrangement_summary(const ArrangeResult& result) {
                     s.result.run.total_milliseconds);
     } else {
       std::snprintf(line, sizeof line, "  %zu %s: not placed: %s", k + 1, s.step.id.c_str(),
-                    s.result.status.c_str());
+                    s.result.reason.c_str());
     }
     std::cerr << line << (s.placed() || s.result.note.empty() ? "" : " (" + s.result.note + ")") << "\n";
   }

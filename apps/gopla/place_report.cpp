@@ -163,7 +163,7 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
               " (support frame)",
           cv::Point(6, y), cv::Scalar(0, 255, 0), 0.5);
   } else {
-    label(img, "not placed: " + result.status, cv::Point(6, y), cv::Scalar(0, 0, 255), 0.5);
+    label(img, "not placed: " + result.reason, cv::Point(6, y), cv::Scalar(0, 0, 255), 0.5);
   }
   int bottom = img.rows - 8 - 18 * static_cast<int>(footer.size() > 0 ? footer.size() - 1 : 0);
   for (const std::string& line : footer) {
@@ -267,7 +267,7 @@ void print_placement_summary(const PlaceResult& result) {
               << ", quaternion (x y z w) " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
               << " (the mesh file's frame in the camera frame)\n";
   } else {
-    std::cerr << "not placed: " << result.status << (result.note.empty() ? "" : ": " + result.note) << "\n";
+    std::cerr << "not placed: " << result.reason << (result.note.empty() ? "" : ": " + result.note) << "\n";
   }
 }
 

@@ -51,7 +51,7 @@ CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const Ground
       out.recognition = score_recognition(*out.segmentation, truth.object_classes(), *result.detections);
     if (out.segmentation && !bench_case.colours.empty())
       out.colours = score_colours(*out.segmentation, bench_case.colours, *result.detections);
-    out.status = result.status;
+    out.status = result.status_text();
     out.note = result.note;
     if (result.placed()) {
       out.T_camera_object = result.pose().T_camera_object;

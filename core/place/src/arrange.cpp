@@ -19,9 +19,9 @@ namespace {
 
 // "03-fork": the step's number and its id, safe as a folder name.
 std::string step_folder(std::size_t number, const std::string& id) {
-  char prefix[16];
-  std::snprintf(prefix, sizeof prefix, "%02zu-", number);
-  std::string name = prefix;
+  std::string name = std::to_string(number);
+  if (name.size() < 2) name.insert(0, 2 - name.size(), '0');
+  name += '-';
   for (const char c : id) name += std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '-';
   return name;
 }
@@ -52,7 +52,7 @@ nlohmann::json ArrangeResult::to_json() const {
   nlohmann::json list = nlohmann::json::array();
   for (const ArrangedStep& s : steps) {
     nlohmann::json e = step_json(s.step);
-    e["status"] = s.result.status;
+    e["status"] = s.result.status_text();
     e["placed"] = s.placed();
     if (!s.result.note.empty()) e["note"] = s.result.note;
     if (!s.scene.empty()) e["scene"] = s.scene.string();

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gopla/geometry/object_loading.hpp"
 #include "gopla/kernel/plugin_loader.hpp"
 
 namespace gopla {
@@ -38,14 +39,14 @@ nlohmann::json json_of(const T* value) {
 
 const ChosenPose& PlaceResult::pose() const {
   if (!placed() || placement == nullptr || !placement->chosen) {
-    throw Error("no placement: " + status + (note.empty() ? "" : " (" + note + ")"));
+    throw Error("no placement: " + reason + (note.empty() ? "" : " (" + note + ")"));
   }
   return *placement->chosen;
 }
 
 nlohmann::json PlaceResult::to_json() const {
   nlohmann::json j;
-  j["status"] = status;
+  j["status"] = status_text();
   j["placed"] = placed();
   if (!note.empty()) j["note"] = note;
   nlohmann::json req;
@@ -75,14 +76,19 @@ nlohmann::json PlaceResult::to_json() const {
 PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& options) {
   PlaceResult result;
   result.request = request;
+  // Loaded once here, it travels with the request: every stage and cost term
+  // reads the same model, and the result carries it for the caller's report.
+  if (result.request.object_model == nullptr && !result.request.object.empty())
+    result.request.object_model = geometry::load_object_model(result.request.object);
   RunOptions run_options = options;
   RunResult partial;
   run_options.partial = &partial;
   try {
-    result.run = pipeline.run({{"request", Payload::make(request)}}, run_options);
+    result.run = pipeline.run({{"request", Payload::make(result.request)}}, run_options);
   } catch (const InfeasibleError& e) {
     result.run = std::move(partial);
-    result.status = e.reason();
+    result.status = PlaceStatus::Infeasible;
+    result.reason = e.reason();
     result.note = e.what();
   }
   point_into(result);
@@ -90,7 +96,8 @@ PlaceResult place(Pipeline& pipeline, const Request& request, const RunOptions& 
     if (result.placement == nullptr)
       throw Error("pipeline '" + pipeline.name() + "' has no planner: nothing placed");
     if (!result.placement->feasible) {
-      result.status = result.placement->reason.empty() ? "no_free_space" : result.placement->reason;
+      result.status = PlaceStatus::Infeasible;
+      result.reason = result.placement->reason.empty() ? "no_free_space" : result.placement->reason;
       result.note = result.placement->note;
     }
   }

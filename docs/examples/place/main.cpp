@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     const gopla::PlaceResult result = placer.place(request);
 
     if (!result.placed()) {
-      std::cout << "not placed: " << result.status << ": " << result.note << "\n";
+      std::cout << "not placed: " << result.reason << ": " << result.note << "\n";
       return 3;
     }
     const gopla::ChosenPose& pose = result.pose();

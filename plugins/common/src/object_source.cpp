@@ -1,8 +1,5 @@
 #include "gopla/plugins/object_source.hpp"
 
-#include <map>
-#include <mutex>
-#include <utility>
 #include <vector>
 
 #include "gopla/geometry/object_loading.hpp"
@@ -10,14 +7,9 @@
 
 namespace gopla::plugins {
 
-std::shared_ptr<const ObjectModel> object_model_for(const Request& request, Eigen::Index samples) {
+std::shared_ptr<const ObjectModel> object_model_for(const Request& request) {
   if (request.object_model != nullptr) return request.object_model;
-  static std::mutex mutex;
-  static std::map<std::pair<std::string, Eigen::Index>, std::shared_ptr<const ObjectModel>> cache;
-  const std::lock_guard<std::mutex> lock(mutex);
-  auto& slot = cache[{request.object, samples}];
-  if (slot == nullptr) slot = geometry::load_object_model(request.object, samples);
-  return slot;
+  return geometry::load_object_model(request.object);
 }
 
 }  // namespace gopla::plugins

@@ -62,7 +62,7 @@ TEST(Arrange, SetsTheDinnerTableEachObjectClearOfTheSceneAndTheEarlierOnes) {
   std::vector<Placed> earlier;
   for (const gopla::ArrangedStep& s : result.steps) {
     SCOPED_TRACE(s.step.id);
-    ASSERT_TRUE(s.placed()) << s.result.status << ": " << s.result.note;
+    ASSERT_TRUE(s.placed()) << s.result.status_text() << ": " << s.result.note;
     ASSERT_NE(s.result.plans, nullptr);
     ASSERT_FALSE(s.result.plans->items.empty());
     for (const gopla::Plan& p : s.result.plans->items) {
@@ -128,7 +128,7 @@ steps:
                      gopla::read_arrange_plan(write_plan("continue", steps)), options);
   ASSERT_EQ(go_on.steps.size(), 3u);
   EXPECT_TRUE(go_on.steps[0].placed());
-  EXPECT_EQ(go_on.steps[1].result.status, "anchor_not_found");
+  EXPECT_EQ(go_on.steps[1].result.reason, "anchor_not_found");
   EXPECT_EQ(go_on.steps[1].instance_id, 0);
   EXPECT_TRUE(go_on.steps[2].placed());
   EXPECT_EQ(go_on.placed_count(), 2u);

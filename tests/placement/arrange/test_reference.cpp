@@ -48,7 +48,7 @@ gopla::PlaceResult place_from_reference(const Removed& r, const fs::path& refere
 }
 
 void expect_back_in_place(const Removed& r, const gopla::PlaceResult& result) {
-  ASSERT_TRUE(result.placed()) << result.status << ": " << result.note;
+  ASSERT_TRUE(result.placed()) << result.status_text() << ": " << result.note;
   ASSERT_NE(result.plans, nullptr);
   EXPECT_EQ(result.plans->translator, "reference");
   EXPECT_FALSE(result.plans->items.empty());

@@ -53,7 +53,7 @@ TEST(InMemory, AFrameGivesThePoseItsFilesGive) {
   request.scene = "robot/front_camera";  // a name only: no such file
   const gopla::PlaceResult from_memory = offline_placer().place(request);
   const gopla::PlaceResult from_files = place(desk().dir, "mug", request.instruction);
-  ASSERT_TRUE(from_memory.placed()) << from_memory.status << ": " << from_memory.note;
+  ASSERT_TRUE(from_memory.placed()) << from_memory.status_text() << ": " << from_memory.note;
   ASSERT_TRUE(from_files.placed());
   EXPECT_TRUE(from_memory.pose().T_camera_object.isApprox(from_files.pose().T_camera_object, 1e-9))
       << "memory\n"

@@ -157,7 +157,7 @@ Eigen::Vector2d instance_centre(const gopla::Scene& scene, const std::string& na
 // The checks of one placement of `file`: resting on the table, clear of the
 // scene, in front of the bowl (the paper's ±45° sector around -y).
 void expect_placed_in_front_of_the_bowl(const gopla::PlaceResult& r, const ObjFile& file) {
-  ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << r.status_text() << ": " << r.note;
   const std::vector<Eigen::Vector3d> placed = placed_in_support(r, file);
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& v : placed) box.extend(v);

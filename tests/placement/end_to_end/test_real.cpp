@@ -56,7 +56,7 @@ TEST_P(MosdFrame, YcbMugNextToANamedInstanceIsCollisionFree) {
   const gopla::PlaceResult r =
       place(kMosd / (frame + ".pcd"), (fs::path(GOPLA_SHARED_DATA) / "meshes/ycb/mug/mesh.obj").string(),
             "put the mug next to the " + anchor);
-  ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status_text() << ": " << r.note;
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
 
@@ -64,7 +64,7 @@ TEST_P(MosdFrame, ProceduralBookNextToANamedInstanceIsCollisionFree) {
   const std::string frame = "test" + std::to_string(GetParam());
   const std::string anchor = unique_class(frame);
   const gopla::PlaceResult r = place(kMosd / (frame + ".pcd"), "book", "put the book next to the " + anchor);
-  ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << frame << " next to the " << anchor << ": " << r.status_text() << ": " << r.note;
   EXPECT_FALSE(collides_with_cloud(r, kCheckTolerance)) << frame;
 }
 

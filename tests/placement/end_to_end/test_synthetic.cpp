@@ -37,7 +37,7 @@ TEST_P(EveryRelation, PlacesTheMugInTheRelationsSectorWithoutCollision) {
   const RelationCase c = GetParam();
   const gopla::PlaceResult r =
       place(sparse().dir, "mug", std::string("put the mug ") + c.phrase + " the red box");
-  ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << r.status_text() << ": " << r.note;
   ASSERT_NE(r.plans, nullptr);
   ASSERT_EQ(r.plans->items.size(), 1u);
   EXPECT_EQ(r.plans->items[0].anchor_id, 2);
@@ -75,7 +75,7 @@ objects:
   - { id: 3, class: bottle, position: [0.35, 0.25] }
 )");
   const gopla::PlaceResult r = place(scene.dir, "mug", "put the mug on the book");
-  ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << r.status_text() << ": " << r.note;
   ASSERT_EQ(r.plans->items.size(), 1u);
   EXPECT_EQ(r.plans->items[0].relation, gopla::Relation::On);
   const gopla::Detection* book = r.detections->find(2);
@@ -93,7 +93,7 @@ objects:
   - { id: 3, class: can, position: [0.25, 0.05], colour: red }
 )");
   const gopla::PlaceResult r = place(scene.dir, "mug", "place the mug between the bottle and the can");
-  ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << r.status_text() << ": " << r.note;
   ASSERT_EQ(r.plans->items.size(), 2u);
   const gopla::Detection* a = r.detections->find(2);
   const gopla::Detection* b = r.detections->find(3);
@@ -127,7 +127,7 @@ objects:
   - { id: 14, class: box,      position: [0.25, 0.12], size: [0.10, 0.10, 0.08], colour: yellow }
 )");
   const gopla::PlaceResult r = place(scene.dir, "mug", "put the mug in front of the bowl");
-  ASSERT_TRUE(r.placed()) << r.status << ": " << r.note;
+  ASSERT_TRUE(r.placed()) << r.status_text() << ": " << r.note;
   EXPECT_GT(clearance_to_layout(r, scene), 0.0);
   EXPECT_FALSE(collides_with_cloud(r));
   EXPECT_LT(direction_error_degrees(r, 10, gopla::Relation::Front), 45.0);
@@ -142,14 +142,14 @@ camera: { eye: [0, -0.45, 0.45] }
 )");
   const gopla::PlaceResult r = place(scene.dir, "laptop", "put the laptop next to the can");
   EXPECT_FALSE(r.placed());
-  EXPECT_EQ(r.status, "object_too_large") << r.note;
+  EXPECT_EQ(r.reason, "object_too_large") << r.note;
   EXPECT_NE(r.to_json().dump().find("object_too_large"), std::string::npos);
 }
 
 TEST(Offline, AnAnchorThatIsNotInTheSceneIsReportedWithTheObjectsThatAre) {
   const gopla::PlaceResult r = place(sparse().dir, "mug", "put the mug next to the teapot");
   EXPECT_FALSE(r.placed());
-  EXPECT_EQ(r.status, "anchor_not_found");
+  EXPECT_EQ(r.reason, "anchor_not_found");
   EXPECT_NE(r.note.find("bottle"), std::string::npos) << r.note;  // lists what is there
   ASSERT_NE(r.detections, nullptr);  // the stages before the translator still report
 }
@@ -170,7 +170,7 @@ TEST(Offline, PlansThatCannotAllHoldAreNamedOrAnsweredUnsatisfiable) {
   const std::string instruction = "put the mug to the left of the red box and to the right of the blue box";
   const gopla::PlaceResult best_effort = place(apart().dir, "mug", instruction);
   ASSERT_EQ(best_effort.plans->items.size(), 2u);
-  ASSERT_TRUE(best_effort.placed()) << best_effort.status;
+  ASSERT_TRUE(best_effort.placed()) << best_effort.status_text();
   ASSERT_FALSE(best_effort.placement->unsatisfied.empty());
   const std::string missed = best_effort.placement->unsatisfied.front();
   EXPECT_TRUE(missed.rfind("left box #2: ", 0) == 0 || missed.rfind("right box #3: ", 0) == 0) << missed;
@@ -186,7 +186,7 @@ TEST(Offline, PlansThatCannotAllHoldAreNamedOrAnsweredUnsatisfiable) {
   request.instruction = instruction;
   const gopla::PlaceResult r = strict.place(request);
   EXPECT_FALSE(r.placed());
-  EXPECT_EQ(r.status, "unsatisfiable");
+  EXPECT_EQ(r.reason, "unsatisfiable");
   EXPECT_NE(r.note.find("no pose found where every plan holds"), std::string::npos) << r.note;
   // The best partial pose is still there, the same one best effort returns.
   ASSERT_TRUE(r.placement->chosen.has_value());
@@ -199,7 +199,7 @@ TEST(Offline, PlansThatCannotAllHoldAreNamedOrAnsweredUnsatisfiable) {
     ok.instruction = "put the mug to the right of the red box";
     return ok;
   }());
-  EXPECT_TRUE(fine.placed()) << fine.status << ": " << fine.note;
+  EXPECT_TRUE(fine.placed()) << fine.status_text() << ": " << fine.note;
 }
 
 TEST(Offline, TheSameRequestGivesTheSamePose) {

@@ -10,6 +10,7 @@
 //   if (result.placed()) use(result.pose().T_camera_object);
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -28,21 +29,26 @@
 
 namespace gopla {
 
+enum class PlaceStatus : std::uint8_t { Placed, Infeasible };
+
 // What one placement produced. The payloads point into `run` (null where the
 // pipeline stopped before making them, or has no such stage).
 struct PlaceResult {
   Request request;
   RunResult run;
-  // "placed", or why not: the planner's reason ("no_free_space",
-  // "object_too_large") or an infeasible stage's ("anchor_not_found").
-  std::string status = "placed";
+  PlaceStatus status = PlaceStatus::Placed;
+  // Why not placed: the planner's reason ("no_free_space",
+  // "object_too_large") or an infeasible stage's ("anchor_not_found"); empty when placed.
+  std::string reason;
   std::string note;  // in words, when not placed
   const Detections* detections = nullptr;
   const Plans* plans = nullptr;
   const AffordanceField* affordance = nullptr;
   const Placement* placement = nullptr;
 
-  [[nodiscard]] bool placed() const { return status == "placed"; }
+  [[nodiscard]] bool placed() const { return status == PlaceStatus::Placed; }
+  // "placed", or the reason: the word of the result JSON and of the CLI.
+  [[nodiscard]] std::string status_text() const { return placed() ? "placed" : reason; }
   // The chosen pose; throws gopla::Error when not placed.
   [[nodiscard]] const ChosenPose& pose() const;
   // The result JSON of DESIGN §5: status, pose (T_CO row-major, x/y/yaw/z),

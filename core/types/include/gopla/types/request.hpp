@@ -29,8 +29,10 @@ struct Request {
   // instead of those found beside the scene; empty = the scene's own.
   std::filesystem::path objects;
   std::map<std::string, std::string> options;  // free-form extras for plugins
-  // The object already loaded, for callers that hold it in memory (embedding,
-  // benchmarks); when null, stages load `object` themselves.
+  // The object already loaded: gopla::place() fills it from `object` before
+  // the pipeline runs, and callers holding the model in memory set it
+  // themselves; when null (a pipeline run without place()), each stage loads
+  // `object` on its own.
   std::shared_ptr<const ObjectModel> object_model;
 };
 

@@ -11,13 +11,13 @@
 
 namespace gopla::plugins {
 
-// Models are cached per process by (object, sample count): the planner and
-// every cost term of one run share one load. A request object naming an
+// The request's model (gopla::place() loads it once per request); without one
+// (a pipeline run without place()), the object loaded here, afresh each call:
+// nothing is cached behind the caller's back. A request object naming an
 // existing file (or with a mesh extension) is a mesh file; anything else is a
 // category of the procedural library. Throws InputError naming the file or
 // listing the categories.
-[[nodiscard]] std::shared_ptr<const ObjectModel> object_model_for(const Request& request,
-                                                                  Eigen::Index samples = 512);
+[[nodiscard]] std::shared_ptr<const ObjectModel> object_model_for(const Request& request);
 
 }  // namespace gopla::plugins
 
