@@ -33,6 +33,10 @@ if(GOPLA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every target warns alike; the libraries' own headers come in as SYSTEM
+# (or from /usr/include) and stay quiet.
+add_compile_options(-Wall -Wextra)
+
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)

@@ -41,7 +41,7 @@ std::string plan_text(const Plan& p, const std::map<int, std::string>& classes) 
 std::vector<std::string> footer_of(const evaluation::BenchCase& c, const evaluation::CaseOutcome& o,
                                    const std::map<int, std::string>& classes) {
   std::string truth = "truth:";
-  for (const Plan& p : c.plans) truth += " " + plan_text(p, classes) + ";";
+  for (const Plan& p : c.plans) (truth += ' ') += plan_text(p, classes) + ";";
   std::vector<std::string> lines{truth};
   if (!o.placed()) {
     lines.push_back("FAIL: " + o.status + (o.note.empty() ? "" : " - " + o.note.substr(0, 90)));

@@ -50,8 +50,9 @@ void check_output_folder(const std::string& folder, const std::string& option) {
 
 void write_atomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
   fs::path temporary = file;
-  temporary.replace_filename("." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                             file.extension().string());
+  std::string name = ".";
+  name += file.stem().string() + ".tmp-" + std::to_string(::getpid()) + file.extension().string();
+  temporary.replace_filename(name);
   std::error_code ec;
   try {
     write(temporary);

@@ -23,7 +23,6 @@ pybind11_add_module(gopla_python MODULE src/module.cpp src/frame_arrays.cpp)
 set_target_properties(gopla_python PROPERTIES OUTPUT_NAME _gopla
   LIBRARY_OUTPUT_DIRECTORY ${GOPLA_PYTHON_DIR})
 target_link_libraries(gopla_python PRIVATE gopla::place gopla::geometry gopla::kernel nlohmann_json::nlohmann_json)
-target_compile_options(gopla_python PRIVATE -Wall -Wextra)
 # Installed: the libraries from the package folder, wherever the prefix goes.
 file(RELATIVE_PATH gopla_python_to_lib ${CMAKE_INSTALL_PREFIX}/${GOPLA_INSTALL_PYTHON_DIR}
   ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})

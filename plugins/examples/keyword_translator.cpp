@@ -50,7 +50,8 @@ PluginDescriptor KeywordTranslator::describe() {
 }
 
 Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
-  const std::string text = " " + lower(in.request.instruction) + " ";
+  std::string text = " ";
+  text += lower(in.request.instruction) + " ";
   Plans plans;
   plans.translator = "keyword";
   std::optional<Relation> relation;

@@ -10,6 +10,5 @@ add_library(gopla::http_client ALIAS gopla_http_client)
 set_target_properties(gopla_http_client PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(gopla_http_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(gopla_http_client PRIVATE -Wall -Wextra)
 target_link_libraries(gopla_http_client PUBLIC gopla::kernel gopla::types PRIVATE CURL::libcurl opencv_core opencv_imgproc
   opencv_imgcodecs)

@@ -14,7 +14,6 @@ endforeach()
 # ctest names datagen.bench.Density and datagen.bench.Splits.
 add_executable(gopla-test-datagen-bench test_bench_splits.cpp)
 target_link_libraries(gopla-test-datagen-bench PRIVATE gopla::datagen nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_options(gopla-test-datagen-bench PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-datagen-bench PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/gopla/plugins")
 add_dependencies(gopla-test-datagen-bench gopla_plugin_density gopla_plugin_demonstrations gopla_plugin_genetic

@@ -10,13 +10,11 @@ target_include_directories(gopla-test-evaluation PRIVATE ${PROJECT_SOURCE_DIR}/t
 # test_real_cases: data/bench/real.yaml against the frames in GOPLA_SHARED_DATA.
 target_compile_definitions(gopla-test-evaluation PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
-target_compile_options(gopla-test-evaluation PRIVATE -Wall -Wextra)
 gtest_discover_tests(gopla-test-evaluation TEST_PREFIX "evaluation." DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
 add_executable(gopla-test-bench-cli test_bench_cli.cpp)
 target_link_libraries(gopla-test-bench-cli PRIVATE gopla::evaluation nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(gopla-test-bench-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
-target_compile_options(gopla-test-bench-cli PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-bench-cli PRIVATE GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_BIN="$<TARGET_FILE:gopla>" GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}")
 # The pipelines run: the offline method, the box baseline, the split generators.

@@ -129,8 +129,8 @@ class Refiner {
       b.mesh = geometry::layout_object_mesh(o);
       b.mesh_key = geometry::layout_object_source(o);
       if (o.size)
-        b.mesh_key += ":" + std::to_string(o.size->x()) + "," + std::to_string(o.size->y()) + "," +
-                      std::to_string(o.size->z());
+        ((b.mesh_key += ':') +=
+         std::to_string(o.size->x()) + "," + std::to_string(o.size->y()) + "," + std::to_string(o.size->z()));
       b.local = b.mesh.bounds().cast<double>();
       if (o.on != 0) {
         auto it = index.find(o.on);

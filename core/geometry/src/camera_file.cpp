@@ -33,9 +33,9 @@ std::string fmt_number(double v) {
 
 std::string where(const fs::path& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
-  return file.string() + (m.is_null()
-                              ? std::string()
-                              : ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1));
+  std::string where = file.string();
+  if (!m.is_null()) ((where += ':') += std::to_string(m.line + 1) + ":") += std::to_string(m.column + 1);
+  return where;
 }
 
 double number(const fs::path& file, const YAML::Node& node, const std::string& key) {

@@ -29,7 +29,9 @@ std::string numbers(const Eigen::VectorXd& v) {
 }
 
 std::string rgb(const Eigen::Matrix<std::uint8_t, 3, 1>& c) {
-  return "[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + "]";
+  std::string out = "[";
+  out += std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + "]";
+  return out;
 }
 
 std::string quoted(const std::string& s) {

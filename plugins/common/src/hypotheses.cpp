@@ -84,7 +84,7 @@ struct Problem {
   Eigen::ArrayXd best_total;
   int evaluations = 0;
   nlopt::opt* opt = nullptr;
-  std::exception_ptr failure;  // a cost term's exception, rethrown after NLopt returns
+  std::exception_ptr failure = nullptr;  // a cost term's exception, rethrown after NLopt returns
 };
 
 double evaluate(Problem& p, unsigned n, const double* x, double* grad);

@@ -8,5 +8,4 @@ add_library(gopla::detector_common ALIAS gopla_detector_common)
 set_target_properties(gopla_detector_common PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(gopla_detector_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(gopla_detector_common PRIVATE -Wall -Wextra)
 target_link_libraries(gopla_detector_common PUBLIC gopla::stages gopla::geometry PRIVATE opencv_core opencv_imgproc)

@@ -16,4 +16,3 @@ target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE ${PCL_DEFINIT
 if(TARGET gopla_nn)
   target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE GOPLA_WITH_RECOGNISER)
 endif()
-target_compile_options(gopla_plugin_euclidean_clusters PRIVATE -Wall -Wextra)

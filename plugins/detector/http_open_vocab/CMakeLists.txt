@@ -2,4 +2,3 @@
 # detector server over HTTP (docs/detector-protocol.md).
 gopla_add_plugin(http_open_vocab SOURCES http_open_vocab.cpp protocol.cpp categories.cpp box_masks.cpp
   LIBS gopla::http_client gopla::detector_common gopla::geometry)
-target_compile_options(gopla_plugin_http_open_vocab PRIVATE -Wall -Wextra)

@@ -94,8 +94,9 @@ class RelationFieldMapper final : public Mapper {
   }
 
  private:
-  int points_, stride_;
+  int points_;
   double radius_, exponent_, crop_margin_;
+  int stride_;
   std::uint64_t seed_;
   TargetOptions target_;
   CoarseOptions coarse_;

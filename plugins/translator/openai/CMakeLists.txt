@@ -5,4 +5,3 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 gopla_add_plugin(openai SOURCES plugin.cpp openai_translator.cpp chat.cpp prompt.cpp reply.cpp set_of_mark.cpp
   reference_image.cpp
   LIBS gopla::http_client gopla_rule_based_core opencv_core opencv_imgproc opencv_imgcodecs)
-target_compile_options(gopla_plugin_openai PRIVATE -Wall -Wextra)

@@ -3,4 +3,3 @@
 # scene-graph code.
 gopla_add_plugin(reference SOURCES reference_translator.cpp reference_scene.cpp
   LIBS gopla::datagen gopla::geometry gopla::plugin_common nlohmann_json::nlohmann_json)
-target_compile_options(gopla_plugin_reference PRIVATE -Wall -Wextra)

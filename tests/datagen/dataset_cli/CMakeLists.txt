@@ -5,7 +5,6 @@
 add_executable(gopla-test-datagen-dataset-cli test_dataset_cli.cpp)
 target_link_libraries(gopla-test-datagen-dataset-cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(gopla-test-datagen-dataset-cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
-target_compile_options(gopla-test-datagen-dataset-cli PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-datagen-dataset-cli PRIVATE
   GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_BIN="$<TARGET_FILE:gopla>")

@@ -6,7 +6,6 @@ add_executable(gopla-test-datagen-pipeline test_generate.cpp test_datagen_comman
 target_link_libraries(gopla-test-datagen-pipeline PRIVATE gopla::datagen gopla::stages nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_include_directories(gopla-test-datagen-pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
-target_compile_options(gopla-test-datagen-pipeline PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-datagen-pipeline PRIVATE
   GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/gopla/plugins"

@@ -70,7 +70,8 @@ std::vector<std::pair<int, int>> fcl_collisions(const Layout& layout) {
     meshes.emplace_back(p.mesh);
     Eigen::AlignedBox3d box;
     const Eigen::AlignedBox3d local = p.mesh.bounds().cast<double>();
-    for (int c = 0; c < 8; ++c) box.extend(p.T * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    for (int c = 0; c < 8; ++c)
+      box.extend(p.T * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
     boxes.push_back(box);
   }
   std::vector<std::pair<int, int>> out;
@@ -92,7 +93,8 @@ double worst_overhang(const Layout& layout) {
   for (const Placed& p : place(layout)) {
     const Eigen::AlignedBox3f box = p.mesh.bounds();
     for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector3d corner(c & 1 ? box.max().x() : box.min().x(), c & 2 ? box.max().y() : box.min().y(), 0);
+      const Eigen::Vector3d corner(c & 1 ? box.max().x() : box.min().x(),
+                                   c & 2 ? box.max().y() : box.min().y(), 0);
       const Eigen::Vector3d w = p.T * corner;
       worst = std::max({worst, std::abs(w.x()) - 0.5 * layout.support_size.x(),
                         std::abs(w.y()) - 0.5 * layout.support_size.y()});
@@ -197,7 +199,8 @@ TEST(Refinement, SeparatesTwoOverlappingBoxesWithLittleMotion) {
 }
 
 TEST(Refinement, LeavesACollisionFreeLayoutUnchanged) {
-  const Layout in = geometry::read_layout(std::string(GOPLA_SOURCE_DIR) + "/data/demos/office-desk-right.yaml");
+  const Layout in =
+      geometry::read_layout(std::string(GOPLA_SOURCE_DIR) + "/data/demos/office-desk-right.yaml");
   ASSERT_TRUE(fcl_collisions(in).empty());
   const RefinementResult r = refine_collisions(in);
   EXPECT_TRUE(r.report.colliding_before.empty());
@@ -215,7 +218,9 @@ TEST(Refinement, LeavesACollisionFreeLayoutUnchanged) {
     EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), sizeof(double) * 2), 0);
     EXPECT_EQ(std::memcmp(&a.yaw, &b.yaw, sizeof(double)), 0);
     EXPECT_EQ(a.size.has_value(), b.size.has_value());
-    if (a.size) EXPECT_EQ(std::memcmp(a.size->data(), b.size->data(), sizeof(double) * 3), 0);
+    if (a.size) {
+      EXPECT_EQ(std::memcmp(a.size->data(), b.size->data(), sizeof(double) * 3), 0);
+    }
     EXPECT_EQ(a.on, b.on);
     EXPECT_EQ(a.seed, b.seed);
   }
@@ -268,7 +273,8 @@ TEST(Refinement, MovesAStackAsOne) {
   EXPECT_TRUE(fcl_collisions(r.layout).empty());
   const auto &tray0 = find(in, 2), &load0 = find(in, 3), &tray = find(r.layout, 2), &load = find(r.layout, 3);
   const Eigen::Rotation2Dd R0(-tray0.yaw), R(-tray.yaw);
-  EXPECT_NEAR(((R * (load.position - tray.position)) - (R0 * (load0.position - tray0.position))).norm(), 0, 1e-9);
+  EXPECT_NEAR(((R * (load.position - tray.position)) - (R0 * (load0.position - tray0.position))).norm(), 0,
+              1e-9);
   EXPECT_NEAR((load.yaw - tray.yaw) - (load0.yaw - tray0.yaw), 0, 1e-9);
 }
 
@@ -308,26 +314,32 @@ TEST(Refinement, AugmentedDemosEndCollisionFree) {
     EXPECT_TRUE(after.empty()) << "augmentation " << k << ": " << after.size() << " colliding pairs left";
     EXPECT_LE(worst_overhang(r.layout), 0.0011) << "augmentation " << k;
     if (std::getenv("GOPLA_REFINE_VERBOSE")) {
-      std::printf("  %2d: %zu objects, %zu pairs before, %zu ids after the passes, %zu dropped, %d passes, %d evals, %.3f s\n",
-                  k, in.objects.size(), before.size(), r.report.colliding_after.size(), r.report.dropped.size(),
-                  r.report.passes, r.report.iterations,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::printf(
+          "  %2d: %zu objects, %zu pairs before, %zu ids after the passes, %zu dropped, %d passes, %d evals, "
+          "%.3f s\n",
+          k, in.objects.size(), before.size(), r.report.colliding_after.size(), r.report.dropped.size(),
+          r.report.passes, r.report.iterations,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       std::printf("      after:");
       for (int id : r.report.colliding_after) std::printf(" %d %s", id, find(in, id).category.c_str());
       std::printf("; dropped:");
       for (int id : r.report.dropped) std::printf(" %d", id);
       std::printf("; off support before:");
-      for (int id : r.report.off_support_before) std::printf(" %d %s (on %d)", id, find(in, id).category.c_str(), find(in, id).on);
+      for (int id : r.report.off_support_before)
+        std::printf(" %d %s (on %d)", id, find(in, id).category.c_str(), find(in, id).on);
       std::printf("\n");
-      for (const auto& [a, b] : before) std::printf("      %d %s - %d %s\n", a, find(in, a).category.c_str(), b, find(in, b).category.c_str());
+      for (const auto& [a, b] : before)
+        std::printf("      %d %s - %d %s\n", a, find(in, a).category.c_str(), b,
+                    find(in, b).category.c_str());
     }
     dropped += static_cast<int>(r.report.dropped.size());
     moved += static_cast<int>(r.report.moved.size());
     EXPECT_EQ(r.layout.objects.size() + r.report.dropped.size(), in.objects.size());
   }
-  std::printf("augmented demos: %d/20 scenes and %d/%d objects in collision before, %d/20 scenes after; "
-              "%d moved, %d dropped; %.3f s per scene\n",
-              scenes_before, objects_colliding, objects, scenes_after, moved, dropped, seconds / 20);
+  std::printf(
+      "augmented demos: %d/20 scenes and %d/%d objects in collision before, %d/20 scenes after; "
+      "%d moved, %d dropped; %.3f s per scene\n",
+      scenes_before, objects_colliding, objects, scenes_after, moved, dropped, seconds / 20);
   EXPECT_GT(scenes_before, 0);  // the augmentations do collide
 }
 

@@ -52,7 +52,9 @@ TEST(Procedural, EveryCategoryBuildsInRangeClosedOutwardAndOnTheGround) {
       EXPECT_NEAR(box.min().z(), 0.0f, 1e-6f);
       EXPECT_NEAR(box.min().x() + box.max().x(), 0.0f, 1e-5f);
       EXPECT_NEAR(box.min().y() + box.max().y(), 0.0f, 1e-5f);
-      if (info.closed) EXPECT_TRUE(mesh.is_closed());
+      if (info.closed) {
+        EXPECT_TRUE(mesh.is_closed());
+      }
       // Outward faces: positive enclosed volume, of the order of the bounding
       // box's (overlapping parts count twice).
       const double volume = signed_volume(mesh);

@@ -94,7 +94,9 @@ TEST(Render, TiltedPlaneFromAMovedCamera) {
       const double z = n.dot(Eigen::Vector3d::Zero() - T.translation()) / denom;
       const Eigen::Vector3d p = T.translation() + z * d;
       const double off = std::max(std::abs(p.x()), std::abs(p.y()));
-      if (off > 3.01) ASSERT_EQ(frame.depth.at(u, v), 0) << u << "," << v;
+      if (off > 3.01) {
+        ASSERT_EQ(frame.depth.at(u, v), 0) << u << "," << v;
+      }
       if (off > 2.99) continue;  // off the square or on its edge
       ++hits;
       ASSERT_NEAR(frame.depth.at(u, v) * 1e-3, z, 1.0e-3) << u << "," << v;

@@ -66,7 +66,9 @@ TEST(TsdfFromMeshes, SphereMatchesExactDistance) {
         const double exact = clamp_band((p - centre).norm() - radius, truncation);
         const float value = volume.values()[volume.index(i, j, k)];
         ASSERT_NEAR(value, exact, 0.5e-3) << "sample " << i << " " << j << " " << k;
-        if (exact < -0.5e-3) EXPECT_LT(value, 0);
+        if (exact < -0.5e-3) {
+          EXPECT_LT(value, 0);
+        }
         if (exact < 0) ++inside;
         if ((p - centre).norm() - radius < -truncation - 0.5e-3) {  // beyond the band, faceting included
           ++deep;

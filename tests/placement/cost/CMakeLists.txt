@@ -6,7 +6,6 @@
 file(GLOB GOPLA_COST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gopla-test-placement-cost ${GOPLA_COST_TEST_SOURCES})
 target_link_libraries(gopla-test-placement-cost PRIVATE gopla-test-placement-stage-fixture GTest::gtest_main)
-target_compile_options(gopla-test-placement-cost PRIVATE -Wall -Wextra)
 # Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
 # list given in PROPERTIES.
 set_property(DIRECTORY APPEND PROPERTY LABELS placement cost)

@@ -8,7 +8,6 @@ file(GLOB GOPLA_DETECTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_executable(gopla-test-placement-detector ${GOPLA_DETECTOR_TEST_SOURCES})
 target_link_libraries(gopla-test-placement-detector PRIVATE gopla::detector_common gopla::geometry gopla::kernel
   opencv_core opencv_imgcodecs GTest::gtest_main)
-target_compile_options(gopla-test-placement-detector PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-detector PRIVATE
   GOPLA_SHARED_DATA="${GOPLA_SHARED_DATA}" GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GOPLA_GT_INSTANCES_PLUGIN="$<TARGET_FILE:gopla_plugin_gt_instances>"

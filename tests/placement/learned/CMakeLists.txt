@@ -14,7 +14,6 @@ target_include_directories(gopla-test-placement-learned PRIVATE ${PROJECT_SOURCE
   ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(gopla-test-placement-learned PRIVATE gopla-test-placement-stage-fixture gopla::nn
   GTest::gtest_main)
-target_compile_options(gopla-test-placement-learned PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-learned PRIVATE GOPLA_BIN="$<TARGET_FILE:gopla>")
 add_dependencies(gopla-test-placement-learned gopla gopla_plugin_perceiver gopla_plugin_diffusion
   gopla_plugin_rule_based)

@@ -12,7 +12,6 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(gopla-test-placement-llm test_openai.cpp test_http_open_vocab.cpp test_http_client.cpp)
 target_link_libraries(gopla-test-placement-llm PRIVATE gopla::http_client gopla::geometry gopla::stages
   opencv_core opencv_imgcodecs PkgConfig::CPP_HTTPLIB Threads::Threads GTest::gtest_main)
-target_compile_options(gopla-test-placement-llm PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-llm PRIVATE
   GOPLA_OPENAI_PLUGIN="$<TARGET_FILE:gopla_plugin_openai>"
   GOPLA_HTTP_OPEN_VOCAB_PLUGIN="$<TARGET_FILE:gopla_plugin_http_open_vocab>"

@@ -9,7 +9,6 @@ add_library(gopla-test-placement-stage-fixture STATIC stage_fixture.cpp)
 target_include_directories(gopla-test-placement-stage-fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gopla-test-placement-stage-fixture PUBLIC gopla::plugin_common gopla::geometry gopla::kernel
   gopla::stages GTest::gtest)
-target_compile_options(gopla-test-placement-stage-fixture PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-stage-fixture PUBLIC
   GOPLA_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/gopla/plugins"
   GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,7 +20,6 @@ add_dependencies(gopla-test-placement-stage-fixture gopla_plugin_gt_instances go
 file(GLOB GOPLA_MAPPER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gopla-test-placement-mapper ${GOPLA_MAPPER_TEST_SOURCES})
 target_link_libraries(gopla-test-placement-mapper PRIVATE gopla-test-placement-stage-fixture GTest::gtest_main)
-target_compile_options(gopla-test-placement-mapper PRIVATE -Wall -Wextra)
 # Labels as a directory property: CMake 3.25's gtest_discover_tests splits a
 # list given in PROPERTIES ("LABELS placement;mapper" makes `mapper` a property name).
 set_property(DIRECTORY APPEND PROPERTY LABELS placement mapper)

@@ -83,7 +83,8 @@ TEST(HalfExtentAlong, IsTheFootprintsSupportFunction) {
     const Eigen::Vector2d ex(std::cos(d.yaw), std::sin(d.yaw)), ey(-std::sin(d.yaw), std::cos(d.yaw));
     double best = -1;
     for (const double sx : {-0.5, 0.5}) {
-      for (const double sy : {-0.5, 0.5}) best = std::max(best, dir.dot(sx * d.size.x() * ex + sy * d.size.y() * ey));
+      for (const double sy : {-0.5, 0.5})
+        best = std::max(best, dir.dot(sx * d.size.x() * ex + sy * d.size.y() * ey));
     }
     ASSERT_NEAR(half_extent_along(d, dir), best, 1e-12);
   }
@@ -133,15 +134,21 @@ TEST(RelationTarget, DistanceGrowsWithAnchorAndObject) {
     more.gap_scale = 0.5;
     const double d0 = relation_target(large, r, mug, none).head<2>().norm();
     EXPECT_NEAR(relation_target(large, r, mug, more).head<2>().norm() - d0, 0.1 + 0.5 * 0.5, 1e-12);
-    EXPECT_NEAR(d0, half_extent_along(large, Eigen::Vector2d(std::cos(*relation_angle(r)), std::sin(*relation_angle(r)))) + 0.05,
+    EXPECT_NEAR(d0,
+                half_extent_along(
+                    large, Eigen::Vector2d(std::cos(*relation_angle(r)), std::sin(*relation_angle(r)))) +
+                    0.05,
                 1e-12);
   }
 }
 
+// GCC 12 sees an Eigen vector copied from an initializer list as "maybe
+// uninitialized" after inlining; every element here is written first.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 TEST(ComposeFine, SingleMapUnchangedIntersectionRanksFirst) {
-  Eigen::VectorXd a(4), b(4);
-  a << 0.9, 0.9, 0.0, 0.0;
-  b << 0.9, 0.0, 0.9, 0.0;
+  const Eigen::VectorXd a = (Eigen::VectorXd(4) << 0.9, 0.9, 0.0, 0.0).finished();
+  const Eigen::VectorXd b = (Eigen::VectorXd(4) << 0.9, 0.0, 0.9, 0.0).finished();
   const Eigen::VectorXd single = compose_fine({a});
   EXPECT_EQ(single, a);
   EXPECT_EQ(compose_fine({}).size(), 0);
@@ -151,13 +158,13 @@ TEST(ComposeFine, SingleMapUnchangedIntersectionRanksFirst) {
   EXPECT_GT(fine(0), fine(2));
   EXPECT_NEAR(fine(1), fine(2), 1e-15);
   EXPECT_GT(fine(1), fine(3));
-  EXPECT_NEAR(fine(0), 0.9, 1e-12);             // max over maps of (m + mean)/2
+  EXPECT_NEAR(fine(0), 0.9, 1e-12);  // max over maps of (m + mean)/2
   EXPECT_NEAR(fine(1), 0.5 * (0.9 + 0.45), 1e-12);
   EXPECT_NEAR(fine(3), 0.0, 1e-15);
   // Random maps: in [0, 1], between the mean and the maximum.
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Eigen::VectorXd> maps(3, Eigen::VectorXd(500));
+  std::vector<Eigen::VectorXd> maps(3, Eigen::VectorXd::Zero(500));
   for (auto& m : maps) {
     for (Eigen::Index i = 0; i < m.size(); ++i) m(i) = u(rng);
   }
@@ -171,6 +178,7 @@ TEST(ComposeFine, SingleMapUnchangedIntersectionRanksFirst) {
     ASSERT_LE(f(i), max(i) + 1e-12);
   }
 }
+#pragma GCC diagnostic pop
 
 // A 1.2 x 0.6 m grid of points (1 cm) and a fine map of two label blobs.
 struct TwoBlobs {

@@ -8,7 +8,6 @@
 file(GLOB GOPLA_PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gopla-test-placement-planner ${GOPLA_PLANNER_TEST_SOURCES})
 target_link_libraries(gopla-test-placement-planner PRIVATE gopla-test-placement-stage-fixture GTest::gtest_main)
-target_compile_options(gopla-test-placement-planner PRIVATE -Wall -Wextra)
 # The baselines, and the plugins of the pipeline files test_baselines.cpp loads.
 add_dependencies(gopla-test-placement-planner gopla_plugin_box_sampler gopla_plugin_random_free
   gopla_plugin_rule_based)

@@ -4,11 +4,9 @@
 # on the instruction corpus (corpus.yaml). ctest names: placement.translator.<Suite>.<Test>.
 add_executable(gopla-test-placement-translator-units test_phrases.cpp test_reference.cpp test_geometry.cpp)
 target_link_libraries(gopla-test-placement-translator-units PRIVATE gopla_rule_based_core GTest::gtest_main)
-target_compile_options(gopla-test-placement-translator-units PRIVATE -Wall -Wextra)
 
 add_executable(gopla-test-placement-translator-corpus test_corpus.cpp)
 target_link_libraries(gopla-test-placement-translator-corpus PRIVATE gopla::stages yaml-cpp GTest::gtest_main)
-target_compile_options(gopla-test-placement-translator-corpus PRIVATE -Wall -Wextra)
 target_compile_definitions(gopla-test-placement-translator-corpus PRIVATE
   GOPLA_RULE_BASED_PLUGIN="$<TARGET_FILE:gopla_plugin_rule_based>"
   GOPLA_TRANSLATOR_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus.yaml")
