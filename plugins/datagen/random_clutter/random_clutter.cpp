@@ -24,65 +24,73 @@
 #include "gopla/datagen/rectangles.hpp"
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct RandomClutterOptions {
+  std::vector<int> objects;
+  std::vector<double> support_x, support_y;
+  std::vector<std::string> categories;
+  double clearance = 0;
+  int tries = 0;
+  double lying = 0;
+  std::vector<std::string> lying_categories;
+  double stack = 0;
+  std::vector<std::string> stack_bases;
+};
+
+const ParamBindings<RandomClutterOptions>& random_clutter_params() {
+  using O = RandomClutterOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(
+              &O::objects,
+              ParamSpec::list("objects", ParamType::Int).def(ValueList{5, 12}).describe("[min, max] objects"))
+          .bind(&O::support_x, ParamSpec::list("support_x", ParamType::Double)
+                                   .def(ValueList{0.8, 1.6})
+                                   .describe("[min, max] table width (m)"))
+          .bind(&O::support_y, ParamSpec::list("support_y", ParamType::Double)
+                                   .def(ValueList{0.5, 0.9})
+                                   .describe("[min, max] table depth (m)"))
+          .bind(&O::categories, ParamSpec::list("categories", ParamType::String)
+                                    .def(ValueList{})
+                                    .describe("categories to draw from; empty: every procedural category"))
+          .bind(&O::clearance, ParamSpec::real("clearance")
+                                   .def(0.01)
+                                   .range(0, 0.5)
+                                   .describe("least gap between footprints (m)"))
+          .bind(&O::tries,
+                ParamSpec::integer("tries").def(50).range(1, 10000).describe("placement tries per object"))
+          .bind(&O::lying, ParamSpec::real("lying").def(0.0).range(0, 1).describe(
+                               "probability that an object of lying_categories rests on another face"))
+          .bind(&O::lying_categories,
+                ParamSpec::list("lying_categories", ParamType::String)
+                    .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
+                                   std::string("dvd box"), std::string("cd case"), std::string("tissue box")})
+                    .describe("box-shaped categories that may lie on another face (`lying`)"))
+          .bind(&O::stack,
+                ParamSpec::real("stack").def(0.0).range(0, 1).describe(
+                    "probability that an object rests on top of a stack_bases object instead of the table"))
+          .bind(&O::stack_bases,
+                ParamSpec::list("stack_bases", ParamType::String)
+                    .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
+                                   std::string("dvd box"), std::string("cd case"), std::string("tissue box"),
+                                   std::string("notebook")})
+                    .describe("box-shaped categories whose top may carry another object (`stack`)"));
+  return bindings;
+}
+
 class RandomClutterSource final : public LayoutSource {
  public:
   explicit RandomClutterSource(const StageConfig& config)
-      : id_(config.id),
-        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
-        support_x_(range_param(config, "support_x")),
-        support_y_(range_param(config, "support_y")),
-        clearance_(config.params.get<double>("clearance")),
-        tries_(config.params.get<int>("tries")),
-        lying_(config.params.get<double>("lying")),
-        lying_categories_(config.params.get<std::vector<std::string>>("lying_categories")),
-        stack_(config.params.get<double>("stack")),
-        stack_bases_(config.params.get<std::vector<std::string>>("stack_bases")) {
-    const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");
-    if (n.size() != 2 || n[0] > n[1] || n[0] < 1)
-      throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
-    count_ = {static_cast<int>(n[0]), static_cast<int>(n[1])};
-    categories_ = config.params.get<std::vector<std::string>>("categories");
-    if (categories_.empty()) categories_ = table_.names();
-    for (const std::string& c : categories_)
-      if (table_.find(c) == nullptr) throw InputError("random_clutter: unknown category '" + c + "'");
-    std::erase_if(categories_, [](const std::string& c) { return !geometry::is_procedural_category(c); });
-    if (categories_.empty()) throw InputError("random_clutter: none of the categories has a procedural mesh");
-  }
+      : RandomClutterSource(config, random_clutter_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("random_clutter", "1.0.0",
-                         "random collision-free clutter, no semantics (ablation D2)")
-        .param(
-            ParamSpec::list("objects", ParamType::Int).def(ValueList{5, 12}).describe("[min, max] objects"))
-        .param(ParamSpec::list("support_x", ParamType::Double)
-                   .def(ValueList{0.8, 1.6})
-                   .describe("[min, max] table width (m)"))
-        .param(ParamSpec::list("support_y", ParamType::Double)
-                   .def(ValueList{0.5, 0.9})
-                   .describe("[min, max] table depth (m)"))
-        .param(ParamSpec::list("categories", ParamType::String)
-                   .def(ValueList{})
-                   .describe("categories to draw from; empty: every procedural category"))
-        .param(
-            ParamSpec::real("clearance").def(0.01).range(0, 0.5).describe("least gap between footprints (m)"))
-        .param(ParamSpec::integer("tries").def(50).range(1, 10000).describe("placement tries per object"))
-        .param(ParamSpec::real("lying").def(0.0).range(0, 1).describe(
-            "probability that an object of lying_categories rests on another face"))
-        .param(ParamSpec::list("lying_categories", ParamType::String)
-                   .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
-                                  std::string("dvd box"), std::string("cd case"), std::string("tissue box")})
-                   .describe("box-shaped categories that may lie on another face (`lying`)"))
-        .param(ParamSpec::real("stack").def(0.0).range(0, 1).describe(
-            "probability that an object rests on top of a stack_bases object instead of the table"))
-        .param(ParamSpec::list("stack_bases", ParamType::String)
-                   .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
-                                  std::string("dvd box"), std::string("cd case"), std::string("tissue box"),
-                                  std::string("notebook")})
-                   .describe("box-shaped categories whose top may carry another object (`stack`)"));
+    return random_clutter_params().declare(describe_kind(
+        "random_clutter", "1.0.0", "random collision-free clutter, no semantics (ablation D2)"));
   }
 
   GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
@@ -144,6 +152,28 @@ class RandomClutterSource final : public LayoutSource {
   }
 
  private:
+  RandomClutterSource(const StageConfig& config, RandomClutterOptions o)
+      : id_(config.id),
+        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        support_x_(min_max(config, "support_x", o.support_x)),
+        support_y_(min_max(config, "support_y", o.support_y)),
+        categories_(std::move(o.categories)),
+        clearance_(o.clearance),
+        tries_(o.tries),
+        lying_(o.lying),
+        lying_categories_(std::move(o.lying_categories)),
+        stack_(o.stack),
+        stack_bases_(std::move(o.stack_bases)) {
+    if (o.objects.size() != 2 || o.objects[0] > o.objects[1] || o.objects[0] < 1)
+      throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
+    count_ = {o.objects[0], o.objects[1]};
+    if (categories_.empty()) categories_ = table_.names();
+    for (const std::string& c : categories_)
+      if (table_.find(c) == nullptr) throw InputError("random_clutter: unknown category '" + c + "'");
+    std::erase_if(categories_, [](const std::string& c) { return !geometry::is_procedural_category(c); });
+    if (categories_.empty()) throw InputError("random_clutter: none of the categories has a procedural mesh");
+  }
+
   // Puts `o` on top of a random stack_bases object of the table, its centre
   // over the base's top (1 cm in, so it does not tip) and its footprint
   // `clearance` away from every other object. False when no base takes it in
@@ -189,8 +219,8 @@ class RandomClutterSource final : public LayoutSource {
   std::string id_;
   geometry::CategoryTable table_;
   std::pair<double, double> support_x_, support_y_;
-  std::pair<int, int> count_;
   std::vector<std::string> categories_;
+  std::pair<int, int> count_;
   double clearance_;
   int tries_;
   double lying_;
