@@ -22,7 +22,10 @@ add_executable(gopla
   gopla/dataset_sheet.cpp
   gopla/cmd_bench.cpp
   gopla/bench_gallery.cpp
-  gopla/confusion_picture.cpp)
+  gopla/confusion_picture.cpp
+  gopla/progress.cpp
+  gopla/text_drawing.cpp
+  gopla/plan_text.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::plugin_common

@@ -27,6 +27,7 @@
 #include "gopla/kernel/plugin_loader.hpp"
 #include "gopla/place/placer.hpp"
 #include "output_files.hpp"
+#include "progress.hpp"
 
 namespace gopla::app {
 namespace {
@@ -41,44 +42,27 @@ struct BenchArgs {
   std::string command_line;
 };
 
-// A bar redrawn in place on a terminal; a line per tenth elsewhere.
+// Generation and placement progress through the shared printer (progress.hpp).
 class BenchProgressPrinter {
  public:
-  explicit BenchProgressPrinter(std::string label)
-      : label_(std::move(label)),
-        tty_(isatty(STDERR_FILENO) != 0),
-        start_(std::chrono::steady_clock::now()) {}
+  explicit BenchProgressPrinter(std::string label) : label_(std::move(label)) {}
 
   void show(std::size_t done, std::size_t total, const std::string& unit, std::size_t successes = 0,
             bool with_successes = false) {
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double fraction = total > 0 ? double(done) / double(total) : 1;
     const std::string tail =
         with_successes
             ? fmt::format("  SR so far {:.1f}%", done > 0 ? 100.0 * double(successes) / double(done) : 0.0)
             : "";
-    if (tty_) {
-      const int full = static_cast<int>(fraction * 30);
-      std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %s  %.0fs%s", label_.c_str(),
-                   std::string(std::size_t(full), '#').c_str(),
-                   std::string(std::size_t(30 - full), '.').c_str(), done, total, unit.c_str(), seconds,
-                   tail.c_str());
-      if (done == total) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
-      return;
-    }
-    const int tenth = static_cast<int>(fraction * 10);
-    if (done != total && tenth == last_tenth_) return;
-    last_tenth_ = tenth;
-    std::fprintf(stderr, "%s: %zu/%zu %s, %.0f s%s\n", label_.c_str(), done, total, unit.c_str(), seconds,
-                 tail.c_str());
+    const double seconds = progress_.seconds();
+    progress_.show(fraction, done == total, label_,
+                   fmt::format("{}/{} {}  {:.0f}s{}", done, total, unit, seconds, tail),
+                   fmt::format("{}: {}/{} {}, {:.0f} s{}", label_, done, total, unit, seconds, tail));
   }
 
  private:
   std::string label_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_;
-  int last_tenth_ = -1;
+  Progress progress_;
 };
 
 int run_bench(const BenchArgs& args, const GlobalOptions& global) {

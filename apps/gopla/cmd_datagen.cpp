@@ -20,6 +20,7 @@
 #include "gopla/datagen/dataset.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/plugin_loader.hpp"
+#include "progress.hpp"
 
 namespace gopla::app {
 namespace {
@@ -33,18 +34,10 @@ struct DatagenArgs {
   bool json = false;
 };
 
-std::string duration_text(double seconds) {
-  if (!(seconds >= 0) || seconds > 1e7) return "--";
-  const auto s = static_cast<long>(seconds + 0.5);
-  return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, s / 60 % 60)
-                   : fmt::format("{}m{:02}s", s / 60, s % 60);
-}
-
-// One line per call on a terminal (redrawn in place); elsewhere a line at each
-// tenth of the run and at most every 10 s, so logs stay short.
+// The data set's progress through the shared printer (progress.hpp).
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+  explicit ProgressPrinter(std::string label) : label_(std::move(label)) {}
 
   void operator()(const datagen::DatasetProgress& p) {
     const double made = static_cast<double>(p.done - p.skipped);
@@ -52,35 +45,17 @@ class ProgressPrinter {
     const double left = static_cast<double>(p.total - p.done);
     const std::string eta = rate > 0 ? duration_text(left / rate) : "--";
     const double fraction = p.total > 0 ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1;
-    if (tty_) {
-      const int width = 30;
-      const int full = static_cast<int>(fraction * width);
-      std::fprintf(stderr, "\r%s [%s%s] %llu/%llu  %.1f samples/s  ETA %s%s", label_.c_str(),
-                   std::string(static_cast<std::size_t>(full), '#').c_str(),
-                   std::string(static_cast<std::size_t>(width - full), '.').c_str(),
-                   static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total), rate,
-                   eta.c_str(), p.failed > 0 ? fmt::format("  failed {}", p.failed).c_str() : "");
-      if (p.done == p.total) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
-      return;
-    }
-    const int tenth = static_cast<int>(fraction * 10);
-    if (p.done != p.total && tenth == last_tenth_ && p.seconds - last_seconds_ < 10) return;
-    last_tenth_ = tenth;
-    last_seconds_ = p.seconds;
-    std::fprintf(
-        stderr,
-        "%s: %llu/%llu samples (%llu written, %llu already there, %llu failed), %.1f samples/s, ETA %s\n",
-        label_.c_str(), static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total),
-        static_cast<unsigned long long>(p.written), static_cast<unsigned long long>(p.skipped),
-        static_cast<unsigned long long>(p.failed), rate, eta.c_str());
+    const std::string counts = fmt::format("{}/{}  {:.1f} samples/s  ETA {}{}", p.done, p.total, rate, eta,
+                                           p.failed > 0 ? fmt::format("  failed {}", p.failed) : "");
+    const std::string line =
+        fmt::format("{}: {}/{} samples ({} written, {} already there, {} failed), {:.1f} samples/s, ETA {}",
+                    label_, p.done, p.total, p.written, p.skipped, p.failed, rate, eta);
+    progress_.show(fraction, p.done == p.total, label_, counts, line);
   }
 
  private:
   std::string label_;
-  bool tty_;
-  int last_tenth_ = -1;
-  double last_seconds_ = -1e9;
+  Progress progress_;
 };
 
 nlohmann::json report_json(const datagen::DatasetReport& r) {

@@ -27,6 +27,7 @@
 #include "gopla/nn/training.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
 #include "output_files.hpp"
+#include "progress.hpp"
 #include "segment_views.hpp"
 #include "training_plot.hpp"
 
@@ -140,20 +141,17 @@ class InterruptGuard {
   struct sigaction previous_ {};
 };
 
-// A bar per epoch redrawn in place on a terminal; elsewhere a line at each
-// tenth of the epoch and at most every 10 s, so logs stay short.
+// A bar per epoch, through the shared printer (progress.hpp).
 class TrainProgress {
  public:
-  explicit TrainProgress(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0) {}
+  explicit TrainProgress(bool enabled) : progress_(enabled) {}
 
   void step(const nn::StepReport& r) {
-    if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
     if (r.epoch != epoch_) {
       epoch_ = r.epoch;
       first_step_ = now;
-      last_tenth_ = -1;
-      last_print_ = now - std::chrono::hours(1);
+      progress_.restart();
     }
     last_epoch_seen_ = r.epoch;
     // The rate from the steps after the first one of the epoch (the first may include loading).
@@ -162,60 +160,31 @@ class TrainProgress {
     const double fraction = r.steps > 0 ? static_cast<double>(r.step) / r.steps : 1;
     const std::string counts = fmt::format("{}/{} loss {} {:.1f} samples/s ETA {}", r.step, r.steps,
                                            loss_text(r.loss), r.samples_per_second, clock_text(eta));
-    if (tty_) {
-      const int width = 20;
-      const int full = std::clamp(static_cast<int>(fraction * width), 0, width);
-      show(fmt::format("epoch {}/{} [{}{}] {}", r.epoch, r.epochs, std::string(std::size_t(full), '#'),
-                       std::string(std::size_t(width - full), '.'), counts));
-      return;
-    }
-    const int tenth = static_cast<int>(fraction * 10);
-    if (r.step != r.steps && tenth == last_tenth_ && now - last_print_ < std::chrono::seconds(10)) return;
-    last_tenth_ = tenth;
-    last_print_ = now;
-    std::fprintf(stderr, "epoch %d/%d: step %s\n", r.epoch, r.epochs, counts.c_str());
+    // The epoch's end is not the bar's end: epoch() prints its own line after it.
+    progress_.show(fraction, false, fmt::format("epoch {}/{}", r.epoch, r.epochs), counts,
+                   fmt::format("epoch {}/{}: step {}", r.epoch, r.epochs, counts));
   }
 
   void epoch(const nn::EpochReport& r) {
-    if (!enabled_) return;
-    line(fmt::format("epoch {}/{}  train {}  val {}  lr {:.2e}  {:.1f} s{}", r.epoch, r.epochs,
-                     loss_text(r.train_loss), loss_text(r.val_loss), r.lr, r.seconds,
-                     r.best ? "  *best" : ""));
+    progress_.line(fmt::format("epoch {}/{}  train {}  val {}  lr {:.2e}  {:.1f} s{}", r.epoch, r.epochs,
+                               loss_text(r.train_loss), loss_text(r.val_loss), r.lr, r.seconds,
+                               r.best ? "  *best" : ""));
   }
 
-  void note(const std::string& text) {
-    if (enabled_) line("train: " + text);
-  }
+  void note(const std::string& text) { progress_.line("train: " + text); }
 
   // A whole line, after clearing the bar if one is drawn.
-  void line(const std::string& text) {
-    if (!enabled_) return;
-    clear();
-    std::fprintf(stderr, "%s\n", text.c_str());
-    std::fflush(stderr);
-  }
+  void line(const std::string& text) { progress_.line(text); }
 
   // Ends a drawn bar (before an error message or the summary).
-  void clear() {
-    if (!tty_ || shown_ == 0) return;
-    std::fprintf(stderr, "\r%s\r", std::string(shown_, ' ').c_str());
-    shown_ = 0;
-  }
+  void clear() { progress_.clear(); }
 
   [[nodiscard]] int last_epoch_seen() const { return last_epoch_seen_; }
 
  private:
-  void show(const std::string& text) {
-    const std::size_t pad = shown_ > text.size() ? shown_ - text.size() : 0;
-    std::fprintf(stderr, "\r%s%s", text.c_str(), std::string(pad, ' ').c_str());
-    std::fflush(stderr);
-    shown_ = text.size();
-  }
-
-  bool enabled_, tty_;
-  std::size_t shown_ = 0;
-  int epoch_ = -1, last_tenth_ = -1, last_epoch_seen_ = 0;
-  std::chrono::steady_clock::time_point first_step_{}, last_print_{};
+  Progress progress_;
+  int epoch_ = -1, last_epoch_seen_ = 0;
+  std::chrono::steady_clock::time_point first_step_{};
 };
 
 int run_train(const TrainArgs& args, const GlobalOptions& global) {
