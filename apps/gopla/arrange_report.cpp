@@ -1,4 +1,5 @@
 #include "arrange_report.hpp"
+#include "text_drawing.hpp"
 
 #include "output_files.hpp"
 
@@ -25,8 +26,7 @@ cv::Scalar step_colour(std::size_t k) {
 
 void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour,
            double scale = 0.5) {
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 3, cv::LINE_AA);
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+  draw_outlined_text(img, text, at, scale, colour);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "bench_gallery.hpp"
+#include "plan_text.hpp"
 
 #include <sstream>
 
@@ -34,8 +35,7 @@ double severity(const evaluation::CaseOutcome& o) {
 
 std::string plan_text(const Plan& p, const std::map<int, std::string>& classes) {
   const auto it = classes.find(p.anchor_id);
-  return fmt::format("{} {}{}", to_string(p.relation), p.anchor_id,
-                     it != classes.end() ? " (" + it->second + ")" : std::string());
+  return app::plan_text(p, it != classes.end() ? it->second : std::string());
 }
 
 std::vector<std::string> footer_of(const evaluation::BenchCase& c, const evaluation::CaseOutcome& o,

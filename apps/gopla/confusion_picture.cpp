@@ -1,4 +1,5 @@
 #include "confusion_picture.hpp"
+#include "text_drawing.hpp"
 
 #include <algorithm>
 #include <map>
@@ -43,13 +44,12 @@ cv::Mat panel(const std::string& name, const evaluation::RecognitionSummary& r) 
   cv::Mat img(height, std::max(width, 420), CV_8UC3, cv::Scalar(255, 255, 255));
   const std::string title = name + ": top-1 " + std::to_string(r.top1) + "/" + std::to_string(r.objects) +
                             ", top-3 " + std::to_string(r.top3) + "/" + std::to_string(r.objects);
-  cv::putText(img, title, {kMargin, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  draw_text(img, title, {kMargin, 20}, 0.55, cv::Scalar(0, 0, 0), /*boxed=*/false);
   const int x0 = kMargin + kLabel, y0 = kTitle + kHeader;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     // Column names written upwards: draw on a small image and rotate it.
     cv::Mat text(kCell, kHeader, CV_8UC3, cv::Scalar(255, 255, 255));
-    cv::putText(text, columns[c].substr(0, 14), {2, kCell / 2 + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    draw_text(text, columns[c].substr(0, 14), {2, kCell / 2 + 5}, 0.42, cv::Scalar(0, 0, 0), /*boxed=*/false);
     cv::Mat up;
     cv::rotate(text, up, cv::ROTATE_90_COUNTERCLOCKWISE);
     up.copyTo(img(cv::Rect(x0 + static_cast<int>(c) * kCell, kTitle, kCell, kHeader)));
@@ -57,8 +57,8 @@ cv::Mat panel(const std::string& name, const evaluation::RecognitionSummary& r) 
   for (std::size_t rIndex = 0; rIndex < rows.size(); ++rIndex) {
     const std::string& truth = rows[rIndex];
     const int y = y0 + static_cast<int>(rIndex) * kCell;
-    cv::putText(img, truth.substr(0, 14), {kMargin, y + kCell / 2 + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    draw_text(img, truth.substr(0, 14), {kMargin, y + kCell / 2 + 5}, 0.42, cv::Scalar(0, 0, 0),
+              /*boxed=*/false);
     const auto& row = r.confusion.at(truth);
     std::size_t total = 0;
     for (const auto& [p, n] : row) total += n;
@@ -74,8 +74,8 @@ cv::Mat panel(const std::string& name, const evaluation::RecognitionSummary& r) 
       cv::rectangle(img, cell, right ? cv::Scalar(fade, 255, fade) : cv::Scalar(fade, fade, 255), cv::FILLED);
       cv::rectangle(img, cell, cv::Scalar(200, 200, 200), 1);
       if (n > 0)
-        cv::putText(img, std::to_string(n), {cell.x + 6, cell.y + kCell / 2 + 5}, cv::FONT_HERSHEY_SIMPLEX,
-                    0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        draw_text(img, std::to_string(n), {cell.x + 6, cell.y + kCell / 2 + 5}, 0.45, cv::Scalar(0, 0, 0),
+                  /*boxed=*/false);
     }
   }
   return img;

@@ -1,6 +1,6 @@
 // Drawing helpers of the `gopla dataset show` sheet (OpenCV, BGR images):
-// titled panels, legible boxed text, wrapped lines, colour maps with a scale
-// bar, and stable colours per instance id.
+// titled panels, colour maps with a scale bar, and stable colours per
+// instance id; its text through text_drawing.hpp.
 #pragma once
 
 #include <string>
@@ -8,10 +8,17 @@
 
 #include <opencv2/core.hpp>
 
+#include "text_drawing.hpp"
+
 namespace gopla::app::sheet {
 
-inline constexpr int kFont = 0;  // cv::FONT_HERSHEY_SIMPLEX: clean at small sizes
-inline constexpr double kTextScale = 0.5;
+using app::draw_text;
+using app::draw_text_centred;
+using app::kFont;
+using app::kTextScale;
+using app::line_height;
+using app::text_width;
+using app::wrap_text;
 inline constexpr double kTitleScale = 0.65;
 
 // The same colour for an id on every run and machine (a hash, not a random draw):
@@ -20,21 +27,6 @@ inline constexpr double kTitleScale = 0.65;
 
 // The colour of `value` in [lo, hi] under an OpenCV colour map (cv::COLORMAP_*); clamped.
 [[nodiscard]] cv::Scalar map_colour(double value, double lo, double hi, int colormap);
-
-// Text whose baseline starts at `origin`, on a filled dark box when `boxed` (readable on any image).
-void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, double scale = kTextScale,
-               const cv::Scalar& colour = cv::Scalar(255, 255, 255), bool boxed = true, int thickness = 1);
-
-// The same, centred on `centre`.
-void draw_text_centred(cv::Mat& image, const std::string& text, cv::Point centre, double scale = kTextScale,
-                       const cv::Scalar& colour = cv::Scalar(255, 255, 255));
-
-[[nodiscard]] int text_width(const std::string& text, double scale = kTextScale, int thickness = 1);
-[[nodiscard]] int line_height(double scale = kTextScale);
-
-// `text` broken at spaces into lines no wider than `width` pixels (a longer word stays whole).
-[[nodiscard]] std::vector<std::string> wrap_text(const std::string& text, int width,
-                                                 double scale = kTextScale);
 
 // A vertical colour bar in `area` from `lo` (bottom) to `hi` (top), `ticks` labelled values, and a caption
 // above.

@@ -3,6 +3,7 @@
 // with the sample's own transforms (T_CO and T_support_object of sample.json),
 // not a re-fitted plane, so the picture shows exactly what the labels say.
 #include "dataset_sheet.hpp"
+#include "plan_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -93,11 +94,6 @@ SampleView read_view(const DatasetSample& s, const SheetOptions& options) {
 std::string class_of(const Scene& scene, int id) {
   const auto it = scene.frame.classes.find(id);
   return it == scene.frame.classes.end() ? fmt::format("#{}", id) : it->second;
-}
-
-std::string plan_text(const Plan& p) {
-  return fmt::format("{} {} #{}", to_string(p.relation), p.anchor_class.empty() ? "?" : p.anchor_class,
-                     p.anchor_id);
 }
 
 cv::Mat rgb_image(const Scene& scene) {

@@ -1,4 +1,5 @@
 #include "place_report.hpp"
+#include "text_drawing.hpp"
 
 #include <algorithm>
 #include <array>
@@ -56,11 +57,7 @@ cv::Vec3b heat(double value) {
 
 void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour,
            double scale = 0.45) {
-  int base = 0;
-  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
-  cv::rectangle(img, at + cv::Point(-1, base), at + cv::Point(size.width + 1, -size.height - 2),
-                cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+  draw_text(img, text, at, scale, colour, /*boxed=*/true);
 }
 
 // The corners of an object box (footprint size x, y; height h) at a pose.

@@ -1,4 +1,5 @@
 #include "training_plot.hpp"
+#include "text_drawing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -141,7 +142,7 @@ Axis y_axis(const Curves& c) {
 
 void put_text(cv::Mat& img, const std::string& text, cv::Point at, double scale, const cv::Scalar& colour,
               int thickness = 1) {
-  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
+  draw_text(img, text, at, scale, colour, /*boxed=*/false, thickness);
 }
 
 cv::Size text_size(const std::string& text, double scale, int thickness = 1) {
