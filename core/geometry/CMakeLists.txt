@@ -14,8 +14,12 @@ find_package(assimp REQUIRED)
 find_library(WORDNET_LIBRARY NAMES wordnet REQUIRED)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 
-file(GLOB GOPLA_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# libpng directly for the scene writer (src/png_writer.hpp: twice as fast as cv::imwrite).
+# Sources grouped like the tests: categories/ (the category table, WordNet),
+# mesh/ (meshes, the procedural library, rendering, depth noise, colours),
+# scene/ (frames, clouds, layouts, the support, footprints, descriptors),
+# volume/ (TSDF and collision).
+file(GLOB GOPLA_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
+# libpng directly for the scene writer (src/scene/png_writer.hpp: twice as fast as cv::imwrite).
 find_package(PNG REQUIRED)
 add_library(gopla_geometry SHARED ${GOPLA_GEOMETRY_SOURCES})
 add_library(gopla::geometry ALIAS gopla_geometry)
@@ -24,6 +28,7 @@ set_target_properties(gopla_geometry PROPERTIES EXPORT_NAME geometry
 target_include_directories(gopla_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(gopla_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(gopla_geometry SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${WORDNET_INCLUDE_DIR})
 target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
   GOPLA_WORDNET_DICT="/usr/share/wordnet")

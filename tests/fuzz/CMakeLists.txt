@@ -42,11 +42,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(assimp REQUIRED)
 set(geometry ${PROJECT_SOURCE_DIR}/core/geometry)
 add_library(gopla_fuzz_readers STATIC
-  ${geometry}/src/cloud_io.cpp ${geometry}/src/cloud_pcl2.cpp ${geometry}/src/pcd_header.cpp
-  ${geometry}/src/scene_pcd.cpp ${geometry}/src/scene_directory.cpp ${geometry}/src/scene_objects.cpp
-  ${geometry}/src/camera_file.cpp ${geometry}/src/image_headers.cpp ${geometry}/src/image_undistortion.cpp
-  ${geometry}/src/npy_file.cpp ${geometry}/src/scene_yaml.cpp
-  ${geometry}/src/mesh_io.cpp ${geometry}/src/mesh_header.cpp
+  ${geometry}/src/scene/cloud_io.cpp ${geometry}/src/scene/cloud_pcl2.cpp ${geometry}/src/scene/pcd_header.cpp
+  ${geometry}/src/scene/scene_pcd.cpp ${geometry}/src/scene/scene_directory.cpp ${geometry}/src/scene/scene_objects.cpp
+  ${geometry}/src/scene/camera_file.cpp ${geometry}/src/scene/image_headers.cpp ${geometry}/src/scene/image_undistortion.cpp
+  ${geometry}/src/scene/npy_file.cpp ${geometry}/src/scene/scene_yaml.cpp
+  ${geometry}/src/mesh/mesh_io.cpp ${geometry}/src/mesh/mesh_header.cpp
   ${PROJECT_SOURCE_DIR}/core/place/src/arrange_plan.cpp
   ${PROJECT_SOURCE_DIR}/plugins/translator/openai/reply.cpp)
 target_include_directories(gopla_fuzz_readers PUBLIC ${geometry}/include ${geometry}/src
