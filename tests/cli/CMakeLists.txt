@@ -11,12 +11,13 @@ add_dependencies(test_cli gopla gopla_plugin_examples)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 
-# gopla train (libtorch builds only): bad input, the loss plot (training_plot.cpp
+# gopla train (libtorch builds only): bad input, the loss plot (training_plot.cpp and text_drawing.cpp
 # compiled in), and tiny trainings on a data set the suite makes once. Two
 # ctest entries, not one per test, so that data set is generated once.
 if(TARGET gopla_nn)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-  add_executable(test_train_cli test_train_cli.cpp ${PROJECT_SOURCE_DIR}/apps/gopla/training_plot.cpp)
+  add_executable(test_train_cli test_train_cli.cpp ${PROJECT_SOURCE_DIR}/apps/gopla/training_plot.cpp
+    ${PROJECT_SOURCE_DIR}/apps/gopla/text_drawing.cpp)
   target_include_directories(test_train_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common
     ${PROJECT_SOURCE_DIR}/apps/gopla)
   target_link_libraries(test_train_cli PRIVATE GTest::gtest_main gopla::nn gopla::kernel
