@@ -41,30 +41,25 @@ Eigen::VectorXd compose_fine(const std::vector<Eigen::VectorXd>& maps) {
   return fine;
 }
 
-PluginDescriptor with_coarse_params(PluginDescriptor descriptor) {
-  return descriptor
-      .param(
-          ParamSpec::integer("clusters").def(2).range(1, 16).describe("k of the k-means of the coarse map"))
-      .param(
-          ParamSpec::integer("top_k").def(2).range(1, 16).describe("cluster centres kept for the coarse map"))
-      .param(ParamSpec::real("high_fraction")
-                 .def(0.8)
-                 .range(0.0, 1.0)
-                 .describe("points at this fraction of the peak or more are clustered"))
-      .param(ParamSpec::real("coarse_radius")
-                 .def(0.1)
-                 .range(0.005, 2.0)
-                 .describe("R of the coarse activation around the centres (m)"));
-}
-
-CoarseOptions coarse_options(const Params& params, std::uint64_t seed) {
-  CoarseOptions options;
-  options.clusters = params.get<int>("clusters");
-  options.top_k = params.get<int>("top_k");
-  options.high_fraction = params.get<double>("high_fraction");
-  options.radius = params.get<double>("coarse_radius");
-  options.seed = seed;
-  return options;
+const ParamBindings<CoarseOptions>& coarse_params() {
+  using O = CoarseOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::clusters, ParamSpec::integer("clusters")
+                                  .def(2)
+                                  .range(1, 16)
+                                  .describe("k of the k-means of the coarse map"))
+          .bind(&O::top_k, ParamSpec::integer("top_k").def(2).range(1, 16).describe(
+                               "cluster centres kept for the coarse map"))
+          .bind(&O::high_fraction, ParamSpec::real("high_fraction")
+                                       .def(0.8)
+                                       .range(0.0, 1.0)
+                                       .describe("points at this fraction of the peak or more are clustered"))
+          .bind(&O::radius, ParamSpec::real("coarse_radius")
+                                .def(0.1)
+                                .range(0.005, 2.0)
+                                .describe("R of the coarse activation around the centres (m)"));
+  return bindings;
 }
 
 CoarseMap compose_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine,

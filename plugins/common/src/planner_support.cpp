@@ -14,82 +14,84 @@
 
 namespace gopla::plugins {
 
-PluginDescriptor with_check_params(PluginDescriptor d) {
-  return d
-      .param(ParamSpec::real("tolerance")
-                 .def(0.01)
-                 .range(0.0, 0.1)
-                 .describe("exact check: object points this close to the scene collide (m)"))
-      .param(ParamSpec::boolean("exact_check")
-                 .def(true)
-                 .describe("validate candidates best first with the exact check; false: the best-ranked "
-                           "candidate is chosen unchecked (the paper's planner has no such check)"))
-      .param(ParamSpec::integer("max_checked")
-                 .def(1000)
-                 .range(1, 100000)
-                 .describe("candidates checked exactly, best first"))
-      .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
-      .param(ParamSpec::enumeration("on_unsatisfiable", {"best_effort", "infeasible"})
-                 .def("best_effort")
-                 .describe("when the chosen pose does not satisfy every plan (relation sector +-45 deg, gap "
-                           "<= 0.20 m, `on` over the top): best_effort returns it and names the plans in "
-                           "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
-                           "partial one"));
+const ParamBindings<CheckParams>& check_params() {
+  using O = CheckParams;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind_with<double>(ParamSpec::real("tolerance")
+                                 .def(0.01)
+                                 .range(0.0, 0.1)
+                                 .describe("exact check: object points this close to the scene collide (m)"),
+                             [](O& o, double v) { o.validation.tolerance = v; })
+          .bind(&O::exact_check,
+                ParamSpec::boolean("exact_check")
+                    .def(true)
+                    .describe("validate candidates best first with the exact check; false: the best-ranked "
+                              "candidate is chosen unchecked (the paper's planner has no such check)"))
+          .bind_with<int>(ParamSpec::integer("max_checked")
+                              .def(1000)
+                              .range(1, 100000)
+                              .describe("candidates checked exactly, best first"),
+                          [](O& o, int v) { o.validation.max_checked = v; })
+          .bind(&O::keep, ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+          .bind_with<std::string>(
+              ParamSpec::enumeration("on_unsatisfiable", {"best_effort", "infeasible"})
+                  .def("best_effort")
+                  .describe("when the chosen pose does not satisfy every plan (relation sector +-45 deg, gap "
+                            "<= 0.20 m, `on` over the top): best_effort returns it and names the plans in "
+                            "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
+                            "partial one"),
+              [](O& o, const std::string& v) { o.validation.unsatisfied_is_infeasible = v == "infeasible"; });
+  return bindings;
 }
 
-CheckParams check_params(const Params& params) {
-  CheckParams out;
-  out.validation.tolerance = params.get<double>("tolerance");
-  out.validation.max_checked = params.get<int>("max_checked");
-  out.keep = params.get<int>("keep");
-  out.exact_check = params.get<bool>("exact_check");
-  out.validation.unsatisfied_is_infeasible = params.get<std::string>("on_unsatisfiable") == "infeasible";
-  return out;
+const ParamBindings<RefineOptions>& refinement_params() {
+  using O = RefineOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::algorithm,
+                ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
+                    .def(std::string("lbfgs"))
+                    .describe("NLopt algorithm of the refinement"))
+          .bind(&O::max_evaluations,
+                ParamSpec::integer("max_evaluations")
+                    .def(40)
+                    .range(0, 100000)
+                    .describe("cost evaluations of the refinement (each one batch of the refined poses)"));
+  return bindings;
 }
 
-PluginDescriptor with_refinement_params(PluginDescriptor d) {
-  return d
-      .param(ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
-                 .def(std::string("lbfgs"))
-                 .describe("NLopt algorithm of the refinement"))
-      .param(ParamSpec::integer("max_evaluations")
-                 .def(40)
-                 .range(0, 100000)
-                 .describe("cost evaluations of the refinement (each one batch of the refined poses)"));
+namespace {
+
+// The draw's own parameters, in front of the check's in drawing_params().
+const ParamBindings<HypothesisOptions>& draw_params() {
+  using O = HypothesisOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::count,
+                ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+          .bind(&O::sharpness,
+                ParamSpec::real("sharpness")
+                    .def(2.0)
+                    .range(0.0, 50.0)
+                    .describe("hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
+          .bind(&O::jitter, ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe(
+                                "spread around the drawn point (m)"));
+  return bindings;
 }
 
-RefineOptions refinement_params(const Params& params) {
-  RefineOptions out;
-  out.algorithm = params.get<std::string>("optimizer");
-  out.max_evaluations = params.get<int>("max_evaluations");
-  return out;
-}
+}  // namespace
 
-PluginDescriptor with_drawing_params(PluginDescriptor d) {
-  return with_check_params(
-             std::move(d)
-                 .param(ParamSpec::integer("hypotheses")
-                            .def(80)
-                            .range(1, 100000)
-                            .describe("poses drawn (paper: 80)"))
-                 .param(ParamSpec::real("sharpness")
-                            .def(2.0)
-                            .range(0.0, 50.0)
-                            .describe(
-                                "hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
-                 .param(ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe(
-                     "spread around the drawn point (m)")))
-      .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"));
-}
-
-DrawingParams drawing_params(const Params& params) {
-  DrawingParams out;
-  static_cast<CheckParams&>(out) = check_params(params);
-  out.hypotheses.count = params.get<int>("hypotheses");
-  out.hypotheses.sharpness = params.get<double>("sharpness");
-  out.hypotheses.jitter = params.get<double>("jitter");
-  out.hypotheses.seed = static_cast<std::uint64_t>(params.get<int>("seed"));
-  return out;
+const ParamBindings<DrawingParams>& drawing_params() {
+  using O = DrawingParams;
+  static const auto bindings =
+      ParamBindings<O>()
+          .include(&O::hypotheses, draw_params())
+          .include(&O::check, check_params())
+          .bind_with<int>(
+              ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"),
+              [](O& o, int v) { o.hypotheses.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
 }
 
 std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/nn/affordance_model.hpp"
 #include "gopla/nn/features.hpp"
@@ -58,50 +59,67 @@ nn::AnchorQuery anchor_query(const Detection& anchor, Relation relation) {
 
 }  // namespace
 
+// The mapper's parameters, each declared once (gopla/kernel/param_binding.hpp);
+// the coarse-map group sits where it always stood in the listing.
+struct PerceiverOptions {
+  std::string checkpoint;
+  int threads = 0;
+  int points = 0;
+  int max_plans = 0;
+  CoarseOptions coarse;
+  double crop_margin = 0;
+  int stride = 1;
+  std::uint64_t seed = 0;
+};
+
+const ParamBindings<PerceiverOptions>& perceiver_params() {
+  using O = PerceiverOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::checkpoint, ParamSpec::string("checkpoint")
+                                    .def(std::string("models/mapper.pt"))
+                                    .describe("checkpoint of `gopla train mapper`; relative: the current "
+                                              "directory, $GOPLA_MODELS_DIR, then the source tree"))
+          .bind(&O::threads, ParamSpec::integer("threads").def(1).range(0, 256).describe(
+                                 "libtorch threads of this process (0: leave them; one ran these layers "
+                                 "fastest on 2 cores)"))
+          .bind(&O::points, ParamSpec::integer("points")
+                                .def(2048)
+                                .range(16, 1 << 20)
+                                .describe("scene points (farthest-point sampled)"))
+          .bind(&O::max_plans,
+                ParamSpec::integer("max_plans")
+                    .def(0)
+                    .range(0, 1000)
+                    .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)"))
+          .include(&O::coarse, coarse_params())
+          .bind(&O::crop_margin, ParamSpec::real("crop_margin")
+                                     .def(0.05)
+                                     .range(0.0, 2.0)
+                                     .describe("scene points kept this far beyond the support's extent (m)"))
+          .bind(&O::stride, ParamSpec::integer("stride").def(4).range(1, 64).describe(
+                                "farthest-point sampling over every stride-th scene point (1 = all)"))
+          .bind_with<int>(ParamSpec::integer("seed")
+                              .def(0)
+                              .range(0, 1 << 30)
+                              .describe("seed of the sampling and k-means"),
+                          [](O& o, int v) { o.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
 class PerceiverMapper final : public Mapper {
  public:
   explicit PerceiverMapper(const StageConfig& config)
-      : model_(load_mapper(config.params.get<std::string>("checkpoint"))),
-        points_(config.params.get<int>("points")),
-        stride_(config.params.get<int>("stride")),
-        max_plans_(config.params.get<int>("max_plans")),
-        crop_margin_(config.params.get<double>("crop_margin")),
-        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
-    nn::set_torch_threads(config.params.get<int>("threads"));
-    coarse_ = coarse_options(config.params, seed_);
-  }
+      : PerceiverMapper(perceiver_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    // The coarse-map parameters sit where they always stood in the listing.
-    PluginDescriptor d = with_coarse_params(
+    PluginDescriptor d = perceiver_params().declare(
         describe_kind("perceiver", "1.0.0",
                       "learned affordance (PointNet++ and two Perceivers, paper eq. 1) per plan, composed "
                       "fine and coarse; a checkpoint conditioned on the instruction (V1) maps the raw "
-                      "instruction without plans")
-            .param(ParamSpec::string("checkpoint")
-                       .def(std::string("models/mapper.pt"))
-                       .describe("checkpoint of `gopla train mapper`; relative: the current directory, "
-                                 "$GOPLA_MODELS_DIR, then the source tree"))
-            .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
-                "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
-            .param(ParamSpec::integer("points")
-                       .def(2048)
-                       .range(16, 1 << 20)
-                       .describe("scene points (farthest-point sampled)"))
-            .param(ParamSpec::integer("max_plans")
-                       .def(0)
-                       .range(0, 1000)
-                       .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)")));
+                      "instruction without plans"));
     d.optional_input("plans");  // not read by an instruction-conditioned checkpoint
-    return std::move(d)
-        .param(ParamSpec::real("crop_margin")
-                   .def(0.05)
-                   .range(0.0, 2.0)
-                   .describe("scene points kept this far beyond the support's extent (m)"))
-        .param(ParamSpec::integer("stride").def(4).range(1, 64).describe(
-            "farthest-point sampling over every stride-th scene point (1 = all)"))
-        .param(
-            ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
+    return d;
   }
 
   AffordanceField map(const MapperInputs& in, RunContext& ctx) override {
@@ -112,7 +130,8 @@ class PerceiverMapper final : public Mapper {
       throw InputError("perceiver: no plan to map");
     const Scene& scene = scene_of(in.detections, "perceiver");
     AffordanceField field;
-    field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_, stride_);
+    field.points = workspace_points(scene, in.detections, options_.points, options_.crop_margin, 0.02, 0.6,
+                                    options_.seed, options_.stride);
     ctx.check();
 
     nn::AffordanceQuery query;
@@ -139,7 +158,7 @@ class PerceiverMapper final : public Mapper {
       field.per_plan.emplace_back(m.cast<double>());
     }
     field.composed = compose_fine(field.per_plan);
-    CoarseMap coarse = compose_coarse(field.points, field.composed, coarse_);
+    CoarseMap coarse = compose_coarse(field.points, field.composed, options_.coarse);
     field.coarse = std::move(coarse.values);
     field.centers = std::move(coarse.centers);
     return field;
@@ -149,9 +168,9 @@ class PerceiverMapper final : public Mapper {
   // The first max_plans plans, each with its anchor's box (InfeasibleError
   // when an anchor is not among the detections).
   void add_plans(const MapperInputs& in, nn::AffordanceQuery& query) const {
-    const std::size_t count = max_plans_ > 0
-                                  ? std::min(in.plans->items.size(), static_cast<std::size_t>(max_plans_))
-                                  : in.plans->items.size();
+    const std::size_t count = options_.max_plans > 0 ? std::min(in.plans->items.size(),
+                                                                static_cast<std::size_t>(options_.max_plans))
+                                                     : in.plans->items.size();
     for (std::size_t k = 0; k < count; ++k) {
       const Plan& plan = in.plans->items[k];
       const Detection* anchor = in.detections.find(plan.anchor_id);
@@ -163,11 +182,13 @@ class PerceiverMapper final : public Mapper {
     }
   }
 
+  explicit PerceiverMapper(PerceiverOptions options)
+      : options_(std::move(options)), model_(load_mapper(options_.checkpoint)) {
+    nn::set_torch_threads(options_.threads);
+  }
+
+  PerceiverOptions options_;
   nn::AffordanceModel model_;
-  int points_, stride_, max_plans_;
-  double crop_margin_;
-  std::uint64_t seed_;
-  CoarseOptions coarse_;
 };
 
 }  // namespace gopla::plugins

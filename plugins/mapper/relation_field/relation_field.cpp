@@ -11,6 +11,7 @@
 //     params: { points: 2048, radius: 0.2, gap: 0.03, clusters: 2 }
 #include <string>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/object_source.hpp"
@@ -20,50 +21,65 @@
 
 namespace gopla::plugins {
 
+// The mapper's parameters, each declared once (gopla/kernel/param_binding.hpp);
+// the coarse-map group sits where it always stood in the listing.
+struct RelationFieldOptions {
+  int points = 0;
+  double radius = 0;
+  double exponent = 0;
+  TargetOptions target;
+  CoarseOptions coarse;
+  double crop_margin = 0;
+  int stride = 1;
+  std::uint64_t seed = 0;
+};
+
+const ParamBindings<RelationFieldOptions>& relation_field_params() {
+  using O = RelationFieldOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::points, ParamSpec::integer("points")
+                                .def(2048)
+                                .range(16, 1 << 20)
+                                .describe("scene points (farthest-point sampled)"))
+          .bind(&O::radius, ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
+                                "R of the label 1 - min(d^e, R)/R (m)"))
+          .bind(&O::exponent, ParamSpec::real("exponent")
+                                  .def(0.95)
+                                  .range(0.1, 4.0)
+                                  .describe("e of the label (distance in mm)"))
+          .bind_with<double>(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe(
+                                 "free space between anchor and object (m)"),
+                             [](O& o, double v) { o.target.gap = v; })
+          .bind_with<double>(ParamSpec::real("gap_scale")
+                                 .def(0.1)
+                                 .range(0.0, 2.0)
+                                 .describe("extra gap per metre of the anchor's footprint diagonal"),
+                             [](O& o, double v) { o.target.gap_scale = v; })
+          .include(&O::coarse, coarse_params())
+          .bind(&O::crop_margin, ParamSpec::real("crop_margin")
+                                     .def(0.05)
+                                     .range(0.0, 2.0)
+                                     .describe("scene points kept this far beyond the support's extent (m)"))
+          .bind(&O::stride, ParamSpec::integer("stride").def(4).range(1, 64).describe(
+                                "farthest-point sampling over every stride-th scene point (1 = all)"))
+          .bind_with<int>(ParamSpec::integer("seed")
+                              .def(0)
+                              .range(0, 1 << 30)
+                              .describe("seed of the sampling and k-means"),
+                          [](O& o, int v) { o.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
 class RelationFieldMapper final : public Mapper {
  public:
   explicit RelationFieldMapper(const StageConfig& config)
-      : points_(config.params.get<int>("points")),
-        radius_(config.params.get<double>("radius")),
-        exponent_(config.params.get<double>("exponent")),
-        crop_margin_(config.params.get<double>("crop_margin")),
-        stride_(config.params.get<int>("stride")),
-        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
-    target_.gap = config.params.get<double>("gap");
-    target_.gap_scale = config.params.get<double>("gap_scale");
-    coarse_ = coarse_options(config.params, seed_);
-  }
+      : options_(relation_field_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    // The coarse-map parameters sit where they always stood in the listing.
-    PluginDescriptor d = with_coarse_params(
+    return relation_field_params().declare(
         describe_kind("relation_field", "1.0.0",
-                      "analytic affordance around each plan's target position, composed fine and coarse")
-            .param(ParamSpec::integer("points")
-                       .def(2048)
-                       .range(16, 1 << 20)
-                       .describe("scene points (farthest-point sampled)"))
-            .param(ParamSpec::real("radius").def(0.2).range(0.01, 2.0).describe(
-                "R of the label 1 - min(d^e, R)/R (m)"))
-            .param(ParamSpec::real("exponent")
-                       .def(0.95)
-                       .range(0.1, 4.0)
-                       .describe("e of the label (distance in mm)"))
-            .param(ParamSpec::real("gap").def(0.03).range(0.0, 1.0).describe(
-                "free space between anchor and object (m)"))
-            .param(ParamSpec::real("gap_scale")
-                       .def(0.1)
-                       .range(0.0, 2.0)
-                       .describe("extra gap per metre of the anchor's footprint diagonal")));
-    return std::move(d)
-        .param(ParamSpec::real("crop_margin")
-                   .def(0.05)
-                   .range(0.0, 2.0)
-                   .describe("scene points kept this far beyond the support's extent (m)"))
-        .param(ParamSpec::integer("stride").def(4).range(1, 64).describe(
-            "farthest-point sampling over every stride-th scene point (1 = all)"))
-        .param(
-            ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"));
+                      "analytic affordance around each plan's target position, composed fine and coarse"));
   }
 
   AffordanceField map(const MapperInputs& in, RunContext& ctx) override {
@@ -71,7 +87,8 @@ class RelationFieldMapper final : public Mapper {
     const Scene& scene = scene_of(in.detections, "relation_field");
     const Eigen::Vector3d object_size = object_model_for(in.request)->size().cast<double>();
     AffordanceField field;
-    field.points = workspace_points(scene, in.detections, points_, crop_margin_, 0.02, 0.6, seed_, stride_);
+    field.points = workspace_points(scene, in.detections, options_.points, options_.crop_margin, 0.02, 0.6,
+                                    options_.seed, options_.stride);
     ctx.check();
     for (const Plan& plan : in.plans->items) {
       const Detection* anchor = in.detections.find(plan.anchor_id);
@@ -79,27 +96,23 @@ class RelationFieldMapper final : public Mapper {
         throw InfeasibleError("anchor_not_found", "relation_field: plan anchor " +
                                                       std::to_string(plan.anchor_id) + " is not detected");
       }
-      const Eigen::Vector3d target = relation_target(*anchor, plan.relation, object_size, target_);
+      const Eigen::Vector3d target = relation_target(*anchor, plan.relation, object_size, options_.target);
       Eigen::VectorXd values(field.size());
       for (Eigen::Index i = 0; i < field.size(); ++i) {
-        values(i) = affordance_label((field.points.col(i) - target).norm(), radius_, exponent_);
+        values(i) =
+            affordance_label((field.points.col(i) - target).norm(), options_.radius, options_.exponent);
       }
       field.per_plan.push_back(std::move(values));
     }
     field.composed = compose_fine(field.per_plan);
-    CoarseMap coarse = compose_coarse(field.points, field.composed, coarse_);
+    CoarseMap coarse = compose_coarse(field.points, field.composed, options_.coarse);
     field.coarse = std::move(coarse.values);
     field.centers = std::move(coarse.centers);
     return field;
   }
 
  private:
-  int points_;
-  double radius_, exponent_, crop_margin_;
-  int stride_;
-  std::uint64_t seed_;
-  TargetOptions target_;
-  CoarseOptions coarse_;
+  RelationFieldOptions options_;
 };
 
 }  // namespace gopla::plugins

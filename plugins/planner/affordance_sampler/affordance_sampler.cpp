@@ -13,6 +13,7 @@
 #include <numeric>
 #include <vector>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/hypotheses.hpp"
 #include "gopla/plugins/planner_support.hpp"
@@ -22,16 +23,12 @@ namespace gopla::plugins {
 
 class AffordanceSamplerPlanner final : public Planner {
  public:
-  explicit AffordanceSamplerPlanner(const StageConfig& config) : Planner(config) {
-    const DrawingParams drawing = drawing_params(config.params);
-    hypotheses_ = drawing.hypotheses;
-    validation_ = drawing.validation;
-    keep_ = drawing.keep;
-    exact_check_ = drawing.exact_check;
-  }
+  // Its parameters are the shared drawing group's, nothing of its own.
+  explicit AffordanceSamplerPlanner(const StageConfig& config)
+      : Planner(config), drawing_(drawing_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return with_drawing_params(
+    return drawing_params().declare(
         describe_kind("affordance_sampler", "1.0.0",
                       "poses drawn from the coarse map, ranked by it, no optimisation (ablation V3)"));
   }
@@ -44,7 +41,7 @@ class AffordanceSamplerPlanner final : public Planner {
     const AffordanceField& field = *in.affordance;
     const Eigen::VectorXd& activation = field.coarse.size() == field.size() ? field.coarse : field.composed;
     std::vector<Eigen::Index> source;
-    const PoseBatch poses = draw_hypotheses(field, activation, hypotheses_, &source);
+    const PoseBatch poses = draw_hypotheses(field, activation, drawing_.hypotheses, &source);
     Eigen::ArrayXd report_costs;
     costs.evaluate(poses, report_costs);  // zeros without cost terms
     std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
@@ -56,15 +53,13 @@ class AffordanceSamplerPlanner final : public Planner {
     Placement placement;
     for (const Eigen::Index i : order)
       placement.candidates.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
-    finish_placement(placement, in, validation_, keep_, exact_check_);
+    finish_placement(placement, in, drawing_.check.validation, drawing_.check.keep,
+                     drawing_.check.exact_check);
     return placement;
   }
 
  private:
-  int keep_ = 10;
-  bool exact_check_ = true;
-  HypothesisOptions hypotheses_;
-  ValidationOptions validation_;
+  DrawingParams drawing_;
 };
 
 }  // namespace gopla::plugins

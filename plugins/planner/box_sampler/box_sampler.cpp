@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/planner_support.hpp"
@@ -45,38 +46,52 @@ std::optional<Eigen::Vector2d> plan_point(const Plan& plan, const Detections& de
 
 }  // namespace
 
+// The planner's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct BoxSamplerOptions {
+  int points = 0;
+  double box_size = 0;
+  double margin = 0;
+  std::uint64_t seed = 0;
+};
+
+const ParamBindings<BoxSamplerOptions>& box_sampler_params() {
+  using O = BoxSamplerOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::points, ParamSpec::integer("points").def(5).range(1, 10000).describe(
+                                "poses drawn in the box (paper: 5); the first is returned"))
+          .bind(&O::box_size, ParamSpec::real("box_size")
+                                  .def(0.2)
+                                  .range(0.01, 10.0)
+                                  .describe("side of the square box, axis-aligned in the support frame (m)"))
+          .bind(&O::margin,
+                ParamSpec::real("margin").def(0.1).range(0.0, 2.0).describe(
+                    "a plan's point lies this far beyond its anchor's footprint along the relation (m)"))
+          .bind_with<int>(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the draw"),
+                          [](O& o, int v) { o.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
 class BoxSamplerPlanner final : public Planner {
  public:
   explicit BoxSamplerPlanner(const StageConfig& config)
-      : Planner(config),
-        points_(config.params.get<int>("points")),
-        box_size_(config.params.get<double>("box_size")),
-        margin_(config.params.get<double>("margin")),
-        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {}
+      : Planner(config), options_(box_sampler_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("box_sampler", "1.0.0",
-                         "baseline (the paper's MLLM box): random poses in an axis-aligned box around where "
-                         "the plans point; no geometry, no collision check")
-        .param(ParamSpec::integer("points").def(5).range(1, 10000).describe(
-            "poses drawn in the box (paper: 5); the first is returned"))
-        .param(ParamSpec::real("box_size")
-                   .def(0.2)
-                   .range(0.01, 10.0)
-                   .describe("side of the square box, axis-aligned in the support frame (m)"))
-        .param(ParamSpec::real("margin").def(0.1).range(0.0, 2.0).describe(
-            "a plan's point lies this far beyond its anchor's footprint along the relation (m)"))
-        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the draw"));
+    return box_sampler_params().declare(
+        describe_kind("box_sampler", "1.0.0",
+                      "baseline (the paper's MLLM box): random poses in an axis-aligned box around where "
+                      "the plans point; no geometry, no collision check"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
     const Eigen::Vector2d centre = box_centre(in);
-    std::mt19937_64 rng(seed_);
-    std::uniform_real_distribution<double> offset(-0.5 * box_size_, 0.5 * box_size_);
+    std::mt19937_64 rng(options_.seed);
+    std::uniform_real_distribution<double> offset(-0.5 * options_.box_size, 0.5 * options_.box_size);
     std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
     PoseBatch poses;
-    poses.poses.resize(points_, 3);
-    for (int k = 0; k < points_; ++k) {
+    poses.poses.resize(options_.points, 3);
+    for (int k = 0; k < options_.points; ++k) {
       const double x = centre.x() + offset(rng);
       const double y = centre.y() + offset(rng);
       const double a = yaw(rng);
@@ -95,7 +110,7 @@ class BoxSamplerPlanner final : public Planner {
     int n = 0;
     if (in.plans != nullptr) {
       for (const Plan& p : in.plans->items) {
-        if (const auto point = plan_point(p, in.detections, margin_)) {
+        if (const auto point = plan_point(p, in.detections, options_.margin)) {
           sum += *point;
           ++n;
         }
@@ -105,9 +120,7 @@ class BoxSamplerPlanner final : public Planner {
     return 0.5 * (in.detections.support_min + in.detections.support_max);
   }
 
-  int points_;
-  double box_size_, margin_;
-  std::uint64_t seed_;
+  BoxSamplerOptions options_;
 };
 
 }  // namespace gopla::plugins

@@ -21,6 +21,7 @@
 #include <random>
 #include <string>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
 #include "gopla/nn/threads.hpp"
@@ -59,74 +60,85 @@ void scatter(PoseBatch& poses, double sigma, std::uint64_t seed) {
 
 }  // namespace
 
+// The planner's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct DiffusionOptions {
+  std::string checkpoint;
+  int threads = 0;
+  bool guidance = true;
+  nn::SamplingOptions sampling;  // hypotheses, steps, guidance_scale, max_shift, eta, seed (the planner's)
+  int refine = 0;
+  int rounds = 1;
+  double spread = 0;
+  RefineOptions refinement;
+  CheckParams check;
+};
+
+const ParamBindings<DiffusionOptions>& diffusion_params() {
+  using O = DiffusionOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::checkpoint, ParamSpec::string("checkpoint")
+                                    .def(std::string("models/planner.pt"))
+                                    .describe("checkpoint of `gopla train planner`; relative: the current "
+                                              "directory, $GOPLA_MODELS_DIR, then the source tree"))
+          .bind_with<int>(
+              ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses sampled (paper: 80)"),
+              [](O& o, int v) { o.sampling.hypotheses = v; })
+          .bind(&O::threads, ParamSpec::integer("threads").def(1).range(0, 256).describe(
+                                 "libtorch threads of this process (0: leave them; one ran these layers "
+                                 "fastest on 2 cores)"))
+          .bind_with<int>(
+              ParamSpec::integer("steps").def(10).range(1, 10000).describe(
+                  "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"),
+              [](O& o, int v) { o.sampling.steps = v; })
+          .bind(&O::guidance,
+                ParamSpec::boolean("guidance")
+                    .def(true)
+                    .describe("steer every step by the cost terms' gradient; false: the ablation V4"))
+          .bind_with<double>(ParamSpec::real("guidance_scale")
+                                 .def(1.0)
+                                 .range(0.0, 1e6)
+                                 .describe("multiplies the step's variance times the cost gradient"),
+                             [](O& o, double v) { o.sampling.guidance_scale = v; })
+          .bind_with<double>(
+              ParamSpec::real("max_shift")
+                  .def(0.05)
+                  .range(0.0, 10.0)
+                  .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"),
+              [](O& o, double v) { o.sampling.max_shift = v; })
+          .bind_with<double>(
+              ParamSpec::real("eta").def(0.0).range(0.0, 1.0).describe(
+                  "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
+                  "hypotheses)"),
+              [](O& o, double v) { o.sampling.eta = v; })
+          .bind(&O::refine, ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+                                "best sampled poses refined by NLopt on the cost terms afterwards (0: none, "
+                                "the paper's planner)"))
+          .bind(&O::rounds,
+                ParamSpec::integer("rounds").def(3).range(1, 10).describe(
+                    "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
+          .bind(&O::spread,
+                ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
+                    "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"))
+          .include(&O::refinement, refinement_params())
+          .include(&O::check, check_params())
+          .bind_with<int>(ParamSpec::integer("seed")
+                              .def(0)
+                              .range(0, 1 << 30)
+                              .describe("seed of the initial noise and of the affordance points drawn"),
+                          [](O& o, int v) { o.sampling.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
 class DiffusionPlanner final : public Planner {
  public:
   explicit DiffusionPlanner(const StageConfig& config)
-      : Planner(config),
-        model_(load_planner(config.params.get<std::string>("checkpoint"))),
-        guidance_(config.params.get<bool>("guidance")),
-        check_(check_params(config.params)),
-        refinement_(refinement_params(config.params)),
-        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
-    nn::set_torch_threads(config.params.get<int>("threads"));
-    sampling_.hypotheses = config.params.get<int>("hypotheses");
-    sampling_.steps = config.params.get<int>("steps");
-    sampling_.seed = seed_;
-    sampling_.guidance_scale = config.params.get<double>("guidance_scale");
-    sampling_.max_shift = config.params.get<double>("max_shift");
-    sampling_.eta = config.params.get<double>("eta");
-    refine_ = config.params.get<int>("refine");
-    rounds_ = config.params.get<int>("rounds");
-    spread_ = config.params.get<double>("spread");
-    if (sampling_.steps > model_.config().steps) {
-      throw InputError("diffusion: steps " + std::to_string(sampling_.steps) + " exceeds the " +
-                       std::to_string(model_.config().steps) +
-                       " diffusion steps the checkpoint was trained with");
-    }
-  }
+      : DiffusionPlanner(config, diffusion_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    PluginDescriptor d =
+    PluginDescriptor d = diffusion_params().declare(
         describe_kind("diffusion", "1.0.0",
-                      "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation")
-            .param(ParamSpec::string("checkpoint")
-                       .def(std::string("models/planner.pt"))
-                       .describe("checkpoint of `gopla train planner`; relative: the current directory, "
-                                 "$GOPLA_MODELS_DIR, then the source tree"))
-            .param(ParamSpec::integer("hypotheses")
-                       .def(80)
-                       .range(1, 100000)
-                       .describe("poses sampled (paper: 80)"))
-            .param(ParamSpec::integer("threads").def(1).range(0, 256).describe(
-                "libtorch threads of this process (0: leave them; one ran these layers fastest on 2 cores)"))
-            .param(ParamSpec::integer("steps").def(10).range(1, 10000).describe(
-                "denoising steps at inference (strided, DDIM), at most the checkpoint's training steps"))
-            .param(ParamSpec::boolean("guidance")
-                       .def(true)
-                       .describe("steer every step by the cost terms' gradient; false: the ablation V4"))
-            .param(ParamSpec::real("guidance_scale")
-                       .def(1.0)
-                       .range(0.0, 1e6)
-                       .describe("multiplies the step's variance times the cost gradient"))
-            .param(ParamSpec::real("max_shift")
-                       .def(0.05)
-                       .range(0.0, 10.0)
-                       .describe("one step's guidance moves a pose at most this far (m; 0: no cap)"))
-            .param(ParamSpec::real("eta").def(0.0).range(0.0, 1.0).describe(
-                "noise of each strided step (DDIM's eta): 0 deterministic, 1 ancestral (more diverse "
-                "hypotheses)"))
-            .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
-                "best sampled poses refined by NLopt on the cost terms afterwards (0: none, the paper's "
-                "planner)"))
-            .param(ParamSpec::integer("rounds").def(3).range(1, 10).describe(
-                "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
-            .param(ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
-                "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"));
-    d = with_check_params(with_refinement_params(std::move(d)));
-    d.param(ParamSpec::integer("seed")
-                .def(0)
-                .range(0, 1 << 30)
-                .describe("seed of the initial noise and of the affordance points drawn"));
+                      "learned pose diffusion (paper §III-D), guided by the cost terms, exact validation"));
     // Without plans (V1: no translator) the poses rest on the support.
     d.optional_input("plans");
     return d;
@@ -183,6 +195,25 @@ class DiffusionPlanner final : public Planner {
   }
 
  private:
+  DiffusionPlanner(const StageConfig& config, const DiffusionOptions& o)
+      : Planner(config),
+        model_(load_planner(o.checkpoint)),
+        guidance_(o.guidance),
+        check_(o.check),
+        refinement_(o.refinement),
+        seed_(o.sampling.seed),
+        sampling_(o.sampling),
+        refine_(o.refine),
+        rounds_(o.rounds),
+        spread_(o.spread) {
+    nn::set_torch_threads(o.threads);
+    if (sampling_.steps > model_.config().steps) {
+      throw InputError("diffusion: steps " + std::to_string(sampling_.steps) + " exceeds the " +
+                       std::to_string(model_.config().steps) +
+                       " diffusion steps the checkpoint was trained with");
+    }
+  }
+
   nn::PoseDiffusionModel model_;
   bool guidance_;
   CheckParams check_;

@@ -16,41 +16,57 @@
 #include <Eigen/Core>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
 
 namespace gopla::plugins {
 
+// The planner's parameters, each declared once (gopla/kernel/param_binding.hpp).
+// Not check_params(): the check here has no exact_check nor on_unsatisfiable
+// and max_checked counts in draw order, so these are declared here.
+struct RandomFreeOptions {
+  int hypotheses = 0;
+  ValidationOptions validation;
+  int keep = 0;
+  std::uint64_t seed = 0;
+};
+
+const ParamBindings<RandomFreeOptions>& random_free_params() {
+  using O = RandomFreeOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::hypotheses, ParamSpec::integer("hypotheses")
+                                    .def(200)
+                                    .range(1, 100000)
+                                    .describe("poses drawn uniformly over the support's extent"))
+          .bind_with<double>(ParamSpec::real("tolerance")
+                                 .def(0.01)
+                                 .range(0.0, 0.1)
+                                 .describe("exact check: object points this close to the scene collide (m)"),
+                             [](O& o, double v) { o.validation.tolerance = v; })
+          .bind_with<int>(ParamSpec::integer("max_checked")
+                              .def(1000)
+                              .range(1, 100000)
+                              .describe("candidates checked exactly, in draw order"),
+                          [](O& o, int v) { o.validation.max_checked = v; })
+          .bind(&O::keep, ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+          .bind_with<int>(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the draw"),
+                          [](O& o, int v) { o.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
 class RandomFreePlanner final : public Planner {
  public:
   explicit RandomFreePlanner(const StageConfig& config)
-      : Planner(config),
-        hypotheses_(config.params.get<int>("hypotheses")),
-        keep_(config.params.get<int>("keep")),
-        seed_(static_cast<std::uint64_t>(config.params.get<int>("seed"))) {
-    validation_.tolerance = config.params.get<double>("tolerance");
-    validation_.max_checked = config.params.get<int>("max_checked");
-  }
+      : Planner(config), options_(random_free_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("random_free", "1.0.0",
-                         "baseline: a random collision-free pose on the support, no semantics (plans and "
-                         "affordance map ignored)")
-        .param(ParamSpec::integer("hypotheses")
-                   .def(200)
-                   .range(1, 100000)
-                   .describe("poses drawn uniformly over the support's extent"))
-        .param(ParamSpec::real("tolerance")
-                   .def(0.01)
-                   .range(0.0, 0.1)
-                   .describe("exact check: object points this close to the scene collide (m)"))
-        .param(ParamSpec::integer("max_checked")
-                   .def(1000)
-                   .range(1, 100000)
-                   .describe("candidates checked exactly, in draw order"))
-        .param(ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
-        .param(ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the draw"));
+    return random_free_params().declare(
+        describe_kind("random_free", "1.0.0",
+                      "baseline: a random collision-free pose on the support, no semantics (plans and "
+                      "affordance map ignored)"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
@@ -60,12 +76,12 @@ class RandomFreePlanner final : public Planner {
     const Eigen::Vector2d lo = in.detections.support_min, hi = in.detections.support_max;
     if (!((hi - lo).array() > 0).all())
       throw InputError("random_free: the detections give no support extent to draw from");
-    std::mt19937_64 rng(seed_);
+    std::mt19937_64 rng(options_.seed);
     std::uniform_real_distribution<double> x(lo.x(), hi.x()), y(lo.y(), hi.y());
     std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
     PoseBatch poses;
-    poses.poses.resize(hypotheses_, 3);
-    for (int k = 0; k < hypotheses_; ++k) {
+    poses.poses.resize(options_.hypotheses, 3);
+    for (int k = 0; k < options_.hypotheses; ++k) {
       const double px = x(rng);
       const double py = y(rng);
       const double a = yaw(rng);
@@ -73,14 +89,12 @@ class RandomFreePlanner final : public Planner {
     }
     Placement placement;
     placement.candidates = candidates_in_draw_order(poses, costs);
-    finish_placement(placement, bare, validation_, keep_, /*exact_check=*/true);
+    finish_placement(placement, bare, options_.validation, options_.keep, /*exact_check=*/true);
     return placement;
   }
 
  private:
-  int hypotheses_, keep_;
-  std::uint64_t seed_;
-  ValidationOptions validation_;
+  RandomFreeOptions options_;
 };
 
 }  // namespace gopla::plugins

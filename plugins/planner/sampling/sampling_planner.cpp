@@ -15,6 +15,7 @@
 #include <numeric>
 #include <vector>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/affordance_maps.hpp"
 #include "gopla/plugins/hypotheses.hpp"
@@ -23,39 +24,47 @@
 
 namespace gopla::plugins {
 
+// The planner's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct SamplingPlannerOptions {
+  DrawingParams drawing;
+  int refine = 0;
+  RefineOptions refinement;
+  int rounds = 0;
+  double relaxed_radius = 0;
+  double bounds_margin = 0;
+};
+
+const ParamBindings<SamplingPlannerOptions>& sampling_planner_params() {
+  using O = SamplingPlannerOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .include(&O::drawing, drawing_params())
+          .bind(&O::refine, ParamSpec::integer("refine").def(16).range(0, 100000).describe(
+                                "best hypotheses refined by NLopt"))
+          .include(&O::refinement, refinement_params())
+          .bind(&O::rounds, ParamSpec::integer("rounds").def(4).range(1, 10).describe(
+                                "sampling rounds while nothing passes the exact check: coarse map, fine map, "
+                                "relaxed maps"))
+          .bind(&O::relaxed_radius, ParamSpec::real("relaxed_radius")
+                                        .def(0.4)
+                                        .range(0.01, 5.0)
+                                        .describe("R of the relaxed map of rounds 3 and later (m)"))
+          .bind(&O::bounds_margin, ParamSpec::real("bounds_margin")
+                                       .def(0.05)
+                                       .range(0.0, 2.0)
+                                       .describe("poses kept within the support's extent grown by this (m)"));
+  return bindings;
+}
+
 class SamplingPlanner final : public Planner {
  public:
   explicit SamplingPlanner(const StageConfig& config)
-      : Planner(config),
-        refine_(config.params.get<int>("refine")),
-        rounds_(config.params.get<int>("rounds")),
-        relaxed_radius_(config.params.get<double>("relaxed_radius")),
-        margin_(config.params.get<double>("bounds_margin")) {
-    const DrawingParams drawing = drawing_params(config.params);
-    hypotheses_ = drawing.hypotheses;
-    validation_ = drawing.validation;
-    keep_ = drawing.keep;
-    exact_check_ = drawing.exact_check;
-    refinement_ = refinement_params(config.params);
-  }
+      : Planner(config), options_(sampling_planner_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return with_refinement_params(
-               with_drawing_params(describe_kind("sampling", "1.0.0",
-                                                 "hypotheses from the coarse map, NLopt refinement on the "
-                                                 "cost terms, exact validation"))
-                   .param(ParamSpec::integer("refine").def(16).range(0, 100000).describe(
-                       "best hypotheses refined by NLopt")))
-        .param(ParamSpec::integer("rounds").def(4).range(1, 10).describe(
-            "sampling rounds while nothing passes the exact check: coarse map, fine map, relaxed maps"))
-        .param(ParamSpec::real("relaxed_radius")
-                   .def(0.4)
-                   .range(0.01, 5.0)
-                   .describe("R of the relaxed map of rounds 3 and later (m)"))
-        .param(ParamSpec::real("bounds_margin")
-                   .def(0.05)
-                   .range(0.0, 2.0)
-                   .describe("poses kept within the support's extent grown by this (m)"));
+    return sampling_planner_params().declare(describe_kind(
+        "sampling", "1.0.0",
+        "hypotheses from the coarse map, NLopt refinement on the cost terms, exact validation"));
   }
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) override {
@@ -70,10 +79,11 @@ class SamplingPlanner final : public Planner {
     // `relaxed_radius` instead of R, as close to the wanted spot as there is
     // room. Candidates of every round compete; hypotheses are centred on
     // visible resting surface only (not on top of other objects).
+    const DrawingParams& drawing = options_.drawing;
     Placement placement;
     PoseBatch pool;
     pool.poses.resize(0, 3);
-    for (int round = 0; round < rounds_; ++round) {
+    for (int round = 0; round < options_.rounds; ++round) {
       const bool coarse = round == 0 && field.coarse.size() == field.size();
       const bool relaxed = round >= 2 && field.centers.cols() > 0;
       const Eigen::VectorXd activation = on_resting_surface(field,
@@ -81,12 +91,12 @@ class SamplingPlanner final : public Planner {
                                                             : coarse ? field.coarse
                                                                      : field.composed,
                                                             in.detections, in.plans);
-      HypothesisOptions options = hypotheses_;
-      options.seed = hypotheses_.seed + 7919ULL * static_cast<std::uint64_t>(round);
-      options.jitter = hypotheses_.jitter * std::min(1 << (2 * round), 16);  // 1, 4, 16, 16 x
-      options.sharpness = hypotheses_.sharpness / (1 << round);              // flatter
+      HypothesisOptions options = drawing.hypotheses;
+      options.seed = drawing.hypotheses.seed + 7919ULL * static_cast<std::uint64_t>(round);
+      options.jitter = drawing.hypotheses.jitter * std::min(1 << (2 * round), 16);  // 1, 4, 16, 16 x
+      options.sharpness = drawing.hypotheses.sharpness / (1 << round);              // flatter
       PoseBatch drawn = draw_hypotheses(field, activation, options, nullptr);
-      refine_best(drawn, costs, in, refine_, refinement_, margin_);
+      refine_best(drawn, costs, in, options_.refine, options_.refinement, options_.bounds_margin);
       ctx.check();
       PoseBatch merged;
       merged.poses.resize(pool.size() + drawn.size(), 3);
@@ -96,7 +106,8 @@ class SamplingPlanner final : public Planner {
       costs.evaluate(pool, total);  // one batch: totals and breakdowns of every candidate so far
       placement = Placement();
       placement.candidates = ranked_candidates(pool, total, costs);
-      finish_placement(placement, in, validation_, keep_, exact_check_);
+      finish_placement(placement, in, drawing.check.validation, drawing.check.keep,
+                       drawing.check.exact_check);
       if (placement.feasible || placement.reason != "no_free_space") break;
     }
     return placement;
@@ -105,7 +116,7 @@ class SamplingPlanner final : public Planner {
  private:
   // The label shape around the coarse centres, `relaxed_radius` wide (growing by half per extra round).
   [[nodiscard]] Eigen::VectorXd relaxed_map(const AffordanceField& field, int round) const {
-    const double radius = relaxed_radius_ * (1.0 + 0.5 * (round - 2));
+    const double radius = options_.relaxed_radius * (1.0 + 0.5 * (round - 2));
     Eigen::VectorXd out(field.size());
     for (Eigen::Index i = 0; i < field.size(); ++i) {
       const double d = (field.centers.colwise() - field.points.col(i)).colwise().norm().minCoeff();
@@ -114,12 +125,7 @@ class SamplingPlanner final : public Planner {
     return out;
   }
 
-  int refine_, rounds_, keep_ = 10;
-  bool exact_check_ = true;
-  double relaxed_radius_, margin_;
-  HypothesisOptions hypotheses_;
-  RefineOptions refinement_;
-  ValidationOptions validation_;
+  SamplingPlannerOptions options_;
 };
 
 }  // namespace gopla::plugins

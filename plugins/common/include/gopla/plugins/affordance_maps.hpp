@@ -8,8 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "gopla/kernel/descriptor.hpp"
-#include "gopla/kernel/param.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/types/affordance_label.hpp"
 #include "gopla/types/detections.hpp"
 #include "gopla/types/plans.hpp"
@@ -54,9 +53,8 @@ struct CoarseMap {
 };
 
 // The parameters of the coarse map every mapper has (clusters, top_k,
-// high_fraction, coarse_radius), appended to `descriptor`; and their values.
-[[nodiscard]] PluginDescriptor with_coarse_params(PluginDescriptor descriptor);
-[[nodiscard]] CoarseOptions coarse_options(const Params& params, std::uint64_t seed);
+// high_fraction, coarse_radius); the seed is the mapper's own.
+[[nodiscard]] const ParamBindings<CoarseOptions>& coarse_params();
 
 // Coarse map: k-means (OpenCV, k-means++ seeding, deterministic from `seed`)
 // over the high points of `fine`, then the label shape of the distance to the

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "gopla/kernel/param.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/plugins/hypotheses.hpp"
 #include "gopla/plugins/pose_validation.hpp"
 #include "gopla/stages/cost_set.hpp"
@@ -16,29 +16,28 @@
 
 namespace gopla::plugins {
 
-// The exact check's parameters (tolerance, exact_check, max_checked) and
-// keep, as every searching planner declares and reads them.
-[[nodiscard]] PluginDescriptor with_check_params(PluginDescriptor descriptor);
+// The parameter groups below are declared once here; a planner include()s
+// the ones it has into its own ParamBindings (gopla/kernel/param_binding.hpp).
 
+// The exact check's parameters (tolerance, exact_check, max_checked, keep,
+// on_unsatisfiable), as every searching planner declares and reads them.
 struct CheckParams {
   ValidationOptions validation;
   int keep = 10;
   bool exact_check = true;  // false: the best-ranked candidate is chosen unchecked (the paper's planner)
 };
-[[nodiscard]] CheckParams check_params(const Params& params);
+[[nodiscard]] const ParamBindings<CheckParams>& check_params();
 
 // The NLopt refinement's parameters (optimizer, max_evaluations).
-[[nodiscard]] PluginDescriptor with_refinement_params(PluginDescriptor descriptor);
-[[nodiscard]] RefineOptions refinement_params(const Params& params);
+[[nodiscard]] const ParamBindings<RefineOptions>& refinement_params();
 
 // The parameters of the planners that draw from the coarse map: the draw
 // (hypotheses, sharpness, jitter), the check's (above), then seed.
-[[nodiscard]] PluginDescriptor with_drawing_params(PluginDescriptor descriptor);
-
-struct DrawingParams : CheckParams {
+struct DrawingParams {
   HypothesisOptions hypotheses;
+  CheckParams check;
 };
-[[nodiscard]] DrawingParams drawing_params(const Params& params);
+[[nodiscard]] const ParamBindings<DrawingParams>& drawing_params();
 
 // A placement that cannot start: "object_too_large" when the object's
 // footprint fits the support's extent (or the `on` anchor's top) in no
