@@ -28,6 +28,7 @@
 // Segments become instances 2, 3, ... by decreasing size, in the cloud and in
 // the image mask; class "object" unless a hint or the recogniser names them.
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -41,6 +42,7 @@
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/learned_checkpoint.hpp"
 #include "gopla/stages/detector.hpp"
@@ -70,105 +72,108 @@ std::string scene_name(const std::filesystem::path& scene) {
   return std::filesystem::is_directory(p) ? p.filename().string() : p.stem().string();
 }
 
+// The detector's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct EuclideanClustersOptions {
+  HeightBand band;
+  std::string method;
+  double lccp_voxel = 0, lccp_seed = 0, lccp_concavity = 0;
+  double edge_margin = 0;
+  double cluster_tolerance = 0, voxel = 0;
+  std::int64_t min_points = 0, max_points = 0;
+  double below = 0;
+  std::filesystem::path hints;  // empty: no hints
+  std::string recogniser;       // empty: no recogniser
+  double min_score = 0;
+  int top_k = 0;
+  double hint_radius = 0, hint_pixels = 0;
+};
+
+const ParamBindings<EuclideanClustersOptions>& euclidean_clusters_params() {
+  using O = EuclideanClustersOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .include(&O::band, height_band_params())
+          .bind(&O::method,
+                ParamSpec::enumeration("method", {"euclidean", "lccp"})
+                    .def(std::string("euclidean"))
+                    .describe("euclidean: clusters of neighbours (pcl::EuclideanClusterExtraction); lccp: "
+                              "supervoxels joined across convex edges only (pcl::LCCPSegmentation), which "
+                              "splits touching objects"))
+          .bind(&O::lccp_voxel, ParamSpec::real("lccp_voxel")
+                                    .def(0.0075)
+                                    .range(0.001, 0.1)
+                                    .describe("m: lccp: supervoxel voxel resolution"))
+          .bind(&O::lccp_seed, ParamSpec::real("lccp_seed")
+                                   .def(0.03)
+                                   .range(0.002, 0.5)
+                                   .describe("m: lccp: supervoxel seed spacing"))
+          .bind(&O::lccp_concavity,
+                ParamSpec::real("lccp_concavity")
+                    .def(10.0)
+                    .range(0.0, 90.0)
+                    .describe("degrees: lccp: a concave edge flatter than this still joins two supervoxels"))
+          .bind(&O::edge_margin,
+                ParamSpec::real("edge_margin")
+                    .def(0.02)
+                    .range(0.0, 0.5)
+                    .describe("m: object points lie within this distance of the support's convex extent"))
+          .bind(
+              &O::cluster_tolerance,
+              ParamSpec::real("cluster_tolerance")
+                  .def(0.02)
+                  .range(0.001, 0.5)
+                  .describe("m: points closer than this join one cluster (pcl::EuclideanClusterExtraction)"))
+          .bind(&O::voxel, ParamSpec::real("voxel").def(0.005).range(0.0, 0.05).describe(
+                               "m: leaf of the voxel grid clustered for speed (every point takes its nearest "
+                               "voxel's cluster); 0 = none"))
+          .bind(&O::min_points, ParamSpec::integer("min_points")
+                                    .def(100)
+                                    .range(1, 1e7)
+                                    .describe("clusters with fewer scene points are dropped"))
+          .bind(&O::max_points, ParamSpec::integer("max_points")
+                                    .def(200000)
+                                    .range(1, 1e8)
+                                    .describe("clusters with more scene points are dropped"))
+          .bind(&O::below, ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
+                               "m: points further under the plane are left out of the footprints"))
+          .bind(&O::hints,
+                ParamSpec::path("hints").describe("YAML of class hints: [{class, pixel: [u, v]} | {class, "
+                                                  "near: [x, y]}], or such lists by scene name"))
+          .bind(&O::recogniser,
+                ParamSpec::string("recogniser")
+                    .def(std::string())
+                    .describe("checkpoint of `gopla train recogniser` naming each segment (top-k categories "
+                              "with scores); empty: every segment is \"object\""))
+          .bind(&O::min_score,
+                ParamSpec::real("min_score")
+                    .def(0.5)
+                    .range(0.0, 1.0)
+                    .describe("a segment whose best guess scores less stays \"object\" (its guesses kept)"))
+          .bind(&O::top_k,
+                ParamSpec::integer("top_k").def(3).range(1, 100).describe("guesses kept per segment"))
+          .bind(&O::hint_radius,
+                ParamSpec::real("hint_radius")
+                    .def(0.1)
+                    .range(0.0, 10.0)
+                    .describe("m: a `near` hint names the cluster whose centre is nearest, if within this"))
+          .bind(&O::hint_pixels,
+                ParamSpec::real("hint_pixels")
+                    .def(10.0)
+                    .range(0.0, 10000.0)
+                    .describe(
+                        "px: a `pixel` hint names the cluster with the nearest mask pixel, if within this"));
+  return bindings;
+}
+
 class EuclideanClustersDetector final : public Detector {
  public:
   explicit EuclideanClustersDetector(const StageConfig& config)
-      : band_(detectors::height_band_from(config.params, "euclidean_clusters")),
-        edge_margin_(config.params.get<double>("edge_margin")),
-        hints_(config.params.get_or<std::filesystem::path>("hints", {})) {
-    clusters_.tolerance = config.params.get<double>("cluster_tolerance");
-    clusters_.voxel = config.params.get<double>("voxel");
-    clusters_.min_points = config.params.get<std::int64_t>("min_points");
-    clusters_.max_points = config.params.get<std::int64_t>("max_points");
-    convex_ = config.params.get<std::string>("method") == "lccp";
-    convexity_.voxel = config.params.get<double>("lccp_voxel");
-    convexity_.seed = config.params.get<double>("lccp_seed");
-    convexity_.concavity_tolerance = config.params.get<double>("lccp_concavity");
-    convexity_.min_points = clusters_.min_points;
-    convexity_.max_points = clusters_.max_points;
-    if (convexity_.seed < convexity_.voxel)
-      throw InputError("euclidean_clusters: lccp_seed must be at least lccp_voxel");
-    matching_.radius = config.params.get<double>("hint_radius");
-    matching_.pixels = config.params.get<double>("hint_pixels");
-    options_.min_points = clusters_.min_points;
-    options_.below = config.params.get<double>("below");
-    if (clusters_.max_points < clusters_.min_points)
-      throw InputError("euclidean_clusters: max_points must be at least min_points");
-    // The checkpoint is loaded with the pipeline: a missing or wrong one fails before any scene.
-    if (const auto checkpoint = config.params.get_or<std::string>("recogniser", {}); !checkpoint.empty()) {
-      RecognitionOptions recognition;
-      recognition.checkpoint =
-          plugins::resolve_checkpoint(checkpoint, "euclidean_clusters: recogniser", "recogniser");
-      recognition.min_score = config.params.get<double>("min_score");
-      recognition.top_k = static_cast<int>(config.params.get<std::int64_t>("top_k"));
-      recogniser_ = std::make_unique<SegmentRecogniser>(recognition);
-    }
-  }
+      : EuclideanClustersDetector(euclidean_clusters_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    PluginDescriptor d = describe_kind(
+    return euclidean_clusters_params().declare(describe_kind(
         "euclidean_clusters", "1.0.0",
-        "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)");
-    detectors::add_height_band_params(d);
-    return d
-        .param(ParamSpec::enumeration("method", {"euclidean", "lccp"})
-                   .def(std::string("euclidean"))
-                   .describe("euclidean: clusters of neighbours (pcl::EuclideanClusterExtraction); lccp: "
-                             "supervoxels joined across convex edges only (pcl::LCCPSegmentation), which "
-                             "splits touching objects"))
-        .param(ParamSpec::real("lccp_voxel")
-                   .def(0.0075)
-                   .range(0.001, 0.1)
-                   .describe("m: lccp: supervoxel voxel resolution"))
-        .param(ParamSpec::real("lccp_seed")
-                   .def(0.03)
-                   .range(0.002, 0.5)
-                   .describe("m: lccp: supervoxel seed spacing"))
-        .param(ParamSpec::real("lccp_concavity")
-                   .def(10.0)
-                   .range(0.0, 90.0)
-                   .describe("degrees: lccp: a concave edge flatter than this still joins two supervoxels"))
-        .param(ParamSpec::real("edge_margin")
-                   .def(0.02)
-                   .range(0.0, 0.5)
-                   .describe("m: object points lie within this distance of the support's convex extent"))
-        .param(ParamSpec::real("cluster_tolerance")
-                   .def(0.02)
-                   .range(0.001, 0.5)
-                   .describe("m: points closer than this join one cluster (pcl::EuclideanClusterExtraction)"))
-        .param(ParamSpec::real("voxel").def(0.005).range(0.0, 0.05).describe(
-            "m: leaf of the voxel grid clustered for speed (every point takes its nearest voxel's cluster); "
-            "0 = none"))
-        .param(ParamSpec::integer("min_points")
-                   .def(100)
-                   .range(1, 1e7)
-                   .describe("clusters with fewer scene points are dropped"))
-        .param(ParamSpec::integer("max_points")
-                   .def(200000)
-                   .range(1, 1e8)
-                   .describe("clusters with more scene points are dropped"))
-        .param(ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
-            "m: points further under the plane are left out of the footprints"))
-        .param(ParamSpec::path("hints").describe("YAML of class hints: [{class, pixel: [u, v]} | {class, "
-                                                 "near: [x, y]}], or such lists by scene name"))
-        .param(ParamSpec::string("recogniser")
-                   .def(std::string())
-                   .describe("checkpoint of `gopla train recogniser` naming each segment (top-k categories "
-                             "with scores); empty: every segment is \"object\""))
-        .param(ParamSpec::real("min_score")
-                   .def(0.5)
-                   .range(0.0, 1.0)
-                   .describe("a segment whose best guess scores less stays \"object\" (its guesses kept)"))
-        .param(ParamSpec::integer("top_k").def(3).range(1, 100).describe("guesses kept per segment"))
-        .param(ParamSpec::real("hint_radius")
-                   .def(0.1)
-                   .range(0.0, 10.0)
-                   .describe("m: a `near` hint names the cluster whose centre is nearest, if within this"))
-        .param(ParamSpec::real("hint_pixels")
-                   .def(10.0)
-                   .range(0.0, 10000.0)
-                   .describe(
-                       "px: a `pixel` hint names the cluster with the nearest mask pixel, if within this"));
+        "objects of an unlabelled RGB-D scene: Euclidean clusters above the support plane (PCL)"));
   }
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
@@ -203,6 +208,37 @@ class EuclideanClustersDetector final : public Detector {
   }
 
  private:
+  explicit EuclideanClustersDetector(const EuclideanClustersOptions& o)
+      : band_(o.band), edge_margin_(o.edge_margin), hints_(o.hints), convex_(o.method == "lccp") {
+    check_height_band(band_, "euclidean_clusters");
+    clusters_.tolerance = o.cluster_tolerance;
+    clusters_.voxel = o.voxel;
+    clusters_.min_points = o.min_points;
+    clusters_.max_points = o.max_points;
+    convexity_.voxel = o.lccp_voxel;
+    convexity_.seed = o.lccp_seed;
+    convexity_.concavity_tolerance = o.lccp_concavity;
+    convexity_.min_points = clusters_.min_points;
+    convexity_.max_points = clusters_.max_points;
+    if (convexity_.seed < convexity_.voxel)
+      throw InputError("euclidean_clusters: lccp_seed must be at least lccp_voxel");
+    matching_.radius = o.hint_radius;
+    matching_.pixels = o.hint_pixels;
+    options_.min_points = clusters_.min_points;
+    options_.below = o.below;
+    if (clusters_.max_points < clusters_.min_points)
+      throw InputError("euclidean_clusters: max_points must be at least min_points");
+    // The checkpoint is loaded with the pipeline: a missing or wrong one fails before any scene.
+    if (!o.recogniser.empty()) {
+      RecognitionOptions recognition;
+      recognition.checkpoint =
+          plugins::resolve_checkpoint(o.recogniser, "euclidean_clusters: recogniser", "recogniser");
+      recognition.min_score = o.min_score;
+      recognition.top_k = o.top_k;
+      recogniser_ = std::make_unique<SegmentRecogniser>(recognition);
+    }
+  }
+
   // Support inliers -> 1, clusters of the points above the support -> 2, 3, ...
   // in the cloud and in the image.
   void label(Scene& scene) const {
@@ -252,7 +288,7 @@ class EuclideanClustersDetector final : public Detector {
     scene.frame.instances = std::move(mask);
   }
 
-  detectors::HeightBand band_;
+  HeightBand band_;
   double edge_margin_;
   std::filesystem::path hints_;
   ClusterOptions clusters_;

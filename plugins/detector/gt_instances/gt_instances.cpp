@@ -13,12 +13,14 @@
 //
 // Class names: the request's `objects` if set, else the `objects` parameter,
 // else objects.yaml beside the scene; instances without one are "object".
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
 #include "gopla/detectors/detections_from_scene.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/stages/detector.hpp"
 #include "gopla/types/scene.hpp"
@@ -27,32 +29,46 @@ namespace gopla::detectors {
 
 namespace {
 
+// The detector's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct GtInstancesOptions {
+  std::int64_t min_points = 0;
+  bool mosd_labels = false;
+  double below = 0;
+  std::filesystem::path objects;  // empty: objects.yaml beside the scene
+};
+
+const ParamBindings<GtInstancesOptions>& gt_instances_params() {
+  using O = GtInstancesOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::min_points, ParamSpec::integer("min_points")
+                                    .def(30)
+                                    .range(1, 1e7)
+                                    .describe("instances with fewer scene points are not detections (and are "
+                                              "cleared from the masks)"))
+          .bind(
+              &O::mosd_labels,
+              ParamSpec::boolean("mosd_labels")
+                  .def(true)
+                  .describe("PCD labels in the mOSD scheme (1-9 the table, label / 10 the instance); false: "
+                            "label = instance id"))
+          .bind(&O::below,
+                ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
+                    "points more than this (m) under the support plane are left out of the footprints"))
+          .bind(&O::objects, ParamSpec::path("objects").describe(
+                                 "class names (objects.yaml layout: id: class, or keyed by "
+                                 "scene name) when the request names none"));
+  return bindings;
+}
+
 class GtInstancesDetector final : public Detector {
  public:
   explicit GtInstancesDetector(const StageConfig& config)
-      : mosd_labels_(config.params.get<bool>("mosd_labels")),
-        objects_(config.params.get_or<std::filesystem::path>("objects", {})) {
-    options_.min_points = config.params.get<std::int64_t>("min_points");
-    options_.below = config.params.get<double>("below");
-  }
+      : GtInstancesDetector(gt_instances_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("gt_instances", "1.0.0",
-                         "one detection per labelled instance of an RGB-D scene (ground truth)")
-        .param(
-            ParamSpec::integer("min_points")
-                .def(30)
-                .range(1, 1e7)
-                .describe(
-                    "instances with fewer scene points are not detections (and are cleared from the masks)"))
-        .param(ParamSpec::boolean("mosd_labels")
-                   .def(true)
-                   .describe("PCD labels in the mOSD scheme (1-9 the table, label / 10 the instance); false: "
-                             "label = instance id"))
-        .param(ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
-            "points more than this (m) under the support plane are left out of the footprints"))
-        .param(ParamSpec::path("objects").describe("class names (objects.yaml layout: id: class, or keyed by "
-                                                   "scene name) when the request names none"));
+    return gt_instances_params().declare(describe_kind(
+        "gt_instances", "1.0.0", "one detection per labelled instance of an RGB-D scene (ground truth)"));
   }
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
@@ -77,6 +93,12 @@ class GtInstancesDetector final : public Detector {
   }
 
  private:
+  explicit GtInstancesDetector(const GtInstancesOptions& o)
+      : mosd_labels_(o.mosd_labels), objects_(o.objects) {
+    options_.min_points = o.min_points;
+    options_.below = o.below;
+  }
+
   DetectionOptions options_;
   bool mosd_labels_;
   std::filesystem::path objects_;

@@ -19,9 +19,11 @@
 // scene points above the support plane inside the box at the box's object's
 // depth (box_masks.hpp, docs/plugins/detectors.md).
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "box_masks.hpp"
@@ -33,6 +35,7 @@
 #include "gopla/http/redact.hpp"
 #include "gopla/http/retry.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/stages/detector.hpp"
 #include "protocol.hpp"
@@ -61,97 +64,107 @@ std::vector<BoxDetection> suppress_duplicates(std::vector<BoxDetection> boxes, d
   return kept;
 }
 
-class HttpOpenVocabDetector final : public Detector {
- public:
-  explicit HttpOpenVocabDetector(const StageConfig& config)
-      : url_(config.params.get<std::string>("url")),
-        categories_(config.params.get<std::vector<std::string>>("categories")),
-        from_instruction_(config.params.get<bool>("from_instruction")),
-        api_key_env_(config.params.get<std::string>("api_key_env")),
-        timeout_s_(config.params.get<double>("timeout_s")),
-        nms_iou_(config.params.get<double>("nms_iou")) {
-    ask_.box_threshold = config.params.get<double>("box_threshold");
-    ask_.text_threshold = config.params.get<double>("text_threshold");
-    retry_.max_retries = config.params.get<int>("max_retries");
-    retry_.backoff_s = config.params.get<double>("backoff_s");
-    retry_.max_retry_after_s = config.params.get<double>("max_retry_after_s");
-    masks_.band = detectors::height_band_from(config.params, "http_open_vocab");
-    masks_.depth_range = config.params.get<double>("depth_range");
-    options_.min_points = config.params.get<std::int64_t>("min_points");
-    options_.below = config.params.get<double>("below");
-    if (const char* key = api_key_env_.empty() ? nullptr : std::getenv(api_key_env_.c_str())) api_key_ = key;
-    if (url_.rfind("http://", 0) != 0 && url_.rfind("https://", 0) != 0)
-      throw InputError("http_open_vocab: url must start with http:// or https:// (got '" +
-                       http::redact(url_, api_key_) + "')");
-    if (from_instruction_) table_ = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
-  }
+// The detector's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct HttpOpenVocabOptions {
+  std::string url;
+  std::vector<std::string> categories;
+  bool from_instruction = false;
+  double box_threshold = 0, text_threshold = 0, nms_iou = 0;
+  std::string api_key_env;
+  double timeout_s = 0;
+  int max_retries = 0;
+  double backoff_s = 0, max_retry_after_s = 0;
+  detectors::HeightBand band;
+  double depth_range = 0;
+  std::int64_t min_points = 0;
+  double below = 0;
+};
 
-  static PluginDescriptor describe() {
-    ValueList common;
-    for (const char* c : {"mug", "cup", "bowl", "plate", "bottle", "glass", "keyboard", "mouse", "laptop",
-                          "monitor", "phone", "book", "pen", "box"})
-      common.emplace_back(std::string(c));
-    PluginDescriptor d =
-        describe_kind("http_open_vocab", "1.0.0",
-                      "objects of an RGB-D scene from an open-vocabulary detector server over HTTP "
-                      "(docs/detector-protocol.md)")
-            .param(ParamSpec::string("url")
-                       .def("http://127.0.0.1:8000/detect")
-                       .describe("the detector server's endpoint (POST, JSON)"))
-            .param(ParamSpec::list("categories", ParamType::String)
-                       .def(common)
-                       .describe("categories always asked for (the instruction's are added)"))
-            .param(
+// The default of `categories`: common tabletop objects.
+ValueList common_categories() {
+  ValueList common;
+  for (const char* c : {"mug", "cup", "bowl", "plate", "bottle", "glass", "keyboard", "mouse", "laptop",
+                        "monitor", "phone", "book", "pen", "box"})
+    common.emplace_back(std::string(c));
+  return common;
+}
+
+const ParamBindings<HttpOpenVocabOptions>& http_open_vocab_params() {
+  using O = HttpOpenVocabOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::url, ParamSpec::string("url")
+                             .def("http://127.0.0.1:8000/detect")
+                             .describe("the detector server's endpoint (POST, JSON)"))
+          .bind(&O::categories, ParamSpec::list("categories", ParamType::String)
+                                    .def(common_categories())
+                                    .describe("categories always asked for (the instruction's are added)"))
+          .bind(&O::from_instruction,
                 ParamSpec::boolean("from_instruction")
                     .def(true)
                     .describe(
                         "also ask for the categories the instruction names (the project's category table)"))
-            .param(ParamSpec::real("box_threshold")
-                       .def(0.35)
-                       .range(0.0, 1.0)
-                       .describe("boxes scoring lower are dropped (sent to the server too)"))
-            .param(ParamSpec::real("text_threshold")
-                       .def(0.25)
-                       .range(0.0, 1.0)
-                       .describe("sent to the server; boxes whose text_score is lower are dropped"))
-            .param(ParamSpec::real("nms_iou").def(0.8).range(0.0, 1.0).describe(
-                "a box overlapping a better one of the same label by more than this IoU is a duplicate"))
-            .param(
+          .bind(&O::box_threshold, ParamSpec::real("box_threshold")
+                                       .def(0.35)
+                                       .range(0.0, 1.0)
+                                       .describe("boxes scoring lower are dropped (sent to the server too)"))
+          .bind(&O::text_threshold,
+                ParamSpec::real("text_threshold")
+                    .def(0.25)
+                    .range(0.0, 1.0)
+                    .describe("sent to the server; boxes whose text_score is lower are dropped"))
+          .bind(&O::nms_iou,
+                ParamSpec::real("nms_iou").def(0.8).range(0.0, 1.0).describe(
+                    "a box overlapping a better one of the same label by more than this IoU is a duplicate"))
+          .bind(&O::api_key_env,
                 ParamSpec::string("api_key_env")
                     .def("")
                     .describe(
                         "NAME of an environment variable holding a bearer token for the server; empty: none"))
-            .param(ParamSpec::real("timeout_s")
-                       .def(30.0)
-                       .range(0.05, 3600.0)
-                       .describe("s: limit of one HTTP exchange"))
-            .param(ParamSpec::integer("max_retries")
-                       .def(2)
-                       .range(0, 10)
-                       .describe("retries after 429, 5xx, a timeout or a refused connection"))
-            .param(
+          .bind(&O::timeout_s, ParamSpec::real("timeout_s")
+                                   .def(30.0)
+                                   .range(0.05, 3600.0)
+                                   .describe("s: limit of one HTTP exchange"))
+          .bind(&O::max_retries, ParamSpec::integer("max_retries")
+                                     .def(2)
+                                     .range(0, 10)
+                                     .describe("retries after 429, 5xx, a timeout or a refused connection"))
+          .bind(&O::backoff_s,
                 ParamSpec::real("backoff_s")
                     .def(0.5)
                     .range(0.0, 600.0)
                     .describe("s: first wait before a retry, doubled each time (Retry-After overrides it)"))
-            .param(ParamSpec::real("max_retry_after_s")
-                       .def(30.0)
-                       .range(0.0, 3600.0)
-                       .describe("s: a longer Retry-After is cut to this"));
-    detectors::add_height_band_params(d);
-    return d
-        .param(
-            ParamSpec::real("depth_range")
-                .def(0.3)
-                .range(0.01, 10.0)
-                .describe("m: a box keeps its points within this of its object's depth (median depth of the "
-                          "pixels only it claims): not the background"))
-        .param(ParamSpec::integer("min_points")
-                   .def(30)
-                   .range(1, 1e7)
-                   .describe("boxes with fewer scene points are not detections"))
-        .param(ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
-            "m: points further under the plane are left out of the footprints"));
+          .bind(&O::max_retry_after_s, ParamSpec::real("max_retry_after_s")
+                                           .def(30.0)
+                                           .range(0.0, 3600.0)
+                                           .describe("s: a longer Retry-After is cut to this"))
+          .include(&O::band, detectors::height_band_params())
+          .bind(&O::depth_range,
+                ParamSpec::real("depth_range")
+                    .def(0.3)
+                    .range(0.01, 10.0)
+                    .describe(
+                        "m: a box keeps its points within this of its object's depth (median depth of the "
+                        "pixels only it claims): not the background"))
+          .bind(&O::min_points, ParamSpec::integer("min_points")
+                                    .def(30)
+                                    .range(1, 1e7)
+                                    .describe("boxes with fewer scene points are not detections"))
+          .bind(&O::below, ParamSpec::real("below").def(0.02).range(0.0, 1.0).describe(
+                               "m: points further under the plane are left out of the footprints"));
+  return bindings;
+}
+
+class HttpOpenVocabDetector final : public Detector {
+ public:
+  explicit HttpOpenVocabDetector(const StageConfig& config)
+      : HttpOpenVocabDetector(http_open_vocab_params().read(config.params)) {}
+
+  static PluginDescriptor describe() {
+    return http_open_vocab_params().declare(
+        describe_kind("http_open_vocab", "1.0.0",
+                      "objects of an RGB-D scene from an open-vocabulary detector server over HTTP "
+                      "(docs/detector-protocol.md)"));
   }
 
   Detections detect(const DetectorInputs& in, RunContext& ctx) override {
@@ -194,6 +207,30 @@ class HttpOpenVocabDetector final : public Detector {
   }
 
  private:
+  explicit HttpOpenVocabDetector(HttpOpenVocabOptions o)
+      : url_(std::move(o.url)),
+        categories_(std::move(o.categories)),
+        from_instruction_(o.from_instruction),
+        api_key_env_(std::move(o.api_key_env)),
+        timeout_s_(o.timeout_s),
+        nms_iou_(o.nms_iou) {
+    ask_.box_threshold = o.box_threshold;
+    ask_.text_threshold = o.text_threshold;
+    retry_.max_retries = o.max_retries;
+    retry_.backoff_s = o.backoff_s;
+    retry_.max_retry_after_s = o.max_retry_after_s;
+    detectors::check_height_band(o.band, "http_open_vocab");
+    masks_.band = o.band;
+    masks_.depth_range = o.depth_range;
+    options_.min_points = o.min_points;
+    options_.below = o.below;
+    if (const char* key = api_key_env_.empty() ? nullptr : std::getenv(api_key_env_.c_str())) api_key_ = key;
+    if (url_.rfind("http://", 0) != 0 && url_.rfind("https://", 0) != 0)
+      throw InputError("http_open_vocab: url must start with http:// or https:// (got '" +
+                       http::redact(url_, api_key_) + "')");
+    if (from_instruction_) table_ = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
+  }
+
   std::vector<BoxDetection> call_server(const RgbImage& rgb, const DetectRequest& ask,
                                         RunContext& ctx) const {
     http::Request request;

@@ -7,8 +7,7 @@
 
 #include <string>
 
-#include "gopla/kernel/descriptor.hpp"
-#include "gopla/kernel/param.hpp"
+#include "gopla/kernel/param_binding.hpp"
 
 namespace gopla::detectors {
 
@@ -18,10 +17,11 @@ struct HeightBand {
   double max_height = 1.0;           // m: and at most this high
 };
 
-// Adds the parameters distance_threshold, min_height and max_height.
-void add_height_band_params(PluginDescriptor& descriptor);
+// The parameters distance_threshold, min_height and max_height, for a
+// detector's options to include().
+[[nodiscard]] const ParamBindings<HeightBand>& height_band_params();
 
-// Their values; InputError naming `plugin` unless max_height exceeds min_height.
-[[nodiscard]] HeightBand height_band_from(const Params& params, const std::string& plugin);
+// InputError naming `plugin` unless max_height exceeds min_height.
+void check_height_band(const HeightBand& band, const std::string& plugin);
 
 }  // namespace gopla::detectors
