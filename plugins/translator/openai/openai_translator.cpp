@@ -1,10 +1,15 @@
 #include "openai_translator.hpp"
 
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "gopla/http/encoding.hpp"
 #include "gopla/http/redact.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/types/scene.hpp"
 #include "prompt.hpp"
 #include "reference_image.hpp"
@@ -48,26 +53,122 @@ std::string key_from_environment(const std::string& variable) {
   return value == nullptr ? std::string() : std::string(value);
 }
 
+// The HTTP exchange's parameters, the first of the translator's.
+const ParamBindings<ChatSettings>& chat_params() {
+  using C = ChatSettings;
+  static const auto bindings =
+      ParamBindings<C>()
+          .bind(&C::base_url,
+                ParamSpec::string("base_url")
+                    .def("https://api.openai.com/v1")
+                    .describe(
+                        "server root; POST {base_url}/chat/completions (Ollama: http://127.0.0.1:11434/v1)"))
+          .bind(&C::model,
+                ParamSpec::string("model").def("gpt-4o").describe("model name as the server knows it"))
+          .bind(&C::api_key_env,
+                ParamSpec::string("api_key_env")
+                    .def("OPENAI_API_KEY")
+                    .describe("NAME of the environment variable holding the API key (never the key itself); "
+                              "unset or empty: no Authorization header (local servers)"))
+          .bind(&C::timeout_s, ParamSpec::real("timeout_s")
+                                   .def(60.0)
+                                   .range(0.05, 3600.0)
+                                   .describe("s: limit of one HTTP exchange, connection included"))
+          .bind_with<int>(
+              ParamSpec::integer("max_retries")
+                  .def(2)
+                  .range(0, 10)
+                  .describe("retries after 429, 5xx, a timeout or a refused connection (401/403: none)"),
+              [](C& c, int v) { c.retry.max_retries = v; })
+          .bind_with<double>(
+              ParamSpec::real("backoff_s")
+                  .def(1.0)
+                  .range(0.0, 600.0)
+                  .describe(
+                      "s: first wait before a retry, doubled each time (a Retry-After header overrides it)"),
+              [](C& c, double v) { c.retry.backoff_s = v; })
+          .bind_with<double>(ParamSpec::real("max_retry_after_s")
+                                 .def(30.0)
+                                 .range(0.0, 3600.0)
+                                 .describe("s: a longer Retry-After is cut to this"),
+                             [](C& c, double v) { c.retry.max_retry_after_s = v; })
+          .bind(&C::temperature,
+                ParamSpec::real("temperature").def(0.0).range(0.0, 2.0).describe("sampling temperature"))
+          .bind(&C::max_tokens, ParamSpec::integer("max_tokens")
+                                    .def(512)
+                                    .range(16, 65536)
+                                    .describe("limit of the reply's length"));
+  return bindings;
+}
+
+}  // namespace
+
+// The translator's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct OpenAiOptions {
+  ChatSettings chat;  // all but api_key, which comes from the variable api_key_env names
+  int max_plans = 0;
+  bool json_schema = false;
+  bool send_image = false;
+  int image_max_side = 0;
+  std::optional<std::filesystem::path> reference;
+  std::string fallback;
+};
+
+namespace {
+
+const ParamBindings<OpenAiOptions>& openai_params() {
+  using O = OpenAiOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .include(&O::chat, chat_params())
+          .bind(&O::max_plans, ParamSpec::integer("max_plans")
+                                   .def(3)
+                                   .range(1, 16)
+                                   .describe("a reply may hold 1 to this many plans"))
+          .bind(&O::json_schema,
+                ParamSpec::boolean("json_schema")
+                    .def(true)
+                    .describe("ask for response_format json_schema (OpenAI, vLLM, Ollama, llama.cpp); false: "
+                              "the schema goes into the prompt"))
+          .bind(
+              &O::send_image,
+              ParamSpec::boolean("send_image")
+                  .def(true)
+                  .describe("send the set-of-mark image (false for text-only models: the object list only)"))
+          .bind(&O::image_max_side,
+                ParamSpec::integer("image_max_side")
+                    .def(1024)
+                    .range(64, 8192)
+                    .describe("px: the image is scaled down to at most this on its longer side"))
+          .bind(&O::reference,
+                ParamSpec::path("reference")
+                    .describe(
+                        "a reference arrangement to copy (image file, or scene folder with rgb.png): sent "
+                        "as a second "
+                        "picture; the instruction may then be empty"))
+          .bind(
+              &O::fallback,
+              ParamSpec::enumeration("fallback", {"rule_based", "none"})
+                  .def("rule_based")
+                  .describe("translator used when the model fails (the failure goes into the plans' notes); "
+                            "none: the stage fails"));
+  return bindings;
+}
+
 }  // namespace
 
 OpenAiTranslator::OpenAiTranslator(const StageConfig& config)
-    : max_plans_(config.params.get<int>("max_plans")),
-      json_schema_(config.params.get<bool>("json_schema")),
-      send_image_(config.params.get<bool>("send_image")),
-      image_max_side_(config.params.get<int>("image_max_side")),
-      fallback_name_(config.params.get<std::string>("fallback")) {
-  if (config.params.has("reference"))
-    reference_ = load_reference_image(config.params.get<std::filesystem::path>("reference"), image_max_side_);
-  chat_.base_url = config.params.get<std::string>("base_url");
-  chat_.model = config.params.get<std::string>("model");
-  chat_.api_key_env = config.params.get<std::string>("api_key_env");
+    : OpenAiTranslator(config, openai_params().read(config.params)) {}
+
+OpenAiTranslator::OpenAiTranslator(const StageConfig& config, OpenAiOptions o)
+    : chat_(std::move(o.chat)),
+      max_plans_(o.max_plans),
+      json_schema_(o.json_schema),
+      send_image_(o.send_image),
+      image_max_side_(o.image_max_side),
+      fallback_name_(std::move(o.fallback)) {
+  if (o.reference) reference_ = load_reference_image(*o.reference, image_max_side_);
   chat_.api_key = key_from_environment(chat_.api_key_env);
-  chat_.timeout_s = config.params.get<double>("timeout_s");
-  chat_.retry.max_retries = config.params.get<int>("max_retries");
-  chat_.retry.backoff_s = config.params.get<double>("backoff_s");
-  chat_.retry.max_retry_after_s = config.params.get<double>("max_retry_after_s");
-  chat_.temperature = config.params.get<double>("temperature");
-  chat_.max_tokens = config.params.get<int>("max_tokens");
   if (chat_.base_url.rfind("http://", 0) != 0 && chat_.base_url.rfind("https://", 0) != 0)
     throw InputError("openai: base_url must start with http:// or https:// (got '" +
                      http::redact(chat_.base_url, chat_.api_key) + "')");
@@ -78,61 +179,10 @@ OpenAiTranslator::OpenAiTranslator(const StageConfig& config)
 OpenAiTranslator::~OpenAiTranslator() = default;
 
 PluginDescriptor OpenAiTranslator::describe() {
-  return describe_kind(kName, "1.0.0",
-                       "instruction + set-of-mark image -> plans by an OpenAI-compatible multimodal LLM "
-                       "(hosted, Ollama, vLLM, llama.cpp), with a fallback translator")
-      .param(
-          ParamSpec::string("base_url")
-              .def("https://api.openai.com/v1")
-              .describe("server root; POST {base_url}/chat/completions (Ollama: http://127.0.0.1:11434/v1)"))
-      .param(ParamSpec::string("model").def("gpt-4o").describe("model name as the server knows it"))
-      .param(ParamSpec::string("api_key_env")
-                 .def("OPENAI_API_KEY")
-                 .describe("NAME of the environment variable holding the API key (never the key itself); "
-                           "unset or empty: no Authorization header (local servers)"))
-      .param(ParamSpec::real("timeout_s")
-                 .def(60.0)
-                 .range(0.05, 3600.0)
-                 .describe("s: limit of one HTTP exchange, connection included"))
-      .param(ParamSpec::integer("max_retries")
-                 .def(2)
-                 .range(0, 10)
-                 .describe("retries after 429, 5xx, a timeout or a refused connection (401/403: none)"))
-      .param(ParamSpec::real("backoff_s")
-                 .def(1.0)
-                 .range(0.0, 600.0)
-                 .describe(
-                     "s: first wait before a retry, doubled each time (a Retry-After header overrides it)"))
-      .param(ParamSpec::real("max_retry_after_s")
-                 .def(30.0)
-                 .range(0.0, 3600.0)
-                 .describe("s: a longer Retry-After is cut to this"))
-      .param(ParamSpec::real("temperature").def(0.0).range(0.0, 2.0).describe("sampling temperature"))
-      .param(
-          ParamSpec::integer("max_tokens").def(512).range(16, 65536).describe("limit of the reply's length"))
-      .param(ParamSpec::integer("max_plans")
-                 .def(3)
-                 .range(1, 16)
-                 .describe("a reply may hold 1 to this many plans"))
-      .param(ParamSpec::boolean("json_schema")
-                 .def(true)
-                 .describe("ask for response_format json_schema (OpenAI, vLLM, Ollama, llama.cpp); false: "
-                           "the schema goes into the prompt"))
-      .param(ParamSpec::boolean("send_image")
-                 .def(true)
-                 .describe("send the set-of-mark image (false for text-only models: the object list only)"))
-      .param(ParamSpec::integer("image_max_side")
-                 .def(1024)
-                 .range(64, 8192)
-                 .describe("px: the image is scaled down to at most this on its longer side"))
-      .param(ParamSpec::path("reference")
-                 .describe("a reference arrangement to copy (image file, or scene folder with rgb.png): sent "
-                           "as a second "
-                           "picture; the instruction may then be empty"))
-      .param(ParamSpec::enumeration("fallback", {"rule_based", "none"})
-                 .def("rule_based")
-                 .describe("translator used when the model fails (the failure goes into the plans' notes); "
-                           "none: the stage fails"));
+  return openai_params().declare(
+      describe_kind(kName, "1.0.0",
+                    "instruction + set-of-mark image -> plans by an OpenAI-compatible multimodal LLM "
+                    "(hosted, Ollama, vLLM, llama.cpp), with a fallback translator"));
 }
 
 Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {

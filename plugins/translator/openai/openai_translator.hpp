@@ -30,6 +30,8 @@
 
 namespace gopla::openai {
 
+struct OpenAiOptions;  // its parameters, in the .cpp
+
 class OpenAiTranslator final : public Translator {
  public:
   explicit OpenAiTranslator(const StageConfig& config);
@@ -40,6 +42,8 @@ class OpenAiTranslator final : public Translator {
   Plans translate(const TranslatorInputs& in, RunContext& ctx) override;
 
  private:
+  OpenAiTranslator(const StageConfig& config, OpenAiOptions o);
+
   // Plans from the model, or ChatFailure / InvalidReply thrown.
   Plans ask_model(const TranslatorInputs& in, RunContext& ctx);
   Plans fall_back(const TranslatorInputs& in, RunContext& ctx, const std::string& failure);

@@ -18,12 +18,17 @@
 //
 // `gopla place --reference DIR` sets it up over the pipeline's translator.
 #include <algorithm>
+#include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/stages/translator.hpp"
@@ -37,35 +42,51 @@ Eigen::Vector2d planar(const Detection& d) {
   return d.center.head<2>();
 }
 
+// The translator's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct ReferenceOptions {
+  std::filesystem::path scene;
+  std::int64_t max_plans = 0;
+  double gap_limit = 0;
+  std::string object_class;  // unset: empty, the placed object's category
+};
+
+const ParamBindings<ReferenceOptions>& reference_params() {
+  using O = ReferenceOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::scene,
+                ParamSpec::path("scene").mandatory().describe(
+                    "the reference: a generated sample folder, a folder with layout.yaml, or a layout YAML"))
+          .bind(
+              &O::max_plans,
+              ParamSpec::integer("max_plans")
+                  .def(3)
+                  .range(1, 9)
+                  .describe(
+                      "plans kept: the relations to the nearest reference anchors that the target scene has"))
+          .bind(&O::gap_limit,
+                ParamSpec::real("gap_limit")
+                    .def(0.25)
+                    .range(0.0, 10.0)
+                    .describe("m: reference anchors whose footprint is at most this far from the object's"))
+          .bind(
+              &O::object_class,
+              ParamSpec::string("object_class")
+                  .describe(
+                      "the category of the object in the reference (default: the placed object's category)"));
+  return bindings;
+}
+
 class ReferenceTranslator final : public Translator {
  public:
   explicit ReferenceTranslator(const StageConfig& config)
-      : scene_(config.params.get<std::filesystem::path>("scene")),
-        max_plans_(static_cast<std::size_t>(config.params.get<std::int64_t>("max_plans"))),
-        gap_limit_(config.params.get<double>("gap_limit")),
-        object_class_(config.params.get_or<std::string>("object_class", {})),
-        reference_(read_reference_scene(scene_)) {}
+      : ReferenceTranslator(reference_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("reference", "1.0.0",
-                         "plans copied from a reference scene's arrangement (its scene graph), anchors "
-                         "matched to the detections by class")
-        .param(ParamSpec::path("scene").mandatory().describe(
-            "the reference: a generated sample folder, a folder with layout.yaml, or a layout YAML"))
-        .param(
-            ParamSpec::integer("max_plans")
-                .def(3)
-                .range(1, 9)
-                .describe(
-                    "plans kept: the relations to the nearest reference anchors that the target scene has"))
-        .param(ParamSpec::real("gap_limit")
-                   .def(0.25)
-                   .range(0.0, 10.0)
-                   .describe("m: reference anchors whose footprint is at most this far from the object's"))
-        .param(
-            ParamSpec::string("object_class")
-                .describe(
-                    "the category of the object in the reference (default: the placed object's category)"));
+    return reference_params().declare(
+        describe_kind("reference", "1.0.0",
+                      "plans copied from a reference scene's arrangement (its scene graph), anchors "
+                      "matched to the detections by class"));
   }
 
   Plans translate(const TranslatorInputs& in, RunContext& /*ctx*/) override {
@@ -102,6 +123,13 @@ class ReferenceTranslator final : public Translator {
   }
 
  private:
+  explicit ReferenceTranslator(ReferenceOptions o)
+      : scene_(std::move(o.scene)),
+        max_plans_(static_cast<std::size_t>(o.max_plans)),
+        gap_limit_(o.gap_limit),
+        object_class_(std::move(o.object_class)),
+        reference_(read_reference_scene(scene_)) {}
+
   // The reference object to place: a sample's own object, else the one of the
   // category that the target scene lacks most (farthest from its detections
   // of that class), else the first.

@@ -1,6 +1,13 @@
 #include "rule_based_translator.hpp"
 
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "gopla/kernel/error.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "handedness.hpp"
 #include "object_info.hpp"
 #include "parser.hpp"
@@ -20,60 +27,95 @@ std::vector<Relation> near_order(const std::string& first) {
 
 }  // namespace
 
+// The translator's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct RuleBasedOptions {
+  std::optional<std::filesystem::path> categories;  // unset: the project's table
+  double synonym_threshold = 0;
+  double unknown_word_threshold = 0;
+  double least_guess = 0;
+  std::vector<Relation> near_preference;  // default_relation_for_near first, then the others
+  std::vector<std::string> work_objects;
+  Ambiguity ambiguity = Ambiguity::NearestMiddle;
+};
+
+namespace {
+
+const ParamBindings<RuleBasedOptions>& rule_based_params() {
+  using O = RuleBasedOptions;
+  static const auto bindings = [] {
+    ValueList work;
+    for (const auto& w : default_work_objects()) work.emplace_back(w);
+    return ParamBindings<O>()
+        .bind(&O::categories,
+              ParamSpec::path("categories")
+                  .describe("category table (names, aliases, WordNet senses, sizes); default: the project's "
+                            "data/categories.yaml"))
+        .bind(&O::synonym_threshold,
+              ParamSpec::real("synonym_threshold")
+                  .def(0.55)
+                  .range(0.0, 1.0)
+                  .describe(
+                      "a named category absent from the scene is replaced by the most similar present one "
+                      "when WordNet similarity x size affinity reaches this ('cup' -> a mug)"))
+        .bind(&O::unknown_word_threshold,
+              ParamSpec::real("unknown_word_threshold")
+                  .def(0.9)
+                  .range(0.0, 1.0)
+                  .describe("WordNet similarity a word outside the category table needs to stand for a scene "
+                            "category ('goblet' -> a cup or glass; 'teapot' stays not found)"))
+        .bind(
+            &O::least_guess,
+            ParamSpec::real("least_guess")
+                .def(0.05)
+                .range(0.0, 1.0)
+                .describe("when no detection is named as the category asked for, a recogniser's guess of at "
+                          "least this lets a detection stand for it (the likeliest, with those at least half "
+                          "as likely); below it the anchor is not found"))
+        .bind_with<std::string>(
+            ParamSpec::enumeration("default_relation_for_near", {"right", "left", "front", "behind"})
+                .def("right")
+                .describe(
+                    "'next to' side when several sides have the same free room (then right, left, front, "
+                    "behind)"),
+            [](O& o, const std::string& v) { o.near_preference = near_order(v); })
+        .bind(
+            &O::work_objects,
+            ParamSpec::list("work_objects", ParamType::String)
+                .def(work)
+                .describe("handedness anchors by priority ('I am left-handed' -> left of the first present); "
+                          "none present: the object nearest the support's centre"))
+        .bind_with<std::string>(
+            ParamSpec::enumeration("ambiguous", {"nearest_middle", "report"})
+                .def("nearest_middle")
+                .describe("a singular reference matching several objects ('the bowl' with two bowls): take "
+                          "the one nearest the support's middle (noted in the rationale), or report: the "
+                          "infeasible answer ambiguous_anchor listing them, so a robot can ask back"),
+            [](O& o, const std::string& v) {
+              o.ambiguity = v == "report" ? Ambiguity::Report : Ambiguity::NearestMiddle;
+            });
+  }();
+  return bindings;
+}
+
+}  // namespace
+
 RuleBasedTranslator::RuleBasedTranslator(const StageConfig& config)
-    : table_(geometry::CategoryTable::load(config.params.has("categories")
-                                               ? config.params.get<std::filesystem::path>("categories")
-                                               : geometry::CategoryTable::default_file())),
-      synonym_threshold_(config.params.get<double>("synonym_threshold")),
-      unknown_word_threshold_(config.params.get<double>("unknown_word_threshold")),
-      least_guess_(config.params.get<double>("least_guess")),
-      near_preference_(near_order(config.params.get<std::string>("default_relation_for_near"))),
-      work_objects_(config.params.get<std::vector<std::string>>("work_objects")),
-      ambiguity_(config.params.get<std::string>("ambiguous") == "report" ? Ambiguity::Report
-                                                                         : Ambiguity::NearestMiddle) {}
+    : RuleBasedTranslator(rule_based_params().read(config.params)) {}
+
+RuleBasedTranslator::RuleBasedTranslator(RuleBasedOptions o)
+    : table_(geometry::CategoryTable::load(o.categories ? *o.categories
+                                                        : geometry::CategoryTable::default_file())),
+      synonym_threshold_(o.synonym_threshold),
+      unknown_word_threshold_(o.unknown_word_threshold),
+      least_guess_(o.least_guess),
+      near_preference_(std::move(o.near_preference)),
+      work_objects_(std::move(o.work_objects)),
+      ambiguity_(o.ambiguity) {}
 
 PluginDescriptor RuleBasedTranslator::describe() {
-  ValueList work;
-  for (const auto& w : default_work_objects()) work.emplace_back(w);
-  return describe_kind(
-             "rule_based", "1.0.0",
-             "English instruction -> plans by phrase tables and scene geometry (no model, no network)")
-      .param(ParamSpec::path("categories")
-                 .describe("category table (names, aliases, WordNet senses, sizes); default: the project's "
-                           "data/categories.yaml"))
-      .param(
-          ParamSpec::real("synonym_threshold")
-              .def(0.55)
-              .range(0.0, 1.0)
-              .describe("a named category absent from the scene is replaced by the most similar present one "
-                        "when WordNet similarity x size affinity reaches this ('cup' -> a mug)"))
-      .param(ParamSpec::real("unknown_word_threshold")
-                 .def(0.9)
-                 .range(0.0, 1.0)
-                 .describe("WordNet similarity a word outside the category table needs to stand for a scene "
-                           "category ('goblet' -> a cup or glass; 'teapot' stays not found)"))
-      .param(
-          ParamSpec::real("least_guess")
-              .def(0.05)
-              .range(0.0, 1.0)
-              .describe("when no detection is named as the category asked for, a recogniser's guess of at "
-                        "least this lets a detection stand for it (the likeliest, with those at least half "
-                        "as likely); below it the anchor is not found"))
-      .param(
-          ParamSpec::enumeration("default_relation_for_near", {"right", "left", "front", "behind"})
-              .def("right")
-              .describe("'next to' side when several sides have the same free room (then right, left, front, "
-                        "behind)"))
-      .param(
-          ParamSpec::list("work_objects", ParamType::String)
-              .def(work)
-              .describe("handedness anchors by priority ('I am left-handed' -> left of the first present); "
-                        "none present: the object nearest the support's centre"))
-      .param(ParamSpec::enumeration("ambiguous", {"nearest_middle", "report"})
-                 .def("nearest_middle")
-                 .describe("a singular reference matching several objects ('the bowl' with two bowls): take "
-                           "the one nearest the support's middle (noted in the rationale), or report: the "
-                           "infeasible answer ambiguous_anchor listing them, so a robot can ask back"));
+  return rule_based_params().declare(describe_kind(
+      "rule_based", "1.0.0",
+      "English instruction -> plans by phrase tables and scene geometry (no model, no network)"));
 }
 
 Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {

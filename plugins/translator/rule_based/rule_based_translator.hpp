@@ -15,6 +15,8 @@
 
 namespace gopla::rule_based {
 
+struct RuleBasedOptions;  // its parameters, in the .cpp
+
 class RuleBasedTranslator final : public Translator {
  public:
   explicit RuleBasedTranslator(const StageConfig& config);
@@ -24,6 +26,8 @@ class RuleBasedTranslator final : public Translator {
   Plans translate(const TranslatorInputs& in, RunContext& ctx) override;
 
  private:
+  explicit RuleBasedTranslator(RuleBasedOptions o);
+
   geometry::CategoryTable table_;
   double synonym_threshold_;
   double unknown_word_threshold_;
