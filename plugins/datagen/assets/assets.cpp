@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
 #include "gopla/geometry/categories.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
@@ -107,33 +109,44 @@ Rgb8 hsv_to_rgb(const Eigen::Vector3d& hsv) {
 
 }  // namespace
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct AssetsOptions {
+  std::optional<std::filesystem::path> mesh_dir;  // unset: procedural shapes only
+  int shapes = 0;
+  double hue = 0, saturation = 0, value = 0;
+};
+
+const ParamBindings<AssetsOptions>& assets_params() {
+  using O = AssetsOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::mesh_dir,
+                ParamSpec::path("mesh_dir")
+                    .describe("folder of user meshes: <category>*.obj|ply|stl or <category>/...; "
+                              "unset: procedural only"))
+          .bind(&O::shapes,
+                ParamSpec::integer("shapes")
+                    .def(16)
+                    .range(1, 1000000)
+                    .describe("procedural instances per category to draw from (1: keep each object's)"))
+          .bind(&O::hue,
+                ParamSpec::real("hue").def(0.04).range(0, 0.5).describe("hue shift, at most (turns)"))
+          .bind(&O::saturation,
+                ParamSpec::real("saturation").def(0.15).range(0, 1).describe("saturation change, at most"))
+          .bind(&O::value, ParamSpec::real("value").def(0.2).range(0, 1).describe(
+                               "brightness change, at most (relative)"));
+  return bindings;
+}
+
 class AssetSampler final : public SceneTransform {
  public:
   explicit AssetSampler(const StageConfig& config)
-      : id_(config.id),
-        shapes_(config.params.get<int>("shapes")),
-        hue_(config.params.get<double>("hue")),
-        saturation_(config.params.get<double>("saturation")),
-        value_(config.params.get<double>("value")) {
-    if (config.params.has("mesh_dir"))
-      meshes_ = index_meshes(config.params.get<std::filesystem::path>("mesh_dir"),
-                             geometry::CategoryTable::load(geometry::CategoryTable::default_file()).names());
-  }
+      : AssetSampler(config, assets_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(kinds::kAssetSampler, "assets", "1.0.0",
-                         "procedural shape instances or user meshes per category, colour variation")
-        .param(ParamSpec::path("mesh_dir")
-                   .describe("folder of user meshes: <category>*.obj|ply|stl or <category>/...; unset: "
-                             "procedural only"))
-        .param(ParamSpec::integer("shapes")
-                   .def(16)
-                   .range(1, 1000000)
-                   .describe("procedural instances per category to draw from (1: keep each object's)"))
-        .param(ParamSpec::real("hue").def(0.04).range(0, 0.5).describe("hue shift, at most (turns)"))
-        .param(ParamSpec::real("saturation").def(0.15).range(0, 1).describe("saturation change, at most"))
-        .param(
-            ParamSpec::real("value").def(0.2).range(0, 1).describe("brightness change, at most (relative)"));
+    return assets_params().declare(
+        describe_kind(kinds::kAssetSampler, "assets", "1.0.0",
+                      "procedural shape instances or user meshes per category, colour variation"));
   }
 
   GeneratedScene transform(const GenerationJob& job, GeneratedScene scene, RunContext& ctx) override {
@@ -163,6 +176,13 @@ class AssetSampler final : public SceneTransform {
   }
 
  private:
+  AssetSampler(const StageConfig& config, const AssetsOptions& o)
+      : id_(config.id), shapes_(o.shapes), hue_(o.hue), saturation_(o.saturation), value_(o.value) {
+    if (o.mesh_dir)
+      meshes_ = index_meshes(*o.mesh_dir,
+                             geometry::CategoryTable::load(geometry::CategoryTable::default_file()).names());
+  }
+
   std::string id_;
   int shapes_;
   double hue_, saturation_, value_;

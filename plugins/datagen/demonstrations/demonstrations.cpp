@@ -7,22 +7,74 @@
 //     kind: layout_source
 //     plugin: demonstrations
 //     params: { index: ../../data/demos/index.yaml, split: train, donors: 1 }
+#include <optional>
+
 #include <yaml-cpp/yaml.h>
 
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
 #include "gopla/kernel/input_limits.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct DemonstrationsOptions {
+  std::optional<std::filesystem::path> index;  // unset: gopla's data/demos/index.yaml
+  std::string split;
+  int donors = 1;
+};
+
+const ParamBindings<DemonstrationsOptions>& demonstrations_params() {
+  using O = DemonstrationsOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::index, ParamSpec::path("index").describe(
+                               "the demonstration index; unset: data/demos/index.yaml of gopla"))
+          .bind(&O::split, ParamSpec::enumeration("split", {"train", "test", "all"})
+                               .def("train")
+                               .describe("which demonstrations to draw from"))
+          .bind(&O::donors, ParamSpec::integer("donors").def(1).range(0, 8).describe(
+                                "further demonstrations drawn per sample as crossover partners"));
+  return bindings;
+}
+
 class DemonstrationSource final : public LayoutSource {
  public:
-  explicit DemonstrationSource(const StageConfig& config) : id_(config.id) {
-    const std::filesystem::path index =
-        config.params.has("index") ? config.params.get<std::filesystem::path>("index") : default_demo_index();
-    const std::string split = config.params.get<std::string>("split");
-    donors_ = config.params.get<int>("donors");
+  explicit DemonstrationSource(const StageConfig& config)
+      : DemonstrationSource(config, demonstrations_params().read(config.params)) {}
+
+  static PluginDescriptor describe() {
+    return demonstrations_params().declare(
+        describe_kind("demonstrations", "1.0.0", "human arrangement scenes from a demonstration index"));
+  }
+
+  GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
+    Rng rng(job.stream(salt_of(id_)));
+    GeneratedScene scene;
+    const std::size_t base = rng.below(demos_.size());
+    scene.layout = demos_[base];
+    scene.layout.source = std::filesystem::path(scene.layout.source).filename().string();
+    nlohmann::json donors = nlohmann::json::array();
+    for (int k = 0; k < donors_; ++k) {
+      std::size_t pick = rng.below(demos_.size());
+      if (demos_.size() > 1 && pick == base) pick = (pick + 1 + rng.below(demos_.size() - 1)) % demos_.size();
+      scene.donors.push_back(demos_[pick]);
+      donors.push_back(std::filesystem::path(demos_[pick].source).filename().string());
+    }
+    scene.history.push_back({{"stage", id_},
+                             {"plugin", "demonstrations"},
+                             {"demo", std::filesystem::path(scene.layout.source).filename().string()},
+                             {"donors", donors}});
+    return scene;
+  }
+
+ private:
+  DemonstrationSource(const StageConfig& config, const DemonstrationsOptions& o)
+      : id_(config.id), donors_(o.donors) {
+    const std::filesystem::path index = o.index ? *o.index : default_demo_index();
+    const std::string& split = o.split;
     YAML::Node root;
     try {
       limits::check_file_size(limits::kYamlBytes, index.string());
@@ -49,38 +101,6 @@ class DemonstrationSource final : public LayoutSource {
       throw InputError(index.string() + ": no demonstration of split '" + split + "' in the index");
   }
 
-  static PluginDescriptor describe() {
-    return describe_kind("demonstrations", "1.0.0", "human arrangement scenes from a demonstration index")
-        .param(ParamSpec::path("index").describe(
-            "the demonstration index; unset: data/demos/index.yaml of gopla"))
-        .param(ParamSpec::enumeration("split", {"train", "test", "all"})
-                   .def("train")
-                   .describe("which demonstrations to draw from"))
-        .param(ParamSpec::integer("donors").def(1).range(0, 8).describe(
-            "further demonstrations drawn per sample as crossover partners"));
-  }
-
-  GeneratedScene generate(const GenerationJob& job, RunContext& /*ctx*/) override {
-    Rng rng(job.stream(salt_of(id_)));
-    GeneratedScene scene;
-    const std::size_t base = rng.below(demos_.size());
-    scene.layout = demos_[base];
-    scene.layout.source = std::filesystem::path(scene.layout.source).filename().string();
-    nlohmann::json donors = nlohmann::json::array();
-    for (int k = 0; k < donors_; ++k) {
-      std::size_t pick = rng.below(demos_.size());
-      if (demos_.size() > 1 && pick == base) pick = (pick + 1 + rng.below(demos_.size() - 1)) % demos_.size();
-      scene.donors.push_back(demos_[pick]);
-      donors.push_back(std::filesystem::path(demos_[pick].source).filename().string());
-    }
-    scene.history.push_back({{"stage", id_},
-                             {"plugin", "demonstrations"},
-                             {"demo", std::filesystem::path(scene.layout.source).filename().string()},
-                             {"donors", donors}});
-    return scene;
-  }
-
- private:
   std::string id_;
   int donors_ = 1;
   std::vector<geometry::Layout> demos_;

@@ -36,6 +36,7 @@
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
 #include "gopla/geometry/procedural.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
@@ -59,60 +60,60 @@ Eigen::Vector2d aabb_half(const Eigen::Vector2d& half, double yaw) {
 
 }  // namespace
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct DensityOptions {
+  std::vector<int> objects;
+  std::vector<double> spread;
+  std::vector<std::string> categories;
+  double clearance = 0;
+  double near = 0;
+  int tries = 0;
+};
+
+const ParamBindings<DensityOptions>& density_params() {
+  using O = DensityOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::objects,
+                ParamSpec::list("objects", ParamType::Int)
+                    .def(ValueList{5, 12})
+                    .range(1, 1000)
+                    .describe("[min, max] objects in the layout (drawn uniformly per sample); a scene "
+                              "that cannot reach min is rejected"))
+          .bind(&O::spread,
+                ParamSpec::list("spread", ParamType::Double)
+                    .def(ValueList{1.0, 1.0})
+                    .range(0.05, 4)
+                    .describe("[min, max] factor on the table objects' positions about the table centre "
+                              "(drawn per sample): < 1 packs them, > 1 spreads them"))
+          .bind(&O::categories,
+                ParamSpec::list("categories", ParamType::String)
+                    .def(ValueList{})
+                    .describe("categories of added objects; empty: the categories of the scene"))
+          .bind(&O::clearance,
+                ParamSpec::real("clearance")
+                    .def(0.01)
+                    .range(-0.05, 0.5)
+                    .describe("least gap between an added object's footprint and the others (m); "
+                              "negative: overlaps up to that depth, for the refiner to resolve"))
+          .bind(&O::near, ParamSpec::real("near").def(0.0).range(0, 4).describe(
+                              "added objects go within about this distance of a random table object (m); 0: "
+                              "anywhere on the table"))
+          .bind(&O::tries, ParamSpec::integer("tries").def(200).range(1, 100000).describe(
+                               "random spots tried per added object"));
+  return bindings;
+}
+
 class DensityAugmenter final : public SceneTransform {
  public:
   explicit DensityAugmenter(const StageConfig& config)
-      : id_(config.id),
-        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
-        spread_(range_param(config, "spread")),
-        clearance_(config.params.get<double>("clearance")),
-        near_(config.params.get<double>("near")),
-        tries_(config.params.get<int>("tries")) {
-    const std::string where = "stage '" + config.id + "' (" + config.plugin + "): ";
-    const std::vector<std::int64_t> n = config.params.get<std::vector<std::int64_t>>("objects");
-    if (n.size() != 2 || n[0] > n[1] || n[0] < 1)
-      throw InputError(where + "'objects' must be [min, max] with 1 <= min <= max");
-    count_ = {static_cast<int>(n[0]), static_cast<int>(n[1])};
-    if (!(spread_.first > 0)) throw InputError(where + "'spread' must be [min, max] with 0 < min <= max");
-    categories_ = config.params.get<std::vector<std::string>>("categories");
-    for (const std::string& c : categories_) {
-      if (table_.find(c) == nullptr)
-        throw InputError(where + "'categories': unknown category '" + c + "' (not in " +
-                         geometry::CategoryTable::default_file().filename().string() + ")");
-      if (!geometry::is_procedural_category(c))
-        throw InputError(where + "'categories': '" + c + "' has no procedural mesh");
-    }
-    std::sort(categories_.begin(), categories_.end());
-    categories_.erase(std::unique(categories_.begin(), categories_.end()), categories_.end());
-  }
+      : DensityAugmenter(config, density_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(kinds::kAugmenter, "density", "1.0.0",
-                         "object count and packing: removes or adds objects to a drawn count, scales "
-                         "positions about the table centre")
-        .param(ParamSpec::list("objects", ParamType::Int)
-                   .def(ValueList{5, 12})
-                   .range(1, 1000)
-                   .describe("[min, max] objects in the layout (drawn uniformly per sample); a scene "
-                             "that cannot reach min is rejected"))
-        .param(ParamSpec::list("spread", ParamType::Double)
-                   .def(ValueList{1.0, 1.0})
-                   .range(0.05, 4)
-                   .describe("[min, max] factor on the table objects' positions about the table centre "
-                             "(drawn per sample): < 1 packs them, > 1 spreads them"))
-        .param(ParamSpec::list("categories", ParamType::String)
-                   .def(ValueList{})
-                   .describe("categories of added objects; empty: the categories of the scene"))
-        .param(ParamSpec::real("clearance")
-                   .def(0.01)
-                   .range(-0.05, 0.5)
-                   .describe("least gap between an added object's footprint and the others (m); "
-                             "negative: overlaps up to that depth, for the refiner to resolve"))
-        .param(ParamSpec::real("near").def(0.0).range(0, 4).describe(
-            "added objects go within about this distance of a random table object (m); 0: anywhere on "
-            "the table"))
-        .param(ParamSpec::integer("tries").def(200).range(1, 100000).describe(
-            "random spots tried per added object"));
+    return density_params().declare(
+        describe_kind(kinds::kAugmenter, "density", "1.0.0",
+                      "object count and packing: removes or adds objects to a drawn count, scales "
+                      "positions about the table centre"));
   }
 
   GeneratedScene transform(const GenerationJob& job, GeneratedScene scene, RunContext& ctx) override {
@@ -257,11 +258,35 @@ class DensityAugmenter final : public SceneTransform {
   }
 
  private:
+  DensityAugmenter(const StageConfig& config, DensityOptions o)
+      : id_(config.id),
+        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        spread_(min_max(config, "spread", o.spread)),
+        categories_(std::move(o.categories)),
+        clearance_(o.clearance),
+        near_(o.near),
+        tries_(o.tries) {
+    const std::string where = "stage '" + config.id + "' (" + config.plugin + "): ";
+    if (o.objects.size() != 2 || o.objects[0] > o.objects[1] || o.objects[0] < 1)
+      throw InputError(where + "'objects' must be [min, max] with 1 <= min <= max");
+    count_ = {o.objects[0], o.objects[1]};
+    if (!(spread_.first > 0)) throw InputError(where + "'spread' must be [min, max] with 0 < min <= max");
+    for (const std::string& c : categories_) {
+      if (table_.find(c) == nullptr)
+        throw InputError(where + "'categories': unknown category '" + c + "' (not in " +
+                         geometry::CategoryTable::default_file().filename().string() + ")");
+      if (!geometry::is_procedural_category(c))
+        throw InputError(where + "'categories': '" + c + "' has no procedural mesh");
+    }
+    std::sort(categories_.begin(), categories_.end());
+    categories_.erase(std::unique(categories_.begin(), categories_.end()), categories_.end());
+  }
+
   std::string id_;
   geometry::CategoryTable table_;
   std::pair<double, double> spread_;
-  std::pair<int, int> count_;
   std::vector<std::string> categories_;
+  std::pair<int, int> count_;
   double clearance_;
   double near_;
   int tries_;

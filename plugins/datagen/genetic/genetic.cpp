@@ -14,39 +14,57 @@
 #include "gopla/datagen/mutation.hpp"
 #include "gopla/datagen/scene_graph.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp),
+// bound straight to the fields of the crossover's and the mutation's options.
+struct GeneticOptions {
+  CrossoverOptions crossover;
+  MutationOptions mutation;
+};
+
+const ParamBindings<GeneticOptions>& genetic_params() {
+  using C = CrossoverOptions;
+  using M = MutationOptions;
+  static const auto bindings =
+      ParamBindings<GeneticOptions>()
+          .include(
+              &GeneticOptions::crossover,
+              ParamBindings<C>()
+                  .bind(
+                      &C::probability,
+                      ParamSpec::real("crossover_probability").def(0.5).range(0, 1).describe("p_c per donor"))
+                  .bind(&C::keep_receiving_offset,
+                        ParamSpec::boolean("keep_receiving_offset")
+                            .def(false)
+                            .describe("the received subtree sits where the replaced one was")))
+          .include(
+              &GeneticOptions::mutation,
+              ParamBindings<M>()
+                  .bind(
+                      &M::probability,
+                      ParamSpec::real("mutation_probability").def(0.1).range(0, 1).describe("p_m per object"))
+                  .bind(&M::tau_p, ParamSpec::real("tau_p").def(0.75).range(0, 1).describe(
+                                       "functional similarity a mutation must exceed (WordNet Wu-Palmer)"))
+                  .bind(&M::library,
+                        ParamSpec::list("library", ParamType::String)
+                            .def(ValueList{})
+                            .describe("categories objects may mutate into; empty: every category")));
+  return bindings;
+}
+
 class GeneticAugmenter final : public SceneTransform {
  public:
   explicit GeneticAugmenter(const StageConfig& config)
-      : id_(config.id), table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())) {
-    crossover_.probability = config.params.get<double>("crossover_probability");
-    crossover_.keep_receiving_offset = config.params.get<bool>("keep_receiving_offset");
-    mutation_.probability = config.params.get<double>("mutation_probability");
-    mutation_.tau_p = config.params.get<double>("tau_p");
-    mutation_.library = config.params.get<std::vector<std::string>>("library");
-    for (const std::string& name : mutation_.library)
-      if (table_.find(name) == nullptr)
-        throw InputError(id_ + ": library category '" + name + "' is not in " +
-                         geometry::CategoryTable::default_file().filename().string());
-  }
+      : GeneticAugmenter(config, genetic_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(
-               kinds::kAugmenter, "genetic", "1.0.0",
-               "crossover of category-matched scene-graph subtrees, mutation by functional similarity")
-        .param(ParamSpec::real("crossover_probability").def(0.5).range(0, 1).describe("p_c per donor"))
-        .param(ParamSpec::boolean("keep_receiving_offset")
-                   .def(false)
-                   .describe("the received subtree sits where the replaced one was"))
-        .param(ParamSpec::real("mutation_probability").def(0.1).range(0, 1).describe("p_m per object"))
-        .param(ParamSpec::real("tau_p").def(0.75).range(0, 1).describe(
-            "functional similarity a mutation must exceed (WordNet Wu-Palmer)"))
-        .param(ParamSpec::list("library", ParamType::String)
-                   .def(ValueList{})
-                   .describe("categories objects may mutate into; empty: every category"));
+    return genetic_params().declare(describe_kind(
+        kinds::kAugmenter, "genetic", "1.0.0",
+        "crossover of category-matched scene-graph subtrees, mutation by functional similarity"));
   }
 
   GeneratedScene transform(const GenerationJob& job, GeneratedScene scene, RunContext& /*ctx*/) override {
@@ -79,6 +97,17 @@ class GeneticAugmenter final : public SceneTransform {
   }
 
  private:
+  GeneticAugmenter(const StageConfig& config, GeneticOptions o)
+      : id_(config.id),
+        table_(geometry::CategoryTable::load(geometry::CategoryTable::default_file())),
+        crossover_(o.crossover),
+        mutation_(std::move(o.mutation)) {
+    for (const std::string& name : mutation_.library)
+      if (table_.find(name) == nullptr)
+        throw InputError(id_ + ": library category '" + name + "' is not in " +
+                         geometry::CategoryTable::default_file().filename().string());
+  }
+
   std::string id_;
   geometry::CategoryTable table_;
   CrossoverOptions crossover_;

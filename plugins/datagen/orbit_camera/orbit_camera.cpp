@@ -14,6 +14,7 @@
 
 #include "gopla/datagen/rng.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
@@ -24,42 +25,52 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 }  // namespace
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct OrbitCameraOptions {
+  std::vector<double> distance, elevation_deg, azimuth_deg;
+  double target_jitter = 0;
+  bool fit = true;
+  int width = 0, height = 0;
+  double fx = 0;
+};
+
+const ParamBindings<OrbitCameraOptions>& orbit_camera_params() {
+  using O = OrbitCameraOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::distance, ParamSpec::list("distance", ParamType::Double)
+                                  .def(ValueList{0.8, 1.1})
+                                  .describe("[min, max] distance from the target (m)"))
+          .bind(&O::elevation_deg, ParamSpec::list("elevation_deg", ParamType::Double)
+                                       .def(ValueList{35.0, 60.0})
+                                       .describe("[min, max] angle above the table (degrees)"))
+          .bind(&O::azimuth_deg,
+                ParamSpec::list("azimuth_deg", ParamType::Double)
+                    .def(ValueList{-20.0, 20.0})
+                    .describe("[min, max] angle around the table from the viewer's side (degrees)"))
+          .bind(&O::target_jitter, ParamSpec::real("target_jitter")
+                                       .def(0.05)
+                                       .range(0, 1)
+                                       .describe("target moved by up to this (m)"))
+          .bind(&O::fit,
+                ParamSpec::boolean("fit").def(true).describe("move back until every object is in view"))
+          .bind(&O::width, ParamSpec::integer("width").def(640).range(16, 8192).describe("image width (px)"))
+          .bind(&O::height,
+                ParamSpec::integer("height").def(480).range(16, 8192).describe("image height (px)"))
+          .bind(&O::fx,
+                ParamSpec::real("fx").def(525.0).range(1, 1e5).describe("focal length, fx = fy (px)"));
+  return bindings;
+}
+
 class OrbitCamera final : public SceneTransform {
  public:
   explicit OrbitCamera(const StageConfig& config)
-      : id_(config.id),
-        distance_(range_param(config, "distance")),
-        elevation_(range_param(config, "elevation_deg")),
-        azimuth_(range_param(config, "azimuth_deg")),
-        jitter_(config.params.get<double>("target_jitter")),
-        fit_(config.params.get<bool>("fit")) {
-    auto& k = intrinsics_;
-    k.width = config.params.get<int>("width");
-    k.height = config.params.get<int>("height");
-    k.fx = k.fy = config.params.get<double>("fx");
-    k.cx = (k.width - 1) / 2.0;
-    k.cy = (k.height - 1) / 2.0;
-    if (distance_.first <= 0) throw InputError("orbit_camera: distances must be positive");
-  }
+      : OrbitCamera(config, orbit_camera_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(kinds::kCameraSampler, "orbit_camera", "1.0.0",
-                         "camera on a sphere around the objects: distance, elevation, azimuth ranges")
-        .param(ParamSpec::list("distance", ParamType::Double)
-                   .def(ValueList{0.8, 1.1})
-                   .describe("[min, max] distance from the target (m)"))
-        .param(ParamSpec::list("elevation_deg", ParamType::Double)
-                   .def(ValueList{35.0, 60.0})
-                   .describe("[min, max] angle above the table (degrees)"))
-        .param(ParamSpec::list("azimuth_deg", ParamType::Double)
-                   .def(ValueList{-20.0, 20.0})
-                   .describe("[min, max] angle around the table from the viewer's side (degrees)"))
-        .param(
-            ParamSpec::real("target_jitter").def(0.05).range(0, 1).describe("target moved by up to this (m)"))
-        .param(ParamSpec::boolean("fit").def(true).describe("move back until every object is in view"))
-        .param(ParamSpec::integer("width").def(640).range(16, 8192).describe("image width (px)"))
-        .param(ParamSpec::integer("height").def(480).range(16, 8192).describe("image height (px)"))
-        .param(ParamSpec::real("fx").def(525.0).range(1, 1e5).describe("focal length, fx = fy (px)"));
+    return orbit_camera_params().declare(
+        describe_kind(kinds::kCameraSampler, "orbit_camera", "1.0.0",
+                      "camera on a sphere around the objects: distance, elevation, azimuth ranges"));
   }
 
   GeneratedScene transform(const GenerationJob& job, GeneratedScene scene, RunContext& /*ctx*/) override {
@@ -105,6 +116,22 @@ class OrbitCamera final : public SceneTransform {
   }
 
  private:
+  OrbitCamera(const StageConfig& config, const OrbitCameraOptions& o)
+      : id_(config.id),
+        distance_(min_max(config, "distance", o.distance)),
+        elevation_(min_max(config, "elevation_deg", o.elevation_deg)),
+        azimuth_(min_max(config, "azimuth_deg", o.azimuth_deg)),
+        jitter_(o.target_jitter),
+        fit_(o.fit) {
+    auto& k = intrinsics_;
+    k.width = o.width;
+    k.height = o.height;
+    k.fx = k.fy = o.fx;
+    k.cx = (k.width - 1) / 2.0;
+    k.cy = (k.height - 1) / 2.0;
+    if (distance_.first <= 0) throw InputError("orbit_camera: distances must be positive");
+  }
+
   [[nodiscard]] static bool all_in_view(const geometry::LayoutCamera& camera,
                                         const std::vector<Eigen::Vector3d>& points) {
     const Eigen::Isometry3d T_camera_world = geometry::layout_camera_pose(camera).inverse();

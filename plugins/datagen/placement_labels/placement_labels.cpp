@@ -11,73 +11,83 @@
 //     params: { gap_limit: 0.25, subsets: 3, depth_noise: true }
 #include "gopla/datagen/labels.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp),
+// bound straight to the labelling's options; their defaults are its defaults.
+// Counts held as long or Eigen::Index are read as int and widened.
+const ParamBindings<LabelOptions>& placement_labels_params() {
+  using O = LabelOptions;
+  static const auto bindings = [] {
+    const O d;
+    return ParamBindings<O>()
+        .bind(&O::gap_limit, ParamSpec::real("gap_limit")
+                                 .def(d.gap_limit)
+                                 .range(0.01, 2)
+                                 .describe("anchors at most this far from the object's footprint (m)"))
+        .bind_with<int>(ParamSpec::integer("min_anchor_points")
+                            .def(static_cast<int>(d.min_anchor_points))
+                            .range(0, 100000)
+                            .describe("anchors with fewer rendered points give no plan"),
+                        [](O& o, int v) { o.min_anchor_points = v; })
+        .bind(&O::distinct_anchors,
+              ParamSpec::boolean("distinct_anchors")
+                  .def(d.distinct_anchors)
+                  .describe(
+                      "only anchors an instruction can single out (not a bare 'the glass' among look-alike "
+                      "glasses)"))
+        .bind(&O::subset_count, ParamSpec::integer("subsets")
+                                    .def(d.subset_count)
+                                    .range(1, 20)
+                                    .describe("plan subsets per sample"))
+        .bind(&O::max_subset_size, ParamSpec::integer("max_subset_size")
+                                       .def(d.max_subset_size)
+                                       .range(1, 3)
+                                       .describe("plans per subset"))
+        .bind(&O::instructions_per_subset, ParamSpec::integer("instructions_per_subset")
+                                               .def(d.instructions_per_subset)
+                                               .range(0, 10)
+                                               .describe("natural-language instructions per subset"))
+        .bind_with<int>(ParamSpec::integer("scene_points")
+                            .def(static_cast<int>(d.scene_points))
+                            .range(64, 65536)
+                            .describe("farthest-point sampled scene points"),
+                        [](O& o, int v) { o.scene_points = v; })
+        .bind_with<int>(ParamSpec::integer("object_points")
+                            .def(static_cast<int>(d.object_points))
+                            .range(16, 65536)
+                            .describe("object surface samples"),
+                        [](O& o, int v) { o.object_points = v; })
+        .bind(&O::viewer_frame, ParamSpec::boolean("viewer_frame")
+                                    .def(d.viewer_frame)
+                                    .describe("relations as seen from the camera (else in the table frame)"))
+        .bind_with<bool>(
+            ParamSpec::boolean("depth_noise").def(true).describe("Kinect-class depth noise on the rendering"),
+            [](O& o, bool v) {
+              if (v) o.render.depth_noise = geometry::DepthNoiseOptions{};
+            })
+        .bind_with<int>(
+            ParamSpec::integer("render_threads")
+                .def(1)
+                .range(1, 64)
+                .describe("threads of one rendering (gopla datagen --jobs runs samples in parallel)"),
+            [](O& o, int v) { o.render.threads = v; });
+  }();
+  return bindings;
+}
+
 class PlacementLabeller final : public Labeller {
  public:
-  explicit PlacementLabeller(const StageConfig& config) : id_(config.id) {
-    const Params& p = config.params;
-    options_.gap_limit = p.get<double>("gap_limit");
-    options_.min_anchor_points = p.get<int>("min_anchor_points");
-    options_.distinct_anchors = p.get<bool>("distinct_anchors");
-    options_.subset_count = p.get<int>("subsets");
-    options_.max_subset_size = p.get<int>("max_subset_size");
-    options_.instructions_per_subset = p.get<int>("instructions_per_subset");
-    options_.scene_points = p.get<int>("scene_points");
-    options_.object_points = p.get<int>("object_points");
-    options_.viewer_frame = p.get<bool>("viewer_frame");
-    if (p.get<bool>("depth_noise")) options_.render.depth_noise = geometry::DepthNoiseOptions{};
-    options_.render.threads = p.get<int>("render_threads");
-  }
+  explicit PlacementLabeller(const StageConfig& config)
+      : id_(config.id), options_(placement_labels_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    const LabelOptions d;
-    return describe_kind("placement_labels", "1.0.0",
-                         "object to place, RGB-D rendering, plans, affordance labels, clouds, instructions")
-        .param(ParamSpec::real("gap_limit")
-                   .def(d.gap_limit)
-                   .range(0.01, 2)
-                   .describe("anchors at most this far from the object's footprint (m)"))
-        .param(ParamSpec::integer("min_anchor_points")
-                   .def(static_cast<int>(d.min_anchor_points))
-                   .range(0, 100000)
-                   .describe("anchors with fewer rendered points give no plan"))
-        .param(ParamSpec::boolean("distinct_anchors")
-                   .def(d.distinct_anchors)
-                   .describe(
-                       "only anchors an instruction can single out (not a bare 'the glass' among look-alike "
-                       "glasses)"))
-        .param(ParamSpec::integer("subsets")
-                   .def(d.subset_count)
-                   .range(1, 20)
-                   .describe("plan subsets per sample"))
-        .param(ParamSpec::integer("max_subset_size")
-                   .def(d.max_subset_size)
-                   .range(1, 3)
-                   .describe("plans per subset"))
-        .param(ParamSpec::integer("instructions_per_subset")
-                   .def(d.instructions_per_subset)
-                   .range(0, 10)
-                   .describe("natural-language instructions per subset"))
-        .param(ParamSpec::integer("scene_points")
-                   .def(static_cast<int>(d.scene_points))
-                   .range(64, 65536)
-                   .describe("farthest-point sampled scene points"))
-        .param(ParamSpec::integer("object_points")
-                   .def(static_cast<int>(d.object_points))
-                   .range(16, 65536)
-                   .describe("object surface samples"))
-        .param(ParamSpec::boolean("viewer_frame")
-                   .def(d.viewer_frame)
-                   .describe("relations as seen from the camera (else in the table frame)"))
-        .param(
-            ParamSpec::boolean("depth_noise").def(true).describe("Kinect-class depth noise on the rendering"))
-        .param(ParamSpec::integer("render_threads")
-                   .def(1)
-                   .range(1, 64)
-                   .describe("threads of one rendering (gopla datagen --jobs runs samples in parallel)"));
+    return placement_labels_params().declare(
+        describe_kind("placement_labels", "1.0.0",
+                      "object to place, RGB-D rendering, plans, affordance labels, clouds, instructions"));
   }
 
   GeneratedSample label(const GenerationJob& job, const GeneratedScene& scene, RunContext& /*ctx*/) override {

@@ -10,62 +10,72 @@
 //     params: { steps: 10, passes: 3 }
 #include "gopla/datagen/refinement.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 
 namespace gopla::datagen {
 
+// The stage's parameters, each declared once (gopla/kernel/param_binding.hpp):
+// the refinement's own bound straight to its options, with their defaults.
+struct RefineCollisionsOptions {
+  RefinementOptions refinement;
+  int min_objects = 3;
+};
+
+const ParamBindings<RefineCollisionsOptions>& refine_collisions_params() {
+  using R = RefinementOptions;
+  static const auto bindings = [] {
+    const R d;
+    return ParamBindings<RefineCollisionsOptions>()
+        .include(
+            &RefineCollisionsOptions::refinement,
+            ParamBindings<R>()
+                .bind(&R::steps, ParamSpec::integer("steps").def(d.steps).range(1, 200).describe(
+                                     "NLopt steps per object and pass"))
+                .bind(&R::passes, ParamSpec::integer("passes").def(d.passes).range(1, 20).describe(
+                                      "passes over colliding objects"))
+                .bind(&R::margin, ParamSpec::real("margin").def(d.margin).range(0, 0.05).describe(
+                                      "points pushed this far out (m)"))
+                .bind(&R::clearance, ParamSpec::real("clearance")
+                                         .def(d.clearance)
+                                         .range(0, 0.05)
+                                         .describe("exact check: objects closer than this collide (m)"))
+                .bind(&R::translation_weight, ParamSpec::real("translation_weight")
+                                                  .def(d.translation_weight)
+                                                  .at_least(0)
+                                                  .describe("regulariser towards the initial position (1/m)"))
+                .bind(&R::max_translation, ParamSpec::real("max_translation")
+                                               .def(d.max_translation)
+                                               .range(0, 1)
+                                               .describe("largest move per pass (m)"))
+                .bind(&R::max_yaw, ParamSpec::real("max_yaw").def(d.max_yaw).range(0, 3.2).describe(
+                                       "largest turn per pass (rad)"))
+                .bind(&R::voxel_size, ParamSpec::real("voxel_size")
+                                          .def(static_cast<double>(d.voxel_size))
+                                          .range(0.001, 0.05)
+                                          .describe("TSDF voxel (m)"))
+                .bind(&R::truncation, ParamSpec::real("truncation")
+                                          .def(static_cast<double>(d.truncation))
+                                          .range(0.005, 0.2)
+                                          .describe("TSDF truncation (m): the push-out field's reach")))
+        .bind(&RefineCollisionsOptions::min_objects,
+              ParamSpec::integer("min_objects")
+                  .def(3)
+                  .range(1, 100)
+                  .describe("a scene left with fewer objects is rejected (the sample is retried)"));
+  }();
+  return bindings;
+}
+
 class CollisionRefiner final : public SceneTransform {
  public:
-  explicit CollisionRefiner(const StageConfig& config) : id_(config.id) {
-    const Params& p = config.params;
-    options_.steps = p.get<int>("steps");
-    options_.passes = p.get<int>("passes");
-    options_.margin = p.get<double>("margin");
-    options_.clearance = p.get<double>("clearance");
-    options_.translation_weight = p.get<double>("translation_weight");
-    options_.max_translation = p.get<double>("max_translation");
-    options_.max_yaw = p.get<double>("max_yaw");
-    options_.voxel_size = p.get<float>("voxel_size");
-    options_.truncation = p.get<float>("truncation");
-    min_objects_ = p.get<int>("min_objects");
-  }
+  explicit CollisionRefiner(const StageConfig& config)
+      : CollisionRefiner(config, refine_collisions_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    const RefinementOptions d;
-    return describe_kind(kinds::kRefiner, "refine_collisions", "1.0.0",
-                         "TSDF push-out of colliding objects (NLopt), exact FCL check, drops")
-        .param(ParamSpec::integer("steps").def(d.steps).range(1, 200).describe(
-            "NLopt steps per object and pass"))
-        .param(
-            ParamSpec::integer("passes").def(d.passes).range(1, 20).describe("passes over colliding objects"))
-        .param(
-            ParamSpec::real("margin").def(d.margin).range(0, 0.05).describe("points pushed this far out (m)"))
-        .param(ParamSpec::real("clearance")
-                   .def(d.clearance)
-                   .range(0, 0.05)
-                   .describe("exact check: objects closer than this collide (m)"))
-        .param(ParamSpec::real("translation_weight")
-                   .def(d.translation_weight)
-                   .at_least(0)
-                   .describe("regulariser towards the initial position (1/m)"))
-        .param(ParamSpec::real("max_translation")
-                   .def(d.max_translation)
-                   .range(0, 1)
-                   .describe("largest move per pass (m)"))
-        .param(
-            ParamSpec::real("max_yaw").def(d.max_yaw).range(0, 3.2).describe("largest turn per pass (rad)"))
-        .param(ParamSpec::real("voxel_size")
-                   .def(static_cast<double>(d.voxel_size))
-                   .range(0.001, 0.05)
-                   .describe("TSDF voxel (m)"))
-        .param(ParamSpec::real("truncation")
-                   .def(static_cast<double>(d.truncation))
-                   .range(0.005, 0.2)
-                   .describe("TSDF truncation (m): the push-out field's reach"))
-        .param(ParamSpec::integer("min_objects")
-                   .def(3)
-                   .range(1, 100)
-                   .describe("a scene left with fewer objects is rejected (the sample is retried)"));
+    return refine_collisions_params().declare(
+        describe_kind(kinds::kRefiner, "refine_collisions", "1.0.0",
+                      "TSDF push-out of colliding objects (NLopt), exact FCL check, drops"));
   }
 
   GeneratedScene transform(const GenerationJob& /*job*/, GeneratedScene scene, RunContext& /*ctx*/) override {
@@ -96,6 +106,9 @@ class CollisionRefiner final : public SceneTransform {
   }
 
  private:
+  CollisionRefiner(const StageConfig& config, const RefineCollisionsOptions& o)
+      : id_(config.id), options_(o.refinement), min_objects_(o.min_objects) {}
+
   std::string id_;
   RefinementOptions options_;
   int min_objects_ = 3;
