@@ -4,16 +4,39 @@
 #include <vector>
 
 #include "example_plugins.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "tabletop.hpp"
 
 namespace gopla::examples {
 
+namespace {
+// Each parameter declared once: describe() shows it, the constructor reads it.
+const ParamBindings<AffordanceCost::Options>& affordance_at_pose_params() {
+  using O = AffordanceCost::Options;
+  static const auto bindings = ParamBindings<O>().bind(
+      &O::neighbours, ParamSpec::integer("neighbours").def(4).range(1, 64).describe("points interpolated"));
+  return bindings;
+}
+
+const ParamBindings<FootprintOverlapCost::Options>& footprint_overlap_params() {
+  using O = FootprintOverlapCost::Options;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::margin, ParamSpec::real("margin").def(0.01).range(0.0, 0.5).describe(
+                                "clearance added around the object (m)"))
+          .bind(&O::stay_on_support, ParamSpec::boolean("stay_on_support")
+                                         .def(true)
+                                         .describe("count area off the support surface too"));
+  return bindings;
+}
+}  // namespace
+
 AffordanceCost::AffordanceCost(const StageConfig& config)
-    : neighbours_(config.params.get<int>("neighbours")) {}
+    : options_(affordance_at_pose_params().read(config.params)) {}
 
 PluginDescriptor AffordanceCost::describe() {
-  return describe_kind("affordance_at_pose", "1.0.0", "1 - affordance at the pose (example)")
-      .param(ParamSpec::integer("neighbours").def(4).range(1, 64).describe("points interpolated"));
+  return affordance_at_pose_params().declare(
+      describe_kind("affordance_at_pose", "1.0.0", "1 - affordance at the pose (example)"));
 }
 
 void AffordanceCost::prepare(const PlannerInputs& in, RunContext& /*ctx*/) {
@@ -26,7 +49,7 @@ double AffordanceCost::affordance_at(double x, double y) const {
   // example grids are small; the real cost term uses a k-d tree).
   const Eigen::Index n = field_->size();
   if (n == 0) return 0;
-  const auto k = static_cast<std::size_t>(std::min<Eigen::Index>(neighbours_, n));
+  const auto k = static_cast<std::size_t>(std::min<Eigen::Index>(options_.neighbours, n));
   std::vector<std::pair<double, Eigen::Index>> nearest;
   nearest.reserve(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -58,15 +81,12 @@ void AffordanceCost::evaluate(const PoseBatch& poses, CostOutput& out) {
 }
 
 FootprintOverlapCost::FootprintOverlapCost(const StageConfig& config)
-    : margin_(config.params.get<double>("margin")), support_(config.params.get<bool>("stay_on_support")) {}
+    : options_(footprint_overlap_params().read(config.params)) {}
 
 PluginDescriptor FootprintOverlapCost::describe() {
-  return describe_kind("footprint_overlap", "1.0.0",
-                       "fraction of the footprint over other objects or off the support (example)")
-      .param(ParamSpec::real("margin").def(0.01).range(0.0, 0.5).describe(
-          "clearance added around the object (m)"))
-      .param(
-          ParamSpec::boolean("stay_on_support").def(true).describe("count area off the support surface too"));
+  return footprint_overlap_params().declare(
+      describe_kind("footprint_overlap", "1.0.0",
+                    "fraction of the footprint over other objects or off the support (example)"));
 }
 
 void FootprintOverlapCost::prepare(const PlannerInputs& in, RunContext& /*ctx*/) {
@@ -75,13 +95,13 @@ void FootprintOverlapCost::prepare(const PlannerInputs& in, RunContext& /*ctx*/)
 }
 
 double FootprintOverlapCost::cost_at(double x, double y, double yaw) const {
-  const Eigen::Vector2d size = object_size_.head<2>() + Eigen::Vector2d::Constant(2 * margin_);
+  const Eigen::Vector2d size = object_size_.head<2>() + Eigen::Vector2d::Constant(2 * options_.margin);
   const auto object = footprint_corners({x, y}, size, yaw);
   double area = 0;
   for (const auto& d : detections_->items) {
     area += overlap_area(object, footprint_corners(d.center.head<2>(), d.size.head<2>(), d.yaw));
   }
-  if (support_) {
+  if (options_.stay_on_support) {
     const Eigen::Vector2d lo = detections_->support_min;
     const Eigen::Vector2d hi = detections_->support_max;
     const auto support = footprint_corners((lo + hi) / 2, hi - lo, 0.0);

@@ -13,22 +13,34 @@
 #include <numeric>
 
 #include "example_plugins.hpp"
+#include "gopla/kernel/param_binding.hpp"
 
 namespace gopla::examples {
 
+namespace {
+// Each parameter declared once: describe() shows it, the constructor reads it.
+const ParamBindings<GridSearchPlanner::Options>& grid_search_params() {
+  using O = GridSearchPlanner::Options;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::hypotheses, ParamSpec::integer("hypotheses")
+                                    .def(80)
+                                    .range(1, 100000)
+                                    .describe("grid points taken, best first"))
+          .bind(&O::yaws, ParamSpec::integer("yaws").def(4).range(1, 72).describe(
+                              "yaw angles tried per point, over 180 degrees"))
+          .bind(&O::keep, ParamSpec::integer("keep").def(5).range(1, 1000).describe("candidates reported"));
+  return bindings;
+}
+}  // namespace
+
+// A planner passes its config on: that is how it receives its cost terms.
 GridSearchPlanner::GridSearchPlanner(const StageConfig& config)
-    : Planner(config),
-      hypotheses_(config.params.get<int>("hypotheses")),
-      yaws_(config.params.get<int>("yaws")),
-      keep_(config.params.get<int>("keep")) {}
+    : Planner(config), options_(grid_search_params().read(config.params)) {}
 
 PluginDescriptor GridSearchPlanner::describe() {
-  return describe_kind("grid_search", "1.0.0", "cost terms evaluated on the best affordance points (example)")
-      .param(
-          ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("grid points taken, best first"))
-      .param(ParamSpec::integer("yaws").def(4).range(1, 72).describe(
-          "yaw angles tried per point, over 180 degrees"))
-      .param(ParamSpec::integer("keep").def(5).range(1, 1000).describe("candidates reported"));
+  return grid_search_params().declare(
+      describe_kind("grid_search", "1.0.0", "cost terms evaluated on the best affordance points (example)"));
 }
 
 Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunContext& ctx) {
@@ -37,18 +49,19 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
   const AffordanceField& field = *in.affordance;
   std::vector<Eigen::Index> order(static_cast<std::size_t>(field.size()));
   std::iota(order.begin(), order.end(), 0);
-  const auto take = std::min<std::size_t>(order.size(), static_cast<std::size_t>(hypotheses_));
+  const auto take = std::min<std::size_t>(order.size(), static_cast<std::size_t>(options_.hypotheses));
   std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(take), order.end(),
                     [&](Eigen::Index a, Eigen::Index b) { return field.composed(a) > field.composed(b); });
 
   PoseBatch batch;
-  batch.poses.resize(static_cast<Eigen::Index>(take) * yaws_, 3);
+  const int yaws = options_.yaws;
+  batch.poses.resize(static_cast<Eigen::Index>(take) * yaws, 3);
   for (std::size_t k = 0; k < take; ++k) {
-    for (int y = 0; y < yaws_; ++y) {
-      const Eigen::Index row = static_cast<Eigen::Index>(k) * yaws_ + y;
+    for (int y = 0; y < yaws; ++y) {
+      const Eigen::Index row = static_cast<Eigen::Index>(k) * yaws + y;
       batch.poses(row, 0) = field.points(0, order[k]);
       batch.poses(row, 1) = field.points(1, order[k]);
-      batch.poses(row, 2) = std::numbers::pi * y / yaws_;
+      batch.poses(row, 2) = std::numbers::pi * y / yaws;
     }
   }
   ctx.check();
@@ -60,7 +73,7 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
                    [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
 
   Placement placement;
-  for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < keep_; ++k) {
+  for (std::size_t k = 0; k < ranked.size() && static_cast<int>(k) < options_.keep; ++k) {
     placement.candidates.push_back({batch.at(ranked[k]), total(ranked[k]), costs.breakdown(ranked[k])});
   }
   placement.feasible = !placement.candidates.empty() && std::isfinite(placement.candidates.front().cost);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "example_plugins.hpp"
+#include "gopla/kernel/param_binding.hpp"
 
 namespace gopla::examples {
 
@@ -36,17 +37,25 @@ const std::vector<std::pair<std::string, Relation>>& phrases() {
       {" on ", Relation::On}};
   return table;
 }
+
+// Each parameter declared once: describe() shows it, the constructor reads it.
+const ParamBindings<KeywordTranslator::Options>& keyword_params() {
+  using O = KeywordTranslator::Options;
+  static const auto bindings = ParamBindings<O>().bind(
+      &O::any_anchor,
+      ParamSpec::boolean("any_anchor")
+          .def(false)
+          .describe("if no object is named, anchor to the first detection instead of failing"));
+  return bindings;
+}
 }  // namespace
 
 KeywordTranslator::KeywordTranslator(const StageConfig& config)
-    : fallback_to_nearest_(config.params.get<bool>("any_anchor")) {}
+    : options_(keyword_params().read(config.params)) {}
 
 PluginDescriptor KeywordTranslator::describe() {
-  return describe_kind("keyword", "1.0.0",
-                       "one relation phrase and one anchor class from the instruction (example)")
-      .param(ParamSpec::boolean("any_anchor")
-                 .def(false)
-                 .describe("if no object is named, anchor to the first detection instead of failing"));
+  return keyword_params().declare(describe_kind(
+      "keyword", "1.0.0", "one relation phrase and one anchor class from the instruction (example)"));
 }
 
 Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
@@ -75,7 +84,7 @@ Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx
       anchor = &d;
     }
   }
-  if (anchor == nullptr && fallback_to_nearest_ && !in.detections.items.empty())
+  if (anchor == nullptr && options_.any_anchor && !in.detections.items.empty())
     anchor = &in.detections.items.front();
   if (anchor == nullptr) {
     std::string names;

@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "example_plugins.hpp"
+#include "gopla/kernel/param_binding.hpp"
 
 namespace gopla::examples {
 
@@ -34,17 +35,25 @@ Eigen::VectorXd numbers(const std::string& file, const YAML::Node& node, int cou
   }
   return v;
 }
+
+// Each parameter declared once: describe() shows it, the constructor reads it.
+const ParamBindings<TabletopDetector::Options>& tabletop_params() {
+  using O = TabletopDetector::Options;
+  static const auto bindings = ParamBindings<O>().bind(
+      &O::default_height, ParamSpec::real("default_height")
+                              .def(0.1)
+                              .range(0.001, 2.0)
+                              .describe("height (m) of objects whose size gives only x and y"));
+  return bindings;
+}
 }  // namespace
 
 TabletopDetector::TabletopDetector(const StageConfig& config)
-    : default_height_(config.params.get<double>("default_height")) {}
+    : options_(tabletop_params().read(config.params)) {}
 
 PluginDescriptor TabletopDetector::describe() {
-  return describe_kind("tabletop_yaml", "1.0.0", "objects of a tabletop scene described in YAML (example)")
-      .param(ParamSpec::real("default_height")
-                 .def(0.1)
-                 .range(0.001, 2.0)
-                 .describe("height (m) of objects whose size gives only x and y"));
+  return tabletop_params().declare(
+      describe_kind("tabletop_yaml", "1.0.0", "objects of a tabletop scene described in YAML (example)"));
 }
 
 Detections TabletopDetector::detect(const DetectorInputs& in, RunContext& /*ctx*/) {
@@ -84,7 +93,7 @@ Detections TabletopDetector::read(const std::string& file, const YAML::Node& roo
     d.class_name = node["class"].Scalar();
     const Eigen::VectorXd position = numbers(file, node["position"], 2, "position");
     const YAML::Node size_node = node["size"];
-    Eigen::Vector3d size(0.1, 0.1, default_height_);
+    Eigen::Vector3d size(0.1, 0.1, options_.default_height);
     if (size_node && size_node.size() == 3) {
       size = numbers(file, size_node, 3, "size");
     } else if (size_node) {

@@ -19,9 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "gopla/kernel/plugin.hpp"      // GOPLA_PLUGIN_LIBRARY
-#include "gopla/stages/cost_term.hpp"   // gopla::CostTerm
-#include "gopla/stages/translator.hpp"  // gopla::Translator
+#include "gopla/kernel/param_binding.hpp"  // gopla::ParamBindings
+#include "gopla/kernel/plugin.hpp"         // GOPLA_PLUGIN_LIBRARY
+#include "gopla/stages/cost_term.hpp"      // gopla::CostTerm
+#include "gopla/stages/translator.hpp"     // gopla::Translator
 
 namespace handedness {
 
@@ -42,45 +43,61 @@ bool mentions_any(const std::string& text, const std::vector<std::string>& words
 
 // ---------------------------------------------------------------- translator
 
+// The translator's parameters: one field each.
+struct HandednessOptions {
+  std::string anchor;
+  std::string hand;  // auto, left or right
+  bool diagonal = false;
+  std::vector<std::string> left_words, right_words;
+};
+
+// Each parameter declared once, bound to its field: describe() lists these
+// declarations (what `gopla plugins` and the schema show), the constructor
+// reads the values through them, so a name is never written twice.
+const gopla::ParamBindings<HandednessOptions>& handedness_params() {
+  using gopla::ParamSpec;
+  using gopla::ParamType;
+  using gopla::ValueList;
+  using O = HandednessOptions;
+  static const auto bindings =
+      gopla::ParamBindings<O>()
+          .bind(&O::anchor,
+                ParamSpec::string("anchor").mandatory().describe("class of the anchor object, e.g. keyboard"))
+          .bind(&O::hand, ParamSpec::enumeration("hand", {"auto", "left", "right"})
+                              .def("auto")
+                              .describe("auto: read it from the instruction"))
+          .bind(&O::diagonal,
+                ParamSpec::boolean("diagonal")
+                    .def(false)
+                    .describe("use left-front / right-front (nearer the person) instead of left / right"))
+          .bind(&O::left_words, ParamSpec::list("left_words", ParamType::String)
+                                    .def(ValueList{"left-handed", "left handed", "lefty", "left hand"})
+                                    .describe("phrases that mean the left hand"))
+          .bind(&O::right_words, ParamSpec::list("right_words", ParamType::String)
+                                     .def(ValueList{"right-handed", "right handed", "righty", "right hand"})
+                                     .describe("phrases that mean the right hand"));
+  return bindings;
+}
+
 class HandednessTranslator final : public gopla::Translator {
  public:
   // Parameters arrive validated and typed, defaults filled in: read them once here.
   explicit HandednessTranslator(const gopla::StageConfig& config)
-      : anchor_(config.params.get<std::string>("anchor")),
-        hand_(config.params.get<std::string>("hand")),
-        diagonal_(config.params.get<bool>("diagonal")),
-        left_words_(config.params.get<std::vector<std::string>>("left_words")),
-        right_words_(config.params.get<std::vector<std::string>>("right_words")) {}
+      : options_(handedness_params().read(config.params)) {}
 
-  // The descriptor: kind, name, version, one-line doc, parameters. Ports come
-  // from Translator::describe_kind (in: request, detections; out: plans).
+  // The descriptor: kind, name, version, one-line doc, then the parameters.
+  // Ports come from Translator::describe_kind (in: request, detections; out: plans).
   static gopla::PluginDescriptor describe() {
-    using gopla::ParamSpec;
-    using gopla::ParamType;
-    using gopla::ValueList;
-    return describe_kind("handedness", "1.0.0",
-                         "the person's hand side of an anchor object (out-of-tree example)")
-        .param(ParamSpec::string("anchor").mandatory().describe("class of the anchor object, e.g. keyboard"))
-        .param(ParamSpec::enumeration("hand", {"auto", "left", "right"})
-                   .def("auto")
-                   .describe("auto: read it from the instruction"))
-        .param(ParamSpec::boolean("diagonal")
-                   .def(false)
-                   .describe("use left-front / right-front (nearer the person) instead of left / right"))
-        .param(ParamSpec::list("left_words", ParamType::String)
-                   .def(ValueList{"left-handed", "left handed", "lefty", "left hand"})
-                   .describe("phrases that mean the left hand"))
-        .param(ParamSpec::list("right_words", ParamType::String)
-                   .def(ValueList{"right-handed", "right handed", "righty", "right hand"})
-                   .describe("phrases that mean the right hand"));
+    return handedness_params().declare(describe_kind(
+        "handedness", "1.0.0", "the person's hand side of an anchor object (out-of-tree example)"));
   }
 
   gopla::Plans translate(const gopla::TranslatorInputs& in, gopla::RunContext& /*ctx*/) override {
-    std::string hand = hand_;
+    std::string hand = options_.hand;
     if (hand == "auto") {
       const std::string text = lower(in.request.instruction);
-      const bool left = mentions_any(text, left_words_);
-      const bool right = mentions_any(text, right_words_);
+      const bool left = mentions_any(text, options_.left_words);
+      const bool right = mentions_any(text, options_.right_words);
       if (left == right) {
         // Bad input, not a bug: InputError makes `gopla run` exit with status 2.
         throw gopla::InputError("instruction '" + in.request.instruction + "' says " +
@@ -91,7 +108,7 @@ class HandednessTranslator final : public gopla::Translator {
 
     const gopla::Detection* anchor = nullptr;
     for (const auto& d : in.detections.items) {
-      if (lower(d.class_name) == lower(anchor_)) {
+      if (lower(d.class_name) == lower(options_.anchor)) {
         anchor = &d;
         break;
       }
@@ -99,13 +116,14 @@ class HandednessTranslator final : public gopla::Translator {
     if (anchor == nullptr) {
       std::string classes;
       for (const auto& d : in.detections.items) classes += (classes.empty() ? "" : ", ") + d.class_name;
-      throw gopla::InputError("no '" + anchor_ +
+      throw gopla::InputError("no '" + options_.anchor +
                               "' in the scene (objects: " + (classes.empty() ? "none" : classes) + ")");
     }
 
     using gopla::Relation;
-    const Relation relation = hand == "left" ? (diagonal_ ? Relation::LeftFront : Relation::Left)
-                                             : (diagonal_ ? Relation::RightFront : Relation::Right);
+    const bool diagonal = options_.diagonal;
+    const Relation relation = hand == "left" ? (diagonal ? Relation::LeftFront : Relation::Left)
+                                             : (diagonal ? Relation::RightFront : Relation::Right);
     gopla::Plans plans;
     plans.translator = "handedness";
     plans.rationale =
@@ -115,25 +133,33 @@ class HandednessTranslator final : public gopla::Translator {
   }
 
  private:
-  std::string anchor_, hand_;
-  bool diagonal_;
-  std::vector<std::string> left_words_, right_words_;
+  HandednessOptions options_;
 };
 
 // ----------------------------------------------------------------- cost term
 
+struct EdgeClearanceOptions {
+  double margin = 0;
+};
+
+const gopla::ParamBindings<EdgeClearanceOptions>& edge_clearance_params() {
+  static const auto bindings = gopla::ParamBindings<EdgeClearanceOptions>().bind(
+      &EdgeClearanceOptions::margin,
+      gopla::ParamSpec::real("margin")
+          .def(0.05)
+          .range(0.001, 0.5)
+          .describe("distance from the edge (m) below which the cost rises from 0 to 1"));
+  return bindings;
+}
+
 class EdgeClearanceCost final : public gopla::CostTerm {
  public:
   explicit EdgeClearanceCost(const gopla::StageConfig& config)
-      : margin_(config.params.get<double>("margin")) {}
+      : margin_(edge_clearance_params().read(config.params).margin) {}
 
   static gopla::PluginDescriptor describe() {
-    return describe_kind("edge_clearance", "1.0.0",
-                         "keeps poses away from the support's edge (out-of-tree example)")
-        .param(gopla::ParamSpec::real("margin")
-                   .def(0.05)
-                   .range(0.001, 0.5)
-                   .describe("distance from the edge (m) below which the cost rises from 0 to 1"));
+    return edge_clearance_params().declare(describe_kind(
+        "edge_clearance", "1.0.0", "keeps poses away from the support's edge (out-of-tree example)"));
   }
 
   // Once per planning call, before any evaluate(): keep what evaluate() needs.

@@ -9,6 +9,7 @@
 
 #include <nanoflann.hpp>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
@@ -16,30 +17,43 @@
 
 namespace gopla::plugins {
 
+// The cost's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct AffordanceOptions {
+  double high_fraction = 0;
+  int object_points = 0;
+  bool mean = false;  // `reduction`: mean, else sum
+};
+
+const ParamBindings<AffordanceOptions>& affordance_params() {
+  using O = AffordanceOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::high_fraction,
+                ParamSpec::real("high_fraction")
+                    .def(0.8)
+                    .range(0.0, 1.0)
+                    .describe("scene points at this fraction of the fine map's peak or more are 'high'"))
+          .bind(&O::object_points,
+                ParamSpec::integer("object_points")
+                    .def(128)
+                    .range(1, 100000)
+                    .describe("object surface points transformed (farthest-point sampled)"))
+          .bind_with<std::string>(ParamSpec::enumeration("reduction", {"mean", "sum"})
+                                      .def(std::string("mean"))
+                                      .describe("over the object's points: eq. 4 sums; the mean keeps "
+                                                "weights independent of the count"),
+                                  [](O& o, const std::string& v) { o.mean = v == "mean"; });
+  return bindings;
+}
+
 class AffordanceCost final : public CostTerm {
  public:
-  explicit AffordanceCost(const StageConfig& config)
-      : high_fraction_(config.params.get<double>("high_fraction")),
-        object_count_(config.params.get<int>("object_points")),
-        mean_(config.params.get<std::string>("reduction") == "mean") {}
+  explicit AffordanceCost(const StageConfig& config) : options_(affordance_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(
-               "affordance", "1.0.0",
-               "squared point-set distance of the placed object to the high-affordance points (eq. 4)")
-        .param(ParamSpec::real("high_fraction")
-                   .def(0.8)
-                   .range(0.0, 1.0)
-                   .describe("scene points at this fraction of the fine map's peak or more are 'high'"))
-        .param(ParamSpec::integer("object_points")
-                   .def(128)
-                   .range(1, 100000)
-                   .describe("object surface points transformed (farthest-point sampled)"))
-        .param(
-            ParamSpec::enumeration("reduction", {"mean", "sum"})
-                .def(std::string("mean"))
-                .describe(
-                    "over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
+    return affordance_params().declare(describe_kind(
+        "affordance", "1.0.0",
+        "squared point-set distance of the placed object to the high-affordance points (eq. 4)"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& /*ctx*/) override {
@@ -50,20 +64,20 @@ class AffordanceCost final : public CostTerm {
     const double peak = field.composed.maxCoeff();
     std::vector<Eigen::Index> high;
     for (Eigen::Index i = 0; i < field.size(); ++i) {
-      if (field.composed(i) >= high_fraction_ * peak) high.push_back(i);
+      if (field.composed(i) >= options_.high_fraction * peak) high.push_back(i);
     }
     high_.resize(3, static_cast<Eigen::Index>(high.size()));
     for (std::size_t k = 0; k < high.size(); ++k)
       high_.col(static_cast<Eigen::Index>(k)) = field.points.col(high[k]);
     tree_ = std::make_unique<Tree>(3, std::cref(high_), 10);
-    object_ = object_points(*object_model_for(in.request), object_count_).cast<double>();
+    object_ = object_points(*object_model_for(in.request), options_.object_points).cast<double>();
     detections_ = &in.detections;
     plans_ = in.plans;
   }
 
   void evaluate(const PoseBatch& poses, CostOutput& out) override {
     const Eigen::VectorXd z = resting_heights(poses, *detections_, plans_);
-    const double scale = mean_ ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
+    const double scale = options_.mean ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
     for (Eigen::Index i = 0; i < poses.size(); ++i) {
       const double x = poses.poses(i, 0), y = poses.poses(i, 1), yaw = poses.poses(i, 2);
       const double c = std::cos(yaw), s = std::sin(yaw);
@@ -92,9 +106,7 @@ class AffordanceCost final : public CostTerm {
 
  private:
   using Tree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::Matrix3Xd, 3, nanoflann::metric_L2_Simple, false>;
-  double high_fraction_;
-  int object_count_;
-  bool mean_;
+  AffordanceOptions options_;
   Eigen::Matrix3Xd high_;
   std::unique_ptr<Tree> tree_;
   Eigen::Matrix3Xd object_;

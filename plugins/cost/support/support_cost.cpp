@@ -9,6 +9,7 @@
 #include <cmath>
 #include <optional>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/stages/cost_term.hpp"
@@ -26,18 +27,31 @@ struct Region {
 
 }  // namespace
 
+// The cost's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct SupportOptions {
+  int samples = 0;
+  double inset = 0;
+};
+
+const ParamBindings<SupportOptions>& support_params() {
+  using O = SupportOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::samples,
+                ParamSpec::integer("samples").def(5).range(2, 50).describe("footprint samples per side"))
+          .bind(&O::inset, ParamSpec::real("inset").def(0.0).range(0.0, 0.5).describe(
+                               "the support region shrunk by this much on every side (m)"));
+  return bindings;
+}
+
 class SupportCost final : public CostTerm {
  public:
-  explicit SupportCost(const StageConfig& config)
-      : samples_(config.params.get<int>("samples")), inset_(config.params.get<double>("inset")) {}
+  explicit SupportCost(const StageConfig& config) : options_(support_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind(
-               "support", "1.0.0",
-               "footprint outside its support (the surface's extent, or the top of an 'on' anchor), in m")
-        .param(ParamSpec::integer("samples").def(5).range(2, 50).describe("footprint samples per side"))
-        .param(ParamSpec::real("inset").def(0.0).range(0.0, 0.5).describe(
-            "the support region shrunk by this much on every side (m)"));
+    return support_params().declare(describe_kind(
+        "support", "1.0.0",
+        "footprint outside its support (the surface's extent, or the top of an 'on' anchor), in m"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& /*ctx*/) override {
@@ -55,14 +69,15 @@ class SupportCost final : public CostTerm {
     if (!region_ && ((det.support_max - det.support_min).array() > 0).all()) {
       region_ = Region{(det.support_min + det.support_max) / 2, (det.support_max - det.support_min) / 2, 0.0};
     }
-    if (region_) region_->half = (region_->half.array() - inset_).max(0.0);
+    if (region_) region_->half = (region_->half.array() - options_.inset).max(0.0);
     const Eigen::Vector3f size = object_model_for(in.request)->size();
-    footprint_.resize(2, static_cast<Eigen::Index>(samples_) * samples_);
-    for (int a = 0; a < samples_; ++a) {
-      for (int b = 0; b < samples_; ++b) {
-        footprint_.col(static_cast<Eigen::Index>(a) * samples_ + b)
-            << (static_cast<double>(a) / (samples_ - 1) - 0.5) * size.x(),
-            (static_cast<double>(b) / (samples_ - 1) - 0.5) * size.y();
+    const int side = options_.samples;
+    footprint_.resize(2, static_cast<Eigen::Index>(side) * side);
+    for (int a = 0; a < side; ++a) {
+      for (int b = 0; b < side; ++b) {
+        footprint_.col(static_cast<Eigen::Index>(a) * side + b)
+            << (static_cast<double>(a) / (side - 1) - 0.5) * size.x(),
+            (static_cast<double>(b) / (side - 1) - 0.5) * size.y();
       }
     }
   }
@@ -98,8 +113,7 @@ class SupportCost final : public CostTerm {
   }
 
  private:
-  int samples_;
-  double inset_;
+  SupportOptions options_;
   std::optional<Region> region_;
   Eigen::Matrix2Xd footprint_;
 };

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "gopla/geometry/tsdf.hpp"
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
@@ -18,38 +19,56 @@
 
 namespace gopla::plugins {
 
+// The cost's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct TsdfCollisionOptions {
+  double voxel_size = 0;
+  double truncation = 0;
+  double occluded_depth = 0;
+  double margin = 0;
+  int object_points = 0;
+  bool mean = false;  // `reduction`: mean, else sum
+};
+
+const ParamBindings<TsdfCollisionOptions>& tsdf_collision_params() {
+  using O = TsdfCollisionOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::voxel_size,
+                ParamSpec::real("voxel_size").def(0.01).range(0.002, 0.1).describe("TSDF voxel edge (m)"))
+          .bind(&O::truncation,
+                ParamSpec::real("truncation").def(0.03).range(0.005, 0.5).describe("TSDF truncation (m)"))
+          .bind(&O::occluded_depth,
+                ParamSpec::real("occluded_depth")
+                    .def(0.08)
+                    .range(0.0, 1.0)
+                    .describe(
+                        "depth behind an observed surface counted as occupied (m); 0 = unobserved is free"))
+          .bind(&O::margin,
+                ParamSpec::real("margin").def(0.012).range(0.0, 0.1).describe(
+                    "clearance wanted from surfaces (m); 0 = eq. 4 exactly. A little over the exact "
+                    "check's 1 cm tolerance, so that refined poses pass it"))
+          .bind(&O::object_points,
+                ParamSpec::integer("object_points")
+                    .def(512)
+                    .range(1, 100000)
+                    .describe("object surface points tested (farthest-point sampled; paper: 512)"))
+          .bind_with<std::string>(ParamSpec::enumeration("reduction", {"mean", "sum"})
+                                      .def(std::string("mean"))
+                                      .describe("over the object's points: eq. 4 sums; the mean keeps "
+                                                "weights independent of the count"),
+                                  [](O& o, const std::string& v) { o.mean = v == "mean"; });
+  return bindings;
+}
+
 class TsdfCollisionCost final : public CostTerm {
  public:
   explicit TsdfCollisionCost(const StageConfig& config)
-      : voxel_(config.params.get<double>("voxel_size")),
-        truncation_(config.params.get<double>("truncation")),
-        occluded_(config.params.get<double>("occluded_depth")),
-        margin_(config.params.get<double>("margin")),
-        object_count_(config.params.get<int>("object_points")),
-        mean_(config.params.get<std::string>("reduction") == "mean") {}
+      : options_(tsdf_collision_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("tsdf_collision", "1.0.0",
-                         "penetration of the placed object into the TSDF of the detected objects (eq. 4)")
-        .param(ParamSpec::real("voxel_size").def(0.01).range(0.002, 0.1).describe("TSDF voxel edge (m)"))
-        .param(ParamSpec::real("truncation").def(0.03).range(0.005, 0.5).describe("TSDF truncation (m)"))
-        .param(
-            ParamSpec::real("occluded_depth")
-                .def(0.08)
-                .range(0.0, 1.0)
-                .describe("depth behind an observed surface counted as occupied (m); 0 = unobserved is free"))
-        .param(ParamSpec::real("margin").def(0.012).range(0.0, 0.1).describe(
-            "clearance wanted from surfaces (m); 0 = eq. 4 exactly. A little over the exact "
-            "check's 1 cm tolerance, so that refined poses pass it"))
-        .param(ParamSpec::integer("object_points")
-                   .def(512)
-                   .range(1, 100000)
-                   .describe("object surface points tested (farthest-point sampled; paper: 512)"))
-        .param(
-            ParamSpec::enumeration("reduction", {"mean", "sum"})
-                .def(std::string("mean"))
-                .describe(
-                    "over the object's points: eq. 4 sums; the mean keeps weights independent of the count"));
+    return tsdf_collision_params().declare(
+        describe_kind("tsdf_collision", "1.0.0",
+                      "penetration of the placed object into the TSDF of the detected objects (eq. 4)"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& ctx) override {
@@ -78,15 +97,15 @@ class TsdfCollisionCost final : public CostTerm {
         Eigen::Vector3f(static_cast<float>(lo.x() - 0.1), static_cast<float>(lo.y() - 0.1), -0.03f),
         Eigen::Vector3f(static_cast<float>(hi.x() + 0.1), static_cast<float>(hi.y() + 0.1),
                         static_cast<float>(top)));
-    const auto grid =
-        geometry::TsdfGrid::covering(box, static_cast<float>(voxel_), static_cast<float>(truncation_), 0.0f);
+    const auto grid = geometry::TsdfGrid::covering(box, static_cast<float>(options_.voxel_size),
+                                                   static_cast<float>(options_.truncation), 0.0f);
     volume_.emplace(grid);
     geometry::IntegrateOptions options;
     options.exclude_mask = &exclude;
-    options.occluded_depth = static_cast<float>(occluded_);
+    options.occluded_depth = static_cast<float>(options_.occluded_depth);
     ctx.check();
     volume_->integrate(frame, scene.support.T_camera_support.inverse(), options);
-    object_ = object_points(*object_model_for(in.request), object_count_);
+    object_ = object_points(*object_model_for(in.request), options_.object_points);
     detections_ = &in.detections;
     plans_ = in.plans;
   }
@@ -94,17 +113,15 @@ class TsdfCollisionCost final : public CostTerm {
   void evaluate(const PoseBatch& poses, CostOutput& out) override {
     const Eigen::VectorXd z = resting_heights(poses, *detections_, plans_);
     geometry::CollisionCostOptions options;
-    options.margin = static_cast<float>(margin_);
+    options.margin = static_cast<float>(options_.margin);
     const geometry::CollisionCost c = geometry::collision_cost(*volume_, poses, object_, &z, options);
-    const double scale = mean_ ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
+    const double scale = options_.mean ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
     out.cost = scale * c.cost.array();
     if (out.gradient != nullptr) *out.gradient = scale * c.gradient.array();
   }
 
  private:
-  double voxel_, truncation_, occluded_, margin_;
-  int object_count_;
-  bool mean_;
+  TsdfCollisionOptions options_;
   std::optional<geometry::TsdfVolume> volume_;
   Eigen::Matrix3Xf object_;
   const Detections* detections_ = nullptr;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 
+#include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
@@ -16,22 +17,34 @@
 
 namespace gopla::plugins {
 
+// The cost's parameters, each declared once (gopla/kernel/param_binding.hpp).
+struct WorkspaceOptions {
+  double border = 0;
+  double max_distance = 0;
+};
+
+const ParamBindings<WorkspaceOptions>& workspace_params() {
+  using O = WorkspaceOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::border, ParamSpec::real("border")
+                                .def(10.0)
+                                .range(0.0, 1000.0)
+                                .describe("image border kept free (pixels)"))
+          .bind(&O::max_distance, ParamSpec::real("max_distance")
+                                      .def(0.0)
+                                      .range(0.0, 100.0)
+                                      .describe("farthest object corner from the camera (m); 0 = no limit"));
+  return bindings;
+}
+
 class WorkspaceCost final : public CostTerm {
  public:
-  explicit WorkspaceCost(const StageConfig& config)
-      : border_(config.params.get<double>("border")),
-        max_distance_(config.params.get<double>("max_distance")) {}
+  explicit WorkspaceCost(const StageConfig& config) : options_(workspace_params().read(config.params)) {}
 
   static PluginDescriptor describe() {
-    return describe_kind("workspace", "1.0.0", "object outside the camera's view or reach, in m")
-        .param(ParamSpec::real("border")
-                   .def(10.0)
-                   .range(0.0, 1000.0)
-                   .describe("image border kept free (pixels)"))
-        .param(ParamSpec::real("max_distance")
-                   .def(0.0)
-                   .range(0.0, 100.0)
-                   .describe("farthest object corner from the camera (m); 0 = no limit"));
+    return workspace_params().declare(
+        describe_kind("workspace", "1.0.0", "object outside the camera's view or reach, in m"));
   }
 
   void prepare(const PlannerInputs& in, RunContext& /*ctx*/) override {
@@ -71,21 +84,22 @@ class WorkspaceCost final : public CostTerm {
     double cost = 0;
     for (const Eigen::Vector3d& corner : corners_) {
       const Eigen::Vector3d q = T * corner;
-      if (max_distance_ > 0) cost += std::max(0.0, q.norm() - max_distance_);
+      if (options_.max_distance > 0) cost += std::max(0.0, q.norm() - options_.max_distance);
       if (q.z() <= 1e-3) {  // behind the camera: as far outside as it is behind
         cost += 1.0 - q.z();
         continue;
       }
       const Eigen::Vector2d px = camera_.project(q);
-      const double over_u = std::max({0.0, border_ - px.x(), px.x() - (camera_.width - 1 - border_)});
-      const double over_v = std::max({0.0, border_ - px.y(), px.y() - (camera_.height - 1 - border_)});
+      const double border = options_.border;
+      const double over_u = std::max({0.0, border - px.x(), px.x() - (camera_.width - 1 - border)});
+      const double over_v = std::max({0.0, border - px.y(), px.y() - (camera_.height - 1 - border)});
       cost +=
           over_u * q.z() / camera_.fx + over_v * q.z() / camera_.fy;  // pixels back to metres at that depth
     }
     return cost;
   }
 
-  double border_, max_distance_;
+  WorkspaceOptions options_;
   CameraIntrinsics camera_;
   Eigen::Isometry3d T_cs_ = Eigen::Isometry3d::Identity();
   std::array<Eigen::Vector3d, 8> corners_;
