@@ -382,20 +382,44 @@ class Refiner {
     return f;
   }
 
+  // One unit (a body and what rests on it) moved to where the others' field
+  // is least, in four steps: its points and footprint in the base's frame,
+  // the others' field around it, the NLopt search, the move (kept on the table).
   void optimise_unit(std::size_t u, RefinementReport& report) {
     const std::vector<std::size_t>& members = units_[u];
-    Body& base = bodies_[members[0]];
-    const Eigen::Vector2d p0 = base.pos;
-    const double yaw0 = base.yaw;
-    const Eigen::Matrix3f R0inv =
-        Eigen::AngleAxisf(static_cast<float>(-yaw0), Eigen::Vector3f::UnitZ()).toRotationMatrix();
-    Problem p;
+    const Eigen::Vector2d p0 = bodies_[members[0]].pos;
+    const double yaw0 = bodies_[members[0]].yaw;
+    UnitShape shape = unit_shape(members, p0, yaw0);
+    Problem& p = shape.problem;
     p.opt = &opt_;
     p.half = 0.5 * layout_.support_size;
     p.start << p0.x(), p0.y(), yaw0;
+    const geometry::TsdfVolume field = others_field(members, p0, shape.radius, shape.z_top);
+    p.field = &field;
+    std::vector<double> x;
+    const bool better = search(p, p0, yaw0, x);
+    ++report.optimisations;
+    report.iterations += p.evaluations;
+    if (!better) return;  // nothing better than where it stands
+    move_unit(members, p, p0, yaw0, Eigen::Vector2d(x[0], x[1]), opt_.max_yaw > 0 ? x[2] : yaw0);
+  }
+
+  struct UnitShape {
+    Problem problem;    // points and corners filled, in the base's frame
+    double radius = 0;  // of the footprint corners around the base
+    float z_top = 0;    // the stretched height the field must cover
+  };
+
+  // The members' surface points and footprint corners in the frame of the
+  // base at (p0, yaw0), heights stretched by z_stretch.
+  UnitShape unit_shape(const std::vector<std::size_t>& members, const Eigen::Vector2d& p0, double yaw0) {
+    UnitShape out;
+    Problem& p = out.problem;
+    const Eigen::Matrix3f R0inv =
+        Eigen::AngleAxisf(static_cast<float>(-yaw0), Eigen::Vector3f::UnitZ()).toRotationMatrix();
     std::vector<Eigen::Matrix3Xf> parts;
     Eigen::Index count = 0;
-    double radius = 0, height = 0;
+    double height = 0;
     for (std::size_t m : members) {
       const Body& b = bodies_[m];
       if (!b.alive) continue;
@@ -409,7 +433,7 @@ class Refiner {
       for (const Eigen::Vector2d& c : b.corners()) {
         const Eigen::Vector2d w = rot2(b.yaw - yaw0) * c + rot2(-yaw0) * (b.pos - p0);
         p.corners.push_back(w);
-        radius = std::max(radius, w.norm());
+        out.radius = std::max(out.radius, w.norm());
       }
       height = std::max(height, b.top);
     }
@@ -421,9 +445,14 @@ class Refiner {
     }
     const float stretch = static_cast<float>(opt_.z_stretch);
     p.points.row(2) *= stretch;
-    const float z_top = stretch * static_cast<float>(std::min(height, opt_.field_height));
+    out.z_top = stretch * static_cast<float>(std::min(height, opt_.field_height));
+    return out;
+  }
 
-    // The others' field over the region the unit can reach.
+  // The field of every other live body over the region the unit can reach.
+  geometry::TsdfVolume others_field(const std::vector<std::size_t>& members, const Eigen::Vector2d& p0,
+                                    double radius, float z_top) {
+    const float stretch = static_cast<float>(opt_.z_stretch);
     const double reach = radius + opt_.max_translation + opt_.truncation + opt_.voxel_size;
     Eigen::AlignedBox3f region(Eigen::Vector3f(static_cast<float>(p0.x() - reach),
                                                static_cast<float>(p0.y() - reach), -opt_.truncation),
@@ -444,8 +473,12 @@ class Refiner {
       T.translation().z() *= stretch;
       field.add_volume(field_of(j), T);
     }
-    p.field = &field;
+    return field;
+  }
 
+  // NLopt's MMA from (p0, yaw0) within max_translation (and max_yaw): `x` the
+  // best point found; true when it is better than the start.
+  bool search(Problem& p, const Eigen::Vector2d& p0, double yaw0, std::vector<double>& x) const {
     const bool with_yaw = opt_.max_yaw > 0;
     const unsigned dim = with_yaw ? 3 : 2;
     nlopt::opt solver(nlopt::LD_MMA, dim);
@@ -476,22 +509,22 @@ class Refiner {
           return f;
         },
         &data);
-    std::vector<double> x{p0.x(), p0.y()};
+    x = {p0.x(), p0.y()};
     if (with_yaw) x.push_back(yaw0);
-    double f0 = objective(p, p.start, nullptr);
+    const double f0 = objective(p, p.start, nullptr);
     double best = f0;
     try {
       solver.optimize(x, best);
     } catch (const std::exception&) {
       // roundoff-limited or forced stop: NLopt leaves the best point found in x
     }
-    ++report.optimisations;
-    report.iterations += p.evaluations;
-    if (!(best < f0)) return;  // nothing better than where it stands
+    return best < f0;
+  }
 
-    Eigen::Vector2d p1(x[0], x[1]);
-    const double yaw1 = with_yaw ? x[2] : yaw0;
-    // Back inside the table when the footprint left it.
+  // Moves the unit from (p0, yaw0) to (p1, yaw1), first pushed back inside
+  // the table when its footprint left it.
+  void move_unit(const std::vector<std::size_t>& members, const Problem& p, const Eigen::Vector2d& p0,
+                 double yaw0, Eigen::Vector2d p1, double yaw1) {
     const Eigen::Matrix2d R1 = rot2(yaw1);
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const Eigen::Vector2d& c : p.corners) {
@@ -514,6 +547,7 @@ class Refiner {
       b.pos = p1 + dR * (b.pos - p0);
       b.yaw += dyaw;
     }
+    Body& base = bodies_[members[0]];
     base.pos = p1;
     base.yaw = yaw1;
   }
