@@ -7,7 +7,8 @@ add_library(gopla_types SHARED
   src/placement.cpp
   src/point_cloud.cpp
   src/mesh.cpp
-  src/affordance_label.cpp)
+  src/affordance_label.cpp
+  src/rng.cpp)
 add_library(gopla::types ALIAS gopla_types)
 set_target_properties(gopla_types PROPERTIES EXPORT_NAME types
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -12,6 +12,7 @@
 
 #include "gopla/kernel/error.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
+#include "gopla/types/rng.hpp"
 
 namespace gopla::plugins {
 
@@ -30,16 +31,15 @@ PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& a
   if (!(sum > 0))
     throw InfeasibleError("no_free_space",
                           "no scene point affords the plans: the affordance map is zero everywhere");
-  std::mt19937_64 rng(options.seed);
-  std::discrete_distribution<Eigen::Index> pick(weights.begin(), weights.end());
-  std::normal_distribution<double> jitter(0.0, options.jitter);
-  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+  Rng rng(options.seed);
   PoseBatch out;
   out.poses.resize(options.count, 3);
   if (source != nullptr) source->resize(static_cast<std::size_t>(options.count));
   for (int k = 0; k < options.count; ++k) {
-    const Eigen::Index i = pick(rng);
-    out.poses.row(k) << field.points(0, i) + jitter(rng), field.points(1, i) + jitter(rng), yaw(rng);
+    const auto i = static_cast<Eigen::Index>(rng.pick(weights));
+    const double x = field.points(0, i) + rng.normal(0.0, options.jitter);
+    const double y = field.points(1, i) + rng.normal(0.0, options.jitter);
+    out.poses.row(k) << x, y, rng.uniform(-std::numbers::pi, std::numbers::pi);
     if (source != nullptr) (*source)[static_cast<std::size_t>(k)] = i;
   }
   return out;

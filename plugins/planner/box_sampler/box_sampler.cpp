@@ -28,6 +28,7 @@
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
 #include "gopla/types/relation.hpp"
+#include "gopla/types/rng.hpp"
 
 namespace gopla::plugins {
 
@@ -86,15 +87,14 @@ class BoxSamplerPlanner final : public Planner {
 
   Placement plan(const PlannerInputs& in, CostSet& costs, RunContext& /*ctx*/) override {
     const Eigen::Vector2d centre = box_centre(in);
-    std::mt19937_64 rng(options_.seed);
-    std::uniform_real_distribution<double> offset(-0.5 * options_.box_size, 0.5 * options_.box_size);
-    std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+    Rng rng(options_.seed);
+    const double half = 0.5 * options_.box_size;
     PoseBatch poses;
     poses.poses.resize(options_.points, 3);
     for (int k = 0; k < options_.points; ++k) {
-      const double x = centre.x() + offset(rng);
-      const double y = centre.y() + offset(rng);
-      const double a = yaw(rng);
+      const double x = centre.x() + rng.uniform(-half, half);
+      const double y = centre.y() + rng.uniform(-half, half);
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
       poses.poses.row(k) << x, y, a;
     }
     Placement placement;

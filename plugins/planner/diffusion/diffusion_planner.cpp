@@ -29,6 +29,7 @@
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
+#include "gopla/types/rng.hpp"
 
 namespace gopla::plugins {
 
@@ -48,13 +49,11 @@ nn::PoseDiffusionModel load_planner(const std::string& checkpoint) {
 // Each pose moved by a Gaussian of `sigma` metres in x and y, its yaw drawn
 // uniformly (deterministic from `seed`).
 void scatter(PoseBatch& poses, double sigma, std::uint64_t seed) {
-  std::mt19937_64 random(seed);
-  std::normal_distribution<double> shift(0.0, sigma);
-  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+  Rng random(seed);
   for (Eigen::Index i = 0; i < poses.size(); ++i) {
-    poses.poses(i, 0) += shift(random);
-    poses.poses(i, 1) += shift(random);
-    poses.poses(i, 2) = yaw(random);
+    poses.poses(i, 0) += random.normal(0.0, sigma);
+    poses.poses(i, 1) += random.normal(0.0, sigma);
+    poses.poses(i, 2) = random.uniform(-std::numbers::pi, std::numbers::pi);
   }
 }
 

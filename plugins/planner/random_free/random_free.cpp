@@ -20,6 +20,7 @@
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/plugins/planner_support.hpp"
 #include "gopla/stages/planner.hpp"
+#include "gopla/types/rng.hpp"
 
 namespace gopla::plugins {
 
@@ -76,15 +77,13 @@ class RandomFreePlanner final : public Planner {
     const Eigen::Vector2d lo = in.detections.support_min, hi = in.detections.support_max;
     if (!((hi - lo).array() > 0).all())
       throw InputError("random_free: the detections give no support extent to draw from");
-    std::mt19937_64 rng(options_.seed);
-    std::uniform_real_distribution<double> x(lo.x(), hi.x()), y(lo.y(), hi.y());
-    std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+    Rng rng(options_.seed);
     PoseBatch poses;
     poses.poses.resize(options_.hypotheses, 3);
     for (int k = 0; k < options_.hypotheses; ++k) {
-      const double px = x(rng);
-      const double py = y(rng);
-      const double a = yaw(rng);
+      const double px = rng.uniform(lo.x(), hi.x());
+      const double py = rng.uniform(lo.y(), hi.y());
+      const double a = rng.uniform(-std::numbers::pi, std::numbers::pi);
       poses.poses.row(k) << px, py, a;
     }
     Placement placement;

@@ -1,6 +1,10 @@
 // Rng: the standard's mt19937_64 stream and draws of our own, the same everywhere.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
 #include <array>
 
 #include "gopla/datagen/rng.hpp"
@@ -57,6 +61,34 @@ TEST(Rng, DerivedSeedsAreStableAndDistinct) {
   EXPECT_EQ(r.seed(), 1u);
   EXPECT_EQ(r.uniform(), 0.13387664401253263);
   EXPECT_EQ(r.below(1000), 462u);
+}
+
+// The planners' draws: normal deviates with the asked mean and spread, and
+// weighted picks in proportion to the weights, the same from the same seed.
+TEST(Rng, NormalAndWeightedPicks) {
+  Rng r(7);
+  double sum = 0, squares = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double x = r.normal(1.0, 0.5);
+    sum += x;
+    squares += (x - 1.0) * (x - 1.0);
+  }
+  EXPECT_NEAR(sum / n, 1.0, 0.02);
+  EXPECT_NEAR(std::sqrt(squares / n), 0.5, 0.02);
+  EXPECT_EQ(Rng(3).normal(0.0, 0.0), 0.0);
+
+  const std::vector<double> weights{0.0, 1.0, 3.0, 0.0};
+  std::vector<int> counts(weights.size(), 0);
+  Rng p(11);
+  for (int k = 0; k < n; ++k) ++counts[p.pick(weights)];
+  EXPECT_EQ(counts[0], 0);
+  EXPECT_EQ(counts[3], 0);
+  EXPECT_NEAR(static_cast<double>(counts[2]) / n, 0.75, 0.02);
+  Rng a(5), b(5);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.pick(weights), b.pick(weights));
+  EXPECT_THROW((void)p.pick({0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW((void)p.pick({}), std::invalid_argument);
 }
 
 }  // namespace

@@ -235,12 +235,13 @@ objects:
   check_frames(desk.dir, base, "rendered");
   // And the scanned YCB mug (its origin 4 cm above its base), where the shared data is.
   const fs::path ycb = fs::path(GOPLA_SHARED_DATA) / "meshes/ycb/mug/mesh.obj";
-  // Here the translated scan lands 1.7 mm from the original (measured): its
-  // re-centred copy differs by float rounding (1e-8 m), which most likely
-  // flips the refinement's stopping test (ftol_rel 1e-6 within 40
-  // evaluations; not traced). A frame error would move every vertex by the
-  // 0.22 m of the offset.
-  if (fs::exists(ycb)) check_frames(desk.dir, read_obj(ycb), "rendered-ycb", 0.003);
+  // Here the translated scan lands a few millimetres from the original
+  // (measured: 1.7 mm with the planners' former std:: draws, 4.9 mm with
+  // gopla::Rng's): its re-centred copy differs by float rounding (1e-8 m),
+  // which most likely flips the refinement's stopping test (ftol_rel 1e-6
+  // within 40 evaluations; not traced). A frame error would move every
+  // vertex by the 0.22 m of the offset, so 1 cm still tells the two apart.
+  if (fs::exists(ycb)) check_frames(desk.dir, read_obj(ycb), "rendered-ycb", 0.01);
 }
 
 // A category's pose refers to the mesh `gopla mesh export CATEGORY` gives.

@@ -1,9 +1,12 @@
 // Rng: platform-independent draws from mt19937_64's raw output.
-#include "gopla/datagen/rng.hpp"
+#include "gopla/types/rng.hpp"
+
+#include <cmath>
+#include <numbers>
 
 #include <stdexcept>
 
-namespace gopla::datagen {
+namespace gopla {
 
 double Rng::uniform() {
   return static_cast<double>(next() >> 11) * 0x1.0p-53;
@@ -30,6 +33,28 @@ bool Rng::bernoulli(double p) {
   return uniform() < p;
 }
 
+double Rng::normal(double mean, double sigma) {
+  const double u1 = 1.0 - uniform();  // (0, 1]: the log stays finite
+  const double u2 = uniform();
+  return mean + sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+std::size_t Rng::pick(const std::vector<double>& weights) {
+  double total = 0;
+  for (const double w : weights) total += w > 0 ? w : 0;
+  if (!(total > 0)) throw std::invalid_argument("Rng::pick: the weights do not sum to a positive number");
+  const double target = uniform() * total;
+  double cumulative = 0;
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    if (!(weights[i] > 0)) continue;
+    cumulative += weights[i];
+    last = i;
+    if (target < cumulative) return i;
+  }
+  return last;  // rounding at the top end
+}
+
 std::uint64_t Rng::derive(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -37,4 +62,4 @@ std::uint64_t Rng::derive(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-}  // namespace gopla::datagen
+}  // namespace gopla
