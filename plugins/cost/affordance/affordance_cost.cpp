@@ -11,6 +11,7 @@
 
 #include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/cost_params.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/stages/cost_term.hpp"
@@ -26,7 +27,7 @@ struct AffordanceOptions {
 
 const ParamBindings<AffordanceOptions>& affordance_params() {
   using O = AffordanceOptions;
-  static const auto bindings =
+  static const auto bindings = with_point_reduction(
       ParamBindings<O>()
           .bind(&O::high_fraction,
                 ParamSpec::real("high_fraction")
@@ -37,12 +38,7 @@ const ParamBindings<AffordanceOptions>& affordance_params() {
                 ParamSpec::integer("object_points")
                     .def(128)
                     .range(1, 100000)
-                    .describe("object surface points transformed (farthest-point sampled)"))
-          .bind_with<std::string>(ParamSpec::enumeration("reduction", {"mean", "sum"})
-                                      .def(std::string("mean"))
-                                      .describe("over the object's points: eq. 4 sums; the mean keeps "
-                                                "weights independent of the count"),
-                                  [](O& o, const std::string& v) { o.mean = v == "mean"; });
+                    .describe("object surface points transformed (farthest-point sampled)")));
   return bindings;
 }
 

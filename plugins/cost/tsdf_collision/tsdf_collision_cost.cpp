@@ -13,6 +13,7 @@
 #include "gopla/geometry/tsdf.hpp"
 #include "gopla/kernel/param_binding.hpp"
 #include "gopla/kernel/plugin.hpp"
+#include "gopla/plugins/cost_params.hpp"
 #include "gopla/plugins/object_source.hpp"
 #include "gopla/plugins/placement_geometry.hpp"
 #include "gopla/stages/cost_term.hpp"
@@ -31,7 +32,7 @@ struct TsdfCollisionOptions {
 
 const ParamBindings<TsdfCollisionOptions>& tsdf_collision_params() {
   using O = TsdfCollisionOptions;
-  static const auto bindings =
+  static const auto bindings = with_point_reduction(
       ParamBindings<O>()
           .bind(&O::voxel_size,
                 ParamSpec::real("voxel_size").def(0.01).range(0.002, 0.1).describe("TSDF voxel edge (m)"))
@@ -51,12 +52,7 @@ const ParamBindings<TsdfCollisionOptions>& tsdf_collision_params() {
                 ParamSpec::integer("object_points")
                     .def(512)
                     .range(1, 100000)
-                    .describe("object surface points tested (farthest-point sampled; paper: 512)"))
-          .bind_with<std::string>(ParamSpec::enumeration("reduction", {"mean", "sum"})
-                                      .def(std::string("mean"))
-                                      .describe("over the object's points: eq. 4 sums; the mean keeps "
-                                                "weights independent of the count"),
-                                  [](O& o, const std::string& v) { o.mean = v == "mean"; });
+                    .describe("object surface points tested (farthest-point sampled; paper: 512)")));
   return bindings;
 }
 

@@ -74,7 +74,7 @@ struct PerceiverOptions {
 
 const ParamBindings<PerceiverOptions>& perceiver_params() {
   using O = PerceiverOptions;
-  static const auto bindings =
+  static const auto bindings = with_scene_sampling(
       ParamBindings<O>()
           .bind(&O::checkpoint, ParamSpec::string("checkpoint")
                                     .def(std::string("models/mapper.pt"))
@@ -92,18 +92,7 @@ const ParamBindings<PerceiverOptions>& perceiver_params() {
                     .def(0)
                     .range(0, 1000)
                     .describe("plans mapped, in order (0: all; 1: the single-plan ablation V2)"))
-          .include(&O::coarse, coarse_params())
-          .bind(&O::crop_margin, ParamSpec::real("crop_margin")
-                                     .def(0.05)
-                                     .range(0.0, 2.0)
-                                     .describe("scene points kept this far beyond the support's extent (m)"))
-          .bind(&O::stride, ParamSpec::integer("stride").def(4).range(1, 64).describe(
-                                "farthest-point sampling over every stride-th scene point (1 = all)"))
-          .bind_with<int>(ParamSpec::integer("seed")
-                              .def(0)
-                              .range(0, 1 << 30)
-                              .describe("seed of the sampling and k-means"),
-                          [](O& o, int v) { o.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
+          .include(&O::coarse, coarse_params()));
   return bindings;
 }
 

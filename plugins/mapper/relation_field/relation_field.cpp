@@ -36,7 +36,7 @@ struct RelationFieldOptions {
 
 const ParamBindings<RelationFieldOptions>& relation_field_params() {
   using O = RelationFieldOptions;
-  static const auto bindings =
+  static const auto bindings = with_scene_sampling(
       ParamBindings<O>()
           .bind(&O::points, ParamSpec::integer("points")
                                 .def(2048)
@@ -56,18 +56,7 @@ const ParamBindings<RelationFieldOptions>& relation_field_params() {
                                  .range(0.0, 2.0)
                                  .describe("extra gap per metre of the anchor's footprint diagonal"),
                              [](O& o, double v) { o.target.gap_scale = v; })
-          .include(&O::coarse, coarse_params())
-          .bind(&O::crop_margin, ParamSpec::real("crop_margin")
-                                     .def(0.05)
-                                     .range(0.0, 2.0)
-                                     .describe("scene points kept this far beyond the support's extent (m)"))
-          .bind(&O::stride, ParamSpec::integer("stride").def(4).range(1, 64).describe(
-                                "farthest-point sampling over every stride-th scene point (1 = all)"))
-          .bind_with<int>(ParamSpec::integer("seed")
-                              .def(0)
-                              .range(0, 1 << 30)
-                              .describe("seed of the sampling and k-means"),
-                          [](O& o, int v) { o.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
+          .include(&O::coarse, coarse_params()));
   return bindings;
 }
 
