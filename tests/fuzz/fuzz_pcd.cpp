@@ -5,7 +5,7 @@
 
 #include "fuzz_support.hpp"
 #include "gopla/geometry/cloud_io.hpp"
-#include "scene_readers.hpp"
+#include "scene/scene_readers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   gopla_fuzz::self_test_trap(data, size);
