@@ -11,7 +11,6 @@
 #include <benchmark/benchmark.h>
 
 #include "gopla/geometry/layout.hpp"
-#include "gopla/geometry/object_loading.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/place/placer.hpp"
 
@@ -41,10 +40,7 @@ void run_place(benchmark::State& state, const std::string& instruction,
   request.scene = scene_dir();
   request.object = "mug";
   request.instruction = instruction;
-  // The model loaded once and handed in, as a robot placing its object again
-  // and again would (place() otherwise loads `object` on every call).
-  request.object_model = gopla::geometry::load_object_model(request.object);
-  (void)placer.place(request);  // warm
+  (void)placer.place(request);  // warm: the Placer loads the object model once, like a robot's loop
   std::map<std::string, double> stage_ms;
   long placed = 0;
   for (auto _ : state) {
@@ -97,7 +93,6 @@ void run_real(benchmark::State& state, const std::string& pipeline) {
   request.scene = frame;
   request.object = "mug";
   request.instruction = "put the mug in front of the bowl";
-  request.object_model = gopla::geometry::load_object_model(request.object);
   (void)placer->place(request);
   double detect_ms = 0;
   for (auto _ : state) {

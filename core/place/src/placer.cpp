@@ -1,5 +1,7 @@
 #include "gopla/place/placer.hpp"
 
+#include <filesystem>
+#include <mutex>
 #include <optional>
 
 #if defined(__GLIBC__)
@@ -115,6 +117,24 @@ void tune_allocator_for_placement() {
 struct Placer::Impl {
   Registry registry;
   std::optional<Pipeline> pipeline;
+  // The last request's object and its model (Placer's doc): one, not a cache.
+  std::mutex model_mutex;
+  std::string model_object;
+  std::optional<std::filesystem::file_time_type> model_file_time;  // a mesh file's
+  std::shared_ptr<const ObjectModel> model;
+
+  std::shared_ptr<const ObjectModel> model_of(const std::string& object) {
+    std::error_code ec;
+    std::optional<std::filesystem::file_time_type> time;
+    if (const auto t = std::filesystem::last_write_time(object, ec); !ec) time = t;
+    const std::lock_guard<std::mutex> lock(model_mutex);
+    if (model == nullptr || object != model_object || time != model_file_time) {
+      model = geometry::load_object_model(object);
+      model_object = object;
+      model_file_time = time;
+    }
+    return model;
+  }
 };
 
 Placer::Placer(const std::filesystem::path& pipeline_file, const PlacerOptions& options)
@@ -131,7 +151,11 @@ Placer::Placer(Placer&&) noexcept = default;
 Placer& Placer::operator=(Placer&&) noexcept = default;
 
 PlaceResult Placer::place(const Request& request, const RunOptions& options) {
-  return gopla::place(*impl_->pipeline, request, options);
+  if (request.object_model != nullptr || request.object.empty())
+    return gopla::place(*impl_->pipeline, request, options);
+  Request with_model = request;
+  with_model.object_model = impl_->model_of(request.object);
+  return gopla::place(*impl_->pipeline, with_model, options);
 }
 
 Pipeline& Placer::pipeline() {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -242,6 +243,40 @@ objects:
   // within 40 evaluations; not traced). A frame error would move every
   // vertex by the 0.22 m of the offset, so 1 cm still tells the two apart.
   if (fs::exists(ycb)) check_frames(desk.dir, read_obj(ycb), "rendered-ycb", 0.01);
+}
+
+// The Placer keeps the model of the last object while the requests name the
+// same, unchanged file, and loads the file again once it has changed.
+TEST(ObjectFrame, PlacerKeepsTheModelUntilTheFileChanges) {
+  const RenderedScene desk = render_scene("object-frame-reload", R"(
+support: { size: [1.0, 0.8] }
+objects:
+  - { id: 2, class: bowl, position: [0.0, 0.10], colour: white }
+)");
+  const gopla::Mesh mug = gopla::geometry::make_procedural_mesh("mug", 0);
+  ObjFile base;
+  for (Eigen::Index i = 0; i < mug.vertices.cols(); ++i)
+    base.vertices.push_back(mug.vertices.col(i).cast<double>());
+  for (Eigen::Index f = 0; f < mug.faces.cols(); ++f)
+    base.faces.push_back({mug.faces(0, f) + 1L, mug.faces(1, f) + 1L, mug.faces(2, f) + 1L});
+  const fs::path file = scratch("reloaded");
+  write_obj(base, file);
+  const std::string instruction = "put the mug in front of the bowl";
+  const gopla::PlaceResult first = place(desk.dir, file.string(), instruction);
+  const gopla::PlaceResult again = place(desk.dir, file.string(), instruction);
+  ASSERT_NE(first.request.object_model, nullptr);
+  EXPECT_EQ(first.request.object_model, again.request.object_model) << "the same file was loaded twice";
+
+  const auto written = fs::last_write_time(file);
+  write_obj(moved(base, translated()), file);
+  fs::last_write_time(file, written + std::chrono::seconds(2));
+  const gopla::PlaceResult changed = place(desk.dir, file.string(), instruction);
+  ASSERT_NE(changed.request.object_model, nullptr);
+  EXPECT_NE(changed.request.object_model, first.request.object_model) << "a changed file was not read again";
+  EXPECT_GT((changed.request.object_model->T_model_file.translation() -
+             first.request.object_model->T_model_file.translation())
+                .norm(),
+            0.1);
 }
 
 // A category's pose refers to the mesh `gopla mesh export CATEGORY` gives.

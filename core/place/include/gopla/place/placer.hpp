@@ -77,7 +77,11 @@ struct PlacerOptions {
   bool tune_allocator = true;       // call tune_allocator_for_placement()
 };
 
-// A registry and one loaded pipeline.
+// A registry and one loaded pipeline. A request without an object_model
+// gets the model of its `object`, loaded once and kept while the requests
+// name the same object (a mesh file: the same file, unchanged on disk): a
+// robot placing one object again and again does not reload it (a 8k-vertex
+// scan takes about 26 ms to load, a placement about 55 ms).
 class Placer {
  public:
   explicit Placer(const std::filesystem::path& pipeline_file, const PlacerOptions& options = {});
