@@ -1,6 +1,7 @@
 // Rng: platform-independent draws from mt19937_64's raw output.
 #include "gopla/types/rng.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -39,20 +40,24 @@ double Rng::normal(double mean, double sigma) {
   return mean + sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-std::size_t Rng::pick(const std::vector<double>& weights) {
-  double total = 0;
-  for (const double w : weights) total += w > 0 ? w : 0;
-  if (!(total > 0)) throw std::invalid_argument("Rng::pick: the weights do not sum to a positive number");
-  const double target = uniform() * total;
-  double cumulative = 0;
-  std::size_t last = 0;
+WeightedIndex::WeightedIndex(const std::vector<double>& weights) {
+  cumulative_.reserve(weights.size());
+  double sum = 0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
-    if (!(weights[i] > 0)) continue;
-    cumulative += weights[i];
-    last = i;
-    if (target < cumulative) return i;
+    if (weights[i] > 0) {
+      sum += weights[i];
+      last_ = i;
+    }
+    cumulative_.push_back(sum);
   }
-  return last;  // rounding at the top end
+  if (!(sum > 0)) throw std::invalid_argument("WeightedIndex: the weights do not sum to a positive number");
+}
+
+std::size_t WeightedIndex::operator()(Rng& rng) const {
+  const double target = rng.uniform() * cumulative_.back();
+  // The first running sum above the target: an index of positive weight.
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), target);
+  return it == cumulative_.end() ? last_ : static_cast<std::size_t>(it - cumulative_.begin());
 }
 
 std::uint64_t Rng::derive(std::uint64_t seed, std::uint64_t stream) {

@@ -32,11 +32,12 @@ PoseBatch draw_hypotheses(const AffordanceField& field, const Eigen::VectorXd& a
     throw InfeasibleError("no_free_space",
                           "no scene point affords the plans: the affordance map is zero everywhere");
   Rng rng(options.seed);
+  const WeightedIndex pick(weights);
   PoseBatch out;
   out.poses.resize(options.count, 3);
   if (source != nullptr) source->resize(static_cast<std::size_t>(options.count));
   for (int k = 0; k < options.count; ++k) {
-    const auto i = static_cast<Eigen::Index>(rng.pick(weights));
+    const auto i = static_cast<Eigen::Index>(pick(rng));
     const double x = field.points(0, i) + rng.normal(0.0, options.jitter);
     const double y = field.points(1, i) + rng.normal(0.0, options.jitter);
     out.poses.row(k) << x, y, rng.uniform(-std::numbers::pi, std::numbers::pi);

@@ -81,14 +81,15 @@ TEST(Rng, NormalAndWeightedPicks) {
   const std::vector<double> weights{0.0, 1.0, 3.0, 0.0};
   std::vector<int> counts(weights.size(), 0);
   Rng p(11);
-  for (int k = 0; k < n; ++k) ++counts[p.pick(weights)];
+  const WeightedIndex pick(weights);
+  for (int k = 0; k < n; ++k) ++counts[pick(p)];
   EXPECT_EQ(counts[0], 0);
   EXPECT_EQ(counts[3], 0);
   EXPECT_NEAR(static_cast<double>(counts[2]) / n, 0.75, 0.02);
   Rng a(5), b(5);
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.pick(weights), b.pick(weights));
-  EXPECT_THROW((void)p.pick({0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW((void)p.pick({}), std::invalid_argument);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(pick(a), pick(b));
+  EXPECT_THROW((void)WeightedIndex({0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW((void)WeightedIndex({}), std::invalid_argument);
 }
 
 }  // namespace

@@ -34,10 +34,6 @@ class Rng {
   // Normal with mean `mean` and deviation `sigma` (Box-Muller from two
   // uniform draws: always two, so the stream does not depend on the values).
   double normal(double mean, double sigma);
-  // An index into `weights` (non-negative, a positive sum) with probability
-  // proportional to its weight: one draw. Throws std::invalid_argument when
-  // the sum is not positive.
-  std::size_t pick(const std::vector<double>& weights);
 
   // A seed for an independent sub-stream (`stream` = object id, sample
   // number, ...): SplitMix64 of the two. Draws nothing.
@@ -46,6 +42,21 @@ class Rng {
  private:
   std::uint64_t seed_;
   std::mt19937_64 engine_;
+};
+
+// Indices drawn with probability proportional to their weights (negative
+// ones count as zero): the running sums made once, one uniform draw and a
+// binary search per pick, so that drawing hundreds of hypotheses from a map
+// of thousands of points stays cheap. Throws std::invalid_argument when the
+// weights do not sum to a positive number.
+class WeightedIndex {
+ public:
+  explicit WeightedIndex(const std::vector<double>& weights);
+  std::size_t operator()(Rng& rng) const;
+
+ private:
+  std::vector<double> cumulative_;
+  std::size_t last_ = 0;  // the last index of positive weight (rounding at the top end)
 };
 
 }  // namespace gopla
