@@ -5,9 +5,7 @@
 // places every case of the splits with every pipeline and judges each pose
 // (PA / PP / SR, docs/benchmark.md); prints the table in the paper's layout,
 // the infeasible answers and the latency per stage.
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>

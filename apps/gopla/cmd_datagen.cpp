@@ -3,7 +3,6 @@
 // folder (core/datagen/include/gopla/datagen/dataset.hpp), with a progress
 // bar on a terminal and plain progress lines otherwise. Under mpirun (the
 // GOPLA_MPI build) the shard is the rank and rank 0 merges the index.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -5,10 +5,6 @@
 
 namespace gopla::datagen {
 
-std::pair<double, double> range_param(const StageConfig& config, const std::string& name) {
-  return min_max(config, name, config.params.get<std::vector<double>>(name));
-}
-
 std::pair<double, double> min_max(const StageConfig& config, const std::string& name,
                                   const std::vector<double>& v) {
   if (v.size() != 2 || !(v[0] <= v[1]))

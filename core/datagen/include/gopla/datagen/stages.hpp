@@ -75,10 +75,9 @@ class Labeller : public Stage {
   void run(StageIO& io, RunContext& ctx) final;
 };
 
-// A `[min, max]` list parameter of a data stage (distances, angles, sizes);
-// InputError naming the stage and parameter unless it has two numbers, min <= max.
-[[nodiscard]] std::pair<double, double> range_param(const StageConfig& config, const std::string& name);
-// The same check of a value already read (`name` for the message).
+// The `[min, max]` list parameter `name` of a data stage (distances, angles,
+// sizes) as a pair; InputError naming the stage and parameter unless `value`
+// has two numbers, min <= max.
 [[nodiscard]] std::pair<double, double> min_max(const StageConfig& config, const std::string& name,
                                                 const std::vector<double>& value);
 
