@@ -1,22 +1,26 @@
-// The training loop of `gopla train` (training.hpp).
+// The training loop of `gopla train` (training.hpp): the split, the epochs and
+// their batches, validation, the log and the resume state. What each model
+// adds (its examples, its loss) is its Trainer (trainer.hpp).
 #include "gopla/nn/training.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
-#include <map>
-#include <numeric>
-#include <sstream>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "checkpoint_io.hpp"
 #include "distributed.hpp"
 #include "gopla/kernel/error.hpp"
-#include "instance_views.hpp"
 #include "model_impls.hpp"
-#include "neighbours.hpp"
+#include "permutation.hpp"
+#include "trainer.hpp"
 #include "training_data.hpp"
 
 namespace gopla::nn {
@@ -59,318 +63,7 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// A permutation of 0..n-1 from `seed` (Fisher–Yates on SplitMix64).
-std::vector<std::size_t> permutation(std::size_t n, std::uint64_t seed) {
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  GaussianSource random(seed);
-  for (std::size_t i = n; i > 1; --i) {
-    const auto j = static_cast<std::size_t>(random.uniform() * static_cast<double>(i)) % i;
-    std::swap(order[i - 1], order[j]);
-  }
-  return order;
-}
-
-Eigen::Matrix3Xf resampled(const Eigen::Matrix3Xf& points, int count, std::uint64_t seed,
-                           std::vector<std::int64_t>* picked) {
-  *picked = points.cols() == count ? std::vector<std::int64_t>() : sample_farthest(points, count, seed);
-  return picked->empty() ? points : gather(points, *picked);
-}
-
-// The default coarse map of a training scene: the label shape (R = 0.1 m)
-// of the distance to the nearest of the top-20 % points of the fine map.
-Eigen::VectorXd simple_coarse(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine) {
-  const double high = 0.8 * fine.maxCoeff();
-  Eigen::VectorXd coarse = Eigen::VectorXd::Zero(points.cols());
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    double nearest = 1e9;
-    for (Eigen::Index j = 0; j < points.cols(); ++j)
-      if (fine(j) >= high) nearest = std::min(nearest, (points.col(i) - points.col(j)).norm());
-    coarse(i) = 1 - std::min(std::pow(nearest * 1000, 0.95), 100.0) / 100.0;
-  }
-  return coarse;
-}
-
-// The indices of each instance's points in the sample's scene (id -> points).
-std::map<int, std::vector<std::int64_t>> points_by_instance(const TrainingSample& s) {
-  std::map<int, std::vector<std::int64_t>> members;
-  for (std::size_t i = 0; i < s.instance.size(); ++i)
-    members[s.instance[i]].push_back(static_cast<std::int64_t>(i));
-  return members;
-}
-
-// What one model needs from the loop: its examples, the loss of a batch.
-class Trainer {
- public:
-  virtual ~Trainer() = default;
-  virtual std::size_t size(bool validation) const = 0;
-  virtual torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation, std::uint64_t seed) = 0;
-  virtual torch::nn::Module& module() = 0;
-  virtual nlohmann::json config() const = 0;
-  virtual std::string name() const = 0;
-  // A line on the epoch's validation, once it is done ("" for none).
-  virtual std::string validation_note() { return {}; }
-};
-
-class MapperTrainer final : public Trainer {
- public:
-  MapperTrainer(const AffordanceModelConfig& config, std::uint64_t seed) : model_(config, seed) {}
-
-  void add(const TrainingSample& s, bool validation) {
-    const auto& c = model_.config;
-    std::vector<std::int64_t> picked;
-    const Eigen::Matrix3Xf points = resampled(s.points, c.points, s.index, &picked);
-    const SceneIndices indices = scene_indices(points, c, s.index);
-    const torch::Tensor label =
-        torch::from_blob(const_cast<float*>(s.label.data()), {s.label.size()}).clone();
-    const torch::Tensor picked_label =
-        picked.empty() ? label : label.index_select(0, torch::tensor(picked, torch::kInt64));
-    const Eigen::Vector3f object_size = s.object.rowwise().maxCoeff() - s.object.rowwise().minCoeff();
-    if (c.by_instruction()) {
-      add_instruction(s, points, indices, object_size, picked_label, validation);
-      return;
-    }
-    const std::map<int, std::vector<std::int64_t>> members = points_by_instance(s);
-    for (const Plan& plan : s.plans) {
-      const auto anchor_points = members.find(plan.anchor_id);
-      if (anchor_points == members.end()) {
-        ++skipped_;
-        continue;  // the anchor is hidden in this rendering
-      }
-      AnchorQuery anchor = anchor_from_points(gather(s.points, anchor_points->second));
-      anchor.category = plan.anchor_class;
-      anchor.relation = plan.relation;
-      AffordanceExample e =
-          affordance_example(points, indices, anchor, object_size, model_.categories->of(plan.anchor_class));
-      e.label = picked_label;
-      (validation ? val_ : train_).push_back(std::move(e));
-    }
-  }
-
-  std::size_t size(bool validation) const override { return (validation ? val_ : train_).size(); }
-  // Condition "instruction": each example reads one of its sample's
-  // instructions, drawn per step (in validation, a fixed one). With
-  // query_points below the points, a random subset of them is decoded.
-  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation, std::uint64_t seed) override {
-    GaussianSource random(seed);
-    std::vector<AffordanceExample> chosen;
-    chosen.reserve(batch.size());
-    for (std::size_t i : batch) {
-      chosen.push_back((validation ? val_ : train_)[i]);  // tensors are shared, not copied
-      if (model_.config.by_instruction()) {
-        const auto& options = (validation ? val_words_ : train_words_)[i];
-        const std::size_t k =
-            validation ? i % options.size()
-                       : static_cast<std::size_t>(random.uniform() * static_cast<double>(options.size())) %
-                             options.size();
-        chosen.back().words = options[k].words;
-        chosen.back().word_features = options[k].features;
-      }
-    }
-    std::vector<const AffordanceExample*> examples;
-    for (const auto& e : chosen) examples.push_back(&e);
-    const AffordanceBatch b = collate(examples);
-    const int64_t n = b.xyz.size(1), q = model_.config.query_points;
-    if (q >= n) return torch::binary_cross_entropy_with_logits(model_.net->forward(b), b.label);
-    std::vector<std::int64_t> picked;
-    for (std::size_t e = 0; e < batch.size(); ++e) {
-      const std::vector<std::size_t> order =
-          permutation(static_cast<std::size_t>(n), static_cast<std::uint64_t>(random.uniform() * 9.0e18));
-      for (int64_t j = 0; j < q; ++j)
-        picked.push_back(static_cast<std::int64_t>(order[static_cast<std::size_t>(j)]));
-    }
-    const torch::Tensor queries = long_tensor(picked, {static_cast<int64_t>(batch.size()), q});
-    return torch::binary_cross_entropy_with_logits(model_.net->forward(b, queries),
-                                                   b.label.gather(1, queries));
-  }
-  torch::nn::Module& module() override { return *model_.net; }
-  nlohmann::json config() const override { return model_.config.to_json(); }
-  std::string name() const override { return "mapper"; }
-  int skipped() const { return skipped_; }
-  [[nodiscard]] std::string skipped_note() const {
-    return std::to_string(skipped_) + (model_.config.by_instruction()
-                                           ? " samples skipped: they have no instruction"
-                                           : " plans skipped: their anchor is not visible");
-  }
-
- private:
-  // V1: the sample's scene with its objects' categories, once; its
-  // instructions as the alternatives `loss` draws from.
-  void add_instruction(const TrainingSample& s, const Eigen::Matrix3Xf& points, const SceneIndices& indices,
-                       const Eigen::Vector3f& object_size, const torch::Tensor& label, bool validation) {
-    if (s.instructions.empty()) {
-      ++skipped_;
-      return;
-    }
-    std::vector<AnchorQuery> objects;
-    for (const auto& [id, indices_of] : points_by_instance(s)) {
-      if (s.classes.count(id) == 0) continue;  // the support, the background
-      AnchorQuery o = anchor_from_points(gather(s.points, indices_of));
-      o.category = s.classes.at(id);
-      objects.push_back(o);
-    }
-    std::vector<InstructionTokens> tokens;
-    for (const std::string& text : s.instructions)
-      tokens.push_back(instruction_tokens(text, model_.config, *model_.categories));
-    AffordanceExample e =
-        instruction_example(points, indices, objects, *model_.categories, object_size, tokens.front());
-    e.label = label;
-    (validation ? val_ : train_).push_back(std::move(e));
-    (validation ? val_words_ : train_words_).push_back(std::move(tokens));
-  }
-
-  AffordanceModel::Impl model_;
-  std::vector<AffordanceExample> train_, val_;
-  std::vector<std::vector<InstructionTokens>> train_words_, val_words_;  // condition "instruction"
-  int skipped_ = 0;
-};
-
-class PlannerTrainer final : public Trainer {
- public:
-  PlannerTrainer(const PoseDiffusionConfig& config, std::uint64_t seed) : model_(config, seed) {
-    std::vector<float> ab;
-    for (int t = 0; t <= config.steps; ++t) ab.push_back(static_cast<float>(model_.schedule.alpha_bar(t)));
-    alpha_bar_ = torch::tensor(ab);
-  }
-
-  void add(const TrainingSample& s, const TrainOptions::CoarseMap& coarse_map, bool validation) {
-    const Eigen::Matrix3Xd points = s.points.cast<double>();
-    const Eigen::VectorXd fine = s.label.cast<double>();
-    const Eigen::VectorXf coarse =
-        (coarse_map ? coarse_map(points, fine) : simple_coarse(points, fine)).cast<float>();
-    PoseExample e = pose_example(s.points, s.label, coarse, s.object, model_.config, s.index);
-    const Eigen::Vector3f frame(e.frame[0].item<float>(), e.frame[1].item<float>(), e.frame[2].item<float>());
-    e.target = normalise_pose(s.pose.x, s.pose.y, s.pose.yaw, frame);
-    (validation ? val_ : train_).push_back(std::move(e));
-  }
-
-  std::size_t size(bool validation) const override { return (validation ? val_ : train_).size(); }
-
-  // Paper eq. 4: ‖T̂ − T̄⁰‖² at a uniform step k, T^k drawn from q(T^k | T̂).
-  // Four noisy copies of each scene share one conditioning pass.
-  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation, std::uint64_t seed) override {
-    std::vector<const PoseExample*> examples;
-    for (std::size_t i : batch) examples.push_back(&(validation ? val_ : train_)[i]);
-    const PoseBatchTensors b = collate(examples);
-    const int64_t n = b.target.size(0), copies = 4;
-    GaussianSource random(seed);
-    torch::Tensor t = torch::empty({n, copies}, torch::kInt64), noise = torch::empty({n, copies, 4});
-    for (int64_t i = 0; i < n * copies; ++i)
-      t.data_ptr<int64_t>()[i] =
-          1 + static_cast<int64_t>(random.uniform() * model_.config.steps) % model_.config.steps;
-    for (int64_t i = 0; i < n * copies * 4; ++i)
-      noise.data_ptr<float>()[i] = static_cast<float>(random.next());
-    const torch::Tensor ab = alpha_bar_.index_select(0, t.reshape({-1})).view({n, copies, 1});
-    const torch::Tensor x0 = b.target.unsqueeze(1).expand({n, copies, 4});
-    const torch::Tensor x_t = ab.sqrt() * x0 + (1 - ab).sqrt() * noise;
-    const torch::Tensor z_c = model_.net->condition(b);
-    const torch::Tensor predicted =
-        model_.net->denoise(x_t, model_.net->spatial(x_t, b),
-                            t.to(torch::kFloat32) / static_cast<float>(model_.config.steps), z_c);
-    return torch::mse_loss(predicted, x0);
-  }
-  torch::nn::Module& module() override { return *model_.net; }
-  nlohmann::json config() const override { return model_.config.to_json(); }
-  std::string name() const override { return "planner"; }
-
- private:
-  PoseDiffusionModel::Impl model_;
-  torch::Tensor alpha_bar_;
-  std::vector<PoseExample> train_, val_;
-};
-
-// The recogniser: cross-entropy over the categories, one example per object
-// a scene shows; validation also counts top-1 and top-3 hits.
-class RecogniserTrainer final : public Trainer {
- public:
-  RecogniserTrainer(const RecogniserConfig& config, std::uint64_t seed) : model_(config, seed) {
-    for (std::size_t k = 0; k < config.categories.size(); ++k)
-      index_of_[config.categories[k]] = static_cast<int64_t>(k);
-  }
-
-  [[nodiscard]] int min_points() const { return model_.config.min_points; }
-
-  void add(const std::vector<InstanceView>& views, bool validation) {
-    for (const InstanceView& v : views) {
-      const auto k = index_of_.find(v.category);
-      if (k == index_of_.end()) {
-        ++skipped_;
-        continue;
-      }
-      auto& set = validation ? val_ : train_;
-      set.descriptors.insert(set.descriptors.end(), v.descriptor.begin(), v.descriptor.end());
-      set.labels.push_back(k->second);
-    }
-  }
-
-  // After the last add: the training split's standardisation (kept from the
-  // checkpoint when resuming), then the examples as tensors.
-  void finish() {
-    RecogniserConfig& c = model_.config;
-    const int64_t d = c.inputs;
-    if (c.feature_mean.empty() && !train_.labels.empty()) {
-      const torch::Tensor x = float_tensor(train_.descriptors.data(), {train_.size(), d});
-      const torch::Tensor mean = x.mean(0), sd = x.std(0, /*unbiased=*/false);
-      c.feature_mean.assign(mean.data_ptr<float>(), mean.data_ptr<float>() + d);
-      c.feature_std.assign(sd.data_ptr<float>(), sd.data_ptr<float>() + d);
-    }
-    model_.net->set_standardisation(c.feature_mean, c.feature_std);
-    for (Examples* set : {&train_, &val_}) {
-      set->x = float_tensor(set->descriptors.data(), {set->size(), d});
-      set->y = long_tensor(set->labels, {set->size()});
-    }
-  }
-
-  std::size_t size(bool validation) const override {
-    return static_cast<std::size_t>((validation ? val_ : train_).size());
-  }
-  torch::Tensor loss(const std::vector<std::size_t>& batch, bool validation,
-                     std::uint64_t /*seed*/) override {
-    const Examples& set = validation ? val_ : train_;
-    std::vector<int64_t> rows(batch.begin(), batch.end());
-    const torch::Tensor index = long_tensor(rows, {static_cast<int64_t>(rows.size())});
-    const torch::Tensor logits = model_.net->forward(set.x.index_select(0, index));
-    const torch::Tensor labels = set.y.index_select(0, index);
-    if (validation) {
-      const torch::Tensor top = std::get<1>(logits.topk(std::min<int64_t>(3, logits.size(1)), 1));
-      const torch::Tensor hit = top.eq(labels.unsqueeze(1));
-      top1_ += hit.select(1, 0).sum().item<int64_t>();
-      top3_ += hit.any(1).sum().item<int64_t>();
-      counted_ += labels.size(0);
-    }
-    return torch::nn::functional::cross_entropy(logits, labels);
-  }
-  torch::nn::Module& module() override { return *model_.net; }
-  nlohmann::json config() const override { return model_.config.to_json(); }
-  std::string name() const override { return "recogniser"; }
-  std::string validation_note() override {
-    if (counted_ == 0) return {};
-    const double n = static_cast<double>(counted_);
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(1) << "validation top-1 " << 100.0 * static_cast<double>(top1_) / n
-      << " %, top-3 " << 100.0 * static_cast<double>(top3_) / n << " % of " << counted_ << " objects";
-    top1_ = top3_ = counted_ = 0;
-    return s.str();
-  }
-  [[nodiscard]] std::string skipped_note() const {
-    return std::to_string(skipped_) + " objects skipped: their category is not one of the model's";
-  }
-  [[nodiscard]] int skipped() const { return skipped_; }
-
- private:
-  struct Examples {
-    std::vector<float> descriptors;
-    std::vector<int64_t> labels;
-    torch::Tensor x, y;
-    [[nodiscard]] int64_t size() const { return static_cast<int64_t>(labels.size()); }
-  };
-  CategoryRecogniser::Impl model_;
-  std::map<std::string, int64_t> index_of_;
-  Examples train_, val_;
-  int skipped_ = 0;
-  int64_t top1_ = 0, top3_ = 0, counted_ = 0;
-};
-
+// One line of the CSV log.
 struct LogRow {
   int epoch;
   double train, val, lr, seconds, rate;
@@ -407,7 +100,7 @@ nlohmann::json state_of(const std::vector<LogRow>& rows, double best, std::size_
 
 TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) {
   const auto start = Clock::now();
-  auto note = [&](const std::string& text) {
+  const std::function<void(const std::string&)> note = [&](const std::string& text) {
     if (callbacks.on_note) callbacks.on_note(text);
   };
   if (options.epochs < 1) throw InputError("--epochs must be at least 1");
@@ -456,32 +149,8 @@ TrainResult train(const TrainOptions& options, const TrainCallbacks& callbacks) 
   std::vector<bool> is_val(n, false);
   for (std::size_t i = 0; i < held_out; ++i) is_val[order[i]] = true;
 
-  std::unique_ptr<Trainer> trainer;
-  if (options.model == ModelKind::Mapper) {
-    auto mapper =
-        std::make_unique<MapperTrainer>(AffordanceModelConfig::from_json(config_json), options.seed);
-    for (std::size_t i = 0; i < n; ++i) mapper->add(data.samples[i], is_val[i]);
-    if (mapper->skipped() > 0) note(mapper->skipped_note());
-    trainer = std::move(mapper);
-  } else if (options.model == ModelKind::Recogniser) {
-    RecogniserConfig config = RecogniserConfig::from_json(config_json);
-    // A detector's segments include ones that are no whole object: a class of their own.
-    if (options.object_views && std::find(config.categories.begin(), config.categories.end(),
-                                          kNoObjectCategory) == config.categories.end())
-      config.categories.emplace_back(kNoObjectCategory);
-    auto recogniser = std::make_unique<RecogniserTrainer>(config, options.seed);
-    const std::vector<std::vector<InstanceView>> views =
-        read_instance_views(data, recogniser->min_points(), std::min(cores, 4), options.object_views);
-    for (std::size_t i = 0; i < n; ++i) recogniser->add(views[i], is_val[i]);
-    recogniser->finish();
-    if (recogniser->skipped() > 0) note(recogniser->skipped_note());
-    trainer = std::move(recogniser);
-  } else {
-    auto planner =
-        std::make_unique<PlannerTrainer>(PoseDiffusionConfig::from_json(config_json), options.seed);
-    for (std::size_t i = 0; i < n; ++i) planner->add(data.samples[i], options.coarse_map, is_val[i]);
-    trainer = std::move(planner);
-  }
+  const std::unique_ptr<Trainer> trainer =
+      make_trainer(options.model, {options, config_json, data, is_val, std::min(cores, 4), note});
   if (trainer->size(false) == 0) throw InputError(options.data.string() + ": no training example left");
   note("loaded " + std::to_string(n) + " samples: " + std::to_string(trainer->size(false)) +
        " training and " + std::to_string(trainer->size(true)) + " validation examples");
