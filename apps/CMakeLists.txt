@@ -28,7 +28,7 @@ add_executable(gopla
   gopla/plan_text.cpp)
 target_compile_definitions(gopla PRIVATE GOPLA_VERSION="${PROJECT_VERSION}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::plugin_common
+target_link_libraries(gopla PRIVATE gopla::stages gopla::geometry gopla::datagen gopla::place gopla::evaluation gopla::placement
   opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11 spdlog::spdlog)
 install(TARGETS gopla EXPORT goplaTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

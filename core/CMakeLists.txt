@@ -9,6 +9,7 @@ if(GOPLA_BUILD_GEOMETRY)
   add_subdirectory(geometry)
   add_subdirectory(datagen)
   add_subdirectory(place)
+  add_subdirectory(placement)  # the placement domain the stages share
   add_subdirectory(evaluation)  # the benchmark: splits, metrics, runner, report
   # nn: the learned stages (libtorch, found at the top level), optional.
   if(GOPLA_HAVE_TORCH)

@@ -25,7 +25,7 @@
 #include "app.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/nn/training.hpp"
-#include "gopla/plugins/affordance_maps.hpp"
+#include "gopla/placement/affordance_maps.hpp"
 #include "output_files.hpp"
 #include "progress.hpp"
 #include "segment_views.hpp"
@@ -229,7 +229,7 @@ int run_train(const TrainArgs& args, const GlobalOptions& global) {
   }
   // The planner trains on the coarse map the mappers compose (k-means, paper §IV).
   options.coarse_map = [](const Eigen::Matrix3Xd& points, const Eigen::VectorXd& fine) {
-    return plugins::compose_coarse(points, fine).values;
+    return placement::compose_coarse(points, fine).values;
   };
 
   std::error_code ec;

@@ -20,8 +20,8 @@
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/sampling.hpp"
 #include "gopla/kernel/error.hpp"
-#include "gopla/plugins/object_source.hpp"
-#include "gopla/plugins/placement_geometry.hpp"
+#include "gopla/placement/object_source.hpp"
+#include "gopla/placement/placement_geometry.hpp"
 #include "gopla/types/relation.hpp"
 #include "gopla/types/scene.hpp"
 #include "output_files.hpp"
@@ -63,7 +63,7 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar
 // The corners of an object box (footprint size x, y; height h) at a pose.
 std::array<Eigen::Vector3d, 8> box_corners(const Pose2& pose, double z, const Eigen::Vector3f& size) {
   std::array<Eigen::Vector3d, 8> out;
-  const Eigen::Isometry3d T = plugins::support_T_object(pose, z);
+  const Eigen::Isometry3d T = placement::support_T_object(pose, z);
   for (int k = 0; k < 8; ++k) {
     out[static_cast<std::size_t>(k)] =
         T * Eigen::Vector3d(((k & 1) ? 0.5 : -0.5) * size.x(), ((k & 2) ? 0.5 : -0.5) * size.y(),
@@ -129,7 +129,7 @@ void write_placement_image(const PlaceResult& result, const std::filesystem::pat
             cv::Scalar(255, 230, 120), 0.4);
     }
   }
-  const Eigen::Vector3f size = plugins::object_model_for(result.request)->size();
+  const Eigen::Vector3f size = placement::object_model_for(result.request)->size();
   if (result.placement != nullptr) {
     const Placement& p = *result.placement;
     for (std::size_t i = 0; i < p.candidates.size(); ++i) {
@@ -196,7 +196,7 @@ void write_placement_cloud(const PlaceResult& result, const std::filesystem::pat
   }
   if (result.placed()) {
     const ChosenPose& c = result.pose();
-    const auto model = plugins::object_model_for(result.request);
+    const auto model = placement::object_model_for(result.request);
     // T_CO is the pose of the mesh file's frame: the file's own mesh is drawn at it.
     const Eigen::Matrix3Xf surface = geometry::sample_surface(model->file_mesh(), 4096, 1).points;
     const Eigen::Isometry3d T(c.T_camera_object);

@@ -7,7 +7,7 @@
 #include "gopla/kernel/param_binding.hpp"
 #include "tabletop.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 namespace {
 // Each parameter declared once: describe() shows it, the constructor reads it.
@@ -125,4 +125,4 @@ void FootprintOverlapCost::evaluate(const PoseBatch& poses, CostOutput& out) {
   }
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -18,7 +18,7 @@ namespace YAML {
 class Node;
 }
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 class TabletopDetector final : public Detector {
  public:
@@ -113,4 +113,4 @@ class FootprintOverlapCost final : public CostTerm {
   Eigen::Vector3d object_size_ = Eigen::Vector3d::Zero();
 };
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

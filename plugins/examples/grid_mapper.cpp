@@ -9,7 +9,7 @@
 #include "gopla/types/affordance_label.hpp"
 #include "tabletop.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 namespace {
 // Each parameter declared once: describe() shows it, the constructor reads it.
@@ -79,4 +79,4 @@ AffordanceField GridFieldMapper::map(const MapperInputs& in, RunContext& ctx) {
   return field;
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -15,7 +15,7 @@
 #include "example_plugins.hpp"
 #include "gopla/kernel/param_binding.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 namespace {
 // Each parameter declared once: describe() shows it, the constructor reads it.
@@ -91,4 +91,4 @@ Placement GridSearchPlanner::plan(const PlannerInputs& in, CostSet& costs, RunCo
   return placement;
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

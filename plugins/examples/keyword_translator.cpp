@@ -8,7 +8,7 @@
 #include "example_plugins.hpp"
 #include "gopla/kernel/param_binding.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 namespace {
 std::string lower(std::string s) {
@@ -97,4 +97,4 @@ Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx
   return plans;
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -4,7 +4,7 @@
 #include "example_plugins.hpp"
 
 GOPLA_PLUGIN_LIBRARY(registrar) {
-  using namespace gopla::examples;
+  using namespace gopla::plugins::examples;
   registrar.add<TabletopDetector>();
   registrar.add<KeywordTranslator>();
   registrar.add<GridFieldMapper>();

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 std::array<Eigen::Vector2d, 4> footprint_corners(const Eigen::Vector2d& center, const Eigen::Vector2d& size,
                                                  double yaw) {
@@ -70,4 +70,4 @@ Eigen::Vector3d object_size(const Request& request) {
                    known + "); set the request option object_size: 'x,y,z'");
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -10,7 +10,7 @@
 #include "gopla/types/detections.hpp"
 #include "gopla/types/request.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 // Corners of a footprint (centre, size x/y, yaw) counter-clockwise.
 std::array<Eigen::Vector2d, 4> footprint_corners(const Eigen::Vector2d& center, const Eigen::Vector2d& size,
@@ -24,4 +24,4 @@ double overlap_area(const std::array<Eigen::Vector2d, 4>& a, const std::array<Ei
 // Throws InputError for an unknown category without a size.
 Eigen::Vector3d object_size(const Request& request);
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -13,7 +13,7 @@
 #include "example_plugins.hpp"
 #include "gopla/kernel/param_binding.hpp"
 
-namespace gopla::examples {
+namespace gopla::plugins::examples {
 
 namespace {
 std::string where(const std::string& file, const YAML::Node& node) {
@@ -110,4 +110,4 @@ Detections TabletopDetector::read(const std::string& file, const YAML::Node& roo
   return out;
 }
 
-}  // namespace gopla::examples
+}  // namespace gopla::plugins::examples

@@ -30,13 +30,13 @@ const gopla::Detections& scene() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   gopla_fuzz::self_test_trap(data, size);
   const std::string_view reply(reinterpret_cast<const char*>(data), size);
-  const gopla::openai::ReplyCheck check = gopla::openai::read_reply(reply, scene(), 4);
+  const gopla::plugins::openai::ReplyCheck check = gopla::plugins::openai::read_reply(reply, scene(), 4);
   if (check.ok()) {
     if (check.plans.items.empty() || check.plans.items.size() > 4) __builtin_trap();
     for (const auto& plan : check.plans.items) {
       if (plan.anchor_id < 1 || plan.anchor_id > 3) __builtin_trap();
     }
   }
-  (void)gopla::openai::first_json_object(reply);
+  (void)gopla::plugins::openai::first_json_object(reply);
   return 0;
 }

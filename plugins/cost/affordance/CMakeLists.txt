@@ -1,1 +1,1 @@
-gopla_add_plugin(affordance SOURCES affordance_cost.cpp LIBS gopla::plugin_common nanoflann::nanoflann)
+gopla_add_plugin(affordance SOURCES plugin.cpp LIBS gopla::placement nanoflann::nanoflann)

@@ -1,1 +1,1 @@
-gopla_add_plugin(support SOURCES support_cost.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(support SOURCES plugin.cpp LIBS gopla::placement)

@@ -1,1 +1,1 @@
-gopla_add_plugin(tsdf_collision SOURCES tsdf_collision_cost.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(tsdf_collision SOURCES plugin.cpp LIBS gopla::placement)

@@ -1,1 +1,1 @@
-gopla_add_plugin(workspace SOURCES workspace_cost.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(workspace SOURCES plugin.cpp LIBS gopla::placement)

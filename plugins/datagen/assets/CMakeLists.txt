@@ -1,1 +1,1 @@
-gopla_add_plugin(assets SOURCES assets.cpp LIBS gopla::datagen)
+gopla_add_plugin(assets SOURCES plugin.cpp LIBS gopla::datagen)

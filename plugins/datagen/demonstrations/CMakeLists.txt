@@ -1,1 +1,1 @@
-gopla_add_plugin(demonstrations SOURCES demonstrations.cpp LIBS gopla::datagen yaml-cpp)
+gopla_add_plugin(demonstrations SOURCES plugin.cpp LIBS gopla::datagen yaml-cpp)

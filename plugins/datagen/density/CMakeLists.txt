@@ -1,1 +1,1 @@
-gopla_add_plugin(density SOURCES density.cpp LIBS gopla::datagen)
+gopla_add_plugin(density SOURCES plugin.cpp LIBS gopla::datagen)

@@ -1,1 +1,1 @@
-gopla_add_plugin(genetic SOURCES genetic.cpp LIBS gopla::datagen)
+gopla_add_plugin(genetic SOURCES plugin.cpp LIBS gopla::datagen)

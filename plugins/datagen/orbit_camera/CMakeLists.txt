@@ -1,1 +1,1 @@
-gopla_add_plugin(orbit_camera SOURCES orbit_camera.cpp LIBS gopla::datagen)
+gopla_add_plugin(orbit_camera SOURCES plugin.cpp LIBS gopla::datagen)

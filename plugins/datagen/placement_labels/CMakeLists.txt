@@ -1,1 +1,1 @@
-gopla_add_plugin(placement_labels SOURCES placement_labels.cpp LIBS gopla::datagen)
+gopla_add_plugin(placement_labels SOURCES plugin.cpp LIBS gopla::datagen)

@@ -1,1 +1,1 @@
-gopla_add_plugin(random_clutter SOURCES random_clutter.cpp LIBS gopla::datagen)
+gopla_add_plugin(random_clutter SOURCES plugin.cpp LIBS gopla::datagen)

@@ -1,1 +1,1 @@
-gopla_add_plugin(refine_collisions SOURCES refine_collisions.cpp LIBS gopla::datagen)
+gopla_add_plugin(refine_collisions SOURCES plugin.cpp LIBS gopla::datagen)

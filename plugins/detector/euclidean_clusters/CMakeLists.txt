@@ -4,12 +4,12 @@
 # libtorch. PCL stays inside this plugin.
 find_package(MPI COMPONENTS C REQUIRED)  # Debian's PCL/VTK targets reference MPI::MPI_C
 find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters segmentation)
-set(GOPLA_CLUSTERS_LIBS gopla::detector_common gopla::geometry gopla::plugin_common ${PCL_LIBRARIES} yaml-cpp)
+set(GOPLA_CLUSTERS_LIBS gopla::detector_common gopla::geometry gopla::placement ${PCL_LIBRARIES} yaml-cpp)
 if(TARGET gopla_nn)
   list(APPEND GOPLA_CLUSTERS_LIBS gopla::nn)
 endif()
 gopla_add_plugin(euclidean_clusters
-  SOURCES euclidean_clusters.cpp clustering.cpp convexity.cpp hints.cpp recognition.cpp
+  SOURCES plugin.cpp clustering.cpp convexity.cpp hints.cpp recognition.cpp
   LIBS ${GOPLA_CLUSTERS_LIBS})
 target_include_directories(gopla_plugin_euclidean_clusters SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(gopla_plugin_euclidean_clusters PRIVATE ${PCL_DEFINITIONS})

@@ -13,7 +13,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 std::vector<int> euclidean_cluster_labels(const Eigen::Matrix3Xf& points, const ClusterOptions& options) {
   const auto n = static_cast<std::size_t>(points.cols());
@@ -103,4 +103,4 @@ std::vector<int> euclidean_cluster_labels(const Eigen::Matrix3Xf& points, const 
   return labels;
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 struct ClusterOptions {
   double tolerance = 0.02;  // m: points closer than this join one cluster
@@ -21,4 +21,4 @@ struct ClusterOptions {
 [[nodiscard]] std::vector<int> euclidean_cluster_labels(const Eigen::Matrix3Xf& points,
                                                         const ClusterOptions& options);
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

@@ -9,7 +9,7 @@
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 std::vector<int> convex_segment_labels(const Eigen::Matrix3Xf& points,
                                        const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb,
@@ -78,4 +78,4 @@ std::vector<int> convex_segment_labels(const Eigen::Matrix3Xf& points,
   return labels;
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

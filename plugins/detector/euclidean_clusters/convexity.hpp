@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 struct ConvexityOptions {
   double voxel = 0.0075;           // m: supervoxel grid (pcl::SupervoxelClustering voxel resolution)
@@ -29,4 +29,4 @@ struct ConvexityOptions {
     const Eigen::Matrix3Xf& points, const Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>& rgb,
     const ConvexityOptions& options);
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

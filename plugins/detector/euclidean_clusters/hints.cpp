@@ -10,7 +10,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/input_limits.hpp"
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 namespace {
 
@@ -122,4 +122,4 @@ void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMa
   for (const auto& [id, name] : picks) scene.frame.classes[id] = name;
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

@@ -25,7 +25,7 @@
 
 #include "gopla/types/scene.hpp"
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 struct ClassHint {
   std::string class_name;
@@ -53,4 +53,4 @@ struct HintMatching {
 // hints pick one instance, the first in the file names it.
 void apply_hints(const std::vector<ClassHint>& hints, Scene& scene, const HintMatching& matching = {});
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

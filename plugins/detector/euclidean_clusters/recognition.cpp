@@ -13,7 +13,7 @@
 #include "gopla/nn/recogniser.hpp"
 #endif
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 #ifdef GOPLA_WITH_RECOGNISER
 struct SegmentRecogniser::Model {
@@ -88,4 +88,4 @@ void SegmentRecogniser::name(Detections& detections) const {
 #endif
 }
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

@@ -8,7 +8,7 @@
 
 #include "gopla/types/detections.hpp"
 
-namespace gopla::detectors {
+namespace gopla::plugins::euclidean_clusters {
 
 struct RecognitionOptions {
   std::filesystem::path checkpoint;  // resolved already
@@ -37,4 +37,4 @@ class SegmentRecogniser {
   std::unique_ptr<Model> model_;
 };
 
-}  // namespace gopla::detectors
+}  // namespace gopla::plugins::euclidean_clusters

@@ -5,7 +5,7 @@
 
 #include "gopla/geometry/support.hpp"
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 namespace {
 constexpr int kSupportId = 1;
@@ -75,4 +75,4 @@ void label_boxes(Scene& scene, const std::vector<BoxDetection>& boxes, const Mas
   scene.support_instance = kSupportId;
 }
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

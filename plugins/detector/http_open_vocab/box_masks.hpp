@@ -8,7 +8,7 @@
 #include "gopla/types/scene.hpp"
 #include "protocol.hpp"
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 struct MaskOptions {
   detectors::HeightBand band;  // the support's band and the objects' heights
@@ -24,4 +24,4 @@ struct MaskOptions {
 // support_instance = 1 and the classes from the labels.
 void label_boxes(Scene& scene, const std::vector<BoxDetection>& boxes, const MaskOptions& options);
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

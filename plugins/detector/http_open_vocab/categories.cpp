@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 namespace {
 
@@ -74,4 +74,4 @@ std::vector<std::string> merge_categories(std::vector<std::string> first,
   return first;
 }
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

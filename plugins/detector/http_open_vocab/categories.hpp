@@ -7,7 +7,7 @@
 
 #include "gopla/geometry/categories.hpp"
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 // Categories of `table` whose name or an alias occurs in `instruction` as whole
 // words (singular or plural), in order of appearance, as the table names them.
@@ -18,4 +18,4 @@ namespace gopla::open_vocab {
 [[nodiscard]] std::vector<std::string> merge_categories(std::vector<std::string> first,
                                                         const std::vector<std::string>& more);
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

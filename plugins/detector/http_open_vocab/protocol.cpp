@@ -6,7 +6,7 @@
 #include "gopla/http/encoding.hpp"
 #include "gopla/kernel/error.hpp"
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 namespace {
 
@@ -98,4 +98,4 @@ std::vector<BoxDetection> read_reply(const std::string& body, const DetectReques
   return boxes;
 }
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

@@ -9,7 +9,7 @@
 
 #include "gopla/types/image.hpp"
 
-namespace gopla::open_vocab {
+namespace gopla::plugins::http_open_vocab {
 
 struct DetectRequest {
   std::vector<std::string> categories;  // what to look for
@@ -43,4 +43,4 @@ struct BoxDetection {
 // longest category contained in it ("a white coffee mug" -> "coffee mug"), else the label.
 [[nodiscard]] std::string match_label(const std::string& label, const std::vector<std::string>& categories);
 
-}  // namespace gopla::open_vocab
+}  // namespace gopla::plugins::http_open_vocab

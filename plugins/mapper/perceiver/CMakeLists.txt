@@ -3,4 +3,4 @@
 if(NOT TARGET gopla_nn)
   return()
 endif()
-gopla_add_plugin(perceiver SOURCES perceiver_mapper.cpp LIBS gopla::nn gopla::plugin_common)
+gopla_add_plugin(perceiver SOURCES plugin.cpp LIBS gopla::nn gopla::placement)

@@ -1,1 +1,1 @@
-gopla_add_plugin(relation_field SOURCES relation_field.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(relation_field SOURCES plugin.cpp LIBS gopla::placement)

@@ -1,1 +1,1 @@
-gopla_add_plugin(affordance_sampler SOURCES affordance_sampler.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(affordance_sampler SOURCES plugin.cpp LIBS gopla::placement)

@@ -1,1 +1,1 @@
-gopla_add_plugin(box_sampler SOURCES box_sampler.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(box_sampler SOURCES plugin.cpp LIBS gopla::placement)

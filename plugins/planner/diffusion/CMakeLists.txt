@@ -3,4 +3,4 @@
 if(NOT TARGET gopla_nn)
   return()
 endif()
-gopla_add_plugin(diffusion SOURCES diffusion_planner.cpp LIBS gopla::nn gopla::plugin_common)
+gopla_add_plugin(diffusion SOURCES plugin.cpp LIBS gopla::nn gopla::placement)

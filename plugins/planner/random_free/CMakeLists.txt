@@ -1,1 +1,1 @@
-gopla_add_plugin(random_free SOURCES random_free.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(random_free SOURCES plugin.cpp LIBS gopla::placement)

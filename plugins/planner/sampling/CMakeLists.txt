@@ -1,1 +1,1 @@
-gopla_add_plugin(sampling SOURCES sampling_planner.cpp LIBS gopla::plugin_common)
+gopla_add_plugin(sampling SOURCES plugin.cpp LIBS gopla::placement)

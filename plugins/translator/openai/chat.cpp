@@ -2,7 +2,7 @@
 
 #include "gopla/http/redact.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 namespace {
 
@@ -121,4 +121,4 @@ ChatReply chat(const ChatSettings& settings, const nlohmann::json& messages,
   return {*content, exchange.attempts};
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

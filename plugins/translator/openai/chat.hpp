@@ -10,7 +10,7 @@
 
 #include "gopla/http/retry.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 struct ChatSettings {
   std::string base_url;  // ".../v1"
@@ -49,4 +49,4 @@ class ChatFailure : public Error {
 // "2 retries (HTTP 429, HTTP 500)" and the like, for notes; empty for none.
 [[nodiscard]] std::string describe_retries(const std::vector<http::Attempt>& attempts);
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -17,7 +17,7 @@
 #include "rule_based_translator.hpp"
 #include "set_of_mark.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 namespace {
 
@@ -282,4 +282,4 @@ Plans OpenAiTranslator::translate(const TranslatorInputs& in, RunContext& ctx) {
   return fall_back(in, ctx, failure);
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -2,22 +2,7 @@
 // Ollama, vLLM, llama.cpp's server): the instruction and the set-of-mark
 // image in, validated plans out; an invalid reply gets one repair request,
 // then the fallback translator takes over with the failure in Plans::notes.
-//
-//   - id: translate
-//     kind: translator
-//     plugin: openai
-//     params:
-//       base_url: https://api.openai.com/v1   # or http://127.0.0.1:11434/v1 (Ollama), ...
-//       model: gpt-4o
-//       api_key_env: OPENAI_API_KEY  # the NAME of the variable holding the key; unset: no key
-//       timeout_s: 60
-//       max_retries: 2               # 429, 5xx, timeouts, refused connections; 401/403 never
-//       temperature: 0
-//       max_plans: 3
-//       json_schema: true            # response_format json_schema; false: the schema in the prompt
-//       fallback: rule_based         # or none: fail instead
-//
-// See docs/llm.md.
+// The plugin's YAML stanza is at the top of plugin.cpp.
 #pragma once
 
 #include <memory>
@@ -28,7 +13,7 @@
 #include "gopla/stages/translator.hpp"
 #include "gopla/types/image.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 struct OpenAiOptions;  // its parameters, in the .cpp
 
@@ -58,4 +43,4 @@ class OpenAiTranslator final : public Translator {
   std::unique_ptr<Translator> fallback_;
 };
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

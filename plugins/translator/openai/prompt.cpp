@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 namespace {
 
@@ -95,4 +95,4 @@ std::string repair_text(const std::string& error) {
          "relations left, right, front, behind, left-front, left-behind, right-front, right-behind, on.";
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -11,7 +11,7 @@
 #include "gopla/types/relation.hpp"
 #include "gopla/types/request.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 // JSON Schema of the reply for `detections`: anchors limited to their ids,
 // relations to the set. `strict` leaves out what OpenAI's strict structured
@@ -31,4 +31,4 @@ namespace gopla::openai {
 // The words that go with a reference picture: copy its arrangement.
 [[nodiscard]] std::string reference_text();
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -7,7 +7,7 @@
 
 #include "gopla/kernel/error.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 RgbImage load_reference_image(const std::filesystem::path& path, int max_side) {
   const std::filesystem::path file = std::filesystem::is_directory(path) ? path / "rgb.png" : path;
@@ -29,4 +29,4 @@ RgbImage load_reference_image(const std::filesystem::path& path, int max_side) {
   return out;
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -7,11 +7,11 @@
 
 #include "gopla/types/image.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 // An image file (PNG, JPEG, ...) or a scene folder holding rgb.png (a
 // generated sample, a `gopla scene render` output), scaled so that its longer
 // side is at most `max_side`. InputError naming the path when it cannot be read.
 [[nodiscard]] RgbImage load_reference_image(const std::filesystem::path& path, int max_side);
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

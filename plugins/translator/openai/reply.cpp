@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 namespace {
 
@@ -137,4 +137,4 @@ ReplyCheck read_reply(std::string_view content, const Detections& detections, in
   return check;
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

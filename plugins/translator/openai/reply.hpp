@@ -8,7 +8,7 @@
 #include "gopla/types/detections.hpp"
 #include "gopla/types/plans.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 // The first JSON object of `text` (from its first '{' to the matching '}',
 // braces inside strings ignored), so that prose or a ```json fence around the
@@ -26,4 +26,4 @@ struct ReplyCheck {
 // there must be 1..max_plans plans.
 [[nodiscard]] ReplyCheck read_reply(std::string_view content, const Detections& detections, int max_plans);
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

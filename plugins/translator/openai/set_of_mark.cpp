@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 RgbImage set_of_mark_image(const RgbImage& rgb, const Detections& detections, int max_side) {
   const cv::Mat view(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data.data()));
@@ -50,4 +50,4 @@ RgbImage set_of_mark_image(const RgbImage& rgb, const Detections& detections, in
   return out;
 }
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -5,10 +5,10 @@
 #include "gopla/types/detections.hpp"
 #include "gopla/types/image.hpp"
 
-namespace gopla::openai {
+namespace gopla::plugins::openai {
 
 // `rgb` scaled so that its longer side is at most `max_side`, with every
 // detection's box and id. Detections without a box are left out.
 [[nodiscard]] RgbImage set_of_mark_image(const RgbImage& rgb, const Detections& detections, int max_side);
 
-}  // namespace gopla::openai
+}  // namespace gopla::plugins::openai

@@ -9,7 +9,7 @@
 #include "gopla/datagen/labels.hpp"
 #include "gopla/kernel/error.hpp"
 
-namespace gopla::reference {
+namespace gopla::plugins::reference {
 
 namespace fs = std::filesystem;
 
@@ -84,4 +84,4 @@ std::vector<ReferenceRelation> reference_relations(const ReferenceScene& referen
   return out;
 }
 
-}  // namespace gopla::reference
+}  // namespace gopla::plugins::reference

@@ -14,7 +14,7 @@
 #include "gopla/geometry/layout.hpp"
 #include "gopla/types/plans.hpp"
 
-namespace gopla::reference {
+namespace gopla::plugins::reference {
 
 struct ReferenceScene {
   std::filesystem::path layout_file;
@@ -39,4 +39,4 @@ struct ReferenceRelation {
 [[nodiscard]] std::vector<ReferenceRelation> reference_relations(const ReferenceScene& reference,
                                                                  int object_id, double gap_limit);
 
-}  // namespace gopla::reference
+}  // namespace gopla::plugins::reference

@@ -6,6 +6,6 @@ add_library(gopla_rule_based_core STATIC
 set_target_properties(gopla_rule_based_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(gopla_rule_based_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gopla_rule_based_core PUBLIC gopla::stages gopla::geometry gopla::plugin_common)
+target_link_libraries(gopla_rule_based_core PUBLIC gopla::stages gopla::geometry gopla::placement)
 
 gopla_add_plugin(rule_based SOURCES plugin.cpp LIBS gopla_rule_based_core)

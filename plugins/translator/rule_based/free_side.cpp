@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -93,4 +93,4 @@ SideRoom best_side(const std::array<SideRoom, 4>& rooms, const std::vector<Relat
   return best;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

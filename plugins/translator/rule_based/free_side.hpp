@@ -11,7 +11,7 @@
 #include "gopla/types/detections.hpp"
 #include "gopla/types/relation.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct SideRoom {
   Relation side = Relation::Right;
@@ -38,4 +38,4 @@ inline constexpr double kRoomTolerance = 0.01;
 // Corners of a detection's footprint in the support plane.
 [[nodiscard]] std::array<Eigen::Vector2d, 4> footprint_corners(const Detection& d);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

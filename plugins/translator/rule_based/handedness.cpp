@@ -1,6 +1,6 @@
 #include "handedness.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 const std::vector<std::string>& default_work_objects() {
   static const std::vector<std::string> list{"keyboard", "laptop", "monitor", "notebook",
@@ -32,4 +32,4 @@ const Detection* main_work_object(const Detections& detections, const Resolver& 
   return chosen;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -8,7 +8,7 @@
 #include "gopla/types/detections.hpp"
 #include "resolve.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 // The default priority: what a person sits in front of, then what they read or eat from.
 [[nodiscard]] const std::vector<std::string>& default_work_objects();
@@ -19,4 +19,4 @@ namespace gopla::rule_based {
 [[nodiscard]] const Detection* main_work_object(const Detections& detections, const Resolver& resolver,
                                                 const std::vector<std::string>& priority, std::string* why);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

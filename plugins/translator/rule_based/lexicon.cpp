@@ -5,7 +5,7 @@
 
 #include "gopla/kernel/error.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::optional<Substitute> Lexicon::substitute(const std::string& word,
   return best;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

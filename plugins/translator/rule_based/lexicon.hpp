@@ -12,7 +12,7 @@
 #include "gopla/types/detections.hpp"
 #include "text.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct CategoryMatch {
   std::size_t end = 0;   // one past the last token
@@ -71,4 +71,4 @@ class Lexicon {
 // extents of min/max of their mid sizes (1 = the same size and shape).
 [[nodiscard]] double size_affinity(const geometry::Category& a, const geometry::Category& b);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -4,10 +4,10 @@
 #include <filesystem>
 
 #include "gopla/kernel/error.hpp"
-#include "gopla/plugins/object_source.hpp"
+#include "gopla/placement/object_source.hpp"
 #include "gopla/types/mesh.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace fs = std::filesystem;
 
@@ -50,7 +50,7 @@ Eigen::Vector2d object_planar_size(const Request& request, const std::string& ca
   std::error_code ec;
   if (!request.object.empty() && fs::is_regular_file(request.object, ec)) {
     try {
-      return plugins::object_model_for(request)->size().head<2>().cast<double>();
+      return placement::object_model_for(request)->size().head<2>().cast<double>();
     } catch (const InputError&) {
       // unreadable here; the planner reports it with its own message
     }
@@ -58,4 +58,4 @@ Eigen::Vector2d object_planar_size(const Request& request, const std::string& ca
   return {0.1, 0.1};
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -9,7 +9,7 @@
 #include "gopla/types/request.hpp"
 #include "lexicon.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 // The category of request.object: a category name or alias, else the mesh
 // file's parent folder ("meshes/mug/03.obj") or stem ("models/red_mug.obj" is
@@ -21,4 +21,4 @@ namespace gopla::rule_based {
 [[nodiscard]] Eigen::Vector2d object_planar_size(const Request& request, const std::string& category,
                                                  const Lexicon& lexicon);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <set>
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -201,4 +201,4 @@ ParsedInstruction parse_instruction(const Tokens& t, const ReferenceContext& con
   return out;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -10,7 +10,7 @@
 #include "phrases.hpp"
 #include "reference.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct Clause {
   PhraseKind kind = PhraseKind::Direction;  // never Hand
@@ -37,4 +37,4 @@ struct ParsedInstruction {
 
 [[nodiscard]] ParsedInstruction parse_instruction(const Tokens& tokens, const ReferenceContext& context);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -248,4 +248,4 @@ std::optional<Relation> combine(Relation a, Relation b) {
   return y < 0 ? Relation::RightFront : Relation::RightBehind;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

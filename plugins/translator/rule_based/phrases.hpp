@@ -11,7 +11,7 @@
 #include "gopla/types/relation.hpp"
 #include "text.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 enum class PhraseKind {
   Direction,    // one of the eight planar relations ("to the left of", "behind and to the right of")
@@ -57,4 +57,4 @@ struct Axis2 {
 };
 [[nodiscard]] Axis2 relation_axes(Relation r);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -9,7 +9,7 @@
 #include "gopla/kernel/error.hpp"
 #include "handedness.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -323,4 +323,4 @@ Plans build_plans(const ParsedInstruction& parsed, const Resolver& resolver, con
   return builder.finish();
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -13,7 +13,7 @@
 #include "parser.hpp"
 #include "resolve.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct BuildOptions {
   std::vector<Relation> near_preference;  // tie order of "next to" sides
@@ -35,4 +35,4 @@ struct BuildOptions {
 [[nodiscard]] const Detection* extreme_member(const std::vector<const Detection*>& members, Relation r,
                                               const Eigen::Vector2d& centre);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

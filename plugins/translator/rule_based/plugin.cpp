@@ -1,8 +1,15 @@
-// The entry point of the rule_based plugin library.
+// Translator `rule_based`: the plugin library's entry point.
+// The rule-based English translator: instruction + detections -> plans, with
+// no model and no network. See docs/plugins/translators.md for what it reads.
+//
+//   - id: translate
+//     kind: translator
+//     plugin: rule_based
+//     params: { synonym_threshold: 0.55, default_relation_for_near: right }
 #include "gopla/kernel/plugin.hpp"
 
 #include "rule_based_translator.hpp"
 
 GOPLA_PLUGIN_LIBRARY(registrar) {
-  registrar.add<gopla::rule_based::RuleBasedTranslator>();
+  registrar.add<gopla::plugins::rule_based::RuleBasedTranslator>();
 }

@@ -6,7 +6,7 @@
 
 #include "phrases.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -356,4 +356,4 @@ std::optional<Reference> parse_reference(const Tokens& t, std::size_t at, const 
   return ref;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -15,7 +15,7 @@
 #include "lexicon.hpp"
 #include "text.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 // How one member is picked among several.
 struct Pick {
@@ -65,4 +65,4 @@ struct ReferenceContext {
 // Unit vector of a planar relation in the support frame (x right, y away).
 [[nodiscard]] Eigen::Vector2d relation_vector(Relation r);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

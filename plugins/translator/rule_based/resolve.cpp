@@ -7,7 +7,7 @@
 
 #include "gopla/kernel/error.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -302,4 +302,4 @@ Resolved Resolver::resolve(const Reference& ref) const {
   return out;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

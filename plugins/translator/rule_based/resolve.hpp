@@ -13,7 +13,7 @@
 #include "lexicon.hpp"
 #include "reference.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct Resolved {
   std::vector<const Detection*> members;  // one, or all of a plural / group
@@ -78,4 +78,4 @@ class Resolver {
 // "mug #3 (blue)"
 [[nodiscard]] std::string describe(const Detection& d);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

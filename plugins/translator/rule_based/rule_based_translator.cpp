@@ -13,7 +13,7 @@
 #include "parser.hpp"
 #include "plan_builder.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -155,4 +155,4 @@ Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*c
   return build_plans(parsed, resolver, in.detections, options, instruction);
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

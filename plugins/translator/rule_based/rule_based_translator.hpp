@@ -1,10 +1,6 @@
 // The rule-based English translator: instruction + detections -> plans, with
 // no model and no network. See docs/plugins/translators.md for what it reads.
-//
-//   - id: translate
-//     kind: translator
-//     plugin: rule_based
-//     params: { synonym_threshold: 0.55, default_relation_for_near: right }
+// The plugin's YAML stanza is at the top of plugin.cpp.
 #pragma once
 
 #include <vector>
@@ -13,7 +9,7 @@
 #include "gopla/stages/translator.hpp"
 #include "resolve.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 struct RuleBasedOptions;  // its parameters, in the .cpp
 
@@ -37,4 +33,4 @@ class RuleBasedTranslator final : public Translator {
   Ambiguity ambiguity_;
 };
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

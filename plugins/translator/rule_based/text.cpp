@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 namespace {
 
@@ -219,4 +219,4 @@ std::string colour_word(const std::string& word) {
   return it == colours.end() ? std::string() : it->second;
 }
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 
 using Tokens = std::vector<std::string>;
 
@@ -31,4 +31,4 @@ using Tokens = std::vector<std::string>;
 // Canonical colour word ("grey" -> "gray"), or empty when `word` is no colour.
 [[nodiscard]] std::string colour_word(const std::string& word);
 
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gopla/plugins/affordance_maps.hpp"
-#include "gopla/plugins/object_source.hpp"
+#include "gopla/placement/affordance_maps.hpp"
+#include "gopla/placement/object_source.hpp"
 #include "stage_fixture.hpp"
 
 namespace gopla::test {
@@ -22,7 +22,8 @@ using Gradient = Eigen::Array<double, Eigen::Dynamic, 3>;
 // Poses uniform in a box (x, y) with any yaw.
 PoseBatch random_poses(int count, Eigen::Vector2d lo, Eigen::Vector2d hi, std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), yaw(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()),
+      yaw(-std::numbers::pi, std::numbers::pi);
   PoseBatch batch;
   batch.poses.resize(count, 3);
   for (int i = 0; i < count; ++i) batch.poses.row(i) << ux(rng), uy(rng), yaw(rng);
@@ -30,12 +31,12 @@ PoseBatch random_poses(int count, Eigen::Vector2d lo, Eigen::Vector2d hi, std::u
 }
 
 struct GradientReport {
-  int compared = 0;   // (pose, component) pairs compared
-  int skipped = 0;    // pairs where the difference quotient itself is unstable (a kink within the step)
-  int nonzero = 0;    // compared pairs with a gradient above the floor
-  double max_error = 0;   // relative to max(|finite difference|, floor)
+  int compared = 0;      // (pose, component) pairs compared
+  int skipped = 0;       // pairs where the difference quotient itself is unstable (a kink within the step)
+  int nonzero = 0;       // compared pairs with a gradient above the floor
+  double max_error = 0;  // relative to max(|finite difference|, floor)
   double mean_error = 0;
-  int over = 0;       // compared pairs above the tolerance
+  int over = 0;  // compared pairs above the tolerance
 };
 
 // Central differences with step h per component (one batch). A pair whose
@@ -44,8 +45,8 @@ struct GradientReport {
 // central difference is off by at most half that disagreement) and is
 // skipped; the others must match the analytic gradient within `tolerance`.
 // Steps are chosen so that the curvature alone (h f'') stays under that.
-GradientReport check_gradient(PreparedCost& cost, const PoseBatch& poses, const Eigen::Vector3d& h, double floor,
-                              double tolerance) {
+GradientReport check_gradient(PreparedCost& cost, const PoseBatch& poses, const Eigen::Vector3d& h,
+                              double floor, double tolerance) {
   const Eigen::Index n = poses.size();
   PoseBatch probe;
   probe.poses.resize(6 * n, 3);
@@ -81,20 +82,25 @@ GradientReport check_gradient(PreparedCost& cost, const PoseBatch& poses, const 
     }
   }
   r.mean_error = r.compared > 0 ? sum / r.compared : 0;
-  std::printf("gradient: %d compared (%d non-zero), %d skipped at kinks, %d over %.0e; relative error max %.3g, mean %.3g\n",
-              r.compared, r.nonzero, r.skipped, r.over, tolerance, r.max_error, r.mean_error);
+  std::printf(
+      "gradient: %d compared (%d non-zero), %d skipped at kinks, %d over %.0e; relative error max %.3g, mean "
+      "%.3g\n",
+      r.compared, r.nonzero, r.skipped, r.over, tolerance, r.max_error, r.mean_error);
   return r;
 }
 
 const AffordanceField& desk_field() {
-  static const AffordanceField field = run_mapper(crowded_desk(), make_plans(crowded_desk(), {{3, Relation::Front}}));
+  static const AffordanceField field =
+      run_mapper(crowded_desk(), make_plans(crowded_desk(), {{3, Relation::Front}}));
   return field;
 }
 
-Plans desk_plans() { return make_plans(crowded_desk(), {{3, Relation::Front}}); }
+Plans desk_plans() {
+  return make_plans(crowded_desk(), {{3, Relation::Front}});
+}
 
 Eigen::Vector3d mug_size(const TableScene& scene) {
-  return plugins::object_model_for(scene.request)->size().cast<double>();
+  return placement::object_model_for(scene.request)->size().cast<double>();
 }
 
 // ---- affordance -------------------------------------------------------------------------------
@@ -112,7 +118,8 @@ TEST(AffordanceCost, GradientMatchesCentralDifferences) {
 TEST(AffordanceCost, LowAtTheTargetHighFarFromIt) {
   const TableScene& desk = crowded_desk();
   PreparedCost cost("affordance", desk, desk_plans(), &desk_field());
-  const Eigen::Vector3d target = plugins::relation_target(desk.detection(3), Relation::Front, mug_size(desk));
+  const Eigen::Vector3d target =
+      placement::relation_target(desk.detection(3), Relation::Front, mug_size(desk));
   const double at_target = cost.at(target.x(), target.y(), 0.0);
   const double beside = cost.at(target.x() + 0.3, target.y(), 0.0);
   EXPECT_GT(at_target, 0.0);  // object points above the table are never on a scene point
@@ -187,9 +194,11 @@ TEST(TsdfCollisionCost, SumIsObjectPointsTimesMean) {
   const TableScene& desk = crowded_desk();
   const int points = 256;
   PreparedCost mean("tsdf_collision", desk, desk_plans(), nullptr, {{"object_points", points}});
-  PreparedCost sum("tsdf_collision", desk, desk_plans(), nullptr, {{"object_points", points}, {"reduction", "sum"}});
+  PreparedCost sum("tsdf_collision", desk, desk_plans(), nullptr,
+                   {{"object_points", points}, {"reduction", "sum"}});
   const Detection& bowl = desk.detection(10);
-  const PoseBatch poses = random_poses(40, bowl.center.head<2>().array() - 0.12, bowl.center.head<2>().array() + 0.12, 4);
+  const PoseBatch poses =
+      random_poses(40, bowl.center.head<2>().array() - 0.12, bowl.center.head<2>().array() + 0.12, 4);
   Gradient gm, gs;
   const Eigen::ArrayXd m = mean.evaluate(poses, &gm), s = sum.evaluate(poses, &gs);
   EXPECT_GT((m > 0).count(), 10);
@@ -217,7 +226,8 @@ TEST(SupportCost, ZeroOnTheTablePositiveOffIt) {
   const Eigen::ArrayXd on = cost.evaluate(one_pose(mid.x(), mid.y(), 0.4), &g);
   EXPECT_DOUBLE_EQ(on(0), 0.0);
   EXPECT_DOUBLE_EQ(g.abs().maxCoeff(), 0.0);
-  // Wholly past the right edge by 0.2 m (yaw 0, within the table's depth): every footprint sample is 0.2 m out.
+  // Wholly past the right edge by 0.2 m (yaw 0, within the table's depth): every footprint sample is 0.2 m
+  // out.
   const double out = cost.evaluate(one_pose(d.support_max.x() + 0.2, mid.y(), 0.0), &g)(0);
   EXPECT_NEAR(out, 0.2, 1e-9);
   EXPECT_NEAR(g(0, 0), 1.0, 1e-9);
@@ -291,7 +301,8 @@ TEST(CostWeights, PlannerBreakdownIsWeightTimesTheTerm) {
   const Placement placement = run_planner(
       desk, desk_plans(), desk_field(), "sampling", "{hypotheses: 40, refine: 0, keep: 40, seed: 2}",
       "[{plugin: affordance, weight: 500}, {plugin: support, weight: 1000}, {plugin: workspace, weight: 100},"
-      " {id: heavy_support, plugin: support, weight: 3}, {plugin: tsdf_collision, weight: 1000, enabled: false}]");
+      " {id: heavy_support, plugin: support, weight: 3}, {plugin: tsdf_collision, weight: 1000, enabled: "
+      "false}]");
   ASSERT_GE(placement.candidates.size(), 20u);
   PreparedCost affordance("affordance", desk, desk_plans(), &desk_field());
   PreparedCost support("support", desk, desk_plans(), nullptr);

@@ -6,7 +6,7 @@
 # held in memory (test_in_memory).
 add_executable(gopla-test-placement-e2e test_synthetic.cpp test_real.cpp test_place_command.cpp test_object_frame.cpp
   test_in_memory.cpp e2e_support.cpp)
-target_link_libraries(gopla-test-placement-e2e PRIVATE gopla::place gopla::geometry gopla::plugin_common nlohmann_json::nlohmann_json
+target_link_libraries(gopla-test-placement-e2e PRIVATE gopla::place gopla::geometry gopla::placement nlohmann_json::nlohmann_json
   yaml-cpp GTest::gtest_main)
 target_compile_definitions(gopla-test-placement-e2e PRIVATE
   GOPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -10,7 +10,7 @@
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/geometry/support.hpp"
-#include "gopla/plugins/object_source.hpp"
+#include "gopla/placement/object_source.hpp"
 #include "gopla/types/scene.hpp"
 
 namespace gopla_testing {
@@ -18,7 +18,7 @@ namespace gopla_testing {
 namespace {
 // The object as its file (or `gopla mesh export CATEGORY`) has it: T_CO moves that frame.
 gopla::Mesh object_mesh(const gopla::PlaceResult& r) {
-  return gopla::plugins::object_model_for(r.request)->file_mesh();
+  return gopla::placement::object_model_for(r.request)->file_mesh();
 }
 }  // namespace
 

@@ -10,7 +10,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
 #include "gopla/kernel/stage_runner.hpp"
-#include "gopla/plugins/affordance_maps.hpp"
+#include "gopla/placement/affordance_maps.hpp"
 #include "learned_fixture.hpp"
 
 namespace gopla::test {
@@ -38,7 +38,7 @@ TEST(PerceiverMapper, PerPlanFineAndCoarseMapsOnTheCrowdedDesk) {
   EXPECT_GE(field.centers.cols(), 1);
   EXPECT_LE(field.centers.cols(), 2);  // top_k: 2
   EXPECT_GT(field.coarse.maxCoeff(), 0.0);
-  EXPECT_LT((field.composed - plugins::compose_fine(field.per_plan)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((field.composed - placement::compose_fine(field.per_plan)).cwiseAbs().maxCoeff(), 1e-12);
   // The two plans differ in their relation only: the network sees it.
   EXPECT_GT((field.per_plan[0] - field.per_plan[1]).cwiseAbs().maxCoeff(), 0.0);
 }

@@ -3,7 +3,7 @@
 // (validation constructs nothing), load with the test's checkpoints (--set
 // overrides, or GOPLA_MODELS_DIR through the gopla command) and configure what
 // their comments say; and the checkpoint lookup of both plugins
-// (plugins/common/include/gopla/plugins/learned_checkpoint.hpp).
+// (core/placement/include/gopla/placement/learned_checkpoint.hpp).
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -15,7 +15,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/install_paths.hpp"
 #include "gopla/kernel/pipeline.hpp"
-#include "gopla/plugins/learned_checkpoint.hpp"
+#include "gopla/placement/learned_checkpoint.hpp"
 #include "learned_fixture.hpp"
 #include "run_shell.hpp"
 
@@ -158,16 +158,16 @@ TEST(LearnedCheckpoint, RelativePathsAreLookedUpInOrder) {
     const Environment env(root / "cwd", (root / "env").c_str());
     // Absolute: as it is.
     EXPECT_TRUE(
-        same(plugins::resolve_checkpoint((root / "env/x.pt").string(), "t", "mapper"), root / "env/x.pt"));
+        same(placement::resolve_checkpoint((root / "env/x.pt").string(), "t", "mapper"), root / "env/x.pt"));
     // $GOPLA_MODELS_DIR/PATH, then its file name alone there.
-    EXPECT_TRUE(same(plugins::resolve_checkpoint("models/y.pt", "t", "mapper"), root / "env/models/y.pt"));
-    EXPECT_TRUE(same(plugins::resolve_checkpoint("models/x.pt", "t", "mapper"), root / "env/x.pt"));
+    EXPECT_TRUE(same(placement::resolve_checkpoint("models/y.pt", "t", "mapper"), root / "env/models/y.pt"));
+    EXPECT_TRUE(same(placement::resolve_checkpoint("models/x.pt", "t", "mapper"), root / "env/x.pt"));
     // The current directory first.
     touch(root / "cwd/models/x.pt");
-    EXPECT_TRUE(same(plugins::resolve_checkpoint("models/x.pt", "t", "mapper"), root / "cwd/models/x.pt"));
+    EXPECT_TRUE(same(placement::resolve_checkpoint("models/x.pt", "t", "mapper"), root / "cwd/models/x.pt"));
     // Nowhere: every place is named.
     try {
-      (void)plugins::resolve_checkpoint("models/z.pt", "t", "mapper");
+      (void)placement::resolve_checkpoint("models/z.pt", "t", "mapper");
       FAIL() << "no error";
     } catch (const InputError& e) {
       const std::string m = e.what();
@@ -179,14 +179,14 @@ TEST(LearnedCheckpoint, RelativePathsAreLookedUpInOrder) {
           << m;
     }
     // Last, gopla's data folder: the shipped checkpoints.
-    EXPECT_TRUE(same(plugins::resolve_checkpoint("models/mapper.pt", "t", "mapper"),
+    EXPECT_TRUE(same(placement::resolve_checkpoint("models/mapper.pt", "t", "mapper"),
                      install::data_directory() / "models/mapper.pt"));
   }
   {
     // Without GOPLA_MODELS_DIR: the current directory, then the source tree.
     const Environment env(root / "env", nullptr);
-    EXPECT_TRUE(same(plugins::resolve_checkpoint("x.pt", "t", "mapper"), root / "env/x.pt"));
-    EXPECT_THROW((void)plugins::resolve_checkpoint("models/x.pt", "t", "mapper"), InputError);
+    EXPECT_TRUE(same(placement::resolve_checkpoint("x.pt", "t", "mapper"), root / "env/x.pt"));
+    EXPECT_THROW((void)placement::resolve_checkpoint("models/x.pt", "t", "mapper"), InputError);
   }
 }
 

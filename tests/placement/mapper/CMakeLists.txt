@@ -1,5 +1,5 @@
 # The mapper relation_field run alone through the single-stage runner, and the
-# affordance maps of plugins/common (label, targets, fine and coarse
+# affordance maps of core/placement (label, targets, fine and coarse
 # composition) called directly. ctest names: placement.mapper.<Suite>.<Test>.
 #
 # This folder also builds the fixture the cost and planner tests share
@@ -7,7 +7,7 @@
 # by gt_instances, stages run alone, cost terms made by their factory).
 add_library(gopla-test-placement-stage-fixture STATIC stage_fixture.cpp)
 target_include_directories(gopla-test-placement-stage-fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gopla-test-placement-stage-fixture PUBLIC gopla::plugin_common gopla::geometry gopla::kernel
+target_link_libraries(gopla-test-placement-stage-fixture PUBLIC gopla::placement gopla::geometry gopla::kernel
   gopla::stages GTest::gtest)
 target_compile_definitions(gopla-test-placement-stage-fixture PUBLIC
   GOPLA_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/gopla/plugins"

@@ -1,4 +1,4 @@
-// plugins/common's affordance maps called directly: the label shape of
+// core/placement's affordance maps called directly: the label shape of
 // DESIGN §7, the support function of a footprint, the target of each
 // relation, the fine and the coarse composition.
 #include <cmath>
@@ -8,17 +8,17 @@
 #include <gtest/gtest.h>
 
 #include "gopla/kernel/error.hpp"
-#include "gopla/plugins/affordance_maps.hpp"
+#include "gopla/placement/affordance_maps.hpp"
 #include "gopla/types/relation.hpp"
 
 namespace gopla::test {
 namespace {
 
-using plugins::affordance_label;
-using plugins::compose_coarse;
-using plugins::compose_fine;
-using plugins::half_extent_along;
-using plugins::relation_target;
+using placement::affordance_label;
+using placement::compose_coarse;
+using placement::compose_fine;
+using placement::half_extent_along;
+using placement::relation_target;
 
 Detection box(Eigen::Vector2d center, Eigen::Vector3d size, double yaw) {
   Detection d;
@@ -67,12 +67,13 @@ TEST(AffordanceLabel, ShapeInMillimetresAndMonotone) {
 
 TEST(HalfExtentAlong, IsTheFootprintsSupportFunction) {
   const Detection axis = box({0, 0}, {0.4, 0.2, 0.1}, 0.0);
-  EXPECT_NEAR(half_extent_along(axis, {1, 0}), 0.2, 1e-12);
-  EXPECT_NEAR(half_extent_along(axis, {0, -1}), 0.1, 1e-12);
-  EXPECT_NEAR(half_extent_along(axis, Eigen::Vector2d(1, 1).normalized()), 0.3 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(placement::half_extent_along(axis, {1, 0}), 0.2, 1e-12);
+  EXPECT_NEAR(placement::half_extent_along(axis, {0, -1}), 0.1, 1e-12);
+  EXPECT_NEAR(placement::half_extent_along(axis, Eigen::Vector2d(1, 1).normalized()), 0.3 / std::sqrt(2.0),
+              1e-12);
   const Detection turned = box({0.3, -0.1}, {0.4, 0.2, 0.1}, std::numbers::pi / 2);
-  EXPECT_NEAR(half_extent_along(turned, {1, 0}), 0.1, 1e-12);
-  EXPECT_NEAR(half_extent_along(turned, {0, 1}), 0.2, 1e-12);
+  EXPECT_NEAR(placement::half_extent_along(turned, {1, 0}), 0.1, 1e-12);
+  EXPECT_NEAR(placement::half_extent_along(turned, {0, 1}), 0.2, 1e-12);
   // Against the corners, for random footprints and directions.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi), s(0.01, 0.6);
@@ -86,7 +87,7 @@ TEST(HalfExtentAlong, IsTheFootprintsSupportFunction) {
       for (const double sy : {-0.5, 0.5})
         best = std::max(best, dir.dot(sx * d.size.x() * ex + sy * d.size.y() * ey));
     }
-    ASSERT_NEAR(half_extent_along(d, dir), best, 1e-12);
+    ASSERT_NEAR(placement::half_extent_along(d, dir), best, 1e-12);
   }
 }
 
@@ -95,7 +96,7 @@ TEST(RelationTarget, DirectionOfEveryPlanarRelation) {
   const Eigen::Vector3d mug(0.12, 0.09, 0.1);
   for (const Relation r : kAllRelations) {
     SCOPED_TRACE(std::string(to_string(r)));
-    const Eigen::Vector3d t = relation_target(anchor, r, mug);
+    const Eigen::Vector3d t = placement::relation_target(anchor, r, mug);
     if (r == Relation::On) {
       EXPECT_NEAR(t.x(), 0.1, 1e-12);
       EXPECT_NEAR(t.y(), -0.2, 1e-12);
@@ -110,7 +111,8 @@ TEST(RelationTarget, DirectionOfEveryPlanarRelation) {
     EXPECT_DOUBLE_EQ(t.z(), 0.0);
     // Clear of the anchor: half its extent, half the object's narrow side, the gaps.
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
-    const double expected = half_extent_along(anchor, dir) + 0.045 + 0.03 + 0.1 * std::hypot(0.3, 0.2);
+    const double expected =
+        placement::half_extent_along(anchor, dir) + 0.045 + 0.03 + 0.1 * std::hypot(0.3, 0.2);
     EXPECT_NEAR(offset.norm(), expected, 1e-12);
   }
 }
@@ -121,21 +123,21 @@ TEST(RelationTarget, DistanceGrowsWithAnchorAndObject) {
     if (r == Relation::On) continue;
     SCOPED_TRACE(std::string(to_string(r)));
     const Detection small = box({0, 0}, {0.1, 0.1, 0.1}, 0.2), large = box({0, 0}, {0.4, 0.3, 0.1}, 0.2);
-    const double d_small = relation_target(small, r, mug).head<2>().norm();
+    const double d_small = placement::relation_target(small, r, mug).head<2>().norm();
     const double d_large = relation_target(large, r, mug).head<2>().norm();
     EXPECT_GT(d_large, d_small + 0.05);
     EXPECT_GT(relation_target(small, r, book).head<2>().norm(), d_small + 0.02);  // narrow side 0.15 vs 0.10
     // The gap options add up as documented.
-    plugins::TargetOptions none;
+    placement::TargetOptions none;
     none.gap = 0;
     none.gap_scale = 0;
-    plugins::TargetOptions more;
+    placement::TargetOptions more;
     more.gap = 0.1;
     more.gap_scale = 0.5;
     const double d0 = relation_target(large, r, mug, none).head<2>().norm();
     EXPECT_NEAR(relation_target(large, r, mug, more).head<2>().norm() - d0, 0.1 + 0.5 * 0.5, 1e-12);
     EXPECT_NEAR(d0,
-                half_extent_along(
+                placement::half_extent_along(
                     large, Eigen::Vector2d(std::cos(*relation_angle(r)), std::sin(*relation_angle(r)))) +
                     0.05,
                 1e-12);
@@ -149,7 +151,7 @@ TEST(RelationTarget, DistanceGrowsWithAnchorAndObject) {
 TEST(ComposeFine, SingleMapUnchangedIntersectionRanksFirst) {
   const Eigen::VectorXd a = (Eigen::VectorXd(4) << 0.9, 0.9, 0.0, 0.0).finished();
   const Eigen::VectorXd b = (Eigen::VectorXd(4) << 0.9, 0.0, 0.9, 0.0).finished();
-  const Eigen::VectorXd single = compose_fine({a});
+  const Eigen::VectorXd single = placement::compose_fine({a});
   EXPECT_EQ(single, a);
   EXPECT_EQ(compose_fine({}).size(), 0);
   const Eigen::VectorXd fine = compose_fine({a, b});
@@ -202,7 +204,7 @@ struct TwoBlobs {
 
 TEST(ComposeCoarse, CentresNearTwoSeparatedBlobs) {
   const TwoBlobs blobs;
-  const plugins::CoarseMap coarse = compose_coarse(blobs.points, blobs.fine);
+  const placement::CoarseMap coarse = compose_coarse(blobs.points, blobs.fine);
   ASSERT_EQ(coarse.centers.cols(), 2);
   ASSERT_EQ(coarse.values.size(), blobs.points.cols());
   const Eigen::Vector3d c0 = coarse.centers.col(0), c1 = coarse.centers.col(1);
@@ -224,23 +226,23 @@ TEST(ComposeCoarse, CentresNearTwoSeparatedBlobs) {
 
 TEST(ComposeCoarse, DeterministicFromTheSeedAndRankedByAffordance) {
   const TwoBlobs blobs(0.9);
-  plugins::CoarseOptions options;
+  placement::CoarseOptions options;
   options.seed = 11;
-  const plugins::CoarseMap a = compose_coarse(blobs.points, blobs.fine, options);
-  const plugins::CoarseMap b = compose_coarse(blobs.points, blobs.fine, options);
+  const placement::CoarseMap a = compose_coarse(blobs.points, blobs.fine, options);
+  const placement::CoarseMap b = compose_coarse(blobs.points, blobs.fine, options);
   EXPECT_EQ(a.centers, b.centers);
   EXPECT_EQ(a.values, b.values);
   // The kept centre with top_k = 1 is the blob of the higher mean affordance.
   options.top_k = 1;
-  const plugins::CoarseMap one = compose_coarse(blobs.points, blobs.fine, options);
+  const placement::CoarseMap one = compose_coarse(blobs.points, blobs.fine, options);
   ASSERT_EQ(one.centers.cols(), 1);
   EXPECT_LT((one.centers.col(0) - blobs.left).norm(), 0.02);
   Eigen::Index at_right = 0;
   (blobs.points.colwise() - blobs.right).colwise().norm().minCoeff(&at_right);
   EXPECT_DOUBLE_EQ(one.values(at_right), 0.0);
   // Sizes must agree; a zero map gives a zero coarse map.
-  EXPECT_THROW((void)compose_coarse(blobs.points, Eigen::VectorXd::Ones(3)), InputError);
-  const plugins::CoarseMap zero = compose_coarse(blobs.points, Eigen::VectorXd::Zero(blobs.points.cols()));
+  EXPECT_THROW((void)placement::compose_coarse(blobs.points, Eigen::VectorXd::Ones(3)), InputError);
+  const placement::CoarseMap zero = compose_coarse(blobs.points, Eigen::VectorXd::Zero(blobs.points.cols()));
   EXPECT_DOUBLE_EQ(zero.values.cwiseAbs().maxCoeff(), 0.0);
 }
 

@@ -7,9 +7,9 @@
 
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
-#include "gopla/plugins/affordance_maps.hpp"
-#include "gopla/plugins/object_source.hpp"
-#include "gopla/plugins/placement_geometry.hpp"
+#include "gopla/placement/affordance_maps.hpp"
+#include "gopla/placement/object_source.hpp"
+#include "gopla/placement/placement_geometry.hpp"
 #include "gopla/types/scene.hpp"
 #include "stage_fixture.hpp"
 
@@ -48,18 +48,19 @@ TEST(RelationField, SizesOnTheCrowdedDesk) {
     ASSERT_LE(p.z(), 0.6 + 1e-9);
   }
   // The composition of the two plans' maps is the fine map; the coarse map comes from its high points.
-  EXPECT_LT((field.composed - plugins::compose_fine(field.per_plan)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((field.composed - placement::compose_fine(field.per_plan)).cwiseAbs().maxCoeff(), 1e-12);
   // `points` is honoured.
   EXPECT_EQ(run_mapper(desk, plans, "{points: 300}").size(), 300);
 }
 
 TEST(RelationField, FewerPointsThanAskedForOnASmallCloud) {
   // A 40 x 30 pixel camera sees at most 1200 points.
-  const auto tiny = render_table_scene("tiny-camera",
-                                       "support: { size: [1.2, 0.8] }\n"
-                                       "camera: { width: 40, height: 30, fx: 40 }\n"
-                                       "objects:\n"
-                                       "  - { id: 2, class: box, position: [0.0, 0.0], size: [0.3, 0.3, 0.15] }\n");
+  const auto tiny =
+      render_table_scene("tiny-camera",
+                         "support: { size: [1.2, 0.8] }\n"
+                         "camera: { width: 40, height: 30, fx: 40 }\n"
+                         "objects:\n"
+                         "  - { id: 2, class: box, position: [0.0, 0.0], size: [0.3, 0.3, 0.15] }\n");
   ASSERT_NE(tiny->detections.find(2), nullptr);
   const Plans plans = make_plans(*tiny, {{2, Relation::Right}});
   const AffordanceField field = run_mapper(*tiny, plans);
@@ -99,16 +100,17 @@ TEST(RelationField, EachRelationPeaksInItsSector) {
     EXPECT_GT(field.per_plan[k].maxCoeff(&best), 0.85);
     const Eigen::Vector3d p = field.points.col(best);
     if (r == Relation::On) {
-      EXPECT_TRUE(plugins::footprint_contains(book, p.x(), p.y())) << p.transpose();
+      EXPECT_TRUE(placement::footprint_contains(book, p.x(), p.y())) << p.transpose();
       EXPECT_NEAR(p.z(), book.center.z() + book.size.z() / 2, 0.015);
       continue;
     }
     const Eigen::Vector2d offset = p.head<2>() - book.center.head<2>();
     const double angle = std::atan2(offset.y(), offset.x());
-    EXPECT_EQ(relation_for_angle(angle), r) << "peak at " << p.transpose() << ", "
-                                            << angle * 180 / std::numbers::pi << " deg";
-    EXPECT_LT(std::abs(std::remainder(angle - *relation_angle(r), 2 * std::numbers::pi)), 12 * std::numbers::pi / 180);
-    EXPECT_FALSE(plugins::footprint_contains(book, p.x(), p.y(), 0.04)) << "peak on or next to the book";
+    EXPECT_EQ(relation_for_angle(angle), r)
+        << "peak at " << p.transpose() << ", " << angle * 180 / std::numbers::pi << " deg";
+    EXPECT_LT(std::abs(std::remainder(angle - *relation_angle(r), 2 * std::numbers::pi)),
+              12 * std::numbers::pi / 180);
+    EXPECT_FALSE(placement::footprint_contains(book, p.x(), p.y(), 0.04)) << "peak on or next to the book";
     EXPECT_LT(std::abs(p.z()), 0.01) << "planar relations peak on the table";
   }
 }
@@ -118,11 +120,12 @@ TEST(RelationField, SinglePlanComposedAndCoarseAtTheTarget) {
   const AffordanceField field = run_mapper(scene, make_plans(scene, {{2, Relation::Left}}), "{seed: 3}");
   ASSERT_EQ(field.per_plan.size(), 1u);
   EXPECT_EQ(field.composed, field.per_plan[0]);  // one map: the fine map is that map
-  const Eigen::Vector3d mug = plugins::object_model_for(scene.request)->size().cast<double>();
-  const Eigen::Vector3d target = plugins::relation_target(scene.detection(2), Relation::Left, mug);
+  const Eigen::Vector3d mug = placement::object_model_for(scene.request)->size().cast<double>();
+  const Eigen::Vector3d target = placement::relation_target(scene.detection(2), Relation::Left, mug);
   ASSERT_GE(field.centers.cols(), 1);
   for (Eigen::Index c = 0; c < field.centers.cols(); ++c) {
-    EXPECT_LT((field.centers.col(c).head<2>() - target.head<2>()).norm(), 0.06) << field.centers.col(c).transpose();
+    EXPECT_LT((field.centers.col(c).head<2>() - target.head<2>()).norm(), 0.06)
+        << field.centers.col(c).transpose();
   }
   Eigen::Index best = 0;
   field.coarse.maxCoeff(&best);

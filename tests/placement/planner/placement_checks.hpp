@@ -7,7 +7,7 @@
 
 #include "gopla/geometry/collision.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
-#include "gopla/plugins/object_source.hpp"
+#include "gopla/placement/object_source.hpp"
 #include "gopla/types/scene.hpp"
 #include "stage_fixture.hpp"
 
@@ -20,7 +20,7 @@ inline bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& 
   const Scene& s = *scene.detections.scene;
   geometry::CollisionWorld world;
   world.set_cloud(s.cloud, {s.support_instance});
-  const auto model = plugins::object_model_for(scene.request);
+  const auto model = placement::object_model_for(scene.request);
   // T_CO is the pose of the file's frame: the file's mesh is what it moves.
   const Eigen::Matrix3Xf points = geometry::sample_surface(model->file_mesh(), 4096, /*seed=*/99).points;
   geometry::CloudQuery query;
@@ -31,7 +31,7 @@ inline bool collides_with_scene(const TableScene& scene, const Eigen::Matrix4d& 
 
 // Are the object's footprint corners within the detected support's extent?
 inline bool on_support(const TableScene& scene, const Eigen::Matrix4d& T_support_object) {
-  const auto model = plugins::object_model_for(scene.request);
+  const auto model = placement::object_model_for(scene.request);
   const Eigen::Vector3d size = model->size().cast<double>();
   // The footprint's corners are in the model frame, the pose is of the file's frame.
   const Eigen::Matrix4d T_support_model = T_support_object * model->T_model_file.inverse().matrix();

@@ -17,9 +17,9 @@
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
-#include "gopla/plugins/object_source.hpp"
-#include "gopla/plugins/placement_geometry.hpp"
-#include "gopla/plugins/pose_validation.hpp"
+#include "gopla/placement/object_source.hpp"
+#include "gopla/placement/placement_geometry.hpp"
+#include "gopla/placement/pose_validation.hpp"
 #include "gopla/types/scene.hpp"
 #include "placement_checks.hpp"
 #include "stage_fixture.hpp"
@@ -44,13 +44,13 @@ const AffordanceField kNoMap;
 // What the planners' own exact check says of each pose ("" when it passes), at its resting height.
 std::vector<std::string> verdicts(const TableScene& scene, const Plans* plans,
                                   const std::vector<Pose2>& poses) {
-  const plugins::PoseValidator validator(*scene.detections.scene, *plugins::object_model_for(scene.request),
-                                         scene.detections, plans);
+  const placement::PoseValidator validator(
+      *scene.detections.scene, *placement::object_model_for(scene.request), scene.detections, plans);
   PoseBatch batch;
   batch.poses.resize(static_cast<Eigen::Index>(poses.size()), 3);
   for (std::size_t i = 0; i < poses.size(); ++i)
     batch.poses.row(static_cast<Eigen::Index>(i)) << poses[i].x, poses[i].y, poses[i].yaw;
-  const Eigen::VectorXd z = plugins::resting_heights(batch, scene.detections, plans);
+  const Eigen::VectorXd z = placement::resting_heights(batch, scene.detections, plans);
   return validator.check(poses, std::vector<double>(z.data(), z.data() + z.size()));
 }
 std::string verdict(const TableScene& scene, const Plans* plans, const Pose2& pose) {
@@ -68,7 +68,7 @@ void expect_chosen_is(const Placement& p, const TableScene& scene, int index) {
   EXPECT_EQ(p.chosen->pose.y, q.y);
   EXPECT_EQ(p.chosen->pose.yaw, q.yaw);
   const Eigen::Matrix4d T_so =
-      (plugins::support_T_object(q, p.chosen->z) * plugins::object_model_for(scene.request)->T_model_file)
+      (placement::support_T_object(q, p.chosen->z) * placement::object_model_for(scene.request)->T_model_file)
           .matrix();
   EXPECT_LT((p.chosen->T_support_object - T_so).cwiseAbs().maxCoeff(), 1e-12);
   const Eigen::Matrix4d T_cs = scene.detections.scene->support.T_camera_support.matrix();
@@ -133,7 +133,7 @@ TEST(BoxSampler, OnTheAnchorAndWithoutPlans) {
   ASSERT_EQ(p.candidates.size(), 30u);
   expect_in_box(p, book.center.head<2>(), 0.2);
   expect_chosen_is(p, scene, 0);
-  const bool over_book = plugins::footprint_contains(book, p.chosen->pose.x, p.chosen->pose.y);
+  const bool over_book = placement::footprint_contains(book, p.chosen->pose.x, p.chosen->pose.y);
   EXPECT_NEAR(p.chosen->z, over_book ? book.center.z() + book.size.z() / 2 : 0.0, 1e-12);
   // No plans (or only unknown anchors): the box is centred on the support's extent.
   const Eigen::Vector2d middle = 0.5 * (scene.detections.support_min + scene.detections.support_max);

@@ -13,8 +13,8 @@
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/kernel/error.hpp"
-#include "gopla/plugins/hypotheses.hpp"
-#include "gopla/plugins/object_source.hpp"
+#include "gopla/placement/hypotheses.hpp"
+#include "gopla/placement/object_source.hpp"
 #include "gopla/types/scene.hpp"
 #include "placement_checks.hpp"
 #include "stage_fixture.hpp"
@@ -49,7 +49,7 @@ void expect_chosen_consistent(const Placement& p, const TableScene& scene) {
   EXPECT_DOUBLE_EQ(c.pose.y, q.y);
   EXPECT_DOUBLE_EQ(c.pose.yaw, q.yaw);
   // T_SO is the pose of the mesh file's frame; the model frame (footprint centre) is where `pose` says.
-  const Eigen::Isometry3d T_model_file = plugins::object_model_for(scene.request)->T_model_file;
+  const Eigen::Isometry3d T_model_file = placement::object_model_for(scene.request)->T_model_file;
   const Eigen::Matrix4d T_sm = c.T_support_object * T_model_file.inverse().matrix();
   EXPECT_NEAR(T_sm(0, 3), c.pose.x, 1e-12);
   EXPECT_NEAR(T_sm(1, 3), c.pose.y, 1e-12);
@@ -274,7 +274,7 @@ TEST(Planners, AnAffordanceMapZeroEverywhereIsNoFreeSpace) {
   field.points = Eigen::Matrix3Xd::Random(3, 50);
   field.composed = Eigen::VectorXd::Zero(50);
   try {
-    (void)plugins::draw_hypotheses(field, field.composed, plugins::HypothesisOptions{});
+    (void)placement::draw_hypotheses(field, field.composed, placement::HypothesisOptions{});
     ADD_FAILURE() << "hypotheses drawn from a zero map";
   } catch (const InfeasibleError& e) {
     EXPECT_EQ(e.reason(), "no_free_space");

@@ -5,7 +5,7 @@
 #include "handedness.hpp"
 #include "plan_builder.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 namespace {
 
 Detection box(int id, const std::string& cls, double x, double y, double sx, double sy) {
@@ -76,4 +76,4 @@ TEST(Groups, OutermostMemberAlongTheRelation) {
 }
 
 }  // namespace
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -4,7 +4,7 @@
 #include "phrases.hpp"
 #include "text.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 namespace {
 
 std::string joined(const std::string& s) {
@@ -95,4 +95,4 @@ TEST(PhraseTable, CombinesCrossingDirectionsOnly) {
 }
 
 }  // namespace
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

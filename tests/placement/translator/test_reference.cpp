@@ -6,7 +6,7 @@
 #include "reference.hpp"
 #include "resolve.hpp"
 
-namespace gopla::rule_based {
+namespace gopla::plugins::rule_based {
 namespace {
 
 Detection object(int id, const std::string& cls, const std::string& colour, double x, double y) {
@@ -266,4 +266,4 @@ TEST(GuessedReferences, APositionChoosesAmongGuessesElseTheLikeliest) {
 }
 
 }  // namespace
-}  // namespace gopla::rule_based
+}  // namespace gopla::plugins::rule_based

@@ -2,7 +2,7 @@
 // falling as 1 − min(d^0.95, R)/R with d and R in millimetres, 0 from about R
 // away. One function for both sides of the learned mapper: the generator's
 // training labels (gopla/datagen/labels.hpp) and the runtime maps it is
-// compared with (gopla/plugins/affordance_maps.hpp), so the two cannot drift.
+// compared with (gopla/placement/affordance_maps.hpp), so the two cannot drift.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,0 +1,77 @@
+// What the placement planners share around their search: the checks that make
+// a request infeasible before any search, the ranked candidate list, and the
+// exact validation that picks the returned pose.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "gopla/kernel/param_binding.hpp"
+#include "gopla/placement/hypotheses.hpp"
+#include "gopla/placement/pose_validation.hpp"
+#include "gopla/stages/cost_set.hpp"
+#include "gopla/stages/cost_term.hpp"
+#include "gopla/types/placement.hpp"
+
+namespace gopla::placement {
+
+// The parameter groups below are declared once here; a planner include()s
+// the ones it has into its own ParamBindings (gopla/kernel/param_binding.hpp).
+
+// The exact check's parameters (tolerance, exact_check, max_checked, keep,
+// on_unsatisfiable), as every searching planner declares and reads them.
+struct CheckParams {
+  ValidationOptions validation;
+  int keep = 10;
+  bool exact_check = true;  // false: the best-ranked candidate is chosen unchecked (the paper's planner)
+};
+[[nodiscard]] const ParamBindings<CheckParams>& check_params();
+
+// The NLopt refinement's parameters (optimizer, max_evaluations).
+[[nodiscard]] const ParamBindings<RefineOptions>& refinement_params();
+
+// The parameters of the planners that draw from the coarse map: the draw
+// (hypotheses, sharpness, jitter), the check's (above), then seed.
+struct DrawingParams {
+  HypothesisOptions hypotheses;
+  CheckParams check;
+};
+[[nodiscard]] const ParamBindings<DrawingParams>& drawing_params();
+
+// A placement that cannot start: "object_too_large" when the object's
+// footprint fits the support's extent (or the `on` anchor's top) in no
+// orientation: its narrow side wider than the room's narrow side, or its long
+// side longer than the room's diagonal.
+[[nodiscard]] std::optional<Placement> infeasible_before_search(const PlannerInputs& in);
+
+// Candidates in the order of `poses` (the baselines keep their draw order),
+// each with the configured cost terms' values, for the report only (zeros
+// without cost terms).
+[[nodiscard]] std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet& costs);
+
+// Candidates (x, y, yaw, total cost, breakdown) sorted by total cost, best first;
+// `costs` must have last evaluated exactly `poses`, with `total`.
+[[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
+                                                       const CostSet& costs);
+
+// Refines the `count` best poses of `poses` (by the cost set's total) in place
+// with NLopt (refine_poses), x and y bounded by the support's extent grown by
+// `margin` (unbounded without a known extent).
+void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
+                 double margin);
+
+// Validates best first (choose_first_valid) and trims the list to `keep`,
+// keeping the chosen candidate in it. Without `exact_check` the first
+// candidate is chosen unchecked (choose_unchecked).
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
+                      int keep, bool exact_check = true);
+
+// Makes candidate `index` the chosen pose without any collision or support
+// check: z its resting height (resting_heights: the plane, or the top of the
+// `on` anchor under it), T_support_object, T_camera_object from the
+// detections' scene (identity without one). `feasible` is set: a pose is
+// returned. With no candidate (or `index` out of range): "no_free_space".
+void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index = 0);
+
+}  // namespace gopla::placement

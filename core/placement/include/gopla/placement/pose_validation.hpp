@@ -1,0 +1,54 @@
+// The exact check of a chosen pose (DESIGN §7): the object's surface, densely
+// sampled, against the scene cloud with a 1 cm tolerance, the support surface
+// left out; and the object's footprint inside the support's extent.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "gopla/types/detections.hpp"
+#include "gopla/types/mesh.hpp"
+#include "gopla/types/placement.hpp"
+#include "gopla/types/plans.hpp"
+#include "gopla/types/scene.hpp"
+
+namespace gopla::placement {
+
+struct ValidationOptions {
+  double tolerance = 0.01;             // metres: any object point this close to a scene point collides
+  double support_clearance = 0.01;     // metres: scene points this low above the plane are the support
+  Eigen::Index object_samples = 2048;  // at least; more on large objects (one per (tolerance/2)^2 of surface)
+  bool require_on_support = true;      // the footprint's corners inside the support's extent
+  int max_checked = 1000;              // candidates checked, best first
+  // A chosen pose where some plan does not hold: still returned, the plans
+  // named in Placement::unsatisfied (false), or the infeasible answer
+  // "unsatisfiable" with that pose as the best partial one (true).
+  bool unsatisfied_is_infeasible = false;
+};
+
+class PoseValidator {
+ public:
+  PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
+                const Plans* plans, const ValidationOptions& options = {});
+  ~PoseValidator();
+  PoseValidator(PoseValidator&&) noexcept;
+  PoseValidator& operator=(PoseValidator&&) noexcept;
+
+  // Why each pose fails, or an empty string when it passes: "collision",
+  // "off_support". `z` is the resting height (resting_heights).
+  [[nodiscard]] std::vector<std::string> check(const std::vector<Pose2>& poses,
+                                               const std::vector<double>& z) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Validates the candidates of `placement` best first and makes the first that
+// passes the chosen pose (T_CO, T_SO, z); when none does, leaves it infeasible
+// with reason "no_free_space" and a note counting the failures.
+void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
+                        const Detections& detections, const Plans* plans,
+                        const ValidationOptions& options = {});
+
+}  // namespace gopla::placement

@@ -1,0 +1,275 @@
+#include "gopla/placement/planner_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "gopla/geometry/plan_check.hpp"
+#include "gopla/placement/object_source.hpp"
+#include "gopla/placement/placement_geometry.hpp"
+
+namespace gopla::placement {
+
+const ParamBindings<CheckParams>& check_params() {
+  using O = CheckParams;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind_with<double>(ParamSpec::real("tolerance")
+                                 .def(0.01)
+                                 .range(0.0, 0.1)
+                                 .describe("exact check: object points this close to the scene collide (m)"),
+                             [](O& o, double v) { o.validation.tolerance = v; })
+          .bind(&O::exact_check,
+                ParamSpec::boolean("exact_check")
+                    .def(true)
+                    .describe("validate candidates best first with the exact check; false: the best-ranked "
+                              "candidate is chosen unchecked (the paper's planner has no such check)"))
+          .bind_with<int>(ParamSpec::integer("max_checked")
+                              .def(1000)
+                              .range(1, 100000)
+                              .describe("candidates checked exactly, best first"),
+                          [](O& o, int v) { o.validation.max_checked = v; })
+          .bind(&O::keep, ParamSpec::integer("keep").def(10).range(1, 100000).describe("candidates reported"))
+          .bind_with<std::string>(
+              ParamSpec::enumeration("on_unsatisfiable", {"best_effort", "infeasible"})
+                  .def("best_effort")
+                  .describe("when the chosen pose does not satisfy every plan (relation sector +-45 deg, gap "
+                            "<= 0.20 m, `on` over the top): best_effort returns it and names the plans in "
+                            "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
+                            "partial one"),
+              [](O& o, const std::string& v) { o.validation.unsatisfied_is_infeasible = v == "infeasible"; });
+  return bindings;
+}
+
+const ParamBindings<RefineOptions>& refinement_params() {
+  using O = RefineOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::algorithm,
+                ParamSpec::enumeration("optimizer", {"lbfgs", "mma", "slsqp", "bobyqa", "sbplx"})
+                    .def(std::string("lbfgs"))
+                    .describe("NLopt algorithm of the refinement"))
+          .bind(&O::max_evaluations,
+                ParamSpec::integer("max_evaluations")
+                    .def(40)
+                    .range(0, 100000)
+                    .describe("cost evaluations of the refinement (each one batch of the refined poses)"));
+  return bindings;
+}
+
+namespace {
+
+// The draw's own parameters, in front of the check's in drawing_params().
+const ParamBindings<HypothesisOptions>& draw_params() {
+  using O = HypothesisOptions;
+  static const auto bindings =
+      ParamBindings<O>()
+          .bind(&O::count,
+                ParamSpec::integer("hypotheses").def(80).range(1, 100000).describe("poses drawn (paper: 80)"))
+          .bind(&O::sharpness,
+                ParamSpec::real("sharpness")
+                    .def(2.0)
+                    .range(0.0, 50.0)
+                    .describe("hypotheses drawn with probability ∝ activation^sharpness (the coarse map)"))
+          .bind(&O::jitter, ParamSpec::real("jitter").def(0.01).range(0.0, 1.0).describe(
+                                "spread around the drawn point (m)"));
+  return bindings;
+}
+
+}  // namespace
+
+const ParamBindings<DrawingParams>& drawing_params() {
+  using O = DrawingParams;
+  static const auto bindings =
+      ParamBindings<O>()
+          .include(&O::hypotheses, draw_params())
+          .include(&O::check, check_params())
+          .bind_with<int>(
+              ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the hypotheses"),
+              [](O& o, int v) { o.hypotheses.seed = static_cast<std::uint64_t>(v); });
+  return bindings;
+}
+
+std::optional<Placement> infeasible_before_search(const PlannerInputs& in) {
+  const Eigen::Vector3f size = object_model_for(in.request)->size();
+  const double object_side = std::min(size.x(), size.y());
+  Eigen::Vector2d room = in.detections.support_max - in.detections.support_min;
+  std::string what = "the support surface";
+  if (in.plans != nullptr) {
+    for (const Plan& p : in.plans->items) {
+      const Detection* a = p.relation == Relation::On ? in.detections.find(p.anchor_id) : nullptr;
+      if (a != nullptr) {
+        room = a->size.head<2>();
+        what = "the top of " + std::to_string(a->id) + " " + a->class_name;
+        break;
+      }
+    }
+  }
+  // Too large when the object's narrow side exceeds the room's narrow side, or
+  // its long side the room's diagonal: it fits in no orientation.
+  const double object_long = std::max(size.x(), size.y());
+  if ((room.array() <= 0).any() || (object_side <= room.minCoeff() && object_long <= room.norm()))
+    return std::nullopt;
+  Placement placement;
+  placement.reason = "object_too_large";
+  std::ostringstream note;
+  note.precision(3);
+  note << "the object (" << size.x() << " x " << size.y() << " m) is larger than " << what << " (" << room.x()
+       << " x " << room.y() << " m)";
+  placement.note = note.str();
+  if (in.detections.scene != nullptr)
+    placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
+  return placement;
+}
+
+std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet& costs) {
+  Eigen::ArrayXd report_costs;
+  costs.evaluate(poses, report_costs);
+  std::vector<Candidate> out;
+  out.reserve(static_cast<std::size_t>(poses.size()));
+  for (Eigen::Index i = 0; i < poses.size(); ++i)
+    out.push_back({poses.at(i), report_costs(i), costs.breakdown(i)});
+  return out;
+}
+
+std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
+                                         const CostSet& costs) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    const double ta = std::isfinite(total(a)) ? total(a) : std::numeric_limits<double>::infinity();
+    const double tb = std::isfinite(total(b)) ? total(b) : std::numeric_limits<double>::infinity();
+    return ta < tb;
+  });
+  std::vector<Candidate> out;
+  out.reserve(order.size());
+  for (const Eigen::Index i : order) out.push_back({poses.at(i), total(i), costs.breakdown(i)});
+  return out;
+}
+
+void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
+                 double margin) {
+  Eigen::ArrayXd total;
+  costs.evaluate(poses, total);
+  const int n = static_cast<int>(poses.size());
+  const int r = std::min(count, n);
+  if (r <= 0 || options.max_evaluations <= 0) return;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return total(a) < total(b); });
+  PoseBatch best;
+  best.poses.resize(r, 3);
+  for (int k = 0; k < r; ++k) best.poses.row(k) = poses.poses.row(order[static_cast<std::size_t>(k)]);
+  options.lower = in.detections.support_min.array() - margin;
+  options.upper = in.detections.support_max.array() + margin;
+  if (!((options.upper - options.lower).array() > 0).all()) {
+    options.lower = Eigen::Vector2d::Constant(-10);
+    options.upper = Eigen::Vector2d::Constant(10);
+  }
+  Eigen::ArrayXd refined_total;
+  refine_poses(best, costs, options, refined_total);
+  for (int k = 0; k < r; ++k) poses.poses.row(order[static_cast<std::size_t>(k)]) = best.poses.row(k);
+}
+
+namespace {
+
+std::string plan_text(const Plan& plan) {
+  return std::string(to_string(plan.relation)) + " " +
+         (plan.anchor_class.empty() ? std::string("#") : plan.anchor_class + " #") +
+         std::to_string(plan.anchor_id);
+}
+
+// The chosen pose judged against every plan; the ones that do not hold, in words.
+std::vector<std::string> unsatisfied_plans(const Placement& placement, const PlannerInputs& in) {
+  std::vector<std::string> out;
+  if (!placement.chosen || in.plans == nullptr || in.plans->items.empty() || in.detections.scene == nullptr ||
+      !in.detections.scene->support.valid())
+    return out;
+  const ObjectModel& model = *object_model_for(in.request);
+  const Eigen::Isometry3d T = support_T_object(placement.chosen->pose, placement.chosen->z);
+  const geometry::Footprint object = geometry::footprint_of(T * model.mesh.vertices.cast<double>());
+  // The anchors' footprints from the detections' scene (instance ids = detection ids).
+  std::set<int> ids;
+  for (const Plan& plan : in.plans->items) ids.insert(plan.anchor_id);
+  std::map<int, geometry::Footprint> anchors;
+  for (auto& f : geometry::instance_footprints(*in.detections.scene, 0.02, ids))
+    anchors.emplace(f.id, std::move(f.footprint));
+  for (const Plan& plan : in.plans->items) {
+    const auto it = anchors.find(plan.anchor_id);
+    if (it == anchors.end()) continue;  // no points of it to judge by
+    const geometry::PlanCheck check = geometry::check_plan(it->second, object, plan);
+    if (check.holds) continue;
+    std::ostringstream why;
+    why.precision(2);
+    why << std::fixed << plan_text(plan) << ": ";
+    if (check.why == "direction") {
+      why << check.angle_error_deg << " deg off its direction (at most 45)";
+    } else if (check.why == "gap") {
+      why << check.gap << " m from it (at most 0.20)";
+    } else if (check.why == "not_over_anchor") {
+      why << "not over it";
+    } else {
+      why << "not resting on its top";
+    }
+    out.push_back(why.str());
+  }
+  return out;
+}
+
+}  // namespace
+
+void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
+                      int keep, bool exact_check) {
+  if (exact_check) {
+    const Scene& scene = scene_of(in.detections, "the pose validation");
+    choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
+  } else {
+    choose_unchecked(placement, in, 0);
+  }
+  const auto limit = static_cast<std::size_t>(std::max(keep, 1));
+  if (placement.chosen && static_cast<std::size_t>(placement.chosen->candidate) >= limit) {
+    // Keep the chosen one visible: it replaces the last kept candidate.
+    const auto c = static_cast<std::size_t>(placement.chosen->candidate);
+    placement.candidates[limit - 1] = placement.candidates[c];
+    placement.chosen->candidate = static_cast<int>(limit - 1);
+  }
+  if (placement.candidates.size() > limit) placement.candidates.resize(limit);
+  placement.unsatisfied = unsatisfied_plans(placement, in);
+  if (!placement.unsatisfied.empty() && options.unsatisfied_is_infeasible && placement.feasible) {
+    placement.feasible = false;
+    placement.reason = "unsatisfiable";
+    std::string note = "no pose found where every plan holds; the best one (kept as the pose) misses ";
+    for (std::size_t i = 0; i < placement.unsatisfied.size(); ++i)
+      note += (i == 0 ? "" : "; ") + placement.unsatisfied[i];
+    placement.note = note;
+  }
+}
+
+void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {
+  placement.chosen.reset();
+  placement.feasible = false;
+  if (in.detections.scene != nullptr)
+    placement.T_camera_support = in.detections.scene->support.T_camera_support.matrix();
+  if (index >= placement.candidates.size()) {
+    placement.reason = "no_free_space";
+    placement.note = "the planner produced no candidate";
+    return;
+  }
+  const Pose2& pose = placement.candidates[index].pose;
+  PoseBatch batch;
+  batch.poses.resize(1, 3);
+  batch.poses << pose.x, pose.y, pose.yaw;
+  placement.chosen =
+      make_chosen_pose(pose, resting_heights(batch, in.detections, in.plans)(0), static_cast<int>(index),
+                       placement.T_camera_support, object_model_for(in.request)->T_model_file);
+  placement.feasible = true;
+  placement.reason.clear();
+  placement.note.clear();
+}
+
+}  // namespace gopla::placement

@@ -1,0 +1,168 @@
+#include "gopla/placement/pose_validation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "gopla/geometry/collision.hpp"
+#include "gopla/geometry/mesh_sampling.hpp"
+#include "gopla/geometry/support.hpp"
+#include "gopla/placement/placement_geometry.hpp"
+
+namespace gopla::placement {
+
+struct PoseValidator::Impl {
+  ValidationOptions options;
+  Eigen::Matrix3Xf obstacles;      // support frame; the search structure is built per check, cropped
+  Eigen::Matrix3Xf object_points;  // object frame
+  Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
+  Eigen::Vector2d support_min = Eigen::Vector2d::Zero(), support_max = Eigen::Vector2d::Zero();
+  bool has_support_extent = false;
+  const Detections* detections = nullptr;
+  const Plans* plans = nullptr;
+};
+
+PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
+                             const Plans* plans, const ValidationOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  m.detections = &detections;
+  m.plans = plans;
+  // Obstacles: every finite scene point clear of the support surface, in the
+  // support frame (so that "low above the plane" is a plain z test).
+  const Eigen::Matrix3Xd p = geometry::to_support_frame(scene.support, scene.cloud.xyz);
+  std::vector<Eigen::Index> keep;
+  keep.reserve(static_cast<std::size_t>(p.cols()));
+  const bool labelled = scene.cloud.has_instance() && scene.support_instance != 0;
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    if (!p.col(i).allFinite() || p(2, i) <= options.support_clearance) continue;
+    if (labelled && scene.cloud.instance(i) == scene.support_instance) continue;
+    keep.push_back(i);
+  }
+  m.obstacles.resize(3, static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
+  }
+  // Dense enough that no scene point can slip between samples: about one per
+  // (tolerance / 2)^2 of surface (a mug: ~2k, a book: ~4k), at least object_samples.
+  const double spacing = std::max(0.5 * options.tolerance, 1e-3);
+  const auto by_area =
+      static_cast<Eigen::Index>(std::min(object.mesh.surface_area() / (spacing * spacing), 20000.0));
+  m.object_points =
+      geometry::sample_surface(object.mesh, std::max(options.object_samples, by_area), /*seed=*/7).points;
+  const Eigen::Vector3f size = object.size();
+  m.half_size = Eigen::Vector2d(size.x(), size.y()) / 2;
+  m.support_min = detections.support_min;
+  m.support_max = detections.support_max;
+  m.has_support_extent = (m.support_max - m.support_min).minCoeff() > 0;
+}
+
+PoseValidator::~PoseValidator() = default;
+PoseValidator::PoseValidator(PoseValidator&&) noexcept = default;
+PoseValidator& PoseValidator::operator=(PoseValidator&&) noexcept = default;
+
+std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
+                                              const std::vector<double>& z) const {
+  const Impl& m = *impl_;
+  std::vector<std::string> out(poses.size());
+  std::vector<Eigen::Isometry3d> transforms;
+  transforms.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    // Resting on an anchor, its top points are the support: lift the check by
+    // the tolerance so that they do not count, as the plane's points do not.
+    const bool on_top = on_anchor_at(*m.detections, m.plans, poses[i].x, poses[i].y) != nullptr;
+    const double lift = on_top ? m.options.tolerance + 0.003 : 0.0;
+    transforms.push_back(support_T_object(poses[i], z[i] + lift));
+    if (m.options.require_on_support && m.has_support_extent && !on_top) {
+      const double c = std::cos(poses[i].yaw), s = std::sin(poses[i].yaw);
+      for (const double sx : {-1.0, 1.0}) {
+        for (const double sy : {-1.0, 1.0}) {
+          const double u = sx * m.half_size.x(), v = sy * m.half_size.y();
+          const Eigen::Vector2d corner(poses[i].x + c * u - s * v, poses[i].y + s * u + c * v);
+          if ((corner.array() < m.support_min.array()).any() ||
+              (corner.array() > m.support_max.array()).any()) {
+            out[i] = "off_support";
+          }
+        }
+      }
+    }
+  }
+  // Only obstacles that some pose can reach go into the k-d tree: building it
+  // over the whole cloud cost more than the queries.
+  const double reach = m.object_points.topRows<2>().colwise().norm().maxCoeff() + m.options.tolerance;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = Eigen::Vector2d::Constant(-kInf);
+  for (const Pose2& p : poses) {
+    lo = lo.cwiseMin(Eigen::Vector2d(p.x, p.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(p.x, p.y));
+  }
+  std::vector<Eigen::Index> near;
+  for (Eigen::Index i = 0; i < m.obstacles.cols(); ++i) {
+    const double x = m.obstacles(0, i), y = m.obstacles(1, i);
+    if (x >= lo.x() - reach && x <= hi.x() + reach && y >= lo.y() - reach && y <= hi.y() + reach)
+      near.push_back(i);
+  }
+  std::vector<bool> hits(poses.size(), false);
+  if (!near.empty() && !poses.empty()) {
+    PointCloud cropped;
+    cropped.xyz.resize(3, static_cast<Eigen::Index>(near.size()));
+    for (std::size_t k = 0; k < near.size(); ++k)
+      cropped.xyz.col(static_cast<Eigen::Index>(k)) = m.obstacles.col(near[k]);
+    geometry::CollisionWorld world;
+    world.set_cloud(cropped);
+    geometry::CloudQuery query;
+    query.tolerance = m.options.tolerance;
+    hits = world.cloud_collides(m.object_points, transforms, query);
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (hits[i] && out[i].empty()) out[i] = "collision";
+  }
+  return out;
+}
+
+void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
+                        const Detections& detections, const Plans* plans, const ValidationOptions& options) {
+  Eigen::Matrix4d T_cs = scene.support.T_camera_support.matrix();
+  placement.T_camera_support = T_cs;
+  placement.chosen.reset();
+  placement.feasible = false;
+  if (placement.candidates.empty()) {
+    placement.reason = "no_free_space";
+    placement.note = "the planner produced no candidate";
+    return;
+  }
+  const PoseValidator validator(scene, object, detections, plans, options);
+  const std::size_t n =
+      std::min<std::size_t>(placement.candidates.size(), static_cast<std::size_t>(options.max_checked));
+  std::vector<Pose2> poses;
+  PoseBatch batch;
+  batch.poses.resize(static_cast<Eigen::Index>(n), 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose2& p = placement.candidates[i].pose;
+    poses.push_back(p);
+    batch.poses.row(static_cast<Eigen::Index>(i)) << p.x, p.y, p.yaw;
+  }
+  const Eigen::VectorXd heights = resting_heights(batch, detections, plans);
+  const std::vector<double> z(heights.data(), heights.data() + heights.size());
+  const std::vector<std::string> verdicts = validator.check(poses, z);
+  int collisions = 0, off = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (verdicts[i].empty()) {
+      placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
+      placement.feasible = true;
+      placement.reason.clear();
+      placement.note.clear();
+      return;
+    }
+    (verdicts[i] == "collision" ? collisions : off) += 1;
+  }
+  placement.reason = "no_free_space";
+  placement.note = "none of the " + std::to_string(n) +
+                   " best candidates is free: " + std::to_string(collisions) +
+                   " collide with the scene (1 cm tolerance), " + std::to_string(off) + " leave the support";
+}
+
+}  // namespace gopla::placement
