@@ -1,5 +1,6 @@
 add_library(gopla_stages SHARED
   src/kinds.cpp
+  src/cost_batch.cpp
   src/cost_set.cpp)
 add_library(gopla::stages ALIAS gopla_stages)
 set_target_properties(gopla_stages PROPERTIES EXPORT_NAME stages

@@ -5,6 +5,7 @@ add_library(gopla_types SHARED
   src/request.cpp
   src/payload_json.cpp
   src/placement.cpp
+  src/resting_height.cpp
   src/point_cloud.cpp
   src/mesh.cpp
   src/affordance_label.cpp

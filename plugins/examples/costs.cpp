@@ -67,8 +67,9 @@ double AffordanceCost::affordance_at(double x, double y) const {
   return sum / weights;
 }
 
-void AffordanceCost::evaluate(const PoseBatch& poses, CostOutput& out) {
+void AffordanceCost::evaluate(const CostBatch& batch, CostOutput& out) {
   constexpr double h = 1e-3;  // central differences: the interpolation has no closed-form gradient
+  const PoseBatch& poses = batch.poses;
   for (Eigen::Index i = 0; i < poses.size(); ++i) {
     const double x = poses.poses(i, 0);
     const double y = poses.poses(i, 1);
@@ -112,8 +113,9 @@ double FootprintOverlapCost::cost_at(double x, double y, double yaw) const {
   return area / (size.x() * size.y());
 }
 
-void FootprintOverlapCost::evaluate(const PoseBatch& poses, CostOutput& out) {
+void FootprintOverlapCost::evaluate(const CostBatch& batch, CostOutput& out) {
   constexpr double h = 1e-3;
+  const PoseBatch& poses = batch.poses;
   for (Eigen::Index i = 0; i < poses.size(); ++i) {
     const Pose2 p = poses.at(i);
     out.cost(i) = cost_at(p.x, p.y, p.yaw);

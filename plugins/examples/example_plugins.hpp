@@ -86,7 +86,7 @@ class AffordanceCost final : public CostTerm {
   explicit AffordanceCost(const StageConfig& config);
   static PluginDescriptor describe();
   void prepare(const PlannerInputs& in, RunContext& ctx) override;
-  void evaluate(const PoseBatch& poses, CostOutput& out) override;
+  void evaluate(const CostBatch& batch, CostOutput& out) override;
 
  private:
   [[nodiscard]] double affordance_at(double x, double y) const;
@@ -104,7 +104,7 @@ class FootprintOverlapCost final : public CostTerm {
   explicit FootprintOverlapCost(const StageConfig& config);
   static PluginDescriptor describe();
   void prepare(const PlannerInputs& in, RunContext& ctx) override;
-  void evaluate(const PoseBatch& poses, CostOutput& out) override;
+  void evaluate(const CostBatch& batch, CostOutput& out) override;
 
  private:
   [[nodiscard]] double cost_at(double x, double y, double yaw) const;

@@ -1,4 +1,5 @@
-// CostSet: weights, enabled=false, breakdowns, gradients, statistics, errors.
+// CostSet: weights, enabled=false, breakdowns, gradients, statistics, errors,
+// and the resting heights it hands every term.
 #include <memory>
 #include <string>
 #include <vector>
@@ -6,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gopla/stages/cost_set.hpp"
+#include "gopla/types/resting_height.hpp"
 #include "gopla_test/fixture_plugins.hpp"
 
 namespace gopla_test {
@@ -24,6 +26,16 @@ std::shared_ptr<gopla::PluginObject> distance(double scale = 1.0, bool fail = fa
 std::shared_ptr<gopla::PluginObject> yaw(double target = 0.0) {
   return std::make_shared<Yaw>(gopla::StageConfig{"plan.yaw", "yaw", Params({{"target", target}}), {}});
 }
+
+// Cost = the resting height CostSet hands it; counts the batches it saw.
+class Height final : public gopla::CostTerm {
+ public:
+  void evaluate(const gopla::CostBatch& batch, gopla::CostOutput& out) override {
+    out.cost = batch.resting_height.array();
+    ++batches;
+  }
+  int batches = 0;
+};
 
 // Poses (x, y, yaw): (0, 0, 0), (1, 0, 0.5), (1, 2, -1).
 PoseBatch three_poses() {
@@ -145,6 +157,42 @@ TEST_F(CostSetTest, EmptySetAndEmptyBatch) {
   costs.evaluate(empty, total);
   EXPECT_EQ(total.size(), 0);
   EXPECT_EQ(costs.stats()[0].poses, 0);
+}
+
+TEST_F(CostSetTest, EveryTermGetsTheRestingHeights) {
+  // A 4 cm book at (1, 2) with an `on` plan: the third pose rests on its top.
+  gopla::Detection book;
+  book.id = 4;
+  book.center = {1, 2, 0.02};
+  book.size = {0.3, 0.3, 0.04};
+  detections_.items.push_back(book);
+  gopla::Plans plans;
+  plans.items.push_back({4, "book", gopla::Relation::On});
+  auto a = std::make_shared<Height>();
+  auto b = std::make_shared<Height>();
+  CostSet costs({{"a", "height", 1.0, true, a}, {"b", "height", 2.0, true, b}});
+  const gopla::PlannerInputs in{request_, detections_, &plans, nullptr};
+  gopla::RunContext ctx("plan", gopla::CancellationToken{}, std::nullopt, nullptr);
+  costs.prepare(in, ctx);
+  Eigen::ArrayXd total;
+  const PoseBatch poses = three_poses();
+  costs.evaluate(poses, total);
+  EXPECT_EQ(a->batches, 1);
+  EXPECT_EQ(b->batches, 1);
+  EXPECT_DOUBLE_EQ(total(0), 0.0);
+  EXPECT_DOUBLE_EQ(total(1), 0.0);
+  EXPECT_DOUBLE_EQ(total(2), 3 * 0.04);
+  // make_cost_batch, for a term called alone, gives the same heights.
+  const gopla::CostBatch batch = gopla::make_cost_batch(poses, in);
+  ASSERT_EQ(batch.size(), 3);
+  EXPECT_EQ(batch.resting_height, gopla::resting_heights(poses, detections_, &plans));
+  EXPECT_DOUBLE_EQ(batch.resting_height(2), 0.04);
+}
+
+TEST_F(CostSetTest, EvaluateBeforePrepareIsAnError) {
+  CostSet costs({{"distance", "distance", 1.0, true, distance()}});
+  Eigen::ArrayXd total;
+  EXPECT_THROW(costs.evaluate(three_poses(), total), gopla::Error);
 }
 
 TEST_F(CostSetTest, TermFailureNamesTheTerm) {

@@ -11,7 +11,7 @@
 #include <nlopt.hpp>
 
 #include "gopla/kernel/error.hpp"
-#include "gopla/placement/placement_geometry.hpp"
+#include "gopla/types/resting_height.hpp"
 #include "gopla/types/rng.hpp"
 
 namespace gopla::placement {

@@ -11,6 +11,7 @@
 #include "gopla/geometry/plan_check.hpp"
 #include "gopla/placement/object_source.hpp"
 #include "gopla/placement/placement_geometry.hpp"
+#include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
 

@@ -10,6 +10,7 @@
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/placement/placement_geometry.hpp"
+#include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
 

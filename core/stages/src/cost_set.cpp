@@ -1,5 +1,6 @@
 #include "gopla/stages/cost_set.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -22,6 +23,7 @@ CostSet::CostSet(const std::vector<CostBinding>& bindings) {
 }
 
 void CostSet::prepare(const PlannerInputs& in, RunContext& ctx) {
+  inputs_.emplace(in);
   for (Term& t : terms_) {
     t.stats.evaluations = t.stats.poses = 0;
     t.stats.milliseconds = t.sum = 0;
@@ -48,6 +50,11 @@ void CostSet::evaluate(const PoseBatch& poses, Eigen::ArrayXd& total,
   const Eigen::Index n = poses.size();
   total.setZero(n);
   if (gradient != nullptr) gradient->setZero(n, 3);
+  const bool any_enabled =
+      std::any_of(terms_.begin(), terms_.end(), [](const Term& t) { return t.binding.enabled; });
+  if (!any_enabled) return;                                           // nothing to build the batch for
+  if (!inputs_) throw Error("CostSet::evaluate() before prepare()");  // the terms are not ready either
+  const CostBatch batch = make_cost_batch(poses, *inputs_);
   for (Term& t : terms_) {
     if (!t.binding.enabled) continue;
     scratch_.setZero(n);
@@ -55,7 +62,7 @@ void CostSet::evaluate(const PoseBatch& poses, Eigen::ArrayXd& total,
     CostOutput out{scratch_, gradient != nullptr ? &scratch_gradient_ : nullptr};
     const auto start = std::chrono::steady_clock::now();
     try {
-      t.term->evaluate(poses, out);
+      t.term->evaluate(batch, out);
     } catch (const InputError& e) {
       throw InputError("cost '" + t.binding.id + "' (" + t.binding.plugin + "): " + e.what());
     } catch (const std::exception& e) {

@@ -45,8 +45,8 @@ class NearViewerCost final : public gopla::CostTerm {
     if (depth_ <= 0) throw gopla::InputError("near_viewer: the support surface has no depth");
   }
 
-  void evaluate(const gopla::PoseBatch& poses, gopla::CostOutput& out) override {
-    out.cost = (poses.poses.col(1) - front_) / depth_;
+  void evaluate(const gopla::CostBatch& batch, gopla::CostOutput& out) override {
+    out.cost = (batch.poses.poses.col(1) - front_) / depth_;
     if (out.gradient != nullptr) out.gradient->col(1).setConstant(1.0 / depth_);
   }
 

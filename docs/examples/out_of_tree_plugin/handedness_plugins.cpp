@@ -172,11 +172,12 @@ class EdgeClearanceCost final : public gopla::CostTerm {
   }
 
   // Unweighted cost per pose (CostSet applies `weight` and skips the term when
-  // `enabled: false`); gradient d cost / d(x, y, yaw) when asked for.
-  void evaluate(const gopla::PoseBatch& poses, gopla::CostOutput& out) override {
-    for (Eigen::Index i = 0; i < poses.size(); ++i) {
-      const double x = poses.poses(i, 0);
-      const double y = poses.poses(i, 1);
+  // `enabled: false`); gradient d cost / d(x, y, yaw) when asked for. The
+  // batch also carries each pose's resting height, unused here.
+  void evaluate(const gopla::CostBatch& batch, gopla::CostOutput& out) override {
+    for (Eigen::Index i = 0; i < batch.size(); ++i) {
+      const double x = batch.poses.poses(i, 0);
+      const double y = batch.poses.poses(i, 1);
       // Signed distance to each of the four edges, positive inside.
       const double d[4] = {x - lo_.x(), hi_.x() - x, y - lo_.y(), hi_.y() - y};
       const int k = static_cast<int>(std::min_element(d, d + 4) - d);

@@ -4,6 +4,7 @@
 //
 //   costs:
 //     - { plugin: affordance, weight: 500, params: { high_fraction: 0.8, object_points: 128 } }
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -13,7 +14,6 @@
 #include "gopla/kernel/plugin.hpp"
 #include "gopla/placement/cost_params.hpp"
 #include "gopla/placement/object_source.hpp"
-#include "gopla/placement/placement_geometry.hpp"
 #include "gopla/stages/cost_term.hpp"
 
 namespace gopla::plugins::affordance {
@@ -68,12 +68,11 @@ class AffordanceCost final : public CostTerm {
     tree_ = std::make_unique<Tree>(3, std::cref(high_), 10);
     object_ = placement::object_points(*placement::object_model_for(in.request), options_.object_points)
                   .cast<double>();
-    detections_ = &in.detections;
-    plans_ = in.plans;
   }
 
-  void evaluate(const PoseBatch& poses, CostOutput& out) override {
-    const Eigen::VectorXd z = placement::resting_heights(poses, *detections_, plans_);
+  void evaluate(const CostBatch& batch, CostOutput& out) override {
+    const PoseBatch& poses = batch.poses;
+    const Eigen::VectorXd& z = batch.resting_height;
     const double scale = options_.mean ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
     for (Eigen::Index i = 0; i < poses.size(); ++i) {
       const double x = poses.poses(i, 0), y = poses.poses(i, 1), yaw = poses.poses(i, 2);
@@ -107,8 +106,6 @@ class AffordanceCost final : public CostTerm {
   Eigen::Matrix3Xd high_;
   std::unique_ptr<Tree> tree_;
   Eigen::Matrix3Xd object_;
-  const Detections* detections_ = nullptr;
-  const Plans* plans_ = nullptr;
 };
 
 }  // namespace gopla::plugins::affordance

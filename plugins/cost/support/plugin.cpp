@@ -82,8 +82,9 @@ class SupportCost final : public CostTerm {
     }
   }
 
-  void evaluate(const PoseBatch& poses, CostOutput& out) override {
+  void evaluate(const CostBatch& batch, CostOutput& out) override {
     if (!region_) return;  // no known support extent: nothing to keep to
+    const PoseBatch& poses = batch.poses;
     const Region& r = *region_;
     const double rc = std::cos(r.yaw), rs = std::sin(r.yaw);
     const double n = static_cast<double>(footprint_.cols());

@@ -102,15 +102,13 @@ class TsdfCollisionCost final : public CostTerm {
     ctx.check();
     volume_->integrate(frame, scene.support.T_camera_support.inverse(), options);
     object_ = placement::object_points(*placement::object_model_for(in.request), options_.object_points);
-    detections_ = &in.detections;
-    plans_ = in.plans;
   }
 
-  void evaluate(const PoseBatch& poses, CostOutput& out) override {
-    const Eigen::VectorXd z = placement::resting_heights(poses, *detections_, plans_);
+  void evaluate(const CostBatch& batch, CostOutput& out) override {
     geometry::CollisionCostOptions options;
     options.margin = static_cast<float>(options_.margin);
-    const geometry::CollisionCost c = geometry::collision_cost(*volume_, poses, object_, &z, options);
+    const geometry::CollisionCost c =
+        geometry::collision_cost(*volume_, batch.poses, object_, &batch.resting_height, options);
     const double scale = options_.mean ? 1.0 / static_cast<double>(object_.cols()) : 1.0;
     out.cost = scale * c.cost.array();
     if (out.gradient != nullptr) *out.gradient = scale * c.gradient.array();
@@ -120,8 +118,6 @@ class TsdfCollisionCost final : public CostTerm {
   TsdfCollisionOptions options_;
   std::optional<geometry::TsdfVolume> volume_;
   Eigen::Matrix3Xf object_;
-  const Detections* detections_ = nullptr;
-  const Plans* plans_ = nullptr;
 };
 
 }  // namespace gopla::plugins::tsdf_collision

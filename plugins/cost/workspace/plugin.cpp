@@ -57,12 +57,11 @@ class WorkspaceCost final : public CostTerm {
                                                ((k & 2) ? 0.5 : -0.5) * size.y(),
                                                (k & 4) ? static_cast<double>(size.z()) : 0.0};
     }
-    detections_ = &in.detections;
-    plans_ = in.plans;
   }
 
-  void evaluate(const PoseBatch& poses, CostOutput& out) override {
-    const Eigen::VectorXd z = placement::resting_heights(poses, *detections_, plans_);
+  void evaluate(const CostBatch& batch, CostOutput& out) override {
+    const PoseBatch& poses = batch.poses;
+    const Eigen::VectorXd& z = batch.resting_height;
     constexpr double h = 1e-4;
     for (Eigen::Index i = 0; i < poses.size(); ++i) {
       const Pose2 p = poses.at(i);
@@ -103,8 +102,6 @@ class WorkspaceCost final : public CostTerm {
   CameraIntrinsics camera_;
   Eigen::Isometry3d T_cs_ = Eigen::Isometry3d::Identity();
   std::array<Eigen::Vector3d, 8> corners_;
-  const Detections* detections_ = nullptr;
-  const Plans* plans_ = nullptr;
 };
 
 }  // namespace gopla::plugins::workspace

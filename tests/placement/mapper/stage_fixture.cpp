@@ -32,8 +32,8 @@ TempDirs& temp_dirs() {
 
 Detections detect(const Request& request) {
   const RunInputs inputs{{"request", Payload::make(request)}};
-  const RunResult result =
-      run_single_stage(placement_registry(), "kind: detector\nplugin: gt_instances\nparams: {min_points: 30}", inputs);
+  const RunResult result = run_single_stage(
+      placement_registry(), "kind: detector\nplugin: gt_instances\nparams: {min_points: 30}", inputs);
   const Payload* out = result.find_type("gopla.Detections");
   if (out == nullptr) throw std::runtime_error("gt_instances gave no detections");
   return out->get<Detections>();
@@ -55,7 +55,8 @@ const Detection& TableScene::detection(int id) const {
 }
 
 Eigen::Vector2d TableScene::support_xy(double table_x, double table_y) const {
-  const Eigen::Isometry3d T_world_support = layout.T_world_camera * detections.scene->support.T_camera_support;
+  const Eigen::Isometry3d T_world_support =
+      layout.T_world_camera * detections.scene->support.T_camera_support;
   return (T_world_support.inverse() * Eigen::Vector3d(table_x, table_y, 0.0)).head<2>();
 }
 
@@ -93,11 +94,12 @@ const TableScene& crowded_desk() {
 }
 
 const TableScene& single_book() {
-  static const std::shared_ptr<const TableScene> scene = render_table_scene(
-      "single-book",
-      "support: { size: [1.2, 0.8] }\n"
-      "objects:\n"
-      "  - { id: 2, class: book, position: [0.0, 0.05], yaw: 0.0, size: [0.15, 0.25, 0.05], colour: blue }\n");
+  static const std::shared_ptr<const TableScene> scene =
+      render_table_scene("single-book",
+                         "support: { size: [1.2, 0.8] }\n"
+                         "objects:\n"
+                         "  - { id: 2, class: book, position: [0.0, 0.05], yaw: 0.0, size: [0.15, 0.25, "
+                         "0.05], colour: blue }\n");
   return *scene;
 }
 
@@ -116,8 +118,8 @@ AffordanceField run_mapper(const Request& request, const Detections& detections,
   const RunInputs inputs{{"request", Payload::make(request)},
                          {"detections", Payload::make(detections)},
                          {"plans", Payload::make(plans)}};
-  const RunResult result =
-      run_single_stage(placement_registry(), "kind: mapper\nplugin: relation_field\nparams: " + params, inputs);
+  const RunResult result = run_single_stage(
+      placement_registry(), "kind: mapper\nplugin: relation_field\nparams: " + params, inputs);
   const Payload* out = result.find_type("gopla.AffordanceField");
   if (out == nullptr) throw std::runtime_error("relation_field gave no affordance field");
   return out->get<AffordanceField>();
@@ -135,7 +137,8 @@ Placement run_planner(const Request& request, const Detections& detections, cons
                          {"plans", Payload::make(plans)},
                          {"affordance", Payload::make(field)}};
   const RunResult result = run_single_stage(
-      placement_registry(), "kind: planner\nplugin: " + plugin + "\nparams: " + params + "\ncosts: " + costs, inputs);
+      placement_registry(), "kind: planner\nplugin: " + plugin + "\nparams: " + params + "\ncosts: " + costs,
+      inputs);
   const Payload* out = result.find_type("gopla.Placement");
   if (out == nullptr) throw std::runtime_error(plugin + " gave no placement");
   return out->get<Placement>();
@@ -178,15 +181,18 @@ PreparedCost::PreparedCost(const std::string& name, const TableScene& scene, con
   term_->prepare(in, ctx);
 }
 
-Eigen::ArrayXd PreparedCost::evaluate(const PoseBatch& poses, Eigen::Array<double, Eigen::Dynamic, 3>* gradient) {
+Eigen::ArrayXd PreparedCost::evaluate(const PoseBatch& poses,
+                                      Eigen::Array<double, Eigen::Dynamic, 3>* gradient) {
   Eigen::ArrayXd cost = Eigen::ArrayXd::Zero(poses.size());
   if (gradient != nullptr) gradient->setZero(poses.size(), 3);
   CostOutput out{cost, gradient};
-  term_->evaluate(poses, out);
+  term_->evaluate(make_cost_batch(poses, PlannerInputs{request_, detections_, &plans_, field_.get()}), out);
   return cost;
 }
 
-double PreparedCost::at(double x, double y, double yaw) { return evaluate(one_pose(x, y, yaw))(0); }
+double PreparedCost::at(double x, double y, double yaw) {
+  return evaluate(one_pose(x, y, yaw))(0);
+}
 
 PoseBatch one_pose(double x, double y, double yaw) {
   PoseBatch batch;

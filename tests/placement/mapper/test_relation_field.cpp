@@ -9,7 +9,7 @@
 #include "gopla/kernel/error.hpp"
 #include "gopla/placement/affordance_maps.hpp"
 #include "gopla/placement/object_source.hpp"
-#include "gopla/placement/placement_geometry.hpp"
+#include "gopla/types/resting_height.hpp"
 #include "gopla/types/scene.hpp"
 #include "stage_fixture.hpp"
 
@@ -100,7 +100,7 @@ TEST(RelationField, EachRelationPeaksInItsSector) {
     EXPECT_GT(field.per_plan[k].maxCoeff(&best), 0.85);
     const Eigen::Vector3d p = field.points.col(best);
     if (r == Relation::On) {
-      EXPECT_TRUE(placement::footprint_contains(book, p.x(), p.y())) << p.transpose();
+      EXPECT_TRUE(footprint_contains(book, p.x(), p.y())) << p.transpose();
       EXPECT_NEAR(p.z(), book.center.z() + book.size.z() / 2, 0.015);
       continue;
     }
@@ -110,7 +110,7 @@ TEST(RelationField, EachRelationPeaksInItsSector) {
         << "peak at " << p.transpose() << ", " << angle * 180 / std::numbers::pi << " deg";
     EXPECT_LT(std::abs(std::remainder(angle - *relation_angle(r), 2 * std::numbers::pi)),
               12 * std::numbers::pi / 180);
-    EXPECT_FALSE(placement::footprint_contains(book, p.x(), p.y(), 0.04)) << "peak on or next to the book";
+    EXPECT_FALSE(footprint_contains(book, p.x(), p.y(), 0.04)) << "peak on or next to the book";
     EXPECT_LT(std::abs(p.z()), 0.01) << "planar relations peak on the table";
   }
 }

@@ -20,6 +20,7 @@
 #include "gopla/placement/object_source.hpp"
 #include "gopla/placement/placement_geometry.hpp"
 #include "gopla/placement/pose_validation.hpp"
+#include "gopla/types/resting_height.hpp"
 #include "gopla/types/scene.hpp"
 #include "placement_checks.hpp"
 #include "stage_fixture.hpp"
@@ -50,7 +51,7 @@ std::vector<std::string> verdicts(const TableScene& scene, const Plans* plans,
   batch.poses.resize(static_cast<Eigen::Index>(poses.size()), 3);
   for (std::size_t i = 0; i < poses.size(); ++i)
     batch.poses.row(static_cast<Eigen::Index>(i)) << poses[i].x, poses[i].y, poses[i].yaw;
-  const Eigen::VectorXd z = placement::resting_heights(batch, scene.detections, plans);
+  const Eigen::VectorXd z = resting_heights(batch, scene.detections, plans);
   return validator.check(poses, std::vector<double>(z.data(), z.data() + z.size()));
 }
 std::string verdict(const TableScene& scene, const Plans* plans, const Pose2& pose) {
@@ -133,7 +134,7 @@ TEST(BoxSampler, OnTheAnchorAndWithoutPlans) {
   ASSERT_EQ(p.candidates.size(), 30u);
   expect_in_box(p, book.center.head<2>(), 0.2);
   expect_chosen_is(p, scene, 0);
-  const bool over_book = placement::footprint_contains(book, p.chosen->pose.x, p.chosen->pose.y);
+  const bool over_book = footprint_contains(book, p.chosen->pose.x, p.chosen->pose.y);
   EXPECT_NEAR(p.chosen->z, over_book ? book.center.z() + book.size.z() / 2 : 0.0, 1e-12);
   // No plans (or only unknown anchors): the box is centred on the support's extent.
   const Eigen::Vector2d middle = 0.5 * (scene.detections.support_min + scene.detections.support_max);

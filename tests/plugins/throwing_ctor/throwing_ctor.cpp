@@ -33,7 +33,7 @@ class ThrowingCost final : public gopla::CostTerm {
   static gopla::PluginDescriptor describe() {
     return CostTerm::describe_kind("throwing_cost", "1.0.0", "cannot be constructed");
   }
-  void evaluate(const gopla::PoseBatch& /*poses*/, gopla::CostOutput& /*out*/) override {}
+  void evaluate(const gopla::CostBatch& /*batch*/, gopla::CostOutput& /*out*/) override {}
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Placement geometry shared by planners and cost terms: the observed scene
-// behind the detections, the height an object rests at, poses as transforms.
+// behind the detections, poses as transforms, the points a mapper works on.
+// The height an object rests at is gopla/types/resting_height.hpp.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,6 @@
 
 #include "gopla/types/detections.hpp"
 #include "gopla/types/placement.hpp"
-#include "gopla/types/plans.hpp"
-#include "gopla/types/pose.hpp"
 #include "gopla/types/scene.hpp"
 
 namespace gopla::placement {
@@ -20,21 +19,8 @@ namespace gopla::placement {
 // detector that reads one (gt_instances, euclidean_clusters) when there is none.
 [[nodiscard]] const Scene& scene_of(const Detections& detections, std::string_view who);
 
-// The anchor whose top the pose (x, y) rests on: the anchor of an `on` plan
-// whose footprint (oriented box, grown by `margin`) holds the point; null if none.
-[[nodiscard]] const Detection* on_anchor_at(const Detections& detections, const Plans* plans, double x,
-                                            double y, double margin = 0.0);
-
-// Height of the object frame above the support plane for every pose: the top of
-// the `on` anchor under it, else 0 (the plane).
-[[nodiscard]] Eigen::VectorXd resting_heights(const PoseBatch& poses, const Detections& detections,
-                                              const Plans* plans);
-
 // T_support_object of a pose resting at height z (the model frame's; gopla/types/placement.hpp).
 using gopla::support_T_object;
-
-// True when (x, y) lies inside the detection's footprint box grown by `margin`.
-[[nodiscard]] bool footprint_contains(const Detection& d, double x, double y, double margin = 0.0);
 
 }  // namespace gopla::placement
 

@@ -2,6 +2,7 @@
 // weighted cost of the last batch (for breakdowns) and running statistics.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,10 +19,12 @@ class CostSet {
   [[nodiscard]] bool empty() const { return terms_.empty(); }
   [[nodiscard]] std::size_t size() const { return terms_.size(); }
 
-  // Calls prepare() on every enabled term and resets the statistics.
+  // Calls prepare() on every enabled term and resets the statistics. Keeps
+  // `in` (its referents must outlive the evaluate() calls, as for the terms).
   void prepare(const PlannerInputs& in, RunContext& ctx);
 
   // total = Σ weight·cost over enabled terms; gradient likewise when not null.
+  // Builds the CostBatch (resting heights) once and hands it to every term.
   // A term's exception becomes an Error naming the term.
   void evaluate(const PoseBatch& poses, Eigen::ArrayXd& total,
                 Eigen::Array<double, Eigen::Dynamic, 3>* gradient = nullptr);
@@ -40,6 +43,7 @@ class CostSet {
     double sum = 0;
   };
   std::vector<Term> terms_;
+  std::optional<PlannerInputs> inputs_;  // of the last prepare()
   Eigen::ArrayXd scratch_;
   Eigen::Array<double, Eigen::Dynamic, 3> scratch_gradient_;
 };

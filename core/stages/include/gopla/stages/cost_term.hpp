@@ -23,6 +23,21 @@ struct PlannerInputs {
   const AffordanceField* affordance;  // null if not connected
 };
 
+// A batch of poses to score and what several terms need about each pose,
+// computed once per batch by CostSet rather than by every term.
+struct CostBatch {
+  const PoseBatch& poses;
+  // Height of the object frame above the support plane per pose: the top of
+  // the `on` anchor under it, else 0 (resting_heights, gopla/types/resting_height.hpp).
+  Eigen::VectorXd resting_height;
+
+  [[nodiscard]] Eigen::Index size() const { return poses.size(); }
+};
+
+// The batch CostSet hands its terms, for the inputs the terms were prepared
+// with; for calling a term outside a CostSet (tests). `poses` must outlive it.
+[[nodiscard]] CostBatch make_cost_batch(const PoseBatch& poses, const PlannerInputs& in);
+
 // Where a term writes: unweighted cost per pose and, if `gradient` is not
 // null, d cost / d (x, y, yaw) per pose. Both arrive zeroed.
 struct CostOutput {
@@ -39,8 +54,8 @@ class CostTerm : public PluginObject {
   // Called once per planning call, before any evaluate(): precompute here.
   virtual void prepare(const PlannerInputs& in, RunContext& ctx);
 
-  // Must not keep references to `poses` past the call.
-  virtual void evaluate(const PoseBatch& poses, CostOutput& out) = 0;
+  // Must not keep references to `batch` past the call.
+  virtual void evaluate(const CostBatch& batch, CostOutput& out) = 0;
 };
 
 }  // namespace gopla
