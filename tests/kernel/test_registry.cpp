@@ -57,6 +57,8 @@ TEST(Registry, RefusesInvalidDescriptors) {
             "plugin 'x' (detector): invalid descriptor: input port 'a' declared twice");
   EXPECT_EQ(add_error(named("x").output({"a", "t", true, ""}).output({"a", "u", true, ""})),
             "plugin 'x' (detector): invalid descriptor: output port 'a' declared twice");
+  EXPECT_EQ(add_error(named("x").output({"a", "t", true, "", true})),
+            "plugin 'x' (detector): invalid descriptor: output port 'a' cannot come from the caller");
   EXPECT_EQ(add_error(named("x")), "");
 }
 

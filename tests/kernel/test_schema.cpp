@@ -200,6 +200,9 @@ TEST_F(Schema, DescribePluginsIsSortedAndComplete) {
   ASSERT_EQ(refine["inputs"].size(), 2u);
   EXPECT_EQ(refine["inputs"][1]["name"], "previous");
   EXPECT_FALSE(refine["inputs"][1]["required"].get<bool>());
+  EXPECT_TRUE(refine["inputs"][0]["from_caller"].get<bool>());  // the detector's request
+  EXPECT_FALSE(refine["inputs"][1]["from_caller"].get<bool>());
+  EXPECT_FALSE(refine["outputs"][0].contains("from_caller"));
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ Labeller::~Labeller() = default;
 
 PluginDescriptor LayoutSource::describe_kind(std::string name, std::string version, std::string doc) {
   return describe_plugin(kinds::kLayoutSource, std::move(name), std::move(version), std::move(doc))
-      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .caller_input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
       .output(typed_port<GeneratedScene>("scene", "the scene's layout (and crossover donors)"));
 }
 
@@ -30,7 +30,7 @@ void LayoutSource::run(StageIO& io, RunContext& ctx) {
 PluginDescriptor SceneTransform::describe_kind(std::string kind, std::string name, std::string version,
                                                std::string doc) {
   return describe_plugin(std::move(kind), std::move(name), std::move(version), std::move(doc))
-      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .caller_input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
       .input(typed_port<GeneratedScene>("scene", "the scene so far"))
       .output(typed_port<GeneratedScene>("scene", "the changed scene"));
 }
@@ -41,7 +41,7 @@ void SceneTransform::run(StageIO& io, RunContext& ctx) {
 
 PluginDescriptor Labeller::describe_kind(std::string name, std::string version, std::string doc) {
   return describe_plugin(kinds::kLabeller, std::move(name), std::move(version), std::move(doc))
-      .input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
+      .caller_input(typed_port<GenerationJob>("job", "the sample to make: index and seed"))
       .input(typed_port<GeneratedScene>("scene", "the final scene"))
       .output(typed_port<GeneratedSample>("sample", "the labelled sample"));
 }

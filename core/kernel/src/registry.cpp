@@ -26,6 +26,7 @@ void check_descriptor(const PluginDescriptor& d) {
   seen.clear();
   for (const auto& port : d.outputs) {
     if (!seen.insert(port.name).second) fail("output port '" + port.name + "' declared twice");
+    if (port.from_caller) fail("output port '" + port.name + "' cannot come from the caller");
   }
 }
 }  // namespace

@@ -181,6 +181,41 @@ std::string describe_outputs(const ResolvedStage& stage) {
   return join(outs);
 }
 
+// The sources a pipeline without `sources:` gets: its stages' caller inputs
+// (PortSpec::from_caller), one per name, in file order; required when any
+// stage requires it. One name declared with two types is an error (the second
+// type is kept as a source too, so that its stage is not reported again for
+// lacking a producer; the pipeline does not load anyway).
+std::vector<PortSpec> derive_sources(const StageTable& t, Diagnostics& diagnostics) {
+  std::vector<PortSpec> sources;
+  std::vector<std::size_t> first;  // the stage that declared each source first
+  for (std::size_t i = 0; i < t.stages.size(); ++i) {
+    if (t.stages[i].plugin == nullptr) continue;
+    for (const PortSpec& in : t.stages[i].plugin->descriptor.inputs) {
+      if (!in.from_caller) continue;
+      auto same = std::find_if(sources.begin(), sources.end(), [&](const PortSpec& src) {
+        return src.name == in.name && src.type == in.type;
+      });
+      if (same != sources.end()) {
+        same->required = same->required || in.required;
+        continue;
+      }
+      auto other = std::find_if(sources.begin(), sources.end(),
+                                [&](const PortSpec& src) { return src.name == in.name; });
+      if (other != sources.end()) {
+        const std::size_t f = first[static_cast<std::size_t>(other - sources.begin())];
+        diagnostics.error(t.specs[i]->where, "stage '" + t.stages[i].id + "': caller input '" + in.name +
+                                                 "' is " + in.type + ", but stage '" + t.stages[f].id +
+                                                 "' (" + t.specs[f]->where.str() + ") takes it as " +
+                                                 other->type + "; declare the pipeline's 'sources:'");
+      }
+      sources.push_back(in);
+      first.push_back(i);
+    }
+  }
+  return sources;
+}
+
 // Connects `w` to a source of the request that can feed `in`; false when none can.
 bool connect_to_source(const std::vector<PortSpec>& sources, const PortSpec& in, Wire& w) {
   for (const auto& src : sources) {
@@ -397,6 +432,7 @@ ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
   }
 
   StageTable table = resolve_stages(spec, registry, diagnostics);
+  if (!spec.has_sources && sources.empty()) out.sources = derive_sources(table, diagnostics);
   std::vector<std::vector<int>> depends(table.stages.size());
   for (std::size_t i = 0; i < table.stages.size(); ++i)
     if (table.stages[i].plugin != nullptr) depends[i] = wire_stage(table, i, out.sources, diagnostics);

@@ -114,7 +114,11 @@ json describe_plugin(const RegisteredPlugin& plugin) {
     params.push_back(j);
   }
   json inputs = json::array();
-  for (const auto& p : d.inputs) inputs.push_back(port_json(p));
+  for (const auto& p : d.inputs) {
+    json j = port_json(p);
+    j["from_caller"] = p.from_caller;
+    inputs.push_back(j);
+  }
   json outputs = json::array();
   for (const auto& p : d.outputs) outputs.push_back(port_json(p));
   return {{"name", d.name},
@@ -217,7 +221,8 @@ json pipeline_schema(const Registry& registry) {
           {"minProperties", 1},
           {"additionalProperties", {{"type", "string"}}},
           {"description",
-           "values the caller hands to run(), NAME: PAYLOAD_TYPE; default {request: gopla.Request}"}}},
+           "values the caller hands to run(), NAME: PAYLOAD_TYPE; default: the inputs the stages' "
+           "plugins take from the caller"}}},
         {"extends", {{"type", "string"}, {"description", "base pipeline, relative to this file"}}},
         {"stages", {{"type", "array"}, {"items", {{"$ref", "#/definitions/stage"}}}}}}},
       // Without `extends`, every stage must name its kind and plugin.

@@ -25,7 +25,6 @@ RunResult run_single_stage(const Registry& registry, const std::string& stage_ya
   yaml << root;
 
   LoadOptions load;
-  load.sources.clear();
   for (const auto& [name, payload] : inputs) {
     load.sources.push_back({name, std::string(payload.type()), false, "single-stage input"});
   }

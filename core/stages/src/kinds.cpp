@@ -22,7 +22,7 @@ CostTerm::~CostTerm() = default;
 
 PluginDescriptor Detector::describe_kind(std::string name, std::string version, std::string doc) {
   return describe_plugin(kinds::kDetector, std::move(name), std::move(version), std::move(doc))
-      .input({"request", kRequestType, true, "the placement request (scene, object, instruction)"})
+      .caller_input({"request", kRequestType, true, "the placement request (scene, object, instruction)"})
       .output(typed_port<Detections>("detections", "anchor proposals"));
 }
 
@@ -32,7 +32,7 @@ void Detector::run(StageIO& io, RunContext& ctx) {
 
 PluginDescriptor Translator::describe_kind(std::string name, std::string version, std::string doc) {
   return describe_plugin(kinds::kTranslator, std::move(name), std::move(version), std::move(doc))
-      .input({"request", kRequestType, true, "the placement request"})
+      .caller_input({"request", kRequestType, true, "the placement request"})
       .input(typed_port<Detections>("detections", "objects the plans may anchor to"))
       .output(typed_port<Plans>("plans", "(anchor, relation) pairs"));
 }
@@ -45,7 +45,7 @@ void Translator::run(StageIO& io, RunContext& ctx) {
 
 PluginDescriptor Mapper::describe_kind(std::string name, std::string version, std::string doc) {
   return describe_plugin(kinds::kMapper, std::move(name), std::move(version), std::move(doc))
-      .input({"request", kRequestType, true, "the placement request"})
+      .caller_input({"request", kRequestType, true, "the placement request"})
       .input(typed_port<Detections>("detections", "scene objects"))
       .input(typed_port<Plans>("plans", "plans to map"))
       .output(typed_port<AffordanceField>("affordance", "per-point affordance"));
@@ -59,7 +59,7 @@ void Mapper::run(StageIO& io, RunContext& ctx) {
 
 PluginDescriptor Planner::describe_kind(std::string name, std::string version, std::string doc) {
   PluginDescriptor d = describe_plugin(kinds::kPlanner, std::move(name), std::move(version), std::move(doc))
-                           .input({"request", kRequestType, true, "the placement request"})
+                           .caller_input({"request", kRequestType, true, "the placement request"})
                            .input(typed_port<Detections>("detections", "scene objects"))
                            .input(typed_port<Plans>("plans", "plans"))
                            .input(typed_port<AffordanceField>("affordance", "composed affordance map"))

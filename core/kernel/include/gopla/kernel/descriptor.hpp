@@ -19,6 +19,9 @@ struct PortSpec {
   std::string type;
   bool required = true;  // inputs only: may the stage run without it?
   std::string doc;
+  // Inputs only: the caller hands it to run(). A pipeline without `sources:`
+  // (and loaded without LoadOptions::sources) takes its sources from these.
+  bool from_caller = false;
 };
 
 struct PluginDescriptor {
@@ -38,6 +41,11 @@ struct PluginDescriptor {
   PluginDescriptor& input(PortSpec port) {
     inputs.push_back(std::move(port));
     return *this;
+  }
+  // An input the caller provides (PortSpec::from_caller), not an earlier stage.
+  PluginDescriptor& caller_input(PortSpec port) {
+    port.from_caller = true;
+    return input(std::move(port));
   }
   PluginDescriptor& output(PortSpec port) {
     outputs.push_back(std::move(port));

@@ -25,8 +25,10 @@ namespace gopla {
 
 struct LoadOptions {
   std::vector<Override> overrides;
-  // What the caller will provide to run(): the graph's sources.
-  std::vector<PortSpec> sources{{"request", "gopla.Request", true, "the placement request"}};
+  // What the caller will provide to run(): the graph's sources, unless the
+  // pipeline declares its own `sources:`. Empty: the stages' caller inputs
+  // (PortSpec::from_caller), one source per name.
+  std::vector<PortSpec> sources;
 };
 
 struct RunResult;

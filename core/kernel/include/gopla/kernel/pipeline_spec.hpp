@@ -89,8 +89,8 @@ struct PipelineSpec {
   int version = 0;
   std::string name, description;
   // The graph's sources when the file declares them (`sources: {job:
-  // gopla.datagen.Job}`); otherwise the caller's (LoadOptions::sources, by
-  // default the placement request). Inherited through `extends`.
+  // gopla.datagen.Job}`); otherwise the caller's (LoadOptions::sources, else
+  // those the stages' caller inputs declare). Inherited through `extends`.
   bool has_sources = false;
   std::vector<SourceSpec> sources;
   std::vector<StageSpec> stages;
