@@ -21,4 +21,4 @@ stages:
       temperature: 0
       max_plans: 3
       json_schema: true
-      fallback: rule_based
+    fallback: rule_based    # the nested translator used when the model fails; none: fail instead

@@ -1,6 +1,7 @@
 // gopla place --pipeline P --scene DIR|PCD --object MESH|CATEGORY --instruction TEXT
 //             [--objects FILE] [--out result.json] [--viz viz.png] [--ply scene.ply] [--set ...]
-//             [--reference REF_SCENE]   (plans from a reference arrangement instead of the instruction)
+//             [--reference REF_SCENE]   (Request::reference: a reference arrangement to copy; the
+//                                        pipeline's translator reads it instead of, or with, the instruction)
 // Exit status: 0 placed, 3 no feasible placement (the result says why), 2 bad input, 1 failure.
 #include <filesystem>
 
@@ -20,30 +21,6 @@ struct PlaceArgs {
   std::vector<std::string> sets;
   long timeout_ms = 0;
 };
-
-// --reference: plans from a reference arrangement. A pipeline whose
-// translator is the LLM (`openai`) sends the reference picture to the model;
-// any other translator stage becomes the offline `reference` translator
-// reading REF's layout (the stage id found by loading the pipeline once as it is).
-void add_reference_overrides(Registry& registry, const PlaceArgs& args, LoadOptions& load) {
-  const Pipeline plain = Pipeline::load_file(registry, args.pipeline, load);
-  std::string stage, plugin;
-  for (const StageSummary& s : plain.stages())
-    if (s.kind == "translator") {
-      stage = s.id;
-      plugin = s.plugin;
-    }
-  if (stage.empty())
-    throw InputError(args.pipeline + ": --reference needs a pipeline with a translator stage");
-  const std::string where = std::filesystem::absolute(args.reference).lexically_normal().string();
-  const auto index = static_cast<int>(load.overrides.size());
-  if (plugin == "openai") {
-    load.overrides.push_back({stage + ".reference=" + where, index + 1});
-    return;
-  }
-  load.overrides.push_back({stage + ".plugin=reference", index + 1});
-  load.overrides.push_back({stage + ".scene=" + where, index + 2});
-}
 
 }  // namespace
 
@@ -72,7 +49,8 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option(
          "--reference", args->reference,
          "copy the arrangement of a reference scene (a generated sample folder, a folder with "
-         "layout.yaml, or a layout YAML): its relations of the object replace the instruction's plans")
+         "layout.yaml, or a layout YAML; for the LLM translator also an image): the request's reference, "
+         "which the translator reads instead of the instruction")
       ->check(CLI::ExistingPath);
   return [&options, args]() {
     Request request;
@@ -81,9 +59,12 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
     if (!args->object.empty()) request.object = args->object;
     if (!args->instruction.empty()) request.instruction = args->instruction;
     if (!args->objects.empty()) request.objects = args->objects;
+    // Absolute, as the translators name it in their plans' rationale.
+    if (!args->reference.empty())
+      request.reference = std::filesystem::absolute(args->reference).lexically_normal();
     if (request.scene.empty()) throw InputError("place: no scene (--scene DIR|PCD)");
     if (request.object.empty()) throw InputError("place: no object (--object MESH|CATEGORY)");
-    if (request.instruction.empty() && args->reference.empty())
+    if (request.instruction.empty() && request.reference.empty())
       throw InputError("place: no instruction (--instruction TEXT, or --reference REF_SCENE)");
     // Outputs first: a bad path should fail before the work.
     check_output_file(args->out, "--out");
@@ -94,7 +75,6 @@ Command add_place_command(CLI::App& app, const GlobalOptions& options) {
     load_plugins(registry, options);
     LoadOptions load;
     load.overrides = overrides_from(args->sets);
-    if (!args->reference.empty()) add_reference_overrides(registry, *args, load);
     Pipeline pipeline = Pipeline::load_file(registry, args->pipeline, load);
     RunOptions run;
     if (args->timeout_ms > 0) run.timeout = std::chrono::milliseconds(args->timeout_ms);

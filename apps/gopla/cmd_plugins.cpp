@@ -42,6 +42,12 @@ Command add_plugins_command(CLI::App& app, const GlobalOptions& options) {
         if (param["required"].get<bool>()) std::cout << " (required)";
         std::cout << "  " << param["doc"].get<std::string>() << "\n";
       }
+      for (const auto& slot : p["nested"]) {
+        std::cout << "      " << slot["name"].get<std::string>() << ": nested "
+                  << slot["kind"].get<std::string>() << " = "
+                  << (slot.contains("default") ? slot["default"].get<std::string>() : "none") << "  "
+                  << slot["doc"].get<std::string>() << "\n";
+      }
       std::cout << "      from " << p["library"].get<std::string>() << "\n";
     }
     if (selected.empty())

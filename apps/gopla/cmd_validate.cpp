@@ -40,6 +40,11 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& options) {
         for (const auto& [name, value] : s.params.all())
           std::cout << "      " << name << " = " << value.str() << "\n";
         for (const auto& c : s.costs) std::cout << "      cost " << c << "\n";
+        for (const auto& n : s.nested) {
+          std::cout << "      nested " << n.slot << ": " << (n.plugin.empty() ? "none" : n.plugin) << "\n";
+          for (const auto& [name, value] : n.params.all())
+            std::cout << "          " << name << " = " << value.str() << "\n";
+        }
       }
     }
     return status;

@@ -12,6 +12,7 @@ add_library(gopla_kernel SHARED
   src/pipeline_extends.cpp
   src/pipeline_overrides.cpp
   src/resolve.cpp
+  src/resolve_nested.cpp
   src/param_conversion.cpp
   src/suggestions.cpp
   src/pipeline.cpp

@@ -59,6 +59,11 @@ PluginDescriptor KeywordTranslator::describe() {
 }
 
 Plans KeywordTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
+  // A translator that cannot read the request's reference says so, rather than place by the instruction.
+  if (!in.request.reference.empty())
+    throw InputError(
+        "keyword reads only the instruction, not a reference arrangement; use the translator "
+        "rule_based, reference or openai");
   std::string text = " ";
   text += lower(in.request.instruction) + " ";
   Plans plans;

@@ -15,7 +15,7 @@ function(gopla_kernel_test name)
     PROPERTIES LABELS kernel TIMEOUT 120)
 endfunction()
 
-gopla_kernel_test(gopla-test-validation test_validation.cpp test_yaml_aliases.cpp)
+gopla_kernel_test(gopla-test-validation test_validation.cpp test_yaml_aliases.cpp test_nested.cpp)
 gopla_kernel_test(gopla-test-extends test_extends.cpp test_overrides.cpp)
 gopla_kernel_test(gopla-test-executor test_executor.cpp test_cost_set.cpp test_stage_runner.cpp test_sources.cpp)
 gopla_kernel_test(gopla-test-params test_params.cpp test_param_binding.cpp)

@@ -49,7 +49,7 @@ class Loader : public testing::Test {
 TEST_F(Loader, LoadsAndListsTheGoodLibrary) {
   loader_.load_file(GOPLA_TEST_GOOD_PLUGIN);
   EXPECT_TRUE(warnings_.empty()) << all_warnings();
-  ASSERT_EQ(registry_.all().size(), 9u);
+  ASSERT_EQ(registry_.all().size(), 10u);
   EXPECT_EQ(registry_.kinds(),
             (std::vector<std::string>{"cost", "detector", "mapper", "planner", "translator"}));
   std::vector<std::string> detectors;
@@ -68,7 +68,7 @@ TEST_F(Loader, LoadingTheSameFileTwiceIsANoOp) {
   loader_.load_file(GOPLA_TEST_GOOD_PLUGIN);
   const fs::path roundabout = fs::path(GOPLA_TEST_GOOD_PLUGIN).parent_path() / ".." / "good" / "good.so";
   loader_.load_file(roundabout);
-  EXPECT_EQ(registry_.all().size(), 9u);
+  EXPECT_EQ(registry_.all().size(), 10u);
   EXPECT_EQ(loader_.loaded().size(), 1u);
 }
 
@@ -87,7 +87,7 @@ TEST_F(Loader, ACopyCannotRegisterTheSameNamesAgain) {
               std::string::npos)
         << what;
   }
-  EXPECT_EQ(registry_.all().size(), 9u);  // nothing of the copy was added
+  EXPECT_EQ(registry_.all().size(), 10u);  // nothing of the copy was added
 }
 
 TEST_F(Loader, PipelineAcrossLibraries) {
@@ -194,7 +194,7 @@ TEST_F(Loader, DirectoryScanReportsBrokenPluginsAndLoadsTheRest) {
   dir.write("garbage.so", "not ELF");
   dir.write("README.txt", "not a library at all");
   loader_.load_directory(dir.path());
-  EXPECT_EQ(registry_.all().size(), 10u);
+  EXPECT_EQ(registry_.all().size(), 11u);
   EXPECT_TRUE(has("detector", "boxes"));
   EXPECT_TRUE(has("detector", "second"));
   EXPECT_FALSE(has("detector", "doomed"));

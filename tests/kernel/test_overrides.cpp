@@ -87,9 +87,9 @@ TEST_F(Overrides, NotAnAssignment) {
 }
 
 TEST_F(Overrides, BadKeyShape) {
-  for (const char* text : {"count=3", "detect..count=3", "a.b.c=1", "plan.costs.distance=2"}) {
+  for (const char* text : {"count=3", "detect..count=3", "plan.costs.distance=2", "plan.costs.a.b.c=1"}) {
     EXPECT_TRUE(OnlyError(validate({text}), "--set:1:1",
-                          "is not STAGE.PARAM, STAGE.plugin or STAGE.costs.COST.FIELD"))
+                          "is not STAGE.PARAM, STAGE.plugin, STAGE.costs.COST.FIELD or STAGE.SLOT.FIELD"))
         << text;
   }
 }

@@ -75,7 +75,11 @@ json good_pipeline() {
       {"id": "map", "kind": "mapper", "plugin": "field", "inputs": {"plans": "translate"}},
       {"id": "plan", "kind": "planner", "plugin": "grid", "params": {"hypotheses": 80},
        "costs": [{"plugin": "distance", "weight": 500, "params": {"scale": 2}},
-                 {"id": "y", "plugin": "yaw", "enabled": false}]}
+                 {"id": "y", "plugin": "yaw", "enabled": false}]},
+      {"id": "again", "kind": "translator", "plugin": "chain",
+       "fallback": {"plugin": "chain", "params": {"tag": "inner"}, "fallback": {"params": {"relation": "on"}},
+                    "probe": "none"},
+       "probe": {"plugin": "boxes", "params": {"count": 1}}}
     ]
   })");
 }
@@ -164,19 +168,37 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"cost_param_range", "/stages/3/costs/0/params/scale", "2000",
                 "'scale' = 2000.0 is out of range"},
         Mistake{"unknown_cost_param", "/stages/3/costs/0/params/sacle", "1", "has no parameter 'sacle'"},
+        Mistake{"nested_unknown_plugin", "/stages/4/probe/plugin", "\"bxes\"",
+                "unknown detector plugin 'bxes'"},
+        Mistake{"nested_other_kind", "/stages/4/probe", "\"rules\"", "'rules' is a translator plugin"},
+        Mistake{"nested_without_default", "/stages/4/probe/plugin", "null", "the slot has no default plugin"},
+        Mistake{"nested_param_range", "/stages/4/probe/params/count", "101", "'count' = 101 is out of range"},
+        Mistake{"nested_default_param", "/stages/4/fallback/fallback/params/relation", "\"up\"",
+                "parameter 'relation' must be one of"},
+        Mistake{"nested_unknown_param", "/stages/4/fallback/params/colour", "1", "has no parameter 'colour'"},
+        Mistake{"nested_unknown_field", "/stages/4/fallback/parms", "{}",
+                "unknown field 'parms' in nested stage 'fallback'"},
+        Mistake{"nested_on_plugin_without_slots", "/stages/1/fallback", "\"rules\"",
+                "unknown field 'fallback' in a stage"},
+        Mistake{"nested_form", "/stages/4/fallback", "[1]", "must be a plugin name, none, or a map"},
         Mistake{"inputs_type", "/stages/2/inputs", "3", "'inputs' must be a map"},
         Mistake{"stages_type", "/stages", "{}", "'stages' must be a list"}),
     [](const testing::TestParamInfo<Mistake>& info) { return std::string(info.param.name); });
 
 TEST_F(Schema, DescribePluginsIsSortedAndComplete) {
   const json plugins = gopla::describe_plugins(*registry_);
-  ASSERT_EQ(plugins.size(), 9u);
+  ASSERT_EQ(plugins.size(), 10u);
   std::vector<std::string> names;
   for (const auto& p : plugins)
     names.push_back(p["kind"].get<std::string>() + "/" + p["name"].get<std::string>());
   EXPECT_EQ(names, (std::vector<std::string>{"cost/distance", "cost/yaw", "detector/boxes", "detector/refine",
                                              "detector/spin", "detector/typed", "mapper/field",
-                                             "planner/grid", "translator/rules"}));
+                                             "planner/grid", "translator/chain", "translator/rules"}));
+  EXPECT_EQ(plugins[8]["nested"],
+            json::parse(R"([{"name": "fallback", "kind": "translator", "default": "rules",
+                             "doc": "the translator whose plans it returns"},
+                            {"name": "probe", "kind": "detector", "doc": "a detector it holds, never runs"}])"));
+  EXPECT_EQ(plugins[9]["nested"], json::array());
   const json& typed = plugins[5];
   EXPECT_EQ(typed["library"], "(built in)");
   EXPECT_EQ(typed["version"], "1.0.0");

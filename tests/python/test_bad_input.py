@@ -93,6 +93,14 @@ def test_other_arguments(placer, args):
         placer.place(depth=args["depth"])  # K, instruction, object missing
 
 
+def test_a_reference_that_is_not_there(placer, args, desk_scene):
+    # The request's reference reaches the translator (rule_based's nested reference translator).
+    assert "/no/such/reference: no such reference scene" in refused(placer, args, reference="/no/such/reference")
+    with pytest.raises(gopla.InputError) as caught:
+        placer.place_scene(desk_scene, instruction="", object="mug", reference="/no/such/reference")
+    assert "/no/such/reference: no such reference scene" in str(caught.value)
+
+
 def test_a_pipeline_that_is_not_there():
     with pytest.raises(gopla.InputError) as caught:
         gopla.Placer("no-such-pipeline")

@@ -105,5 +105,5 @@ def test_a_timeout_falls_back_or_fails_as_configured(server, desk_frame):
     notes = " ".join(r.json["plans"].get("notes", []))
     assert "fallback" in notes and ("timed out" in notes or "timeout" in notes), notes
     with pytest.raises(gopla.Error) as caught:
-        place(translator(server, fallback="none", **slow), desk_frame)
+        place(translator(server, **{"fallback.plugin": "none"}, **slow), desk_frame)  # the nested stage emptied
     assert "time" in str(caught.value), str(caught.value)

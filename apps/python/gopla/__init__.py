@@ -121,7 +121,7 @@ class Placer:
         return self._placer.pipeline_file
 
     def place(self, *, depth, K, instruction, object, rgb=None, depth_scale=0.001, labels=None,
-              classes=None, support=0, T_world_camera=None, name="", timeout_ms=0):
+              classes=None, support=0, T_world_camera=None, name="", reference="", timeout_ms=0):
         """Places ``object`` in the frame (nothing is written to disk).
 
         depth: (H, W) uint16 in depth units (``depth_scale`` metres each,
@@ -129,7 +129,10 @@ class Placer:
         K: 3x3 pinhole matrix; rgb: (H, W, 3) uint8 or None; labels: (H, W)
         integer instance ids (0 = none) with ``classes`` {id: name} and
         ``support`` (the support's id) for labelled frames; T_world_camera: 4x4
-        or None; name: what messages call the frame. Any strides (views,
+        or None; name: what messages call the frame; reference: a reference
+        arrangement to copy (a layout, a sample folder, an image; the
+        translator reads it instead of, or with, the instruction, which may
+        then be ""). Any strides (views,
         slices) are read in place. Returns a Result; raises InputError naming
         the argument at fault."""
         arrays = _gopla._FrameArrays()
@@ -140,14 +143,16 @@ class Placer:
             raise InputError("support: expected an int instance id (0 = unknown)")
         obj, vertices, faces = _object_args(object)
         return Result(_json.loads(self._placer.place_frame(
-            arrays, support, str(name), str(instruction), obj, vertices, faces, float(timeout_ms))))
+            arrays, support, str(name), str(instruction), str(reference), obj, vertices, faces,
+            float(timeout_ms))))
 
-    def place_scene(self, scene, *, instruction, object, objects="", timeout_ms=0):
+    def place_scene(self, scene, *, instruction, object, objects="", reference="", timeout_ms=0):
         """Places on a scene on disk (a scene directory or an organized PCD),
-        as ``gopla place`` does."""
+        as ``gopla place`` does (``reference`` as ``--reference``)."""
         obj, vertices, faces = _object_args(object)
         return Result(_json.loads(self._placer.place_scene(
-            str(scene), str(objects), str(instruction), obj, vertices, faces, float(timeout_ms))))
+            str(scene), str(objects), str(instruction), str(reference), obj, vertices, faces,
+            float(timeout_ms))))
 
 
 def plugins(plugin_path=()):

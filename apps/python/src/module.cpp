@@ -68,25 +68,29 @@ class PythonPlacer {
   }
 
   std::string place_frame(const FrameArrays& arrays, int support, const std::string& name,
-                          const std::string& instruction, const std::string& object,
-                          const py::object& vertices, const py::object& faces, double timeout_ms) {
+                          const std::string& instruction, const std::filesystem::path& reference,
+                          const std::string& object, const py::object& vertices, const py::object& faces,
+                          double timeout_ms) {
     Request request;
     request.frame = frame_from_arrays(arrays);
     request.support_instance = support;
     request.scene = name;
     fill_object(request, object, vertices, faces);
     request.instruction = instruction;
+    request.reference = reference;
     return run(request, timeout_ms);
   }
 
   std::string place_scene(const std::filesystem::path& scene, const std::filesystem::path& objects,
-                          const std::string& instruction, const std::string& object,
-                          const py::object& vertices, const py::object& faces, double timeout_ms) {
+                          const std::string& instruction, const std::filesystem::path& reference,
+                          const std::string& object, const py::object& vertices, const py::object& faces,
+                          double timeout_ms) {
     Request request;
     request.scene = scene;
     request.objects = objects;
     fill_object(request, object, vertices, faces);
     request.instruction = instruction;
+    request.reference = reference;
     return run(request, timeout_ms);
   }
 

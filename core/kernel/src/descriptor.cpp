@@ -30,6 +30,9 @@ const PortSpec* PluginDescriptor::find_input(const std::string& port_name) const
 const PortSpec* PluginDescriptor::find_output(const std::string& port_name) const {
   return find_named(outputs, port_name);
 }
+const NestedSlot* PluginDescriptor::find_nested(const std::string& slot_name) const {
+  return find_named(nested, slot_name);
+}
 
 PluginDescriptor describe_plugin(std::string kind, std::string name, std::string version, std::string doc) {
   PluginDescriptor d;

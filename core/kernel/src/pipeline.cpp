@@ -1,6 +1,7 @@
 // Pipeline: building stage objects from a resolved graph, and the executor.
 #include "gopla/kernel/pipeline.hpp"
 
+#include <functional>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
@@ -61,9 +62,16 @@ std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::Resolved
     impl->plugins.push_back(std::make_unique<const RegisteredPlugin>(*plugin));
     plugin = impl->plugins.back().get();
   };
+  std::function<void(std::vector<detail::ResolvedNested>&)> own_nested = [&](auto& nested) {
+    for (auto& n : nested) {
+      if (n.plugin != nullptr) own(n.plugin);
+      own_nested(n.nested);
+    }
+  };
   for (auto& s : impl->graph.stages) {
     own(s.plugin);
     for (auto& c : s.costs) own(c.plugin);
+    own_nested(s.nested);
   }
   const auto& g = impl->graph;
 
@@ -94,6 +102,24 @@ std::unique_ptr<Pipeline::Impl> build(const Registry& registry, detail::Resolved
       if (object == nullptr) return nullptr;
       config.costs.push_back({c.id, c.plugin->descriptor.name, c.weight, c.enabled, std::move(object)});
     }
+    // Nested stages before their owner, innermost first: each is handed to the one that declares its slot.
+    std::function<bool(const std::string&, const std::vector<detail::ResolvedNested>&,
+                       std::vector<NestedBinding>&)>
+        make_nested = [&](const std::string& owner_id, const auto& nested, auto& bindings) {
+          for (const auto& n : nested) {
+            if (n.plugin == nullptr) {
+              bindings.push_back({n.slot, {}, nullptr});
+              continue;
+            }
+            StageConfig nested_config{owner_id + "." + n.slot, n.plugin->descriptor.name, n.params, {}};
+            if (!make_nested(nested_config.id, n.nested, nested_config.nested)) return false;
+            auto object = create(*n.plugin, nested_config, n.where);
+            if (object == nullptr) return false;
+            bindings.push_back({n.slot, n.plugin->descriptor.name, std::move(object)});
+          }
+          return true;
+        };
+    if (!make_nested(s.id, s.nested, config.nested)) return nullptr;
     auto object = create(*s.plugin, config, s.where);
     if (object == nullptr) return nullptr;
     auto* stage = dynamic_cast<Stage*>(object.get());
@@ -190,6 +216,15 @@ std::vector<StageSummary> Pipeline::stages() const {
       summary.costs.push_back(c.id + "(" + c.plugin->descriptor.name + ") x " + Value(c.weight).str() +
                               (c.enabled ? "" : " [disabled]"));
     }
+    std::function<void(const std::string&, const std::vector<detail::ResolvedNested>&)> list_nested =
+        [&](const std::string& prefix, const auto& nested) {
+          for (const auto& n : nested) {
+            summary.nested.push_back(
+                {prefix + n.slot, n.plugin != nullptr ? n.plugin->descriptor.name : "", n.params});
+            list_nested(prefix + n.slot + ".", n.nested);
+          }
+        };
+    list_nested("", s.nested);
     out.push_back(std::move(summary));
   }
   return out;

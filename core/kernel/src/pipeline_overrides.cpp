@@ -1,4 +1,5 @@
-// `--set STAGE.PARAM=VALUE` overrides of a parsed pipeline (pipeline_spec.hpp).
+// `--set STAGE.PARAM=VALUE` overrides of a parsed pipeline (pipeline_spec.hpp),
+// of its cost terms and of its nested stages.
 #include <algorithm>
 
 #include <yaml-cpp/yaml.h>
@@ -41,10 +42,12 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
       }
     }
     const bool cost_path = path.size() == 4 && path[1] == "costs";
-    if (!(path.size() == 2 || cost_path) ||
+    const bool nested_path = path.size() >= 3 && path[1] != "costs";  // STAGE.SLOT[.SLOT...].FIELD
+    if (!(path.size() == 2 || cost_path || nested_path) ||
         std::any_of(path.begin(), path.end(), [](const std::string& s) { return s.empty(); })) {
       std::string message = "'";
-      message += o.text.substr(0, eq) + "' is not STAGE.PARAM, STAGE.plugin or STAGE.costs.COST.FIELD";
+      message += o.text.substr(0, eq) +
+                 "' is not STAGE.PARAM, STAGE.plugin, STAGE.costs.COST.FIELD or STAGE.SLOT.FIELD";
       diagnostics.error(where, message);
       continue;
     }
@@ -86,6 +89,38 @@ void apply_overrides(PipelineSpec& spec, const std::vector<Override>& overrides,
       target_at = value.where;
       return changed;
     };
+    if (nested_path) {
+      // The nested stage of each slot on the way, added when not written (its default plugin).
+      std::vector<NestedSpec>* level = &stage->nested;
+      NestedSpec* n = nullptr;
+      for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+        auto it = std::find_if(level->begin(), level->end(),
+                               [&](const NestedSpec& x) { return x.slot == path[k]; });
+        if (it == level->end()) {
+          NestedSpec added;
+          added.slot = path[k];
+          added.where = where;
+          level->push_back(std::move(added));
+          it = std::prev(level->end());
+        }
+        n = &*it;
+        level = &n->nested;
+      }
+      if (path.back() == "plugin") {
+        std::string name;
+        SourceLocation name_at;
+        if (!plugin_name(name, name_at)) continue;
+        if (name == "none") {
+          *n = NestedSpec{n->slot, n->where, true, {}, name_at, {}, {}, {}};
+        } else if (n->none || name != n->plugin) {
+          *n = NestedSpec{n->slot, n->where, false, name, name_at, {}, {}, {}};
+        }
+      } else {
+        n->none = false;  // a parameter for the slot: its default plugin, unless one is named
+        set_param(n->params, path.back());
+      }
+      continue;
+    }
     if (!cost_path) {
       if (path[1] == "plugin") {
         if (plugin_name(stage->plugin, stage->plugin_at)) stage->params.clear();

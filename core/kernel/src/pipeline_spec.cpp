@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
@@ -37,6 +38,10 @@ constexpr int kFormatVersion = 1;
 // largest list parameter has tens of elements), far below a memory problem.
 constexpr int kMaxValueDepth = 64;
 constexpr long kMaxValueNodes = 100000;
+// Bounds of nested stages: real ones nest two deep, a handful to a file; a
+// YAML alias could otherwise make them recurse, or multiply, without end.
+constexpr int kMaxNestedDepth = 8;
+constexpr long kMaxNestedStages = 256;
 
 class Parser {
  public:
@@ -158,14 +163,25 @@ class Parser {
     return out;
   }
 
+  // Calls fn(key, key node, value node) for each allowed key. Any other key
+  // is a nested stage appended to `*nested` when that is given, else an error.
   template <typename Fn>
   void for_each_key(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what,
                     Fn&& fn) {
+    for_each_key(map, allowed, what, nullptr, std::forward<Fn>(fn));
+  }
+  template <typename Fn>
+  void for_each_key(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& what,
+                    std::vector<NestedSpec>* nested_out, Fn&& fn) {
     std::set<std::string> seen;
     for (const auto& kv : map) {
       const std::string key = kv.first.Scalar();
       if (!seen.insert(key).second) {
         error(kv.first, "'" + key + "' appears twice in " + what);
+        continue;
+      }
+      if (nested_out != nullptr && allowed.count(key) == 0) {
+        nested_out->push_back(nested(kv.first, kv.second));
         continue;
       }
       if (allowed.count(key) == 0) {
@@ -202,6 +218,60 @@ class Parser {
     if (c.id.empty()) c.id = c.plugin;
     if (c.id.empty()) error(node, "a cost term needs 'plugin' (or, to remove one, 'id')");
     return c;
+  }
+
+  // A key of a stage (or nested stage) that is none of its fields: a nested
+  // stage under the name of a slot. Its form's errors go into its own
+  // `problems`; the validator reports them once the plugin declares the slot.
+  NestedSpec nested(const YAML::Node& key, const YAML::Node& value) {
+    NestedSpec n;
+    n.slot = key.Scalar();
+    n.where = at(key);
+    if (nested_depth_ >= kMaxNestedDepth || --*nested_left_ < 0) {
+      // Reported now: its name is not known to be a slot, but no pipeline goes this far.
+      error(key, nested_depth_ >= kMaxNestedDepth
+                     ? "nested stages go deeper than " + std::to_string(kMaxNestedDepth) +
+                           " levels (does a YAML alias refer to itself?)"
+                     : "more than " + std::to_string(kMaxNestedStages) +
+                           " nested stages in one file (do YAML aliases repeat them?)");
+      n.none = true;
+      return n;
+    }
+    Parser own(n.problems, file_, base_dir_);
+    own.nested_depth_ = nested_depth_ + 1;
+    own.nested_left_ = nested_left_;
+    own.nested_body(key, value, n);
+    return n;
+  }
+
+  void nested_body(const YAML::Node& key, const YAML::Node& value, NestedSpec& n) {
+    const SourceLocation where = value_at(key, value);
+    const std::string what = "nested stage '" + n.slot + "'";
+    if (value.IsScalar() && !value.Scalar().empty()) {
+      n.none = value.Scalar() == "none";
+      if (!n.none) n.plugin = value.Scalar();
+      n.plugin_at = where;
+      return;
+    }
+    if (!value.IsMap()) {
+      diag_.error(where,
+                  what + " must be a plugin name, none, or a map like { plugin: NAME, params: {...} }");
+      return;
+    }
+    static const std::set<std::string> fields(kNestedFields.begin(), kNestedFields.end());
+    for_each_key(value, fields, what, &n.nested,
+                 [&](const std::string& field, const YAML::Node& k, const YAML::Node& v) {
+                   if (field == "plugin") {
+                     n.plugin_at = value_at(k, v);
+                     if (scalar(v, field, n.plugin, n.plugin_at) && n.plugin == "none") {
+                       n.none = true;
+                       n.plugin.clear();
+                     }
+                   }
+                   if (field == "params") n.params = params(v);
+                 });
+    if (n.none && (!n.params.empty() || !n.nested.empty()))
+      diag_.error(where, what + " is none: it takes no params and no nested stages");
   }
 
   void inputs(const YAML::Node& node, StageSpec& s) {
@@ -246,7 +316,8 @@ class Parser {
       error(node, "a stage must be a map with id, kind, plugin and optional params");
       return s;
     }
-    for_each_key(node, {"id", "kind", "plugin", "params", "inputs", "costs", "remove"}, "a stage",
+    static const std::set<std::string> fields(kStageFields.begin(), kStageFields.end());
+    for_each_key(node, fields, "a stage", &s.nested,
                  [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
                    const SourceLocation where = value_at(k, v);
                    if (key == "id") {
@@ -286,6 +357,9 @@ class Parser {
   fs::path base_dir_;
   long nodes_left_ = 0;         // of the value raw() is copying
   bool value_refused_ = false;  // it went beyond a bound
+  int nested_depth_ = 0;        // of the nested stage this parser reads
+  long nested_budget_ = kMaxNestedStages;
+  long* nested_left_ = &nested_budget_;  // the file's, shared with the parsers of its nested stages
 };
 
 PipelineSpec parse_node(const YAML::Node& root, const std::string& file, const fs::path& base_dir,

@@ -1,7 +1,10 @@
 #include "gopla/kernel/registry.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
+
+#include "gopla/kernel/pipeline_spec.hpp"
 
 namespace gopla {
 
@@ -27,6 +30,23 @@ void check_descriptor(const PluginDescriptor& d) {
   for (const auto& port : d.outputs) {
     if (!seen.insert(port.name).second) fail("output port '" + port.name + "' declared twice");
     if (port.from_caller) fail("output port '" + port.name + "' cannot come from the caller");
+  }
+  // A slot is a key of the stage in YAML: not a stage field, nor a parameter's name.
+  if (d.kind == kCostKind && !d.nested.empty()) fail("a cost term cannot own nested stages");
+  seen.clear();
+  for (const auto& slot : d.nested) {
+    const bool identifier = !slot.name.empty() && std::all_of(slot.name.begin(), slot.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    });
+    if (!identifier) fail("nested stage '" + slot.name + "' needs a name of letters, digits and '_'");
+    if (!seen.insert(slot.name).second) fail("nested stage '" + slot.name + "' declared twice");
+    if (std::find(kStageFields.begin(), kStageFields.end(), slot.name) != kStageFields.end())
+      fail("nested stage '" + slot.name + "' has the name of a stage field");
+    if (d.find_param(slot.name) != nullptr)
+      fail("nested stage '" + slot.name + "' has the name of a parameter");
+    if (slot.kind.empty() || slot.kind == kCostKind)
+      fail("nested stage '" + slot.name + "' needs a kind other than cost (cost terms go under costs:)");
+    if (slot.default_plugin == "none") fail("nested stage '" + slot.name + "': 'none' is not a plugin name");
   }
 }
 }  // namespace

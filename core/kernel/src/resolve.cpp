@@ -11,9 +11,6 @@ namespace gopla::detail {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Types the raw parameters of one stage or cost term; fills defaults.
 Params convert_params(const std::vector<RawParam>& raw, const PluginDescriptor& d, const std::string& owner,
                       const SourceLocation& owner_at, Diagnostics& diagnostics) {
   Params params;
@@ -21,6 +18,15 @@ Params convert_params(const std::vector<RawParam>& raw, const PluginDescriptor& 
   for (const auto& spec : d.params) names.push_back(spec.name);
   for (const RawParam& r : raw) {
     const ParamSpec* spec = d.find_param(r.name);
+    if (spec == nullptr && d.find_nested(r.name) != nullptr) {
+      // Written as a parameter (as `fallback` of openai once was), it belongs on the stage.
+      diagnostics.error(r.key_at, owner + ": '" + r.name + "' of plugin '" + d.name +
+                                      "' is a nested stage, not a parameter: write it beside 'params' (" +
+                                      r.name + ": PLUGIN, " + r.name + ": none or " + r.name +
+                                      ": { plugin: PLUGIN, params: {...} }), or --set STAGE." + r.name +
+                                      ".plugin=PLUGIN");
+      continue;
+    }
     if (spec == nullptr) {
       diagnostics.error(r.key_at, owner + ": plugin '" + d.name + "' has no parameter '" + r.name + "'" +
                                       suggestion(r.name, names) + " (parameters: " + join(names) + ")");
@@ -58,6 +64,8 @@ const RegisteredPlugin* find_plugin(const Registry& registry, const std::string&
                                " (registered " + kind + " plugins: " + join(names) + ")");
   return nullptr;
 }
+
+namespace {
 
 std::vector<ResolvedCost> resolve_costs(const StageSpec& s, const Registry& registry,
                                         Diagnostics& diagnostics) {
@@ -158,6 +166,8 @@ StageTable resolve_stages(const PipelineSpec& spec, const Registry& registry, Di
     }
     if (r.plugin != nullptr) {
       r.params = convert_params(s.params, r.plugin->descriptor, owner, s.where, diagnostics);
+      r.nested = resolve_nested(s.nested, r.plugin->descriptor, owner, "", "a stage", s.where, registry,
+                                diagnostics);
       if (!s.costs.empty() && !r.plugin->descriptor.accepts_costs) {
         diagnostics.error(s.costs.front().where, owner + ": plugin '" + s.plugin + "' takes no cost terms");
       }

@@ -20,6 +20,15 @@ struct ResolvedCost {
   Params params;
 };
 
+// A nested stage of a slot its owner's plugin declares; plugin null: the slot is empty.
+struct ResolvedNested {
+  std::string slot;
+  SourceLocation where;  // of its key, else of its owner
+  const RegisteredPlugin* plugin = nullptr;
+  Params params;
+  std::vector<ResolvedNested> nested;  // its own plugin's slots
+};
+
 // Where a stage's input comes from: a source port of the request
 // (producer == -1) or an output of an earlier stage.
 struct Wire {
@@ -35,6 +44,7 @@ struct ResolvedStage {
   const RegisteredPlugin* plugin = nullptr;
   Params params;
   std::vector<ResolvedCost> costs;
+  std::vector<ResolvedNested> nested;  // one per slot of its plugin, in the descriptor's order
   std::vector<Wire> inputs;
 };
 
@@ -50,6 +60,30 @@ struct ResolvedPipeline {
 // when no error was added.
 ResolvedPipeline resolve(const PipelineSpec& spec, const Registry& registry,
                          const std::vector<PortSpec>& sources, Diagnostics& diagnostics);
+
+// Types the raw parameters of one stage, cost term or nested stage against
+// its plugin's descriptor `d`; fills defaults. `owner` names it in messages.
+Params convert_params(const std::vector<RawParam>& raw, const PluginDescriptor& d, const std::string& owner,
+                      const SourceLocation& owner_at, Diagnostics& diagnostics);
+
+// The names of the registered plugins of `kind`, sorted.
+std::vector<std::string> plugin_names(const Registry& registry, const std::string& kind);
+
+// The registered plugin `name` of `kind`, else null and an error at `where`
+// listing that kind's plugins (with a suggestion when one is close).
+const RegisteredPlugin* find_plugin(const Registry& registry, const std::string& kind,
+                                    const std::string& name, const std::string& owner,
+                                    const SourceLocation& where, Diagnostics& diagnostics);
+
+// The nested stages of a stage, or of a nested stage, whose plugin is `d`:
+// one per slot of d, from what is written under its name (`written`; a key
+// that is no slot is reported as a field `what` lacks) or from its default.
+// `stage_owner` ("stage 'translate'") and `prefix` ("" on the stage,
+// "fallback." below its slot fallback) name them in messages.
+std::vector<ResolvedNested> resolve_nested(const std::vector<NestedSpec>& written, const PluginDescriptor& d,
+                                           const std::string& stage_owner, const std::string& prefix,
+                                           const std::string& what, const SourceLocation& owner_at,
+                                           const Registry& registry, Diagnostics& diagnostics, int depth = 0);
 
 // Converts one raw value to the declared type; false (and a diagnostic) if it does not fit.
 bool convert_value(const RawValue& raw, const ParamSpec& spec, const std::string& owner, Value& out,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -95,6 +96,39 @@ std::vector<const RegisteredPlugin*> sorted(const Registry& registry) {
   return all;
 }
 
+// What a slot of `kind` accepts as its plugin: the registered ones, and none.
+json slot_plugins(const Registry& registry, const std::string& kind) {
+  json names = json::array();
+  for (const auto* p : registry.of_kind(kind)) names.push_back(p->descriptor.name);
+  names.push_back("none");
+  return names;
+}
+
+// The schema of each slot of `d` by name, and false for the other names of
+// `all_slots` (slots that other plugins declare at the same place). A slot
+// takes a plugin name, none, or a map checked against its kind's nested
+// definition, and against its default plugin's when the map names none.
+json nested_properties(const PluginDescriptor& d, const std::set<std::string>& all_slots,
+                       const Registry& registry) {
+  json props = json::object();
+  for (const auto& name : all_slots)
+    if (d.find_nested(name) == nullptr) props[name] = false;
+  for (const NestedSlot& slot : d.nested) {
+    const json of_kind = {{"$ref", "#/definitions/nested." + slot.kind}};
+    json map = {{"allOf", json::array({of_kind, {{"required", {"plugin"}}}})}};  // no default: name one
+    if (!slot.default_plugin.empty() && registry.find(slot.kind, slot.default_plugin) != nullptr) {
+      const json unnamed = {{"not", {{"required", {"plugin"}}}}};
+      const json defaults = {{"$ref", "#/definitions/nested." + slot.kind + "." + slot.default_plugin}};
+      map = {{"allOf", json::array({of_kind, {{"if", unnamed}, {"then", defaults}}})}};
+    }
+    props[slot.name] = {
+        {"description", slot.doc + " (a " + slot.kind + "; default " +
+                            (slot.default_plugin.empty() ? "none" : slot.default_plugin) + ")"},
+        {"oneOf", json::array({{{"enum", slot_plugins(registry, slot.kind)}}, map})}};
+  }
+  return props;
+}
+
 }  // namespace
 
 json describe_plugin(const RegisteredPlugin& plugin) {
@@ -121,6 +155,12 @@ json describe_plugin(const RegisteredPlugin& plugin) {
   }
   json outputs = json::array();
   for (const auto& p : d.outputs) outputs.push_back(port_json(p));
+  json nested = json::array();
+  for (const auto& n : d.nested) {
+    json j = {{"name", n.name}, {"kind", n.kind}, {"doc", n.doc}};
+    if (!n.default_plugin.empty()) j["default"] = n.default_plugin;
+    nested.push_back(j);
+  }
   return {{"name", d.name},
           {"kind", d.kind},
           {"version", d.version},
@@ -129,7 +169,8 @@ json describe_plugin(const RegisteredPlugin& plugin) {
           {"params", params},
           {"inputs", inputs},
           {"outputs", outputs},
-          {"accepts_costs", d.accepts_costs}};
+          {"accepts_costs", d.accepts_costs},
+          {"nested", nested}};
 }
 
 json describe_plugins(const Registry& registry) {
@@ -146,6 +187,18 @@ json pipeline_schema(const Registry& registry) {
   std::vector<std::string> stage_plugins;
   std::map<std::string, std::vector<std::string>> plugins_of_kind;
   std::vector<std::string> cost_plugins;
+  // Slot names by the kind of the plugins that declare them, those of all
+  // stage plugins, and the kinds that slots take.
+  std::map<std::string, std::set<std::string>> slots_of_kind;
+  std::set<std::string> stage_slots;
+  std::set<std::string> nested_kinds;
+  for (const auto* p : sorted(registry)) {
+    for (const auto& slot : p->descriptor.nested) {
+      slots_of_kind[p->descriptor.kind].insert(slot.name);
+      if (p->descriptor.kind != kCostKind) stage_slots.insert(slot.name);
+      nested_kinds.insert(slot.kind);
+    }
+  }
   for (const auto* p : sorted(registry)) {
     const auto& d = p->descriptor;
     const std::string def = "params." + d.kind + "." + d.name;
@@ -168,6 +221,7 @@ json pipeline_schema(const Registry& registry) {
     json then = {{"properties", {{"params", ref}}}};
     // As the validator does: only plugins that accept costs may carry any.
     if (!d.accepts_costs) then["properties"]["costs"] = {{"maxItems", 0}};
+    then["properties"].update(nested_properties(d, stage_slots, registry));
     stage_rules.push_back({{"if",
                             {{"properties", {{"kind", {{"const", d.kind}}}, {"plugin", {{"const", d.name}}}}},
                              {"required", {"kind", "plugin"}}}},
@@ -177,6 +231,24 @@ json pipeline_schema(const Registry& registry) {
   for (const auto& [kind, names] : plugins_of_kind) {
     stage_rules.push_back({{"if", {{"properties", {{"kind", {{"const", kind}}}}}, {"required", {"kind"}}}},
                            {"then", {{"properties", {{"plugin", {{"enum", names}}}}}}}});
+  }
+  // A nested stage of each kind that slots take: its plugin, params and own slots.
+  for (const auto& kind : nested_kinds) {
+    json props = {{"plugin", {{"enum", slot_plugins(registry, kind)}}}, {"params", {{"type", "object"}}}};
+    for (const auto& name : slots_of_kind[kind]) props[name] = json::object();
+    json rules = json::array();
+    for (const auto* p : registry.of_kind(kind)) {
+      const auto& d = p->descriptor;
+      const std::string def = "nested." + kind + "." + d.name;
+      json own = {{"params", {{"$ref", "#/definitions/params." + kind + "." + d.name}}}};
+      own.update(nested_properties(d, slots_of_kind[kind], registry));
+      defs[def] = {{"properties", own}};
+      rules.push_back({{"if", {{"properties", {{"plugin", {{"const", d.name}}}}}, {"required", {"plugin"}}}},
+                       {"then", {{"$ref", "#/definitions/" + def}}}});
+    }
+    json nested = {{"type", "object"}, {"additionalProperties", false}, {"properties", props}};
+    if (!rules.empty()) nested["allOf"] = rules;
+    defs["nested." + kind] = nested;
   }
   const json id = {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]+$"}};
   defs["cost"] = {{"type", "object"},
@@ -204,6 +276,8 @@ json pipeline_schema(const Registry& registry) {
                      {"costs", {{"type", "array"}, {"items", {{"$ref", "#/definitions/cost"}}}}},
                      {"remove", {{"type", "boolean"}}}}},
                    {"allOf", stage_rules}};
+  // The slots of the stage plugins are keys of a stage too; each plugin's rule says which are its own.
+  for (const auto& name : stage_slots) defs["stage"]["properties"][name] = json::object();
   defs["complete_stage"] = {{"required", {"id", "kind", "plugin"}}};
   return {
       {"$schema", "http://json-schema.org/draft-07/schema#"},

@@ -7,6 +7,11 @@ namespace gopla {
 PluginObject::~PluginObject() = default;
 Stage::~Stage() = default;
 
+void StageConfig::throw_nested_type_error(const NestedBinding& n) const {
+  throw Error("stage '" + id + "' (plugin " + plugin + "): the nested stage '" + n.slot + "' (plugin " +
+              n.plugin + ") is not of the class the plugin expects");
+}
+
 bool StageIO::has_input(const std::string& port) const {
   return std::any_of(inputs_.begin(), inputs_.end(), [&](const Slot& s) {
     return s.port == port && s.payload != nullptr && !s.payload->empty();

@@ -31,13 +31,14 @@ Request read_request(const fs::path& file) {
   };
   if (!root.IsMap())
     throw InputError(name + ":1:1: error: a request must be a map (instruction, scene, object)");
-  static const std::set<std::string> fields{"instruction", "scene", "object", "objects", "options"};
+  static const std::set<std::string> fields{"instruction", "scene",     "object",
+                                            "objects",     "reference", "options"};
   if (std::none_of(root.begin(), root.end(), [](const auto& kv) {
         return kv.first.IsScalar() && fields.count(kv.first.Scalar()) > 0;
       })) {
     // Not a request that went wrong but another kind of file: not quoted back.
     throw InputError(name + ":1:1: error: not a gopla request: none of its " + std::to_string(root.size()) +
-                     " top-level fields is instruction, scene, object, objects or options");
+                     " top-level fields is instruction, scene, object, objects, reference or options");
   }
   Request request;
   const fs::path base = file.parent_path();
@@ -56,14 +57,16 @@ Request read_request(const fs::path& file) {
     }
     if (fields.count(key) == 0) {
       throw InputError(where(kv.first) + ": error: unknown field '" + limits::excerpt(key) +
-                       "' (expected instruction, scene, object, objects, options)");
+                       "' (expected instruction, scene, object, objects, reference, options)");
     }
     if (!v.IsScalar()) throw InputError(where(v) + ": error: '" + key + "' must be a string");
     if (key == "instruction") request.instruction = v.Scalar();
-    if (key == "scene" || key == "objects") {
+    if (key == "scene" || key == "objects" || key == "reference") {
       fs::path p = v.Scalar();
-      (key == "scene" ? request.scene : request.objects) =
-          p.is_relative() ? (base / p).lexically_normal() : p;
+      fs::path& field = key == "scene"     ? request.scene
+                        : key == "objects" ? request.objects
+                                           : request.reference;
+      field = p.is_relative() ? (base / p).lexically_normal() : p;
     }
     if (key == "object") {
       // A mesh path is resolved like the scene; a bare category name stays as it is.
@@ -82,6 +85,7 @@ void gopla_payload_to_json(const Request& request, nlohmann::json& out) {
          {"object", request.object},
          {"options", request.options}};
   if (!request.objects.empty()) out["objects"] = request.objects.string();
+  if (!request.reference.empty()) out["reference"] = request.reference.string();
   if (request.frame) out["frame"] = "in memory";
 }
 

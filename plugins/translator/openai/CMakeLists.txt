@@ -1,7 +1,7 @@
 # The LLM translator (plugin `openai`, library openai.so): OpenAI-compatible
-# Chat Completions with a set-of-mark image. The rule-based translator is
-# linked in (its static core) as the fallback, so no registry lookup is needed.
+# Chat Completions with a set-of-mark image. Its fallback translator is a
+# nested stage the kernel builds from the registry (default rule_based).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 gopla_add_plugin(openai SOURCES plugin.cpp openai_translator.cpp chat.cpp prompt.cpp reply.cpp set_of_mark.cpp
   reference_image.cpp
-  LIBS gopla::http_client gopla_rule_based_core opencv_core opencv_imgproc opencv_imgcodecs)
+  LIBS gopla::http_client opencv_core opencv_imgproc opencv_imgcodecs)

@@ -14,7 +14,6 @@
 #include "prompt.hpp"
 #include "reference_image.hpp"
 #include "reply.hpp"
-#include "rule_based_translator.hpp"
 #include "set_of_mark.hpp"
 
 namespace gopla::plugins::openai {
@@ -28,24 +27,6 @@ class InvalidReply : public Error {
  public:
   using Error::Error;
 };
-
-// The fallback's StageConfig: its descriptor's defaults, as the validator would fill them.
-StageConfig default_config(const PluginDescriptor& descriptor, const std::string& id) {
-  StageConfig config;
-  config.id = id;
-  config.plugin = descriptor.name;
-  for (const ParamSpec& p : descriptor.params) {
-    if (p.default_value) config.params.set(p.name, *p.default_value);
-  }
-  return config;
-}
-
-std::unique_ptr<Translator> make_fallback(const std::string& name, const std::string& stage_id) {
-  if (name == "rule_based")
-    return std::make_unique<rule_based::RuleBasedTranslator>(
-        default_config(rule_based::RuleBasedTranslator::describe(), stage_id));
-  return nullptr;
-}
 
 std::string key_from_environment(const std::string& variable) {
   if (variable.empty()) return {};
@@ -111,7 +92,6 @@ struct OpenAiOptions {
   bool send_image = false;
   int image_max_side = 0;
   std::optional<std::filesystem::path> reference;
-  std::string fallback;
 };
 
 namespace {
@@ -142,16 +122,9 @@ const ParamBindings<OpenAiOptions>& openai_params() {
                     .describe("px: the image is scaled down to at most this on its longer side"))
           .bind(&O::reference,
                 ParamSpec::path("reference")
-                    .describe(
-                        "a reference arrangement to copy (image file, or scene folder with rgb.png): sent "
-                        "as a second "
-                        "picture; the instruction may then be empty"))
-          .bind(
-              &O::fallback,
-              ParamSpec::enumeration("fallback", {"rule_based", "none"})
-                  .def("rule_based")
-                  .describe("translator used when the model fails (the failure goes into the plans' notes); "
-                            "none: the stage fails"));
+                    .describe("a reference arrangement to copy (image file, or scene folder with rgb.png) "
+                              "when the request has none (its reference wins): sent as a second picture; "
+                              "the instruction may then be empty"));
   return bindings;
 }
 
@@ -166,23 +139,28 @@ OpenAiTranslator::OpenAiTranslator(const StageConfig& config, OpenAiOptions o)
       json_schema_(o.json_schema),
       send_image_(o.send_image),
       image_max_side_(o.image_max_side),
-      fallback_name_(std::move(o.fallback)) {
+      fallback_(config.nested_stage<Translator>("fallback")) {
+  for (const NestedBinding& n : config.nested)
+    if (n.slot == "fallback") fallback_name_ = n.plugin;
   if (o.reference) reference_ = load_reference_image(*o.reference, image_max_side_);
   chat_.api_key = key_from_environment(chat_.api_key_env);
   if (chat_.base_url.rfind("http://", 0) != 0 && chat_.base_url.rfind("https://", 0) != 0)
     throw InputError("openai: base_url must start with http:// or https:// (got '" +
                      http::redact(chat_.base_url, chat_.api_key) + "')");
   if (chat_.model.empty()) throw InputError("openai: model is empty");
-  fallback_ = make_fallback(fallback_name_, config.id);
 }
 
 OpenAiTranslator::~OpenAiTranslator() = default;
 
 PluginDescriptor OpenAiTranslator::describe() {
-  return openai_params().declare(
-      describe_kind(kName, "1.0.0",
-                    "instruction + set-of-mark image -> plans by an OpenAI-compatible multimodal LLM "
-                    "(hosted, Ollama, vLLM, llama.cpp), with a fallback translator"));
+  return openai_params()
+      .declare(
+          describe_kind(kName, "1.0.0",
+                        "instruction + set-of-mark image -> plans by an OpenAI-compatible multimodal LLM "
+                        "(hosted, Ollama, vLLM, llama.cpp), with a fallback translator"))
+      .nested_slot({"fallback", kinds::kTranslator, "rule_based",
+                    "the translator used when the model fails (the failure goes into the plans' notes); "
+                    "none: the stage fails"});
 }
 
 Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {
@@ -202,11 +180,16 @@ Plans OpenAiTranslator::ask_model(const TranslatorInputs& in, RunContext& ctx) {
   } else {
     user = user_text(in.request, detections, false);
   }
-  if (reference_) {
+  // The request's reference wins over the configured one; it is read on each run, as the request's files are.
+  const std::optional<RgbImage> requested =
+      in.request.reference.empty()
+          ? std::nullopt
+          : std::optional(load_reference_image(in.request.reference, image_max_side_));
+  if (const RgbImage* reference = requested ? &*requested : reference_ ? &*reference_ : nullptr) {
     if (!user.is_array())
       user = nlohmann::json::array({{{"type", "text"}, {"text", user.get<std::string>()}}});
     user.push_back({{"type", "text"}, {"text", reference_text()}});
-    user.push_back({{"type", "image_url"}, {"image_url", {{"url", http::png_data_url(*reference_)}}}});
+    user.push_back({{"type", "image_url"}, {"image_url", {{"url", http::png_data_url(*reference)}}}});
   }
   nlohmann::json messages = nlohmann::json::array(
       {{{"role", "system"}, {"content", system_prompt(detections, max_plans_, !json_schema_)}},

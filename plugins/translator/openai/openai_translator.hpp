@@ -38,9 +38,9 @@ class OpenAiTranslator final : public Translator {
   bool json_schema_;
   bool send_image_;
   int image_max_side_;
-  std::optional<RgbImage> reference_;  // the arrangement to copy, when `reference` is set
-  std::string fallback_name_;
-  std::unique_ptr<Translator> fallback_;
+  std::optional<RgbImage> reference_;     // the arrangement to copy, when `reference` is set
+  std::shared_ptr<Translator> fallback_;  // the nested stage `fallback`; null: none
+  std::string fallback_name_;             // its plugin
 };
 
 }  // namespace gopla::plugins::openai

@@ -16,8 +16,9 @@
 //       temperature: 0
 //       max_plans: 3
 //       json_schema: true            # response_format json_schema; false: the schema in the prompt
-//       fallback: rule_based         # or none: fail instead
+//     fallback: rule_based           # a nested translator (or { plugin: NAME, params: {...} }); none: fail
 //
+// The request's reference (Request::reference) wins over the `reference` parameter.
 // See docs/llm.md.
 #include "gopla/kernel/plugin.hpp"
 

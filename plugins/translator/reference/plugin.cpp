@@ -11,17 +11,19 @@
 //     kind: translator
 //     plugin: reference
 //     params:
-//       scene: reference/      # a generated sample folder, a folder with layout.yaml, or a layout YAML
+//       scene: reference/      # optional (a sample folder, a folder with layout.yaml, a layout YAML)
 //       max_plans: 3           # the nearest anchors' relations
 //       gap_limit: 0.25        # m: anchors whose footprint is at most this far from the object's
 //       object_class: mug      # optional: the category to look for (default: the object's)
 //
-// `gopla place --reference DIR` sets it up over the pipeline's translator.
+// The request's reference (Request::reference, `gopla place --reference DIR`)
+// wins over `scene`; `rule_based` hands a request with one to this plugin.
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -44,7 +46,7 @@ Eigen::Vector2d planar(const Detection& d) {
 
 // The translator's parameters, each declared once (gopla/kernel/param_binding.hpp).
 struct ReferenceOptions {
-  std::filesystem::path scene;
+  std::filesystem::path scene;  // unset: empty, the request's reference only
   std::int64_t max_plans = 0;
   double gap_limit = 0;
   std::string object_class;  // unset: empty, the placed object's category
@@ -54,9 +56,11 @@ const ParamBindings<ReferenceOptions>& reference_params() {
   using O = ReferenceOptions;
   static const auto bindings =
       ParamBindings<O>()
-          .bind(&O::scene,
-                ParamSpec::path("scene").mandatory().describe(
-                    "the reference: a generated sample folder, a folder with layout.yaml, or a layout YAML"))
+          .bind(
+              &O::scene,
+              ParamSpec::path("scene").describe(
+                  "the reference when the request has none (its reference wins): a generated sample folder, "
+                  "a folder with layout.yaml, or a layout YAML"))
           .bind(
               &O::max_plans,
               ParamSpec::integer("max_plans")
@@ -90,16 +94,27 @@ class ReferenceTranslator final : public Translator {
   }
 
   Plans translate(const TranslatorInputs& in, RunContext& /*ctx*/) override {
+    // The request's reference wins over the configured one; it is read on each run, as the request's files
+    // are.
+    const bool from_request = !in.request.reference.empty();
+    if (!from_request && !configured_) {
+      throw InputError(
+          "no reference arrangement: the request has none (gopla place --reference REF, or `reference:` "
+          "in the request file) and the parameter 'scene' is not set");
+    }
+    const std::filesystem::path& scene = from_request ? in.request.reference : scene_;
+    const ReferenceScene from_file = from_request ? read_reference_scene(scene) : ReferenceScene{};
+    const ReferenceScene& reference = from_request ? from_file : *configured_;
     const std::string category =
         !object_class_.empty() ? object_class_ : placement::object_model_for(in.request)->category;
-    const int object_id = reference_object(category, in.detections);
-    const Eigen::Vector2d shift = alignment(in.detections, category);
+    const int object_id = reference_object(reference, category, in.detections);
+    const Eigen::Vector2d shift = alignment(reference, in.detections, category);
     Plans plans;
     plans.translator = "reference";
     std::ostringstream why;
-    why << "reference " << scene_.string() << ": " << category << " #" << object_id;
+    why << "reference " << scene.string() << ": " << category << " #" << object_id;
     std::set<int> used;
-    for (const ReferenceRelation& r : reference_relations(reference_, object_id, gap_limit_)) {
+    for (const ReferenceRelation& r : reference_relations(reference, object_id, gap_limit_)) {
       if (plans.items.size() >= max_plans_) break;
       const Detection* match = nearest(in.detections, r.plan.anchor_class, r.anchor_position + shift, used);
       if (match == nullptr) {
@@ -114,7 +129,7 @@ class ReferenceTranslator final : public Translator {
           << r.plan.anchor_class << " #" << r.plan.anchor_id << " -> #" << match->id;
     }
     if (plans.items.empty()) {
-      throw InfeasibleError("anchor_not_found", "reference " + scene_.string() +
+      throw InfeasibleError("anchor_not_found", "reference " + scene.string() +
                                                     ": none of the objects near the " + category +
                                                     " in the reference is in the scene");
     }
@@ -127,19 +142,22 @@ class ReferenceTranslator final : public Translator {
       : scene_(std::move(o.scene)),
         max_plans_(static_cast<std::size_t>(o.max_plans)),
         gap_limit_(o.gap_limit),
-        object_class_(std::move(o.object_class)),
-        reference_(read_reference_scene(scene_)) {}
+        object_class_(std::move(o.object_class)) {
+    // Read now, so that a bad `scene` fails validation rather than the first run.
+    if (!scene_.empty()) configured_ = read_reference_scene(scene_);
+  }
 
   // The reference object to place: a sample's own object, else the one of the
   // category that the target scene lacks most (farthest from its detections
   // of that class), else the first.
-  int reference_object(const std::string& category, const Detections& detections) const {
-    const std::vector<geometry::LayoutObject>& objects = reference_.layout.objects;
-    if (reference_.sample_object) {
+  static int reference_object(const ReferenceScene& reference, const std::string& category,
+                              const Detections& detections) {
+    const std::vector<geometry::LayoutObject>& objects = reference.layout.objects;
+    if (reference.sample_object) {
       for (const geometry::LayoutObject& o : objects)
-        if (o.id == *reference_.sample_object && o.category == category) return o.id;
+        if (o.id == *reference.sample_object && o.category == category) return o.id;
     }
-    const Eigen::Vector2d shift = alignment(detections, category);
+    const Eigen::Vector2d shift = alignment(reference, detections, category);
     int best = 0;
     double best_gap = -1;
     for (const geometry::LayoutObject& o : objects) {
@@ -153,7 +171,7 @@ class ReferenceTranslator final : public Translator {
       }
     }
     if (best == 0) {
-      throw InputError(reference_.layout_file.string() + ": the reference has no " + category +
+      throw InputError(reference.layout_file.string() + ": the reference has no " + category +
                        " (the object to place)");
     }
     return best;
@@ -162,9 +180,10 @@ class ReferenceTranslator final : public Translator {
   // Target-support minus reference-viewer position, averaged over the classes
   // both scenes hold exactly once (other than the object's): the two frames
   // share their axes but not their origins.
-  Eigen::Vector2d alignment(const Detections& detections, const std::string& category) const {
+  static Eigen::Vector2d alignment(const ReferenceScene& reference, const Detections& detections,
+                                   const std::string& category) {
     std::map<std::string, std::vector<Eigen::Vector2d>> ref, target;
-    for (const geometry::LayoutObject& o : reference_.layout.objects) ref[o.category].push_back(o.position);
+    for (const geometry::LayoutObject& o : reference.layout.objects) ref[o.category].push_back(o.position);
     for (const Detection& d : detections.items) target[d.class_name].push_back(planar(d));
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int n = 0;
@@ -191,7 +210,7 @@ class ReferenceTranslator final : public Translator {
   std::size_t max_plans_;
   double gap_limit_;
   std::string object_class_;
-  ReferenceScene reference_;
+  std::optional<ReferenceScene> configured_;  // read from `scene`, when set
 };
 
 }  // namespace

@@ -100,7 +100,9 @@ const ParamBindings<RuleBasedOptions>& rule_based_params() {
 }  // namespace
 
 RuleBasedTranslator::RuleBasedTranslator(const StageConfig& config)
-    : RuleBasedTranslator(rule_based_params().read(config.params)) {}
+    : RuleBasedTranslator(rule_based_params().read(config.params)) {
+  reference_ = config.nested_stage<Translator>("reference");
+}
 
 RuleBasedTranslator::RuleBasedTranslator(RuleBasedOptions o)
     : table_(geometry::CategoryTable::load(o.categories ? *o.categories
@@ -113,12 +115,25 @@ RuleBasedTranslator::RuleBasedTranslator(RuleBasedOptions o)
       ambiguity_(o.ambiguity) {}
 
 PluginDescriptor RuleBasedTranslator::describe() {
-  return rule_based_params().declare(describe_kind(
-      "rule_based", "1.0.0",
-      "English instruction -> plans by phrase tables and scene geometry (no model, no network)"));
+  return rule_based_params()
+      .declare(describe_kind(
+          "rule_based", "1.0.0",
+          "English instruction -> plans by phrase tables and scene geometry (no model, no network)"))
+      .nested_slot({"reference", kinds::kTranslator, "reference",
+                    "the translator a request with a reference arrangement (Request::reference) goes to, "
+                    "instead of the instruction"});
 }
 
-Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& /*ctx*/) {
+Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& ctx) {
+  if (!in.request.reference.empty()) {
+    // The reference says where the object goes; the instruction, if any, is not read.
+    if (!reference_) {
+      throw InputError("the request has a reference arrangement (" + in.request.reference.string() +
+                       "), but the nested stage 'reference' that reads it is empty (reference: none, or its "
+                       "plugin is not installed)");
+    }
+    return reference_->translate(in, ctx);
+  }
   const std::string& instruction = in.request.instruction;
   const Tokens tokens = tokenize(instruction);
   bool words = false;

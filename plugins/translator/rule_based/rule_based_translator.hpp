@@ -1,8 +1,10 @@
 // The rule-based English translator: instruction + detections -> plans, with
-// no model and no network. See docs/plugins/translators.md for what it reads.
-// The plugin's YAML stanza is at the top of plugin.cpp.
+// no model and no network. A request with a reference arrangement goes to its
+// nested translator `reference` instead. See docs/plugins/translators.md for
+// what it reads. The plugin's YAML stanza is at the top of plugin.cpp.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "gopla/geometry/categories.hpp"
@@ -31,6 +33,7 @@ class RuleBasedTranslator final : public Translator {
   std::vector<Relation> near_preference_;
   std::vector<std::string> work_objects_;
   Ambiguity ambiguity_;
+  std::shared_ptr<Translator> reference_;  // nested: plans from a request's reference; null when empty
 };
 
 }  // namespace gopla::plugins::rule_based

@@ -15,8 +15,11 @@ target_link_libraries(gopla-test-placement-llm PRIVATE gopla::http_client gopla:
 target_compile_definitions(gopla-test-placement-llm PRIVATE
   GOPLA_OPENAI_PLUGIN="$<TARGET_FILE:gopla_plugin_openai>"
   GOPLA_HTTP_OPEN_VOCAB_PLUGIN="$<TARGET_FILE:gopla_plugin_http_open_vocab>"
-  GOPLA_GT_INSTANCES_PLUGIN="$<TARGET_FILE:gopla_plugin_gt_instances>")
-add_dependencies(gopla-test-placement-llm gopla_plugin_openai gopla_plugin_http_open_vocab gopla_plugin_gt_instances)
+  GOPLA_GT_INSTANCES_PLUGIN="$<TARGET_FILE:gopla_plugin_gt_instances>"
+  GOPLA_RULE_BASED_PLUGIN="$<TARGET_FILE:gopla_plugin_rule_based>"
+  GOPLA_REFERENCE_PLUGIN="$<TARGET_FILE:gopla_plugin_reference>")
+add_dependencies(gopla-test-placement-llm gopla_plugin_openai gopla_plugin_http_open_vocab gopla_plugin_gt_instances
+  gopla_plugin_rule_based gopla_plugin_reference)
 # Labels as a directory property: gtest_discover_tests splits a list given in PROPERTIES.
 set_property(DIRECTORY APPEND PROPERTY LABELS placement llm)
 gtest_discover_tests(gopla-test-placement-llm TEST_PREFIX "placement.llm." DISCOVERY_MODE PRE_TEST

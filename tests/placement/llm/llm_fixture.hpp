@@ -26,6 +26,9 @@ inline const Registry& llm_registry() {
     loader.load_file(GOPLA_OPENAI_PLUGIN);
     loader.load_file(GOPLA_HTTP_OPEN_VOCAB_PLUGIN);
     loader.load_file(GOPLA_GT_INSTANCES_PLUGIN);
+    // openai's nested fallback (rule_based) and its nested reference translator, from the registry.
+    loader.load_file(GOPLA_RULE_BASED_PLUGIN);
+    loader.load_file(GOPLA_REFERENCE_PLUGIN);
     return true;
   }();
   (void)loaded;

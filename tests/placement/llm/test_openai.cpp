@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -97,12 +98,17 @@ class OpenAi : public ::testing::Test {
     return flow_map(p);
   }
 
+  // The stage's params with its nested fallback emptied: the model's failure is the stage's.
+  static std::string without_fallback(const std::string& params) { return params + "\nfallback: none"; }
+
+  // Runs the stage `plugin: openai`, `params: PARAMS` (and any stage lines after them).
   static Outcome translate(const std::string& params,
                            const std::string& instruction = "put the pen to the left of the mug",
-                           const RunOptions& options = {}) {
+                           const RunOptions& options = {}, const std::filesystem::path& reference = {}) {
     Request request;
     request.instruction = instruction;
     request.object = "pen";
+    request.reference = reference;
     const RunInputs inputs{{"request", Payload::make(request)}, {"detections", Payload::make(desk())}};
     Outcome out;
     ::testing::internal::CaptureStderr();
@@ -226,6 +232,79 @@ TEST_F(OpenAi, AnUnreadableReferenceIsAnInputError) {
   EXPECT_NE(out.error.find("/nonexistent/reference.png"), std::string::npos) << out.error;
 }
 
+// The request's reference (gopla place --reference) wins over the `reference` parameter.
+TEST_F(OpenAi, TheRequestsReferenceWinsOverTheParameter) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gopla-openai-request-reference-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  cv::imwrite((dir / "rgb.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(10, 200, 30)));
+  cv::imwrite((dir / "asked.png").string(), cv::Mat(100, 200, CV_8UC3, cv::Scalar(200, 20, 40)));
+  server_.script("/v1/chat/completions", {ok(kLeftOfMug)});
+  const Outcome out = translate(params({{"reference", "'" + dir.string() + "'"}}), "", {}, dir / "asked.png");
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(out.plans) << out.error;
+  const json body = json::parse(chat_requests().at(0).body);
+  const json& user = body["messages"][1]["content"];
+  ASSERT_EQ(user.size(), 4U) << user.dump().substr(0, 400);
+  const std::string url = user[3]["image_url"]["url"];
+  const std::string prefix = "data:image/png;base64,";
+  ASSERT_EQ(url.rfind(prefix, 0), 0U);
+  const cv::Mat image = cv::imdecode(http::base64_decode(url.substr(prefix.size())), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 200);
+  EXPECT_EQ(image.at<cv::Vec3b>(50, 50), cv::Vec3b(200, 20, 40));
+}
+
+// The fallback is a nested stage the kernel builds from the registry: its
+// params are those written under `fallback:`.
+TEST_F(OpenAi, TheFallbackTakesItsParamsFromTheYaml) {
+  const std::string failing =
+      params_for("http://127.0.0.1:" + std::to_string(closed_port()) + "/v1", {{"max_retries", "0"}});
+  // The default rule_based takes the cup for the mug.
+  const Outcome cup = translate(failing, "put the pen to the left of the cup");
+  ASSERT_TRUE(cup.plans) << cup.error;
+  EXPECT_EQ(cup.plans->translator, "rule_based");
+  ASSERT_FALSE(cup.plans->items.empty());
+  EXPECT_EQ(cup.plans->items[0].anchor_id, 2);
+  // Told to take no other category for the one named, it finds no anchor.
+  const Outcome strict =
+      translate(failing + "\nfallback: { plugin: rule_based, params: { synonym_threshold: 1.0 } }",
+                "put the pen to the left of the cup");
+  EXPECT_FALSE(strict.plans);
+  EXPECT_NE(strict.error.find("; the fallback rule_based: "), std::string::npos) << strict.error;
+}
+
+TEST_F(OpenAi, TheFallbackIsListedAndValidated) {
+  LoadOptions load;
+  load.sources = {{"request", "gopla.Request", true, "the request"},
+                  {"detections", "gopla.Detections", true, "the detections"}};
+  auto pipeline = [](const std::string& lines) {
+    return "gopla: 1\nstages:\n  - id: translate\n    kind: translator\n    plugin: openai\n" + lines;
+  };
+  auto validate = [&](const std::string& lines) {
+    return Pipeline::validate_string(llm_registry(), pipeline(lines), "p.yaml", load).str();
+  };
+  const std::vector<StageSummary> stages =
+      Pipeline::load_string(llm_registry(), pipeline(""), "p.yaml", load).stages();
+  std::vector<std::string> nested;
+  for (const NestedSummary& n : stages.at(0).nested)
+    nested.push_back(n.slot + ": " + (n.plugin.empty() ? "none" : n.plugin));
+  EXPECT_EQ(nested, (std::vector<std::string>{"fallback: rule_based", "fallback.reference: reference"}));
+  EXPECT_EQ(validate("    fallback: none\n"), "");
+  EXPECT_NE(validate("    fallback: rule_basd\n")
+                .find("p.yaml:6:15: error: stage 'translate' nested stage 'fallback': unknown translator "
+                      "plugin 'rule_basd'; did you mean 'rule_based'?"),
+            std::string::npos)
+      << validate("    fallback: rule_basd\n");
+  // Where the fallback once was, a parameter: the message says where it went.
+  EXPECT_NE(
+      validate("    params: { fallback: none }\n")
+          .find("p.yaml:6:15: error: stage 'translate': 'fallback' of plugin 'openai' is a nested stage, "
+                "not a parameter"),
+      std::string::npos)
+      << validate("    params: { fallback: none }\n");
+}
+
 TEST_F(OpenAi, SchemaInThePromptWhenJsonSchemaIsOff) {
   server_.script("/v1/chat/completions", {ok(kLeftOfMug)});
   const Outcome out = translate(params({{"json_schema", "false"}, {"send_image", "false"}}));
@@ -270,9 +349,9 @@ TEST_F(OpenAi, UnknownAnchorGetsOneRepairRequest) {
 
 // An anchor no int holds was cast regardless (undefined; found by fuzz_llm_reply).
 TEST_F(OpenAi, AnAnchorBeyondIntIsNotAnId) {
-  server_.script("/v1/chat/completions",
-                 {ok(R"({"plans": [{"anchor": 9.1e128, "relation": "left"}], "rationale": "x"})"),
-                  ok(kLeftOfMug)});
+  server_.script(
+      "/v1/chat/completions",
+      {ok(R"({"plans": [{"anchor": 9.1e128, "relation": "left"}], "rationale": "x"})"), ok(kLeftOfMug)});
   const Outcome out = translate(params());
   ASSERT_TRUE(out.plans) << out.error;
   const auto requests = chat_requests();
@@ -304,7 +383,7 @@ TEST_F(OpenAi, TooManyPlansOrNoneAreInvalid) {
   server_.script("/v1/chat/completions",
                  {ok(R"({"plans": [{"anchor": 2, "relation": "left"}, {"anchor": 3, "relation": "on"}]})"),
                   ok(R"({"plans": []})")});
-  const Outcome out = translate(params({{"max_plans", "1"}, {"fallback", "none"}}));
+  const Outcome out = translate(without_fallback(params({{"max_plans", "1"}})));
   ASSERT_FALSE(out.plans);
   EXPECT_NE(out.error.find("2 plans given, at most 1 allowed"), std::string::npos) << out.error;
   EXPECT_NE(out.error.find("\"plans\" is empty"), std::string::npos) << out.error;
@@ -329,7 +408,7 @@ TEST_F(OpenAi, ConnectionRefusedFallsBackOrFails) {
   EXPECT_EQ(out.plans->translator, "rule_based");
   EXPECT_NE(notes(*out.plans).find("cannot connect"), std::string::npos) << notes(*out.plans);
 
-  const Outcome fails = translate(params_for(base, {{"max_retries", "0"}, {"fallback", "none"}}));
+  const Outcome fails = translate(without_fallback(params_for(base, {{"max_retries", "0"}})));
   ASSERT_FALSE(fails.plans);
   EXPECT_FALSE(fails.input_error);
   EXPECT_NE(fails.error.find("cannot connect"), std::string::npos) << fails.error;
@@ -354,7 +433,7 @@ TEST_F(OpenAi, UnauthorizedIsNotRetriedAndNeverQuotesTheKey) {
   ScriptedReply forbidden{403};
   forbidden.echo_authorization = true;
   server_.script("/v1/chat/completions", {forbidden});
-  const Outcome fails = translate(params({{"fallback", "none"}}));
+  const Outcome fails = translate(without_fallback(params()));
   ASSERT_FALSE(fails.plans);
   EXPECT_TRUE(fails.input_error);  // a configuration problem: exit status 2
   EXPECT_NE(fails.error.find("HTTP 403"), std::string::npos) << fails.error;
@@ -363,8 +442,7 @@ TEST_F(OpenAi, UnauthorizedIsNotRetriedAndNeverQuotesTheKey) {
 
 TEST_F(OpenAi, MissingKeyVariableSendsNoAuthorization) {
   server_.script("/v1/chat/completions", {ScriptedReply{401, R"({"error": {"message": "key required"}})"}});
-  const Outcome out =
-      translate(params({{"api_key_env", "GOPLA_TEST_NO_SUCH_VARIABLE"}, {"fallback", "none"}}));
+  const Outcome out = translate(without_fallback(params({{"api_key_env", "GOPLA_TEST_NO_SUCH_VARIABLE"}})));
   ASSERT_FALSE(out.plans);
   EXPECT_EQ(chat_requests().at(0).authorization, "");
   EXPECT_NE(out.error.find("GOPLA_TEST_NO_SUCH_VARIABLE is not set"), std::string::npos) << out.error;
@@ -395,7 +473,7 @@ TEST_F(OpenAi, ServerErrorThenSuccess) {
 
 TEST_F(OpenAi, PersistentServerErrorStopsAfterMaxRetries) {
   server_.script("/v1/chat/completions", {ScriptedReply{503, R"({"error": {"message": "overloaded"}})"}});
-  const Outcome out = translate(params({{"max_retries", "2"}, {"fallback", "none"}}));
+  const Outcome out = translate(without_fallback(params({{"max_retries", "2"}})));
   ASSERT_FALSE(out.plans);
   EXPECT_EQ(chat_requests().size(), 3U);
   EXPECT_NE(out.error.find("HTTP 503"), std::string::npos) << out.error;

@@ -24,6 +24,18 @@ struct PortSpec {
   bool from_caller = false;
 };
 
+// A nested stage a plugin owns and calls itself (the fallback translator of
+// `openai`): a plugin of `kind`, configured on the stage under `name`
+// (`fallback: { plugin: rule_based, params: {...} }`, `fallback: none`),
+// resolved, validated and constructed by the kernel like a stage, and handed
+// to the plugin in StageConfig::nested. It is not a stage of the graph.
+struct NestedSlot {
+  std::string name;            // the key on the stage in YAML
+  std::string kind;            // the kind its plugin must be (not `cost`)
+  std::string default_plugin;  // used when the YAML names none; empty: the slot stays empty
+  std::string doc;
+};
+
 struct PluginDescriptor {
   std::string name;     // unique within its kind; the `plugin:` of pipeline YAML
   std::string kind;     // "detector", "translator", "mapper", "planner", "cost", ...
@@ -33,6 +45,7 @@ struct PluginDescriptor {
   std::vector<PortSpec> inputs;
   std::vector<PortSpec> outputs;
   bool accepts_costs = false;  // may carry `costs:` in YAML (planners)
+  std::vector<NestedSlot> nested;
 
   PluginDescriptor& param(ParamSpec spec) {
     params.push_back(std::move(spec));
@@ -51,12 +64,17 @@ struct PluginDescriptor {
     outputs.push_back(std::move(port));
     return *this;
   }
+  PluginDescriptor& nested_slot(NestedSlot slot) {
+    nested.push_back(std::move(slot));
+    return *this;
+  }
   // Makes a declared input optional (e.g. a mapper that needs no plans).
   PluginDescriptor& optional_input(const std::string& port_name);
 
   [[nodiscard]] const ParamSpec* find_param(const std::string& param_name) const;
   [[nodiscard]] const PortSpec* find_input(const std::string& port_name) const;
   [[nodiscard]] const PortSpec* find_output(const std::string& port_name) const;
+  [[nodiscard]] const NestedSlot* find_nested(const std::string& slot_name) const;
 };
 
 // A descriptor with its identity filled in; kind interfaces add their ports.

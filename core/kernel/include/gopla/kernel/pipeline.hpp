@@ -65,12 +65,20 @@ struct RunResult {
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
+// One nested stage as built, for listings.
+struct NestedSummary {
+  std::string slot;    // "fallback", "fallback.reference" below it
+  std::string plugin;  // empty: the slot is empty
+  Params params;
+};
+
 // One stage as built, for listings ("gopla validate --graph").
 struct StageSummary {
   std::string id, kind, plugin, library;
   std::vector<std::pair<std::string, std::string>> inputs;  // port, "producer.port"
   std::vector<std::string> costs;                           // "id(plugin) x weight"
   Params params;
+  std::vector<NestedSummary> nested{};  // each slot, a nested stage's own slots after it
 };
 
 class Pipeline {

@@ -3,6 +3,7 @@
 // still untyped here; the validator types them against the descriptors.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -59,6 +60,29 @@ struct CostSpec {
   bool remove = false;
 };
 
+// The fields of a stage entry and of a nested stage's map, sorted; any other
+// key of either names a nested stage (NestedSpec).
+inline constexpr std::array<const char*, 7> kStageFields{"costs",  "id",     "inputs", "kind",
+                                                         "params", "plugin", "remove"};
+inline constexpr std::array<const char*, 2> kNestedFields{"params", "plugin"};
+
+// A nested stage as written on a stage (or on another nested stage) under
+// the name of a slot its plugin declares: `SLOT: PLUGIN`, `SLOT: none` or
+// `SLOT: { plugin: NAME, params: {...}, SUBSLOT: ... }`. Which names are
+// slots only the descriptors know: the parser takes every other key of a
+// stage for one, and keeps its form's errors in `problems` for the validator
+// to report once the plugin declares the slot.
+struct NestedSpec {
+  std::string slot;
+  SourceLocation where;  // of the key
+  bool none = false;     // `SLOT: none`: the slot stays empty
+  std::string plugin;    // empty: the slot's default plugin
+  SourceLocation plugin_at;
+  std::vector<RawParam> params;
+  std::vector<NestedSpec> nested;
+  Diagnostics problems;
+};
+
 // `inputs:` entry: PORT from PRODUCER[.PORT]; port empty in the list form.
 struct InputSpec {
   std::string port;
@@ -75,6 +99,7 @@ struct StageSpec {
   std::vector<InputSpec> inputs;
   bool has_costs = false;
   std::vector<CostSpec> costs;
+  std::vector<NestedSpec> nested;
   bool remove = false;
 };
 
@@ -96,8 +121,9 @@ struct PipelineSpec {
   std::vector<StageSpec> stages;
 };
 
-// A command-line override: STAGE.PARAM=VALUE, STAGE.plugin=NAME, or
-// STAGE.costs.COST.{weight,enabled,plugin,PARAM}=VALUE. VALUE is YAML.
+// A command-line override: STAGE.PARAM=VALUE, STAGE.plugin=NAME,
+// STAGE.costs.COST.{weight,enabled,plugin,PARAM}=VALUE, or
+// STAGE.SLOT[.SLOT...].{plugin,PARAM}=VALUE (plugin `none` empties the slot). VALUE is YAML.
 struct Override {
   std::string text;
   int index = 1;  // 1-based position among the overrides, for error locations

@@ -43,12 +43,40 @@ struct CostBinding {
   std::shared_ptr<PluginObject> object;  // keeps its library loaded
 };
 
-// What a stage (or cost term) is constructed with.
+// A nested stage of a slot the plugin declares (NestedSlot); made by the
+// kernel, owned by the plugin's object. `object` is null when the slot is
+// empty (`SLOT: none`, or no default).
+struct NestedBinding {
+  std::string slot;
+  std::string plugin;                    // empty when the slot is empty
+  std::shared_ptr<PluginObject> object;  // keeps its library loaded
+};
+
+// What a stage (or cost term, or nested stage) is constructed with.
 struct StageConfig {
-  std::string id;                  // stage id from the YAML
+  std::string id;                  // stage id from the YAML ("STAGE.SLOT" for a nested stage)
   std::string plugin;              // plugin name
   Params params;                   // validated, defaults filled in
   std::vector<CostBinding> costs;  // only for plugins that accept costs
+  // One per slot the plugin declares, in its descriptor's order.
+  std::vector<NestedBinding> nested{};
+
+  // The object of slot `slot` as a T (e.g. Translator), sharing its
+  // ownership; null when the slot is empty or not there. Throws Error when
+  // the object is not a T.
+  template <typename T>
+  [[nodiscard]] std::shared_ptr<T> nested_stage(const std::string& slot) const {
+    for (const NestedBinding& n : nested) {
+      if (n.slot != slot || !n.object) continue;
+      auto* typed = dynamic_cast<T*>(n.object.get());
+      if (typed == nullptr) throw_nested_type_error(n);
+      return std::shared_ptr<T>(n.object, typed);
+    }
+    return nullptr;
+  }
+
+ private:
+  [[noreturn]] void throw_nested_type_error(const NestedBinding& n) const;
 };
 
 // Shared between a caller and a running pipeline; cancel() from any thread.

@@ -28,6 +28,11 @@ struct Request {
   // Class names of the scene's instances (objects.yaml layout, DESIGN §5)
   // instead of those found beside the scene; empty = the scene's own.
   std::filesystem::path objects;
+  // A reference arrangement to copy instead of, or with, the instruction (a
+  // generated sample folder, a folder with layout.yaml, a layout YAML, or for
+  // the LLM a picture); empty: none. The translators read it (`reference`,
+  // `openai`, and `rule_based` through its nested reference translator).
+  std::filesystem::path reference;
   std::map<std::string, std::string> options;  // free-form extras for plugins
   // The object already loaded: gopla::place() fills it from `object` before
   // the pipeline runs, and callers holding the model in memory set it
@@ -36,8 +41,8 @@ struct Request {
   std::shared_ptr<const ObjectModel> object_model;
 };
 
-// Reads a request YAML file (instruction, scene, object, options); relative
-// paths are taken relative to the file. Throws InputError naming file and line.
+// Reads a request YAML file (instruction, scene, object, objects, reference,
+// options); relative paths are taken relative to the file. Throws InputError naming file and line.
 [[nodiscard]] Request read_request(const std::filesystem::path& file);
 
 void gopla_payload_to_json(const Request& request, nlohmann::json& out);
