@@ -43,6 +43,7 @@ find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
 include(cmake/GoplaPlugin.cmake)
+include(cmake/GoplaLibrary.cmake)
 
 # libtorch for the learned stages, found here so that core/nn, the plugins and
 # the tests all see its targets; without it everything else still builds.

@@ -21,13 +21,7 @@ find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 file(GLOB GOPLA_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
 # libpng directly for the scene writer (src/scene/png_writer.hpp: twice as fast as cv::imwrite).
 find_package(PNG REQUIRED)
-add_library(gopla_geometry SHARED ${GOPLA_GEOMETRY_SOURCES})
-add_library(gopla::geometry ALIAS gopla_geometry)
-set_target_properties(gopla_geometry PROPERTIES EXPORT_NAME geometry
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_include_directories(gopla_geometry PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+gopla_add_library(geometry SOURCES ${GOPLA_GEOMETRY_SOURCES})
 target_include_directories(gopla_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(gopla_geometry SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${WORDNET_INCLUDE_DIR})
 target_compile_definitions(gopla_geometry PRIVATE ${PCL_DEFINITIONS}
@@ -36,6 +30,3 @@ target_link_libraries(gopla_geometry
   PUBLIC gopla::types
   PRIVATE ${PCL_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d PNG::PNG fcl embree assimp::assimp
           ${WORDNET_LIBRARY} yaml-cpp)
-
-install(TARGETS gopla_geometry EXPORT goplaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,4 +1,4 @@
-add_library(gopla_kernel SHARED
+gopla_add_library(kernel SOURCES
   src/error.cpp
   src/input_limits.cpp
   src/install_paths.cpp
@@ -18,12 +18,6 @@ add_library(gopla_kernel SHARED
   src/pipeline.cpp
   src/schema.cpp
   src/stage_runner.cpp)
-add_library(gopla::kernel ALIAS gopla_kernel)
-set_target_properties(gopla_kernel PROPERTIES EXPORT_NAME kernel OUTPUT_NAME gopla_kernel
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_include_directories(gopla_kernel PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Boost.DLL on std::filesystem: no Boost.Filesystem library to link.
 target_compile_definitions(gopla_kernel PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE GOPLA_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
@@ -32,7 +26,3 @@ target_compile_features(gopla_kernel PUBLIC cxx_std_20)
 target_link_libraries(gopla_kernel
   PUBLIC nlohmann_json::nlohmann_json Boost::headers
   PRIVATE yaml-cpp spdlog::spdlog ${CMAKE_DL_LIBS})
-
-install(TARGETS gopla_kernel EXPORT goplaTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

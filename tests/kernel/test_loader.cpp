@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
                         "abi_only", GOPLA_TEST_ABI_ONLY_PLUGIN,
                         "not a gopla plugin: it exports gopla_plugin_abi_v1 but not gopla_plugin_entry_v1"},
                     Broken{"abi_mismatch", GOPLA_TEST_ABI_MISMATCH_PLUGIN,
-                           "ABI mismatch: built for gopla ABI 999.0, this kernel has ABI 1.0"},
+                           "ABI mismatch: built for gopla ABI 999.0, this kernel has ABI 2.0"},
                     Broken{"entry_throws", GOPLA_TEST_ENTRY_THROWS_PLUGIN,
                            "plugin registration failed: registration exploded"},
                     Broken{"foreign", GOPLA_TEST_FOREIGN_LIBRARY,
@@ -307,9 +307,9 @@ TEST(AbiMismatch, ComparesEveryField) {
     return gopla::abi_mismatch(kernel, d);
   };
   EXPECT_EQ(changed([](auto& d) { d.magic = 0; }), "ABI descriptor has a wrong magic number");
-  EXPECT_EQ(changed([](auto& d) { d.abi_major = 2; }), "built for gopla ABI 2.0, this kernel has ABI 1.0");
+  EXPECT_EQ(changed([](auto& d) { d.abi_major = 3; }), "built for gopla ABI 3.0, this kernel has ABI 2.0");
   EXPECT_EQ(changed([](auto& d) { d.abi_minor = 7; }),
-            "built for a newer gopla ABI 1.7 than this kernel's 1.0");
+            "built for a newer gopla ABI 2.7 than this kernel's 2.0");
   EXPECT_NE(
       changed([](auto& d) { std::snprintf(d.stdlib, sizeof d.stdlib, "libc++"); }).find("standard library"),
       std::string::npos);

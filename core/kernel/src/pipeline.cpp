@@ -208,7 +208,7 @@ std::vector<StageSummary> Pipeline::stages() const {
         s.id, s.plugin->descriptor.kind, s.plugin->descriptor.name, s.plugin->library, {}, {}, s.params};
     for (const auto& w : s.inputs) {
       std::string from = !w.connected     ? "(not connected)"
-                         : w.producer < 0 ? std::string(detail::kRequestProducer) + "." + w.producer_port
+                         : w.producer < 0 ? std::string(detail::kCallerProducer) + "." + w.producer_port
                                           : g.stages[w.producer].id + "." + w.producer_port;
       summary.inputs.emplace_back(w.port, from);
     }

@@ -137,7 +137,7 @@ StageTable resolve_stages(const PipelineSpec& spec, const Registry& registry, Di
     if (!valid_id(s.id)) {
       diagnostics.error(s.id_at, "stage id '" + s.id + "' may use only letters, digits, '_' and '-'");
     }
-    if (s.id == kRequestProducer) {
+    if (s.id == kCallerProducer) {
       diagnostics.error(s.id_at, "stage id 'request' is reserved for the request's own data");
       continue;
     }
@@ -281,7 +281,7 @@ std::vector<int> wire_stage(StageTable& t, std::size_t i, const std::vector<Port
     } else {
       named[in.port] = &in;
     }
-    if (in.producer != kRequestProducer && t.index_of.count(in.producer) == 0) {
+    if (in.producer != kCallerProducer && t.index_of.count(in.producer) == 0) {
       std::vector<std::string> ids;
       for (const auto& st : t.stages) ids.push_back(st.id);
       diagnostics.error(in.where, owner + ": input from '" + in.producer + "', which is not a stage" +
@@ -299,7 +299,7 @@ std::vector<int> wire_stage(StageTable& t, std::size_t i, const std::vector<Port
                                    [](const ResolvedStage& st) { return st.plugin == nullptr; })
                      : std::any_of(listed.begin(), listed.end(), [&](const InputSpec* l) {
                          const auto it = t.index_of.find(l->producer);
-                         return l->producer != kRequestProducer &&
+                         return l->producer != kCallerProducer &&
                                 (it == t.index_of.end() || t.stages[it->second].plugin == nullptr);
                        });
   for (const PortSpec& in : desc.inputs) {
@@ -307,7 +307,7 @@ std::vector<int> wire_stage(StageTable& t, std::size_t i, const std::vector<Port
     w.port = in.name;
     auto connect_to = [&](const InputSpec& named_in) {
       w.producer_port = named_in.producer_port;
-      if (named_in.producer == kRequestProducer) {
+      if (named_in.producer == kCallerProducer) {
         if (!connect_to_source(sources, in, w)) {
           diagnostics.error(named_in.where,
                             owner + ": input '" + in.name + "' (" + in.type + ") is not part of the request");
@@ -337,7 +337,7 @@ std::vector<int> wire_stage(StageTable& t, std::size_t i, const std::vector<Port
     } else if (!listed.empty()) {
       for (auto li = listed.rbegin(); li != listed.rend() && !w.connected; ++li) {
         const InputSpec& l = **li;
-        if (l.producer == kRequestProducer) {
+        if (l.producer == kCallerProducer) {
           connect_to_source(sources, in, w);
           continue;
         }

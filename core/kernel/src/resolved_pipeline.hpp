@@ -9,7 +9,9 @@
 
 namespace gopla::detail {
 
-inline constexpr const char* kRequestProducer = "request";
+// The producer name that stands for the caller in `inputs:` (`request.NAME`:
+// the source NAME handed to run()); a stage may not take it as its id.
+inline constexpr const char* kCallerProducer = "request";
 
 struct ResolvedCost {
   std::string id;

@@ -152,6 +152,16 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
   return out;
 }
 
+std::vector<Candidate> pool_and_rank(PoseBatch& pool, const PoseBatch& drawn, CostSet& costs) {
+  PoseBatch merged;
+  merged.poses.resize(pool.size() + drawn.size(), 3);
+  merged.poses << pool.poses, drawn.poses;
+  pool = std::move(merged);
+  Eigen::ArrayXd total;
+  costs.evaluate(pool, total);
+  return ranked_candidates(pool, total, costs);
+}
+
 void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
                  double margin) {
   Eigen::ArrayXd total;

@@ -180,14 +180,8 @@ class DiffusionPlanner final : public Planner {
       if (round > 0) scatter(drawn, spread_ * round, seed_ + 7919ULL * static_cast<std::uint64_t>(round));
       if (refine_ > 0 && !costs.empty()) placement::refine_best(drawn, costs, in, refine_, refinement_, 0.05);
       ctx.check();
-      PoseBatch merged;
-      merged.poses.resize(pool.size() + drawn.size(), 3);
-      merged.poses << pool.poses, drawn.poses;
-      pool = std::move(merged);
-      Eigen::ArrayXd total;
-      costs.evaluate(pool, total);  // zeros without cost terms: the sampling order stays
       placement = Placement();
-      placement.candidates = placement::ranked_candidates(pool, total, costs);
+      placement.candidates = placement::pool_and_rank(pool, drawn, costs);
       placement::finish_placement(placement, in, check_.validation, check_.keep, check_.exact_check);
       if (placement.feasible || placement.reason != "no_free_space") break;
     }

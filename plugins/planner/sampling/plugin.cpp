@@ -98,14 +98,8 @@ class SamplingPlanner final : public Planner {
       PoseBatch drawn = placement::draw_hypotheses(field, activation, options, nullptr);
       placement::refine_best(drawn, costs, in, options_.refine, options_.refinement, options_.bounds_margin);
       ctx.check();
-      PoseBatch merged;
-      merged.poses.resize(pool.size() + drawn.size(), 3);
-      merged.poses << pool.poses, drawn.poses;
-      pool = std::move(merged);
-      Eigen::ArrayXd total;
-      costs.evaluate(pool, total);  // one batch: totals and breakdowns of every candidate so far
       placement = Placement();
-      placement.candidates = placement::ranked_candidates(pool, total, costs);
+      placement.candidates = placement::pool_and_rank(pool, drawn, costs);
       placement::finish_placement(placement, in, drawing.check.validation, drawing.check.keep,
                                   drawing.check.exact_check);
       if (placement.feasible || placement.reason != "no_free_space") break;

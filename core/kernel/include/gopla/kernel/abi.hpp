@@ -6,10 +6,13 @@
 
 // Bump the major version for any change of a class layout, virtual table or
 // signature that plugins see; bump the minor version for additions only.
-#define GOPLA_ABI_MAJOR 1
+#define GOPLA_ABI_MAJOR 2
 #define GOPLA_ABI_MINOR 0
 
 // The exported names of the two entry points of a plugin library (Boost.DLL aliases).
+// Their "v1" is the version of this descriptor protocol, not of the ABI: they
+// stay, so that the loader can read an older library's descriptor and say which
+// ABI it was built for.
 #define GOPLA_ABI_SYMBOL "gopla_plugin_abi_v1"
 #define GOPLA_ENTRY_SYMBOL "gopla_plugin_entry_v1"
 

@@ -55,6 +55,12 @@ struct DrawingParams {
 [[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
                                                        const CostSet& costs);
 
+// A planner's round: appends `drawn` to `pool`, evaluates the whole pool in
+// one batch (totals and breakdowns of every candidate so far) and returns it
+// ranked, best first. Without cost terms the totals are zeros and the drawing
+// order stays.
+[[nodiscard]] std::vector<Candidate> pool_and_rank(PoseBatch& pool, const PoseBatch& drawn, CostSet& costs);
+
 // Refines the `count` best poses of `poses` (by the cost set's total) in place
 // with NLopt (refine_poses), x and y bounded by the support's extent grown by
 // `margin` (unbounded without a known extent).
