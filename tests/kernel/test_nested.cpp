@@ -127,9 +127,10 @@ TEST_F(Nested, UnknownPluginIsSuggested) {
 }
 
 TEST_F(Nested, PluginOfAnotherKindIsRefused) {
-  EXPECT_TRUE(OnlyError(validate(pipeline("    probe: rules\n")), "p.yaml:7:12",
-                        "stage 'translate' nested stage 'probe': 'rules' is a translator plugin, the slot "
-                        "takes a detector (registered detector plugins: boxes, refine, spin, typed)"));
+  EXPECT_TRUE(
+      OnlyError(validate(pipeline("    probe: rules\n")), "p.yaml:7:12",
+                "stage 'translate' nested stage 'probe': 'rules' is a plugin of kind translator, the "
+                "slot takes kind detector (registered detector plugins: boxes, refine, spin, typed)"));
 }
 
 TEST_F(Nested, BadParamIsLocated) {
@@ -206,7 +207,7 @@ TEST_F(Nested, SetOverridesSlots) {
   EXPECT_EQ(plans(deeper).items.at(0).relation, gopla::Relation::On);
 
   EXPECT_TRUE(OnlyError(validate(text, {"translate.probe.plugin=rules"}), "--set:1:24",
-                        "'rules' is a translator plugin, the slot takes a detector"));
+                        "'rules' is a plugin of kind translator, the slot takes kind detector"));
   EXPECT_TRUE(OnlyError(validate(text, {"translate.fallbak.plugin=rules"}), "--set:1:1",
                         "unknown field 'fallbak' in a stage"));
   EXPECT_TRUE(OnlyError(validate(text, {"translate.fallback.relation=sideways"}), "--set:1:29",

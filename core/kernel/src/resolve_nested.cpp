@@ -90,8 +90,8 @@ std::vector<ResolvedNested> resolve_nested(const std::vector<NestedSpec>& writte
     }
     const SourceLocation plugin_at = n != nullptr && n->plugin_at.known() ? n->plugin_at : r.where;
     if (const std::string other = other_kind(registry, plugin, slot.kind); !other.empty()) {
-      diagnostics.error(plugin_at, owner + ": '" + plugin + "' is a " + other + " plugin, the slot takes a " +
-                                       slot.kind + " (registered " + slot.kind +
+      diagnostics.error(plugin_at, owner + ": '" + plugin + "' is a plugin of kind " + other +
+                                       ", the slot takes kind " + slot.kind + " (registered " + slot.kind +
                                        " plugins: " + join(plugin_names(registry, slot.kind)) + ")");
       out.push_back(std::move(r));
       continue;

@@ -122,7 +122,7 @@ json nested_properties(const PluginDescriptor& d, const std::set<std::string>& a
       map = {{"allOf", json::array({of_kind, {{"if", unnamed}, {"then", defaults}}})}};
     }
     props[slot.name] = {
-        {"description", slot.doc + " (a " + slot.kind + "; default " +
+        {"description", slot.doc + " (kind " + slot.kind + "; default " +
                             (slot.default_plugin.empty() ? "none" : slot.default_plugin) + ")"},
         {"oneOf", json::array({{{"enum", slot_plugins(registry, slot.kind)}}, map})}};
   }
