@@ -58,4 +58,10 @@ Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detectio
   return out;
 }
 
+Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections, Eigen::Index count,
+                                  const SceneSampling& sampling) {
+  return workspace_points(scene, detections, count, sampling.crop_margin, 0.02, 0.6, sampling.seed,
+                          sampling.stride);
+}
+
 }  // namespace gopla::placement

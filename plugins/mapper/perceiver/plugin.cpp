@@ -67,9 +67,7 @@ struct PerceiverOptions {
   int points = 0;
   int max_plans = 0;
   placement::CoarseOptions coarse;
-  double crop_margin = 0;
-  int stride = 1;
-  std::uint64_t seed = 0;
+  placement::SceneSampling sampling;
 };
 
 const ParamBindings<PerceiverOptions>& perceiver_params() {
@@ -119,8 +117,7 @@ class PerceiverMapper final : public Mapper {
       throw InputError("perceiver: no plan to map");
     const Scene& scene = placement::scene_of(in.detections, "perceiver");
     AffordanceField field;
-    field.points = placement::workspace_points(scene, in.detections, options_.points, options_.crop_margin,
-                                               0.02, 0.6, options_.seed, options_.stride);
+    field.points = placement::workspace_points(scene, in.detections, options_.points, options_.sampling);
     ctx.check();
 
     nn::AffordanceQuery query;

@@ -29,9 +29,7 @@ struct RelationFieldOptions {
   double exponent = 0;
   placement::TargetOptions target;
   placement::CoarseOptions coarse;
-  double crop_margin = 0;
-  int stride = 1;
-  std::uint64_t seed = 0;
+  placement::SceneSampling sampling;
 };
 
 const ParamBindings<RelationFieldOptions>& relation_field_params() {
@@ -76,8 +74,7 @@ class RelationFieldMapper final : public Mapper {
     const Scene& scene = placement::scene_of(in.detections, "relation_field");
     const Eigen::Vector3d object_size = placement::object_model_for(in.request)->size().cast<double>();
     AffordanceField field;
-    field.points = placement::workspace_points(scene, in.detections, options_.points, options_.crop_margin,
-                                               0.02, 0.6, options_.seed, options_.stride);
+    field.points = placement::workspace_points(scene, in.detections, options_.points, options_.sampling);
     ctx.check();
     for (const Plan& plan : in.plans->items) {
       const Detection* anchor = in.detections.find(plan.anchor_id);

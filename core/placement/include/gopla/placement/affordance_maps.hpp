@@ -57,21 +57,23 @@ struct CoarseMap {
 [[nodiscard]] const ParamBindings<CoarseOptions>& coarse_params();
 
 // The scene sampling every mapper declares after its coarse group
-// (crop_margin, stride, seed), bound to the fields of the same names of the
-// mapper's options, whose `coarse` group takes the same seed.
+// (crop_margin, stride, seed), bound to the mapper options' `sampling`
+// (SceneSampling, gopla/placement/placement_geometry.hpp), whose `coarse`
+// group takes the same seed.
 template <typename Options>
 ParamBindings<Options>& with_scene_sampling(ParamBindings<Options>& bindings) {
   return bindings
-      .bind(&Options::crop_margin,
-            ParamSpec::real("crop_margin")
-                .def(0.05)
-                .range(0.0, 2.0)
-                .describe("scene points kept this far beyond the support's extent (m)"))
-      .bind(&Options::stride, ParamSpec::integer("stride").def(4).range(1, 64).describe(
-                                  "farthest-point sampling over every stride-th scene point (1 = all)"))
+      .template bind_with<double>(ParamSpec::real("crop_margin")
+                                      .def(0.05)
+                                      .range(0.0, 2.0)
+                                      .describe("scene points kept this far beyond the support's extent (m)"),
+                                  [](Options& o, double v) { o.sampling.crop_margin = v; })
+      .template bind_with<int>(ParamSpec::integer("stride").def(4).range(1, 64).describe(
+                                   "farthest-point sampling over every stride-th scene point (1 = all)"),
+                               [](Options& o, int v) { o.sampling.stride = v; })
       .template bind_with<int>(
           ParamSpec::integer("seed").def(0).range(0, 1 << 30).describe("seed of the sampling and k-means"),
-          [](Options& o, int v) { o.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
+          [](Options& o, int v) { o.sampling.seed = o.coarse.seed = static_cast<std::uint64_t>(v); });
 }
 
 // Coarse map: k-means (OpenCV, k-means++ seeding, deterministic from `seed`)

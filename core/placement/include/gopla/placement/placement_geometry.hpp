@@ -37,4 +37,16 @@ namespace gopla::placement {
                                                 double below = 0.02, double above = 0.6,
                                                 std::uint64_t seed = 0, int stride = 4);
 
+// How a mapper samples its scene points: the parameters `crop_margin`,
+// `stride` and `seed` (with_scene_sampling, gopla/placement/affordance_maps.hpp).
+struct SceneSampling {
+  double crop_margin = 0.05;
+  int stride = 4;
+  std::uint64_t seed = 0;
+};
+
+// workspace_points with a mapper's sampling, 2 cm below to 60 cm above the plane.
+[[nodiscard]] Eigen::Matrix3Xd workspace_points(const Scene& scene, const Detections& detections,
+                                                Eigen::Index count, const SceneSampling& sampling);
+
 }  // namespace gopla::placement
