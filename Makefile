@@ -23,8 +23,10 @@ build:
 # (clang, a small second build).
 test: deps build test-main test-san
 
+# MALLOC_PERTURB_: glibc fills freed memory with 0xff bytes (NaN as floats),
+# so a read after free fails a test instead of passing by luck.
 test-main:
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	MALLOC_PERTURB_=255 ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 test-san:
 	CXX=clang++ cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGOPLA_SANITIZE=ON \

@@ -201,9 +201,11 @@ std::vector<std::string> unsatisfied_plans(const Placement& placement, const Pla
   if (!placement.chosen || in.plans == nullptr || in.plans->items.empty() || in.detections.scene == nullptr ||
       !in.detections.scene->support.valid())
     return out;
-  const ObjectModel& model = *object_model_for(in.request);
+  // Held, not a reference to *object_model_for(): a model loaded for this
+  // call (no request.object_model) lives only as long as its pointer.
+  const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
   const Eigen::Isometry3d T = support_T_object(placement.chosen->pose, placement.chosen->z);
-  const geometry::Footprint object = geometry::footprint_of(T * model.mesh.vertices.cast<double>());
+  const geometry::Footprint object = geometry::footprint_of(T * model->mesh.vertices.cast<double>());
   // The anchors' footprints from the detections' scene (instance ids = detection ids).
   std::set<int> ids;
   for (const Plan& plan : in.plans->items) ids.insert(plan.anchor_id);
