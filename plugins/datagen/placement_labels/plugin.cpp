@@ -69,6 +69,14 @@ const ParamBindings<datagen::LabelOptions>& placement_labels_params() {
             [](O& o, bool v) {
               if (v) o.render.depth_noise = geometry::DepthNoiseOptions{};
             })
+        .bind_with<int>(ParamSpec::integer("depth_noise_correlation")
+                            .def(0)
+                            .range(0, 16)
+                            .describe("pixels: the axial depth error is shared over blocks of 2r+1 "
+                                      "(the sensor's block matching; 0: independent per pixel)"),
+                        [](O& o, int v) {
+                          if (o.render.depth_noise) o.render.depth_noise->axial_correlation_px = v;
+                        })
         .bind_with<int>(
             ParamSpec::integer("render_threads")
                 .def(1)

@@ -192,6 +192,48 @@ TEST(DepthNoise, InstanceIdsMoveWithTheirDepth) {
   EXPECT_THROW(add_depth_noise(depth, camera(), o, 9, &wrong), InputError);
 }
 
+TEST(DepthNoise, CorrelatedAxialNoiseKeepsSigmaAndSmoothsTheSurface) {
+  // A flat wall at 1 m with axial noise only. Shared over 9x9 blocks, each
+  // pixel's error keeps the model's sigma, but neighbours now agree: the
+  // pixel-to-pixel difference shrinks from sqrt(2) sigma (independent) to
+  // about sqrt(2/9) sigma (8 of the 9 columns of the block are shared).
+  auto spread = [](int r, double& sd, double& step_sd) {
+    DepthNoiseOptions o = axial_only();
+    o.axial_correlation_px = r;
+    // Metres in the depth unit: 0.1 mm, so rounding does not hide the steps.
+    CameraIntrinsics c = camera();
+    c.depth_scale = 1e-4;
+    DepthImage wall(640, 480, 1, 10000);
+    add_depth_noise(wall, c, o, 3);
+    double sum2 = 0, step2 = 0;
+    int steps = 0;
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const double e = wall.data[static_cast<std::size_t>(v) * 640 + u] * 1e-4 - 1.0;
+        sum2 += e * e;
+        if (u > 0 && u < 639 && v > 0 && v < 479) {
+          const double left = wall.data[static_cast<std::size_t>(v) * 640 + u - 1] * 1e-4 - 1.0;
+          step2 += (e - left) * (e - left);
+          ++steps;
+        }
+      }
+    sd = std::sqrt(sum2 / (640.0 * 480.0));
+    step_sd = std::sqrt(step2 / steps);
+  };
+  const double sigma = axial_sigma(axial_only(), 1.0);
+  double sd0 = 0, step0 = 0, sd4 = 0, step4 = 0;
+  spread(0, sd0, step0);
+  spread(4, sd4, step4);
+  EXPECT_NEAR(sd0, sigma, 0.05 * sigma);
+  EXPECT_NEAR(sd4, sigma, 0.1 * sigma);
+  EXPECT_NEAR(step0, std::sqrt(2.0) * sigma, 0.05 * sigma);
+  EXPECT_NEAR(step4, std::sqrt(2.0 / 9.0) * sigma, 0.1 * sigma);
+  DepthImage wall(640, 480, 1, 1200);
+  DepthNoiseOptions negative;
+  negative.axial_correlation_px = -1;
+  EXPECT_THROW(add_depth_noise(wall, camera(), negative, 8), InputError);
+}
+
 TEST(DepthNoise, RejectsAMismatchedImage) {
   DepthImage small(320, 240, 1, 1000);
   EXPECT_THROW(add_depth_noise(small, camera(), DepthNoiseOptions{}, 1), InputError);

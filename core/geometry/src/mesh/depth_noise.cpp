@@ -46,6 +46,34 @@ class NormalTable {
   double values_[kSize];
 };
 
+// Unit-variance draws shared over blocks of (2r+1)^2 pixels: each pixel's
+// independent draw (the same bits as without correlation) summed over the
+// block around it by two running-sum passes, divided by the square root of
+// the block's size (smaller at the image border).
+std::vector<float> correlated_draws(int w, int h, int r, std::uint64_t seed, const NormalTable& normal) {
+  const auto at = [w](int u, int v) { return static_cast<std::size_t>(v) * w + u; };
+  std::vector<float> rows(static_cast<std::size_t>(w) * h), out(rows.size());
+  std::vector<double> prefix(static_cast<std::size_t>(std::max(w, h)) + 1);
+  for (int v = 0; v < h; ++v) {
+    prefix[0] = 0;
+    for (int u = 0; u < w; ++u)
+      prefix[u + 1] = prefix[u] + normal(pixel_bits(seed, static_cast<std::uint64_t>(at(u, v))));
+    for (int u = 0; u < w; ++u) {
+      const int lo = std::max(u - r, 0), hi = std::min(u + r, w - 1);
+      rows[at(u, v)] = static_cast<float>((prefix[hi + 1] - prefix[lo]) / std::sqrt(hi - lo + 1.0));
+    }
+  }
+  for (int u = 0; u < w; ++u) {
+    prefix[0] = 0;
+    for (int v = 0; v < h; ++v) prefix[v + 1] = prefix[v] + rows[at(u, v)];
+    for (int v = 0; v < h; ++v) {
+      const int lo = std::max(v - r, 0), hi = std::min(v + r, h - 1);
+      out[at(u, v)] = static_cast<float>((prefix[hi + 1] - prefix[lo]) / std::sqrt(hi - lo + 1.0));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double axial_sigma(const DepthNoiseOptions& options, double z) {
@@ -83,6 +111,12 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
   auto at = [&](int u, int v) { return clean[static_cast<std::size_t>(v) * w + u]; };
   const double scale = camera.depth_scale;
   static const NormalTable normal;
+  if (options.axial_correlation_px < 0)
+    throw InputError("add_depth_noise: axial_correlation_px must be 0 or more, not " +
+                     std::to_string(options.axial_correlation_px));
+  const std::vector<float> shared = options.axial_correlation_px > 0
+                                        ? correlated_draws(w, h, options.axial_correlation_px, seed, normal)
+                                        : std::vector<float>{};
 
   // Edge drop-out on the clean image: a jump to a neighbour, or an invalid neighbour.
   auto on_edge = [&](int u, int v) {
@@ -105,7 +139,8 @@ void add_depth_noise(DepthImage& depth, const CameraIntrinsics& camera, const De
       std::uint16_t& out = depth.data[static_cast<std::size_t>(v) * w + u];
       // 64 bits per pixel: 12 for each of three normals, 28 for the edge draw.
       const std::uint64_t bits = pixel_bits(seed, static_cast<std::uint64_t>(v) * w + u);
-      const double axial_draw = normal(bits);
+      const double axial_draw =
+          shared.empty() ? normal(bits) : static_cast<double>(shared[static_cast<std::size_t>(v) * w + u]);
       const double edge_draw = static_cast<double>(bits >> 36) * 0x1.0p-28;
       int su = u, sv = v;
       if (lateral > 0) {

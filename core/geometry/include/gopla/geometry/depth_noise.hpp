@@ -9,6 +9,11 @@
 // Resolution of Kinect Depth Data for Indoor Mapping Applications", Sensors
 // 2012), so the depth step grows with z^2 (about 3 mm at 1 m, 11 mm at 2 m).
 // Edge drop-out: pixels at depth discontinuities often come back invalid.
+// Correlated axial noise (optional): the sensor finds each pixel's disparity
+// by matching a block of the speckle pattern around it (9x9 pixels on the
+// Kinect, Konolige and Mihelich's technical notes of ROS kinect_calibration),
+// so neighbouring pixels share most of their error: a flat surface reads as
+// gently undulating, not as per-pixel grain.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +30,11 @@ struct DepthNoiseOptions {
   double axial_a = 0.0012;
   double axial_b = 0.0019;
   double axial_z0 = 0.4;
+  // Half-width (pixels) of the block over which the axial error is shared:
+  // each pixel's draw is the mean of the independent draws of the
+  // (2r+1)x(2r+1) pixels around it, rescaled to unit variance; 0: independent
+  // per pixel.
+  int axial_correlation_px = 0;
   // Lateral noise: each pixel reads the clean depth of a neighbour offset by
   // round(N(0, sigma)) pixels in u and v (jagged object boundaries); 0: none.
   double lateral_sigma_px = 0.8;
