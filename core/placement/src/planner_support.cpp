@@ -11,6 +11,7 @@
 #include "gopla/geometry/plan_check.hpp"
 #include "gopla/placement/object_source.hpp"
 #include "gopla/placement/placement_geometry.hpp"
+#include "gopla/placement/plan_judge.hpp"
 #include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
@@ -42,7 +43,14 @@ const ParamBindings<CheckParams>& check_params() {
                             "<= 0.20 m, `on` over the top): best_effort returns it and names the plans in "
                             "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
                             "partial one"),
-              [](O& o, const std::string& v) { o.validation.unsatisfied_is_infeasible = v == "infeasible"; });
+              [](O& o, const std::string& v) { o.validation.unsatisfied_is_infeasible = v == "infeasible"; })
+          .bind_with<bool>(
+              ParamSpec::boolean("prefer_satisfying")
+                  .def(true)
+                  .describe("exact check: the best-ranked free candidate where every plan holds on "
+                            "the perceived footprints, else the best-ranked free one; false: the "
+                            "best-ranked free one"),
+              [](O& o, bool v) { o.validation.prefer_satisfying = v; });
   return bindings;
 }
 
@@ -198,28 +206,15 @@ std::string plan_text(const Plan& plan) {
 // The chosen pose judged against every plan; the ones that do not hold, in words.
 std::vector<std::string> unsatisfied_plans(const Placement& placement, const PlannerInputs& in) {
   std::vector<std::string> out;
-  if (!placement.chosen || in.plans == nullptr || in.plans->items.empty() || in.detections.scene == nullptr ||
-      !in.detections.scene->support.valid())
-    return out;
+  if (!placement.chosen) return out;
   // Held, not a reference to *object_model_for(): a model loaded for this
   // call (no request.object_model) lives only as long as its pointer.
   const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
-  const Eigen::Isometry3d T = support_T_object(placement.chosen->pose, placement.chosen->z);
-  const geometry::Footprint object = geometry::footprint_of(T * model->mesh.vertices.cast<double>());
-  // The anchors' footprints from the detections' scene (instance ids = detection ids).
-  std::set<int> ids;
-  for (const Plan& plan : in.plans->items) ids.insert(plan.anchor_id);
-  std::map<int, geometry::Footprint> anchors;
-  for (auto& f : geometry::instance_footprints(*in.detections.scene, 0.02, ids))
-    anchors.emplace(f.id, std::move(f.footprint));
-  for (const Plan& plan : in.plans->items) {
-    const auto it = anchors.find(plan.anchor_id);
-    if (it == anchors.end()) continue;  // no points of it to judge by
-    const geometry::PlanCheck check = geometry::check_plan(it->second, object, plan);
-    if (check.holds) continue;
+  const PlanJudge judge(in.detections, in.plans, *model);
+  for (const geometry::PlanCheck& check : judge.failed(placement.chosen->pose, placement.chosen->z)) {
     std::ostringstream why;
     why.precision(2);
-    why << std::fixed << plan_text(plan) << ": ";
+    why << std::fixed << plan_text(check.plan) << ": ";
     if (check.why == "direction") {
       why << check.angle_error_deg << " deg off its direction (at most 45)";
     } else if (check.why == "gap") {

@@ -4,12 +4,14 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "gopla/geometry/collision.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/placement/placement_geometry.hpp"
+#include "gopla/placement/plan_judge.hpp"
 #include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
@@ -149,17 +151,27 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   const Eigen::VectorXd heights = resting_heights(batch, detections, plans);
   const std::vector<double> z(heights.data(), heights.data() + heights.size());
   const std::vector<std::string> verdicts = validator.check(poses, z);
+  const auto choose = [&](std::size_t i) {
+    placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
+    placement.feasible = true;
+    placement.reason.clear();
+    placement.note.clear();
+  };
+  const std::optional<PlanJudge> judge =
+      options.prefer_satisfying ? std::optional<PlanJudge>(std::in_place, detections, plans, object)
+                                : std::nullopt;
+  const bool judged = judge && judge->active();
+  std::optional<std::size_t> first_free;
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (verdicts[i].empty()) {
-      placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
-      placement.feasible = true;
-      placement.reason.clear();
-      placement.note.clear();
-      return;
+    if (!verdicts[i].empty()) {
+      (verdicts[i] == "collision" ? collisions : off) += 1;
+      continue;
     }
-    (verdicts[i] == "collision" ? collisions : off) += 1;
+    if (!judged || judge->all_hold(poses[i], z[i])) return choose(i);
+    if (!first_free) first_free = i;
   }
+  if (first_free) return choose(*first_free);
   placement.reason = "no_free_space";
   placement.note = "none of the " + std::to_string(n) +
                    " best candidates is free: " + std::to_string(collisions) +

@@ -24,6 +24,10 @@ struct ValidationOptions {
   // named in Placement::unsatisfied (false), or the infeasible answer
   // "unsatisfiable" with that pose as the best partial one (true).
   bool unsatisfied_is_infeasible = false;
+  // Among the free candidates, the best-ranked one where every plan holds on
+  // the perceived footprints (PlanJudge), else the best-ranked free one
+  // (true); or the best-ranked free one regardless of the plans (false).
+  bool prefer_satisfying = true;
 };
 
 class PoseValidator {
@@ -45,8 +49,10 @@ class PoseValidator {
 };
 
 // Validates the candidates of `placement` best first and makes the first that
-// passes the chosen pose (T_CO, T_SO, z); when none does, leaves it infeasible
-// with reason "no_free_space" and a note counting the failures.
+// passes the chosen pose (T_CO, T_SO, z) -- with prefer_satisfying, the first
+// that passes and satisfies every plan, when one does; when none passes,
+// leaves it infeasible with reason "no_free_space" and a note counting the
+// failures.
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
                         const Detections& detections, const Plans* plans,
                         const ValidationOptions& options = {});
