@@ -258,6 +258,11 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
   }
 }
 
+bool another_round_may_help(const Placement& placement, const CheckParams& check) {
+  if (!placement.feasible && placement.reason == "no_free_space") return true;
+  return check.exact_check && check.validation.prefer_satisfying && !placement.unsatisfied.empty();
+}
+
 void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {
   placement.chosen.reset();
   placement.feasible = false;

@@ -115,7 +115,8 @@ const ParamBindings<DiffusionOptions>& diffusion_params() {
                                 "the paper's planner)"))
           .bind(&O::rounds,
                 ParamSpec::integer("rounds").def(3).range(1, 10).describe(
-                    "rounds while no candidate is free: round r adds the hypotheses scattered by r x spread"))
+                    "rounds while no candidate is free (or, preferring plans that hold, the chosen pose "
+                    "misses one): round r adds the hypotheses scattered by r x spread"))
           .bind(&O::spread,
                 ParamSpec::real("spread").def(0.05).range(0.0, 1.0).describe(
                     "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"))
@@ -183,7 +184,7 @@ class DiffusionPlanner final : public Planner {
       placement = Placement();
       placement.candidates = placement::pool_and_rank(pool, drawn, costs);
       placement::finish_placement(placement, in, check_.validation, check_.keep, check_.exact_check);
-      if (placement.feasible || placement.reason != "no_free_space") break;
+      if (!placement::another_round_may_help(placement, check_)) break;
     }
     return placement;
   }

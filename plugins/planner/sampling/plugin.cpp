@@ -43,8 +43,8 @@ const ParamBindings<SamplingPlannerOptions>& sampling_planner_params() {
                                 "best hypotheses refined by NLopt"))
           .include(&O::refinement, placement::refinement_params())
           .bind(&O::rounds, ParamSpec::integer("rounds").def(4).range(1, 10).describe(
-                                "sampling rounds while nothing passes the exact check: coarse map, fine map, "
-                                "relaxed maps"))
+                                "sampling rounds while nothing passes the exact check (or, preferring plans "
+                                "that hold, the chosen pose misses one): coarse map, fine map, relaxed maps"))
           .bind(&O::relaxed_radius, ParamSpec::real("relaxed_radius")
                                         .def(0.4)
                                         .range(0.01, 5.0)
@@ -102,7 +102,7 @@ class SamplingPlanner final : public Planner {
       placement.candidates = placement::pool_and_rank(pool, drawn, costs);
       placement::finish_placement(placement, in, drawing.check.validation, drawing.check.keep,
                                   drawing.check.exact_check);
-      if (placement.feasible || placement.reason != "no_free_space") break;
+      if (!placement::another_round_may_help(placement, drawing.check)) break;
     }
     return placement;
   }

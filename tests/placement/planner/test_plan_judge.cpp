@@ -8,6 +8,7 @@
 
 #include "gopla/placement/object_source.hpp"
 #include "gopla/placement/plan_judge.hpp"
+#include "gopla/placement/planner_support.hpp"
 #include "gopla/placement/pose_validation.hpp"
 #include "stage_fixture.hpp"
 
@@ -81,6 +82,33 @@ TEST(PlanJudge, TheExactCheckPrefersAFreeCandidateWhereThePlansHold) {
   placement::choose_first_valid(colliding, *scene.detections.scene, *model, scene.detections, &right);
   ASSERT_TRUE(colliding.feasible);
   EXPECT_EQ(colliding.chosen->candidate, 0);
+}
+
+TEST(PlanJudge, APlannerDrawsAgainWhileThePoseMissesAPlan) {
+  placement::CheckParams check;
+  Placement free_and_right;
+  free_and_right.feasible = true;
+  EXPECT_FALSE(placement::another_round_may_help(free_and_right, check));
+  Placement misses = free_and_right;
+  misses.unsatisfied = {"right box #2: 90.00 deg off its direction (at most 45)"};
+  EXPECT_TRUE(placement::another_round_may_help(misses, check));
+  Placement unsatisfiable = misses;
+  unsatisfiable.feasible = false;
+  unsatisfiable.reason = "unsatisfiable";
+  EXPECT_TRUE(placement::another_round_may_help(unsatisfiable, check));
+  Placement nothing_free;
+  nothing_free.reason = "no_free_space";
+  EXPECT_TRUE(placement::another_round_may_help(nothing_free, check));
+  Placement too_large;
+  too_large.reason = "object_too_large";
+  EXPECT_FALSE(placement::another_round_may_help(too_large, check));
+  // Without the preference (or the exact check) a missed plan is no reason to draw again.
+  check.validation.prefer_satisfying = false;
+  EXPECT_FALSE(placement::another_round_may_help(misses, check));
+  EXPECT_TRUE(placement::another_round_may_help(nothing_free, check));
+  check.validation.prefer_satisfying = true;
+  check.exact_check = false;
+  EXPECT_FALSE(placement::another_round_may_help(misses, check));
 }
 
 }  // namespace

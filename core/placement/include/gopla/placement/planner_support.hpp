@@ -73,6 +73,12 @@ void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int 
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
                       int keep, bool exact_check = true);
 
+// Whether a planner's next round (more hypotheses, pooled with these) can
+// still improve `placement`: nothing free was found, or -- with the exact
+// check preferring poses where every plan holds -- the chosen pose misses a
+// plan (Placement::unsatisfied, or the answer "unsatisfiable").
+[[nodiscard]] bool another_round_may_help(const Placement& placement, const CheckParams& check);
+
 // Makes candidate `index` the chosen pose without any collision or support
 // check: z its resting height (resting_heights: the plane, or the top of the
 // `on` anchor under it), T_support_object, T_camera_object from the
