@@ -30,6 +30,12 @@ const ParamBindings<CheckParams>& check_params() {
                     .def(true)
                     .describe("validate candidates best first with the exact check; false: the best-ranked "
                               "candidate is chosen unchecked (the paper's planner has no such check)"))
+          .bind_with<bool>(ParamSpec::boolean("occupied_columns")
+                               .def(false)
+                               .describe("exact check: the space under every observed point is taken (what "
+                                         "rests on the table is solid down to it); false: only within the "
+                                         "tolerance of the points"),
+                           [](O& o, bool v) { o.validation.occupied_columns = v; })
           .bind_with<int>(ParamSpec::integer("max_checked")
                               .def(1000)
                               .range(1, 100000)

@@ -10,11 +10,18 @@
 #include "gopla/geometry/collision.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/support.hpp"
+#include "gopla/placement/occupied_columns.hpp"
 #include "gopla/placement/placement_geometry.hpp"
 #include "gopla/placement/plan_judge.hpp"
 #include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
+
+// The columns bridge the gaps between neighbouring points of the cloud
+// (about 2 mm apart at a metre), no more: nearness to the points themselves
+// is the distance check's, with the tolerance; the columns add what lies
+// under them.
+constexpr double kColumnReach = 0.003, kColumnCell = 0.003;
 
 struct PoseValidator::Impl {
   ValidationOptions options;
@@ -25,6 +32,7 @@ struct PoseValidator::Impl {
   bool has_support_extent = false;
   const Detections* detections = nullptr;
   const Plans* plans = nullptr;
+  OccupiedColumns columns;
 };
 
 PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
@@ -49,6 +57,7 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
   for (std::size_t k = 0; k < keep.size(); ++k) {
     m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   }
+  if (options.occupied_columns) m.columns = OccupiedColumns(m.obstacles, kColumnReach, kColumnCell);
   // Dense enough that no scene point can slip between samples: about one per
   // (tolerance / 2)^2 of surface (a mug: ~2k, a book: ~4k), at least object_samples.
   const double spacing = std::max(0.5 * options.tolerance, 1e-3);
@@ -121,6 +130,8 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
     hits = world.cloud_collides(m.object_points, transforms, query);
   }
   for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (!hits[i] && out[i].empty() && m.options.occupied_columns)
+      hits[i] = m.columns.collides(transforms[i] * m.object_points.cast<double>(), 0.0);
     if (hits[i] && out[i].empty()) out[i] = "collision";
   }
   return out;

@@ -19,6 +19,12 @@ struct ValidationOptions {
   double support_clearance = 0.01;     // metres: scene points this low above the plane are the support
   Eigen::Index object_samples = 2048;  // at least; more on large objects (one per (tolerance/2)^2 of surface)
   bool require_on_support = true;      // the footprint's corners inside the support's extent
+  // The space under every observed point is taken (OccupiedColumns), not
+  // only within `tolerance` of the points: what rests on the table is solid
+  // down to it, seen or not. Off by default: on the development seed it
+  // turned collisions into refusals and cost as many placements as it saved
+  // (docs/results.md).
+  bool occupied_columns = false;
   int max_checked = 1000;              // candidates checked, best first
   // A chosen pose where some plan does not hold: still returned, the plans
   // named in Placement::unsatisfied (false), or the infeasible answer
