@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
-#include <set>
+#include <optional>
 #include <sstream>
 
 #include "gopla/geometry/plan_check.hpp"
@@ -210,13 +209,9 @@ std::string plan_text(const Plan& plan) {
 }
 
 // The chosen pose judged against every plan; the ones that do not hold, in words.
-std::vector<std::string> unsatisfied_plans(const Placement& placement, const PlannerInputs& in) {
+std::vector<std::string> unsatisfied_plans(const Placement& placement, const PlanJudge& judge) {
   std::vector<std::string> out;
   if (!placement.chosen) return out;
-  // Held, not a reference to *object_model_for(): a model loaded for this
-  // call (no request.object_model) lives only as long as its pointer.
-  const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
-  const PlanJudge judge(in.detections, in.plans, *model);
   for (const geometry::PlanCheck& check : judge.failed(placement.chosen->pose, placement.chosen->z)) {
     std::ostringstream why;
     why.precision(2);
@@ -239,9 +234,16 @@ std::vector<std::string> unsatisfied_plans(const Placement& placement, const Pla
 
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
                       int keep, bool exact_check) {
+  // Held, not a reference to *object_model_for(): a model loaded for this
+  // call (no request.object_model) lives only as long as its pointer.
+  const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
+  // One judge for the choice and for naming what the chosen pose misses:
+  // its anchors' footprints are a pass over the scene cloud.
+  std::optional<PlanJudge> judge;
   if (exact_check) {
     const Scene& scene = scene_of(in.detections, "the pose validation");
-    choose_first_valid(placement, scene, *object_model_for(in.request), in.detections, in.plans, options);
+    if (options.prefer_satisfying) judge.emplace(in.detections, in.plans, *model);
+    choose_first_valid(placement, scene, *model, in.detections, in.plans, options, judge ? &*judge : nullptr);
   } else {
     choose_unchecked(placement, in, 0);
   }
@@ -253,7 +255,8 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
     placement.chosen->candidate = static_cast<int>(limit - 1);
   }
   if (placement.candidates.size() > limit) placement.candidates.resize(limit);
-  placement.unsatisfied = unsatisfied_plans(placement, in);
+  if (placement.chosen && !judge) judge.emplace(in.detections, in.plans, *model);
+  placement.unsatisfied = judge ? unsatisfied_plans(placement, *judge) : std::vector<std::string>{};
   if (!placement.unsatisfied.empty() && options.unsatisfied_is_infeasible && placement.feasible) {
     placement.feasible = false;
     placement.reason = "unsatisfiable";

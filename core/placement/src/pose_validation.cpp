@@ -138,7 +138,8 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
 }
 
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
-                        const Detections& detections, const Plans* plans, const ValidationOptions& options) {
+                        const Detections& detections, const Plans* plans, const ValidationOptions& options,
+                        const PlanJudge* judge) {
   Eigen::Matrix4d T_cs = scene.support.T_camera_support.matrix();
   placement.T_camera_support = T_cs;
   placement.chosen.reset();
@@ -168,10 +169,9 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
     placement.reason.clear();
     placement.note.clear();
   };
-  const std::optional<PlanJudge> judge =
-      options.prefer_satisfying ? std::optional<PlanJudge>(std::in_place, detections, plans, object)
-                                : std::nullopt;
-  const bool judged = judge && judge->active();
+  std::optional<PlanJudge> own_judge;
+  if (options.prefer_satisfying && judge == nullptr) judge = &own_judge.emplace(detections, plans, object);
+  const bool judged = options.prefer_satisfying && judge->active();
   std::optional<std::size_t> first_free;
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -14,6 +14,8 @@
 
 namespace gopla::placement {
 
+class PlanJudge;
+
 struct ValidationOptions {
   double tolerance = 0.01;             // metres: any object point this close to a scene point collides
   double support_clearance = 0.01;     // metres: scene points this low above the plane are the support
@@ -25,7 +27,7 @@ struct ValidationOptions {
   // turned collisions into refusals and cost as many placements as it saved
   // (docs/results.md).
   bool occupied_columns = false;
-  int max_checked = 1000;              // candidates checked, best first
+  int max_checked = 1000;  // candidates checked, best first
   // A chosen pose where some plan does not hold: still returned, the plans
   // named in Placement::unsatisfied (false), or the infeasible answer
   // "unsatisfiable" with that pose as the best partial one (true).
@@ -58,9 +60,10 @@ class PoseValidator {
 // passes the chosen pose (T_CO, T_SO, z) -- with prefer_satisfying, the first
 // that passes and satisfies every plan, when one does; when none passes,
 // leaves it infeasible with reason "no_free_space" and a note counting the
-// failures.
+// failures. `judge`: the caller's judge of these plans, object and
+// detections, when it has one (finish_placement); else one is made here.
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
                         const Detections& detections, const Plans* plans,
-                        const ValidationOptions& options = {});
+                        const ValidationOptions& options = {}, const PlanJudge* judge = nullptr);
 
 }  // namespace gopla::placement
