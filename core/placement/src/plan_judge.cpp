@@ -46,4 +46,36 @@ std::vector<geometry::PlanCheck> PlanJudge::failed(const Pose2& pose, double z) 
   return out;
 }
 
+bool PlanJudge::all_hold_with_margin(const Pose2& pose, double z, double gap, double angle_deg) const {
+  if (!active()) return true;
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !std::isfinite(z))
+    return false;
+  const geometry::Footprint object = geometry::footprint_of(support_T_object(pose, z) * outline_);
+  for (const Plan& plan : plans_) {
+    const geometry::PlanCheck check =
+        geometry::check_plan(anchors_.at(plan.anchor_id), object, plan, options_);
+    if (!check.holds) return false;
+    if (plan.relation == Relation::On) continue;
+    if (check.gap > options_.max_gap - gap || check.angle_error_deg > options_.half_width_deg - angle_deg)
+      return false;
+  }
+  return true;
+}
+
+std::optional<Eigen::AlignedBox2d> PlanJudge::reachable_region() const {
+  if (!active()) return std::nullopt;
+  const double reach = outline_.topRows<2>().colwise().norm().maxCoeff();
+  Eigen::AlignedBox2d region;
+  bool first = true;
+  for (const Plan& plan : plans_) {
+    const geometry::Footprint& anchor = anchors_.at(plan.anchor_id);
+    const double grow = plan.relation == Relation::On ? 0.0 : options_.max_gap + reach;
+    const Eigen::AlignedBox2d box(anchor.lower.array() - grow, anchor.upper.array() + grow);
+    region = first ? box : region.intersection(box);
+    first = false;
+  }
+  if (region.isEmpty()) return std::nullopt;
+  return region;
+}
+
 }  // namespace gopla::placement

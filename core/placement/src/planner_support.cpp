@@ -11,6 +11,7 @@
 #include "gopla/placement/object_source.hpp"
 #include "gopla/placement/placement_geometry.hpp"
 #include "gopla/placement/plan_judge.hpp"
+#include "gopla/placement/satisfying_search.hpp"
 #include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
@@ -35,6 +36,13 @@ const ParamBindings<CheckParams>& check_params() {
                                          "rests on the table is solid down to it); false: only within the "
                                          "tolerance of the points"),
                            [](O& o, bool v) { o.validation.occupied_columns = v; })
+          .bind_with<double>(ParamSpec::real("occluded_depth")
+                                 .def(0.0)
+                                 .range(0.0, 1.0)
+                                 .describe("exact check: how far behind an observed object surface (camera "
+                                           "depth, m) is taken as solid, its unseen back; 0: only within the "
+                                           "tolerance of the points"),
+                             [](O& o, double v) { o.validation.occluded_depth = v; })
           .bind_with<int>(ParamSpec::integer("max_checked")
                               .def(1000)
                               .range(1, 100000)
@@ -57,6 +65,14 @@ const ParamBindings<CheckParams>& check_params() {
                             "best-ranked free one"),
               [](O& o, bool v) { o.validation.prefer_satisfying = v; });
   return bindings;
+}
+
+ParamSpec satisfying_search_spec() {
+  return ParamSpec::boolean("satisfying_search")
+      .def(true)
+      .describe(
+          "exact check preferring plans that hold: when the rounds find no free pose where every plan "
+          "holds, also try a grid over the region the plans allow (2 cm, 8 yaws), ranked by the costs");
 }
 
 const ParamBindings<RefineOptions>& refinement_params() {
@@ -270,6 +286,25 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
 bool another_round_may_help(const Placement& placement, const CheckParams& check) {
   if (!placement.feasible && placement.reason == "no_free_space") return true;
   return check.exact_check && check.validation.prefer_satisfying && !placement.unsatisfied.empty();
+}
+
+void search_where_plans_hold(Placement& placement, PoseBatch& pool, const PlannerInputs& in, CostSet& costs,
+                             const CheckParams& check) {
+  if (!check.satisfying_search || !check.exact_check || !check.validation.prefer_satisfying ||
+      !another_round_may_help(placement, check))
+    return;
+  const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
+  const PlanJudge judge(in.detections, in.plans, *model);
+  if (!judge.active()) return;
+  const double yaw = placement.chosen                ? placement.chosen->pose.yaw
+                     : !placement.candidates.empty() ? placement.candidates.front().pose.yaw
+                                                     : 0.0;
+  const PoseBatch found = satisfying_poses(judge, in, yaw, costs);
+  if (found.size() == 0) return;
+  Placement searched;
+  searched.candidates = pool_and_rank(pool, found, costs);
+  finish_placement(searched, in, check.validation, check.keep, check.exact_check);
+  placement = std::move(searched);
 }
 
 void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {

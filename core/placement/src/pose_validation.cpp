@@ -10,6 +10,7 @@
 #include "gopla/geometry/collision.hpp"
 #include "gopla/geometry/mesh_sampling.hpp"
 #include "gopla/geometry/support.hpp"
+#include "gopla/placement/occluded_space.hpp"
 #include "gopla/placement/occupied_columns.hpp"
 #include "gopla/placement/placement_geometry.hpp"
 #include "gopla/placement/plan_judge.hpp"
@@ -22,6 +23,13 @@ namespace gopla::placement {
 // is the distance check's, with the tolerance; the columns add what lies
 // under them.
 constexpr double kColumnReach = 0.003, kColumnCell = 0.003;
+constexpr Eigen::Index kOcclusionProbes = 2048;
+// The occluded space starts 2 cm behind a surface and behind pixels 2 cm
+// above the plane: the depth noise of a table top 1.5 m away reaches 1 cm,
+// and with less the resting object's own base fell into the shadow of the
+// noisy table pixels it stands on (development seed: refusals on easy
+// scenes). What is nearer is the point distances' to judge.
+constexpr double kOcclusionClearance = 0.02, kOcclusionSkin = 0.02;
 
 struct PoseValidator::Impl {
   ValidationOptions options;
@@ -33,6 +41,8 @@ struct PoseValidator::Impl {
   const Detections* detections = nullptr;
   const Plans* plans = nullptr;
   OccupiedColumns columns;
+  OccludedSpace occluded;
+  Eigen::Matrix3Xd occlusion_probes;  // object frame: the points tested against the occluded space
 };
 
 PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
@@ -47,10 +57,16 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
   const Eigen::Matrix3Xd p = geometry::to_support_frame(scene.support, scene.cloud.xyz);
   std::vector<Eigen::Index> keep;
   keep.reserve(static_cast<std::size_t>(p.cols()));
-  const bool labelled = scene.cloud.has_instance() && scene.support_instance != 0;
+  // Low points are the support's, unless an instance id says they belong to
+  // an object: a fork or a pen lying flat is a few millimetres high, under
+  // the clearance that absorbs the plane's noise.
+  const bool has_ids = scene.cloud.has_instance();
+  const bool labelled = has_ids && scene.support_instance != 0;
   for (Eigen::Index i = 0; i < p.cols(); ++i) {
-    if (!p.col(i).allFinite() || p(2, i) <= options.support_clearance) continue;
-    if (labelled && scene.cloud.instance(i) == scene.support_instance) continue;
+    if (!p.col(i).allFinite()) continue;
+    const int id = has_ids ? scene.cloud.instance(i) : 0;
+    if (labelled && id == scene.support_instance) continue;
+    if (p(2, i) <= options.support_clearance && (id == 0 || id == scene.support_instance)) continue;
     keep.push_back(i);
   }
   m.obstacles.resize(3, static_cast<Eigen::Index>(keep.size()));
@@ -58,6 +74,9 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
     m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
   }
   if (options.occupied_columns) m.columns = OccupiedColumns(m.obstacles, kColumnReach, kColumnCell);
+  if (options.occluded_depth > 0)
+    m.occluded = OccludedSpace(scene.frame, scene.support, options.occluded_depth,
+                               std::max(options.support_clearance, kOcclusionClearance));
   // Dense enough that no scene point can slip between samples: about one per
   // (tolerance / 2)^2 of surface (a mug: ~2k, a book: ~4k), at least object_samples.
   const double spacing = std::max(0.5 * options.tolerance, 1e-3);
@@ -67,6 +86,13 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
       geometry::sample_surface(object.mesh, std::max(options.object_samples, by_area), /*seed=*/7).points;
   const Eigen::Vector3f size = object.size();
   m.half_size = Eigen::Vector2d(size.x(), size.y()) / 2;
+  // The occluded space is a volume centimetres deep, not a thin shell: one
+  // probe per few samples finds an object entering it (the samples are in
+  // random order, so the first ones are spread over the surface).
+  if (m.occluded.active())
+    m.occlusion_probes =
+        m.object_points.leftCols(std::min<Eigen::Index>(m.object_points.cols(), kOcclusionProbes))
+            .cast<double>();
   m.support_min = detections.support_min;
   m.support_max = detections.support_max;
   m.has_support_extent = (m.support_max - m.support_min).minCoeff() > 0;
@@ -132,6 +158,8 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!hits[i] && out[i].empty() && m.options.occupied_columns)
       hits[i] = m.columns.collides(transforms[i] * m.object_points.cast<double>(), 0.0);
+    if (!hits[i] && out[i].empty() && m.occluded.active())
+      hits[i] = m.occluded.collides(transforms[i] * m.occlusion_probes, kOcclusionSkin);
     if (hits[i] && out[i].empty()) out[i] = "collision";
   }
   return out;
@@ -172,16 +200,22 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   std::optional<PlanJudge> own_judge;
   if (options.prefer_satisfying && judge == nullptr) judge = &own_judge.emplace(detections, plans, object);
   const bool judged = options.prefer_satisfying && judge->active();
-  std::optional<std::size_t> first_free;
+  // Best-ranked first: free with every plan holding with room to spare, else
+  // free with every plan just holding, else free.
+  std::optional<std::size_t> first_free, first_holding;
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!verdicts[i].empty()) {
       (verdicts[i] == "collision" ? collisions : off) += 1;
       continue;
     }
-    if (!judged || judge->all_hold(poses[i], z[i])) return choose(i);
+    if (!judged) return choose(i);
+    if (judge->all_hold_with_margin(poses[i], z[i], options.gap_margin, options.angle_margin_deg))
+      return choose(i);
     if (!first_free) first_free = i;
+    if (!first_holding && judge->all_hold(poses[i], z[i])) first_holding = i;
   }
+  if (first_holding) return choose(*first_holding);
   if (first_free) return choose(*first_free);
   placement.reason = "no_free_space";
   placement.note = "none of the " + std::to_string(n) +

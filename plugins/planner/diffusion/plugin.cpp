@@ -122,6 +122,8 @@ const ParamBindings<DiffusionOptions>& diffusion_params() {
                     "metres: the scatter of a later round's copies (x and y; the yaw is drawn anew)"))
           .include(&O::refinement, placement::refinement_params())
           .include(&O::check, placement::check_params())
+          .bind_with<bool>(placement::satisfying_search_spec(),
+                           [](O& o, bool v) { o.check.satisfying_search = v; })
           .bind_with<int>(ParamSpec::integer("seed")
                               .def(0)
                               .range(0, 1 << 30)
@@ -186,6 +188,7 @@ class DiffusionPlanner final : public Planner {
       placement::finish_placement(placement, in, check_.validation, check_.keep, check_.exact_check);
       if (!placement::another_round_may_help(placement, check_)) break;
     }
+    placement::search_where_plans_hold(placement, pool, in, costs, check_);
     return placement;
   }
 

@@ -42,6 +42,8 @@ const ParamBindings<SamplingPlannerOptions>& sampling_planner_params() {
           .bind(&O::refine, ParamSpec::integer("refine").def(16).range(0, 100000).describe(
                                 "best hypotheses refined by NLopt"))
           .include(&O::refinement, placement::refinement_params())
+          .bind_with<bool>(placement::satisfying_search_spec(),
+                           [](O& o, bool v) { o.drawing.check.satisfying_search = v; })
           .bind(&O::rounds, ParamSpec::integer("rounds").def(4).range(1, 10).describe(
                                 "sampling rounds while nothing passes the exact check (or, preferring plans "
                                 "that hold, the chosen pose misses one): coarse map, fine map, relaxed maps"))
@@ -104,6 +106,7 @@ class SamplingPlanner final : public Planner {
                                   drawing.check.exact_check);
       if (!placement::another_round_may_help(placement, drawing.check)) break;
     }
+    placement::search_where_plans_hold(placement, pool, in, costs, drawing.check);
     return placement;
   }
 

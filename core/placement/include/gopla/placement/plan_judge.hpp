@@ -7,10 +7,11 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/plan_check.hpp"
@@ -35,6 +36,20 @@ class PlanJudge {
   [[nodiscard]] std::vector<geometry::PlanCheck> failed(const Pose2& pose, double z) const;
 
   [[nodiscard]] bool all_hold(const Pose2& pose, double z) const { return failed(pose, z).empty(); }
+
+  // Whether every plan holds with room to spare: each direction at least
+  // `angle_deg` inside its sector and each gap `gap` short of the largest.
+  // What the pipeline perceived is off by millimetres and degrees (noisy
+  // edges widen a footprint, the hidden back moves its centre): a pose at the
+  // edge of a plan holds on the perceived footprints and misses on the true
+  // ones.
+  [[nodiscard]] bool all_hold_with_margin(const Pose2& pose, double z, double gap, double angle_deg) const;
+
+  // A box (support frame) holding every object position where all the plans
+  // can hold: each anchor's bounds grown by the largest gap and the object's
+  // reach (an `on` anchor's bounds alone), intersected. nullopt when the
+  // judge is inactive or the boxes do not meet.
+  [[nodiscard]] std::optional<Eigen::AlignedBox2d> reachable_region() const;
 
  private:
   std::vector<Plan> plans_;

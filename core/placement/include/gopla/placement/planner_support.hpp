@@ -25,8 +25,13 @@ struct CheckParams {
   ValidationOptions validation;
   int keep = 10;
   bool exact_check = true;  // false: the best-ranked candidate is chosen unchecked (the paper's planner)
+  bool satisfying_search = true;  // search_where_plans_hold after the rounds (satisfying_search_spec)
 };
 [[nodiscard]] const ParamBindings<CheckParams>& check_params();
+
+// `satisfying_search`, declared by the planners that search after their
+// rounds (sampling, diffusion), not by every planner with the check.
+[[nodiscard]] ParamSpec satisfying_search_spec();
 
 // The NLopt refinement's parameters (optimizer, max_evaluations).
 [[nodiscard]] const ParamBindings<RefineOptions>& refinement_params();
@@ -78,6 +83,14 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
 // check preferring poses where every plan holds -- the chosen pose misses a
 // plan (Placement::unsatisfied, or the answer "unsatisfiable").
 [[nodiscard]] bool another_round_may_help(const Placement& placement, const CheckParams& check);
+
+// After a planner's rounds, while another round may still help (above) and
+// `satisfying_search` is on: the grid's poses where every plan holds
+// (satisfying_poses) join `pool`, the rounds' poses, and the pooled
+// candidates are validated again (finish_placement). Nothing changes when
+// the grid has no such pose.
+void search_where_plans_hold(Placement& placement, PoseBatch& pool, const PlannerInputs& in, CostSet& costs,
+                             const CheckParams& check);
 
 // Makes candidate `index` the chosen pose without any collision or support
 // check: z its resting height (resting_heights: the plane, or the top of the

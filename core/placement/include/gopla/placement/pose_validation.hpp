@@ -27,6 +27,10 @@ struct ValidationOptions {
   // turned collisions into refusals and cost as many placements as it saved
   // (docs/results.md).
   bool occupied_columns = false;
+  // How far behind an observed object surface (camera depth, m) the object
+  // is taken to be solid (OccludedSpace): its unseen back half, as the TSDF
+  // collision cost assumes it. 0: only within `tolerance` of the points.
+  double occluded_depth = 0;
   int max_checked = 1000;  // candidates checked, best first
   // A chosen pose where some plan does not hold: still returned, the plans
   // named in Placement::unsatisfied (false), or the infeasible answer
@@ -36,6 +40,10 @@ struct ValidationOptions {
   // the perceived footprints (PlanJudge), else the best-ranked free one
   // (true); or the best-ranked free one regardless of the plans (false).
   bool prefer_satisfying = true;
+  // Preferring: first a free candidate where every plan holds with this much
+  // to spare (PlanJudge::all_hold_with_margin), then one where they just hold.
+  double gap_margin = 0.02;       // m
+  double angle_margin_deg = 5.0;  // degrees
 };
 
 class PoseValidator {
