@@ -299,12 +299,19 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
   const double yaw = placement.chosen                ? placement.chosen->pose.yaw
                      : !placement.candidates.empty() ? placement.candidates.front().pose.yaw
                                                      : 0.0;
-  const PoseBatch found = satisfying_poses(judge, in, yaw, costs);
-  if (found.size() == 0) return;
-  Placement searched;
-  searched.candidates = pool_and_rank(pool, found, costs);
-  finish_placement(searched, in, check.validation, check.keep, check.exact_check);
-  placement = std::move(searched);
+  const auto validate_with = [&](const PoseBatch& found) {
+    if (found.size() == 0) return;
+    Placement searched;
+    searched.candidates = pool_and_rank(pool, found, costs);
+    finish_placement(searched, in, check.validation, check.keep, check.exact_check);
+    placement = std::move(searched);
+  };
+  validate_with(satisfying_poses(judge, in, yaw, costs));
+  // Nothing free near the plans either: the best free pose anywhere on the
+  // support, returned with the plans it misses named (best_effort) or as
+  // the best partial pose (infeasible), rather than no pose at all.
+  if (!placement.feasible && placement.reason == "no_free_space")
+    validate_with(support_grid_poses(in, yaw, costs));
 }
 
 void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {

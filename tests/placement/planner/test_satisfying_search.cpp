@@ -111,6 +111,31 @@ TEST(SatisfyingSearch, GridPosesWhereEveryPlanHolds) {
   EXPECT_EQ(placement::satisfying_poses(idle, in, 0.0, no_costs).size(), 0);
 }
 
+TEST(SatisfyingSearch, TheWholeSupportWhenNothingNearThePlansIsFree) {
+  const TableScene& scene = single_book();
+  const Plans plans = make_plans(scene, {{2, Relation::Right}});
+  const PlannerInputs in{scene.request, scene.detections, &plans, nullptr};
+  CostSet no_costs({});
+  placement::SatisfyingSearchOptions options;
+  options.max_poses = 100000;
+  const PoseBatch everywhere = placement::support_grid_poses(in, 0.0, no_costs, options);
+  ASSERT_GT(everywhere.size(), 0);
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (Eigen::Index i = 0; i < everywhere.size(); ++i) {
+    lo = lo.cwiseMin(Eigen::Vector2d(everywhere.at(i).x, everywhere.at(i).y));
+    hi = hi.cwiseMax(Eigen::Vector2d(everywhere.at(i).x, everywhere.at(i).y));
+  }
+  // Both sides of the book, over (about) the whole table, which 2 cm steps fill.
+  EXPECT_LT(lo.x(), at(scene, -0.5, 0.0).x);
+  EXPECT_GT(hi.x(), at(scene, 0.5, 0.0).x);
+  EXPECT_GE(lo.x(), scene.detections.support_min.x() - 1e-9);
+  EXPECT_LE(hi.y(), scene.detections.support_max.y() + 1e-9);
+  Detections unknown = scene.detections;
+  unknown.support_min = unknown.support_max = Eigen::Vector2d::Zero();
+  const PlannerInputs no_extent{scene.request, unknown, &plans, nullptr};
+  EXPECT_EQ(placement::support_grid_poses(no_extent, 0.0, no_costs).size(), 0);
+}
+
 TEST(SatisfyingSearch, AfterTheRoundsAPoseThatMissesAPlanIsReplaced) {
   const TableScene& scene = single_book();
   const Plans plans = make_plans(scene, {{2, Relation::Right}});
@@ -200,7 +225,8 @@ TEST(PoseValidator, AnObjectLyingFlatIsAnObstacle) {
   // A clearance above the fork's height (a noisy table's): every fork point is low.
   placement::ValidationOptions options;
   options.support_clearance = 0.02;
-  placement::choose_first_valid(ranked, *scene->detections.scene, *model, scene->detections, nullptr, options);
+  placement::choose_first_valid(ranked, *scene->detections.scene, *model, scene->detections, nullptr,
+                                options);
   ASSERT_TRUE(ranked.feasible) << ranked.reason << ": " << ranked.note;
   EXPECT_EQ(ranked.chosen->candidate, 1);
 }

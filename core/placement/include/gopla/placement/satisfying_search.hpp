@@ -27,4 +27,10 @@ struct SatisfyingSearchOptions {
 [[nodiscard]] PoseBatch satisfying_poses(const PlanJudge& judge, const PlannerInputs& in, double yaw_hint,
                                          CostSet& costs, const SatisfyingSearchOptions& options = {});
 
+// Grid poses over the whole support's extent, plans or not, the `max_poses`
+// of lowest total cost first: where to look when nothing near the plans is
+// free. Empty without a known support extent.
+[[nodiscard]] PoseBatch support_grid_poses(const PlannerInputs& in, double yaw_hint, CostSet& costs,
+                                           const SatisfyingSearchOptions& options = {});
+
 }  // namespace gopla::placement
