@@ -34,8 +34,10 @@ Eigen::Vector2d xy(const Pose2& pose) {
 template <typename Holds>
 double farthest_right(const TableScene& scene, Holds holds) {
   double last = 0;
-  for (double x = 0.12; x < 0.6; x += 0.001)
+  for (int mm = 120; mm < 600; ++mm) {
+    const double x = 0.001 * mm;
     if (holds(at(scene, x, 0.05))) last = x;
+  }
   return last;
 }
 
