@@ -290,12 +290,17 @@ bool another_round_may_help(const Placement& placement, const CheckParams& check
 
 void search_where_plans_hold(Placement& placement, PoseBatch& pool, const PlannerInputs& in, CostSet& costs,
                              const CheckParams& check) {
-  if (!check.satisfying_search || !check.exact_check || !check.validation.prefer_satisfying ||
-      !another_round_may_help(placement, check))
-    return;
+  if (!check.satisfying_search || !check.exact_check || !check.validation.prefer_satisfying) return;
   const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
   const PlanJudge judge(in.detections, in.plans, *model);
   if (!judge.active()) return;
+  // A chosen pose at the edge of a plan is worth a search too: the check
+  // prefers one with room to spare, and the grid may have it.
+  const ValidationOptions& v = check.validation;
+  const bool at_the_edge =
+      placement.chosen && !judge.all_hold_with_margin(placement.chosen->pose, placement.chosen->z,
+                                                      v.gap_margin, v.angle_margin_deg);
+  if (!another_round_may_help(placement, check) && !at_the_edge) return;
   const double yaw = placement.chosen                ? placement.chosen->pose.yaw
                      : !placement.candidates.empty() ? placement.candidates.front().pose.yaw
                                                      : 0.0;

@@ -158,6 +158,18 @@ TEST(SatisfyingSearch, AfterTheRoundsAPoseThatMissesAPlanIsReplaced) {
   ASSERT_TRUE(placement.feasible) << placement.reason << ": " << placement.note;
   EXPECT_TRUE(placement.unsatisfied.empty());
   EXPECT_GT(placement.chosen->pose.x, at(scene, 0.075, 0.05).x);
+  // A pose that holds its plan only at the edge is searched past too.
+  const placement::PlanJudge judge(scene.detections, &plans, *placement::object_model_for(scene.request));
+  const double edge = farthest_right(scene, [&](const Pose2& p) { return judge.all_hold(p, 0.0); });
+  Placement at_edge;
+  at_edge.candidates = {{at(scene, edge - 0.005, 0.05), 1.0, {}}};
+  placement::finish_placement(at_edge, in, check.validation, check.keep);
+  ASSERT_TRUE(at_edge.feasible);
+  ASSERT_TRUE(at_edge.unsatisfied.empty());
+  placement::search_where_plans_hold(at_edge, pool, in, no_costs, check);
+  ASSERT_TRUE(at_edge.feasible);
+  EXPECT_TRUE(judge.all_hold_with_margin(at_edge.chosen->pose, at_edge.chosen->z, check.validation.gap_margin,
+                                         check.validation.angle_margin_deg));
   // Switched off, the pose stays.
   check.satisfying_search = false;
   Placement kept;

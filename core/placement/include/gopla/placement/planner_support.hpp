@@ -84,8 +84,9 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
 // plan (Placement::unsatisfied, or the answer "unsatisfiable").
 [[nodiscard]] bool another_round_may_help(const Placement& placement, const CheckParams& check);
 
-// After a planner's rounds, while another round may still help (above) and
-// `satisfying_search` is on: the grid's poses where every plan holds
+// After a planner's rounds, while another round may still help (above) or
+// the chosen pose holds its plans only at their edge (without the check's
+// margins), and `satisfying_search` is on: the grid's poses where every plan holds
 // (satisfying_poses) join `pool`, the rounds' poses, and the pooled
 // candidates are validated again (finish_placement). Nothing changes when
 // the grid has no such pose.
