@@ -293,9 +293,20 @@ Resolved Resolver::resolve(const Reference& ref) const {
                                                   list.str() + "; say which (e.g. 'the left one')");
   }
   if (!ref.plural && members.size() > 1) {
-    const Detection* chosen = nearest_centre(members);
-    out.notes.push_back(plural_text(out.category, members.size()) + " match '" + ref.text + "'; took " +
-                        describe(*chosen) + ", the one nearest the middle of the support");
+    // Named by a recogniser and nothing else to choose by: the likeliest,
+    // since a second segment called the same is more often a look-alike or
+    // a fragment than a second one; the middle only between equals.
+    double best = 0;
+    for (const auto* d : members) best = std::max(best, guess_score(*d, out.category, lexicon_));
+    std::vector<const Detection*> likeliest = members;
+    if (best > 0)
+      std::erase_if(likeliest,
+                    [&](const Detection* d) { return guess_score(*d, out.category, lexicon_) < best; });
+    const Detection* chosen = nearest_centre(likeliest);
+    out.notes.push_back(
+        plural_text(out.category, members.size()) + " match '" + ref.text + "'; took " + describe(*chosen) +
+        (likeliest.size() == 1 && best > 0 ? ", the likeliest (" + two_decimals(best) + ")"
+                                           : std::string(", the one nearest the middle of the support")));
     members = {chosen};
   }
   out.members = std::move(members);

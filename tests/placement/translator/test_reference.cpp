@@ -219,6 +219,46 @@ TEST_F(RecognisedReferences, NotFoundListsTheGuesses) {
   }
 }
 
+// Two segments named tin, both likely enough to be a tin: the likelier is
+// taken, though the other stands nearer the middle; a position still chooses.
+TEST(RecognisedReferences2, OfTwoNamedTheSameTheLikeliestUnlessAPositionSays) {
+  const auto table = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
+  Detections scene;
+  scene.support_min = {-0.5, -0.4};
+  scene.support_max = {0.5, 0.4};
+  auto detection = [](int id, double x, double score) {
+    Detection d = object(id, "tin", "red", x, 0);
+    d.guesses = {{"tin", score}, {"can", 1 - score}};
+    d.score = score;
+    return d;
+  };
+  scene.items = {detection(2, 0.02, 0.6), detection(3, 0.4, 0.9)};
+  const Lexicon lexicon(table, scene);
+  const Resolver resolver(lexicon, scene, SimilarityOptions{}, "");
+  const ReferenceContext context{lexicon, [&](const std::string& c) { return resolver.count(c); }};
+  auto resolve = [&](const std::string& text) {
+    const auto r = parse_reference(tokenize(text), 0, context);
+    EXPECT_TRUE(r.has_value()) << text;
+    return resolver.resolve(r.value_or(Reference{}));
+  };
+  const Resolved plain = resolve("the tin");
+  ASSERT_EQ(plain.members.size(), 1u);
+  EXPECT_EQ(plain.members.front()->id, 3);
+  ASSERT_FALSE(plain.notes.empty());
+  EXPECT_NE(plain.notes.back().find("the likeliest (0.90)"), std::string::npos) << plain.notes.back();
+  EXPECT_EQ(resolve("the left tin").members.front()->id, 2);
+  // Equally likely: the one nearest the middle, as with labels.
+  scene.items[1].guesses = {{"tin", 0.6}, {"can", 0.4}};
+  const Lexicon same_lexicon(table, scene);
+  const Resolver same(same_lexicon, scene, SimilarityOptions{}, "");
+  const ReferenceContext same_context{same_lexicon, [&](const std::string& c) { return same.count(c); }};
+  const auto r = parse_reference(tokenize("the tin"), 0, same_context);
+  ASSERT_TRUE(r.has_value());
+  const Resolved tie = same.resolve(*r);
+  EXPECT_EQ(tie.members.front()->id, 2);
+  EXPECT_NE(tie.notes.back().find("nearest the middle"), std::string::npos) << tie.notes.back();
+}
+
 // Guessed only: two unnamed segments both give "canister" a little; the
 // likeliest stands for it, a position chooses between them, and a guess
 // under least_guess names nothing.
