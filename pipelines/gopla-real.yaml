@@ -8,6 +8,11 @@
 # the segments whose guesses give it at least 1 % stand for it (least_guess,
 # chosen on generated scenes: syn-hard dev seed 1, SR 44 at 5 %, 48 at 1 %,
 # 48 at 0.1 %; docs/results.md).
+# The support band is 6 mm (10 mm elsewhere), so that a fork, a phone or
+# a pencil lying flat is an object: chosen on generated scenes (dev seed 1,
+# syn-easy / syn-hard: 10 mm SR 56 / 49, segmentation F 0.70 / 0.72;
+# 8 mm 60 / 48; 6 mm 60 / 55, F 0.73 / 0.77; 4 mm 21 / 35, the table's
+# noise becomes objects; docs/results.md).
 #   gopla place --pipeline pipelines/gopla-real.yaml --scene frame.pcd \
 #     --object mug.obj --instruction "put the mug in front of the bowl"
 gopla: 1
@@ -15,6 +20,7 @@ extends: gopla-offline-lccp.yaml
 name: gopla-real
 stages:
   - id: detect
-    params: { recogniser: models/recogniser.pt, min_score: 0.5, top_k: 3 }
+    params: { recogniser: models/recogniser.pt, min_score: 0.5, top_k: 3, min_height: 0.006,
+              distance_threshold: 0.006 }
   - id: translate
     params: { least_guess: 0.01 }

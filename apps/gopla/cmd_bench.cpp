@@ -128,10 +128,13 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   std::string table = evaluation::markdown_table(runs, columns);
   // The detectors' instances against the real frames' labels (docs/benchmark.md).
   if (const std::string segmentation = evaluation::segmentation_markdown(runs); !segmentation.empty())
-    table += "\nSegmentation of the real frames (class-agnostic, against their labels):\n\n" + segmentation;
+    table +=
+        "\nSegmentation (class-agnostic, against the labels: the real frames', the generated scenes' "
+        "masks):\n\n" +
+        segmentation;
   if (const std::string recognition = evaluation::recognition_markdown(runs); !recognition.empty())
-    table += "\nNames of the real frames' objects (against objects.yaml; a missed object is wrong):\n\n" +
-             recognition;
+    table +=
+        "\nNames of the labelled objects (against objects.yaml; a missed object is wrong):\n\n" + recognition;
   if (const std::string colours = evaluation::colour_markdown(runs); !colours.empty())
     table +=
         "\nColour names of the real frames' objects (against data/bench/real_colours.yaml, objects found at "

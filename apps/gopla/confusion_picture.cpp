@@ -87,7 +87,7 @@ std::size_t write_confusion_picture(const std::vector<evaluation::PipelineRun>& 
                                     const std::filesystem::path& file) {
   std::vector<cv::Mat> panels;
   for (const evaluation::PipelineRun& run : runs) {
-    const evaluation::RecognitionSummary r = evaluation::recognition_of(run.outcomes);
+    const evaluation::RecognitionSummary r = evaluation::recognition_of(run.outcomes, "real");
     if (r.objects > 0) panels.push_back(panel(run.name, r));
   }
   if (panels.empty()) return 0;

@@ -88,15 +88,18 @@ TEST_F(BenchCli, PrintsTheTableAndWritesTheReport) {
       EXPECT_LE(rates.at("SR").get<double>(), rates.at("PP").get<double>());
     }
     EXPECT_FALSE(p.at("latency_ms").empty());
-    if (have_real_data()) {
-      // Both pipelines detect with gt_instances: their masks are the labels.
-      const auto& seg = p.at("segmentation");
-      EXPECT_GE(seg.at("frames").get<int>(), 1);
-      EXPECT_DOUBLE_EQ(seg.at("f_measure").get<double>(), 1.0) << seg.dump();
-      EXPECT_EQ(seg.at("found"), seg.at("objects")) << seg.dump();
-    } else {
-      EXPECT_FALSE(p.contains("segmentation"));
+    // Both pipelines detect with gt_instances: their masks are the labels,
+    // the real frames' and the generated scenes' alike, scored per split.
+    const auto& segmentation = p.at("segmentation");
+    EXPECT_EQ(segmentation.size(), splits) << segmentation.dump();
+    EXPECT_EQ(segmentation.contains("real"), have_real_data());
+    for (const auto& [split, seg] : segmentation.items()) {
+      EXPECT_GE(seg.at("frames").get<int>(), 1) << split;
+      EXPECT_DOUBLE_EQ(seg.at("f_measure").get<double>(), 1.0) << split << seg.dump();
+      EXPECT_EQ(seg.at("found"), seg.at("objects")) << split << seg.dump();
+      EXPECT_GT(seg.at("objects").get<int>(), 0) << split;
     }
+    EXPECT_TRUE(p.at("recognition").contains("syn-easy"));
     for (const auto& c : p.at("cases")) {
       EXPECT_TRUE(c.contains("status"));
       if (c.at("status") == "placed") {

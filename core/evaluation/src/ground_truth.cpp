@@ -1,5 +1,7 @@
 #include "gopla/evaluation/ground_truth.hpp"
 
+#include <filesystem>
+
 #include <cmath>
 #include <optional>
 
@@ -19,8 +21,8 @@ struct GroundTruth::Impl {
   std::vector<Eigen::Vector2d> support_hull;
   std::optional<MeshJudge> meshes;
   std::optional<CloudJudge> cloud;
-  std::vector<int> object_labels;             // real frames: per point, the object's instance id (0 = none)
-  std::map<int, std::string> object_classes;  // real frames: id -> class, the support left out
+  std::vector<int> object_labels;             // per point, the object's instance id (0 = none)
+  std::map<int, std::string> object_classes;  // id -> class, the support left out
 };
 
 GroundTruth::GroundTruth() : impl_(std::make_unique<Impl>()) {}
@@ -79,7 +81,20 @@ GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& opti
 }
 
 GroundTruth GroundTruth::for_case(const BenchCase& bench_case, const JudgeOptions& options) {
-  if (bench_case.layout) return from_layout(*bench_case.layout, options);
+  if (bench_case.layout) {
+    GroundTruth truth = from_layout(*bench_case.layout, options);
+    // A generated scene's instance masks are its labels: the detectors'
+    // segmentation and names are scored on them as on the real frames.
+    if (std::filesystem::is_regular_file(bench_case.scene / "instances.png")) {
+      const Scene scene = geometry::read_scene(bench_case.scene);
+      if (scene.cloud.has_instance()) {
+        truth.impl_->object_labels = object_ids(scene);
+        truth.impl_->object_classes = scene.frame.classes;
+        truth.impl_->object_classes.erase(scene.support_instance);
+      }
+    }
+    return truth;
+  }
   geometry::SceneReadOptions read;
   read.objects_file = bench_case.objects;
   return from_scene(geometry::read_scene(bench_case.scene, read), options);

@@ -85,19 +85,29 @@ namespace {
 
 // The outcome that scores each real frame: its first case with a segmentation
 // (the runner scores recognition with it).
-std::vector<const CaseOutcome*> frame_scores(const std::vector<CaseOutcome>& outcomes) {
+std::vector<const CaseOutcome*> frame_scores(const std::vector<CaseOutcome>& outcomes,
+                                             const std::string& split) {
   std::vector<const CaseOutcome*> out;
   std::set<std::string> seen;
   for (const CaseOutcome& o : outcomes)
-    if (o.segmentation && seen.insert(o.scene).second) out.push_back(&o);
+    if (o.segmentation && (split.empty() || o.split == split) && seen.insert(o.scene).second)
+      out.push_back(&o);
+  return out;
+}
+
+// The splits, in their first appearance's order, with a scored frame.
+std::vector<std::string> scored_splits(const std::vector<CaseOutcome>& outcomes) {
+  std::vector<std::string> out;
+  for (const CaseOutcome& o : outcomes)
+    if (o.segmentation && std::find(out.begin(), out.end(), o.split) == out.end()) out.push_back(o.split);
   return out;
 }
 
 }  // namespace
 
-SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
+SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes, const std::string& split) {
   SegmentationSummary sum;
-  for (const CaseOutcome* o : frame_scores(outcomes)) {
+  for (const CaseOutcome* o : frame_scores(outcomes, split)) {
     const SegmentationScore& s = *o->segmentation;
     ++sum.frames;
     sum.precision += s.precision;
@@ -115,9 +125,9 @@ SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes) {
   return sum;
 }
 
-RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes) {
+RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes, const std::string& split) {
   RecognitionSummary sum;
-  for (const CaseOutcome* o : frame_scores(outcomes))
+  for (const CaseOutcome* o : frame_scores(outcomes, split))
     if (o->recognition) sum.add(*o->recognition);
   return sum;
 }
@@ -125,23 +135,27 @@ RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes) {
 std::string recognition_markdown(const std::vector<PipelineRun>& runs) {
   std::string out;
   for (const PipelineRun& run : runs) {
-    const RecognitionSummary r = recognition_of(run.outcomes);
-    if (r.objects == 0) continue;
-    out += fmt::format("| {} | {} | {:.1f} | {:.1f} |", run.name, r.objects,
-                       RecognitionSummary::percent(r.top1, r.objects),
-                       RecognitionSummary::percent(r.top3, r.objects));
-    std::string classes;
-    for (const auto& [name, c] : r.per_class)
-      classes += fmt::format("{}{} {}/{}", classes.empty() ? " " : ", ", name, c.top1, c.objects);
-    out += classes + " |\n";
+    for (const std::string& split : scored_splits(run.outcomes)) {
+      const RecognitionSummary r = recognition_of(run.outcomes, split);
+      if (r.objects == 0) continue;
+      out += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} |", run.name, split, r.objects,
+                         RecognitionSummary::percent(r.top1, r.objects),
+                         RecognitionSummary::percent(r.top3, r.objects));
+      std::string classes;
+      for (const auto& [name, c] : r.per_class)
+        classes += fmt::format("{}{} {}/{}", classes.empty() ? " " : ", ", name, c.top1, c.objects);
+      out += classes + " |\n";
+    }
   }
   if (out.empty()) return out;
-  return "| pipeline | objects | top-1 % | top-3 % | top-1 per class |\n|---|---:|---:|---:|---|\n" + out;
+  return "| pipeline | split | objects | top-1 % | top-3 % | top-1 per class "
+         "|\n|---|---|---:|---:|---:|---|\n" +
+         out;
 }
 
-ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes) {
+ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes, const std::string& split) {
   ColourSummary sum;
-  for (const CaseOutcome* o : frame_scores(outcomes))
+  for (const CaseOutcome* o : frame_scores(outcomes, split))
     if (o->colours) sum.add(*o->colours);
   return sum;
 }
@@ -175,14 +189,16 @@ std::string colour_markdown(const std::vector<PipelineRun>& runs) {
 std::string segmentation_markdown(const std::vector<PipelineRun>& runs) {
   std::string out;
   for (const PipelineRun& run : runs) {
-    const SegmentationSummary s = segmentation_of(run.outcomes);
-    if (s.frames == 0) continue;
-    out += fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {}/{} ({:.1f} %) |\n", run.name, s.frames,
-                       s.precision, s.recall, s.f_measure, s.found, s.objects, s.found_percent());
+    for (const std::string& split : scored_splits(run.outcomes)) {
+      const SegmentationSummary s = segmentation_of(run.outcomes, split);
+      if (s.frames == 0) continue;
+      out += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {}/{} ({:.1f} %) |\n", run.name, split,
+                         s.frames, s.precision, s.recall, s.f_measure, s.found, s.objects, s.found_percent());
+    }
   }
   if (out.empty()) return out;
-  return "| pipeline | frames | overlap P | overlap R | overlap F | found at IoU ≥ 0.5 |\n"
-         "|---|---:|---:|---:|---:|---:|\n" +
+  return "| pipeline | split | frames | overlap P | overlap R | overlap F | found at IoU ≥ 0.5 |\n"
+         "|---|---|---:|---:|---:|---:|---:|\n" +
          out;
 }
 
@@ -311,43 +327,51 @@ nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInf
     nlohmann::json entry = {{"name", run.name},      {"file", run.file.generic_string()},
                             {"rates", rates},        {"failures", failures},
                             {"latency_ms", latency}, {"cases", cases}};
-    if (const SegmentationSummary seg = segmentation_of(run.outcomes); seg.frames > 0) {
-      entry["segmentation"] = {{"frames", seg.frames},
+    nlohmann::json segmentation = nlohmann::json::object(), recognition = nlohmann::json::object(),
+                   colour_naming = nlohmann::json::object();
+    for (const std::string& split : scored_splits(run.outcomes)) {
+      if (const SegmentationSummary seg = segmentation_of(run.outcomes, split); seg.frames > 0) {
+        segmentation[split] = {{"frames", seg.frames},
                                {"precision", seg.precision},
                                {"recall", seg.recall},
                                {"f_measure", seg.f_measure},
                                {"objects", seg.objects},
                                {"found", seg.found},
                                {"found_percent", seg.found_percent()}};
-    }
-    if (const RecognitionSummary rec = recognition_of(run.outcomes); rec.objects > 0) {
-      nlohmann::json per_class = nlohmann::json::object();
-      for (const auto& [name, c] : rec.per_class)
-        per_class[name] = {{"objects", c.objects}, {"top1", c.top1}, {"top3", c.top3}};
-      nlohmann::json confusion = nlohmann::json::object();
-      for (const auto& [truth, row] : rec.confusion)
-        for (const auto& [predicted, n] : row)
-          confusion[truth][predicted.empty() ? "(not found)" : predicted] = n;
-      entry["recognition"] = {{"objects", rec.objects},
+      }
+      if (const RecognitionSummary rec = recognition_of(run.outcomes, split); rec.objects > 0) {
+        nlohmann::json per_class = nlohmann::json::object();
+        for (const auto& [name, c] : rec.per_class)
+          per_class[name] = {{"objects", c.objects}, {"top1", c.top1}, {"top3", c.top3}};
+        nlohmann::json confusion = nlohmann::json::object();
+        for (const auto& [truth, row] : rec.confusion)
+          for (const auto& [predicted, n] : row)
+            confusion[truth][predicted.empty() ? "(not found)" : predicted] = n;
+        recognition[split] = {{"objects", rec.objects},
                               {"top1", rec.top1},
                               {"top3", rec.top3},
                               {"top1_percent", RecognitionSummary::percent(rec.top1, rec.objects)},
                               {"top3_percent", RecognitionSummary::percent(rec.top3, rec.objects)},
                               {"per_class", per_class},
                               {"confusion", confusion}};
-    }
-    if (const ColourSummary col = colours_of(run.outcomes); col.objects > 0) {
-      nlohmann::json confusion = nlohmann::json::object();
-      for (const auto& [truth, row] : col.confusion)
-        for (const auto& [predicted, n] : row) confusion[truth][predicted.empty() ? "(none)" : predicted] = n;
-      entry["colour_naming"] = {{"objects", col.objects},
+      }
+      if (const ColourSummary col = colours_of(run.outcomes, split); col.objects > 0) {
+        nlohmann::json confusion = nlohmann::json::object();
+        for (const auto& [truth, row] : col.confusion)
+          for (const auto& [predicted, n] : row)
+            confusion[truth][predicted.empty() ? "(none)" : predicted] = n;
+        colour_naming[split] = {{"objects", col.objects},
                                 {"found", col.found},
                                 {"main", col.main},
                                 {"accepted", col.accepted},
                                 {"main_percent", ColourSummary::percent(col.main, col.found)},
                                 {"accepted_percent", ColourSummary::percent(col.accepted, col.found)},
                                 {"confusion", confusion}};
+      }
     }
+    if (!segmentation.empty()) entry["segmentation"] = segmentation;
+    if (!recognition.empty()) entry["recognition"] = recognition;
+    if (!colour_naming.empty()) entry["colour_naming"] = colour_naming;
     pipelines.push_back(entry);
   }
   return {{"gopla_bench", 1},

@@ -50,10 +50,11 @@ class GroundTruth {
   // The anchor's footprint in the evaluation frame; null when the scene has no such instance.
   [[nodiscard]] const geometry::Footprint* footprint(int id) const;
   [[nodiscard]] const std::vector<Eigen::Vector2d>& support_hull() const;
-  // A real frame's labelled objects, per cloud point: the instance id, 0 for
-  // the support and unlabelled points (empty for synthetic cases).
+  // The labelled objects, per cloud point: the instance id, 0 for the
+  // support and unlabelled points (a real frame's labels, a generated
+  // scene's instance masks; empty for a layout without its scene folder).
   [[nodiscard]] const std::vector<int>& object_labels() const;
-  // A real frame's class names of its labelled objects (id -> class); empty for synthetic cases.
+  // The class names of the labelled objects (id -> class); empty with no labels.
   [[nodiscard]] const std::map<int, std::string>& object_classes() const;
 
   // The verdict for `object` placed at T_camera_object. A plan whose anchor

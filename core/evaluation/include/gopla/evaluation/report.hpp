@@ -59,8 +59,9 @@ struct StageLatency {
 [[nodiscard]] std::vector<std::pair<std::string, std::size_t>> failure_counts(
     const std::vector<CaseOutcome>& outcomes, const std::string& split = {});
 
-// The detectors' segmentation of the real frames (CaseOutcome::segmentation):
-// each frame scored once (its first case), precision / recall / F averaged
+// The detectors' segmentation (CaseOutcome::segmentation: the real frames,
+// and the generated scenes, whose instance masks are their labels), of
+// `split` only when given: each frame scored once (its first case), precision / recall / F averaged
 // over the frames as the OSD / UOIS papers do, objects found at IoU >= 0.5
 // summed over them.
 struct SegmentationSummary {
@@ -71,27 +72,30 @@ struct SegmentationSummary {
     return objects == 0 ? 0.0 : 100.0 * double(found) / double(objects);
   }
 };
-[[nodiscard]] SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes);
+[[nodiscard]] SegmentationSummary segmentation_of(const std::vector<CaseOutcome>& outcomes,
+                                                  const std::string& split = {});
 
-// The names of the real frames' objects (CaseOutcome::recognition), each
-// frame counted once (its first case).
-[[nodiscard]] RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes);
+// The names of the labelled objects (CaseOutcome::recognition), each frame
+// counted once (its first case); of `split` only when given.
+[[nodiscard]] RecognitionSummary recognition_of(const std::vector<CaseOutcome>& outcomes,
+                                                const std::string& split = {});
 
-// Rows = pipelines with scored frames: objects, top-1 and top-3 percent, top-1
-// hits per class (GitHub markdown); empty when no pipeline has any.
+// Rows = pipelines x splits with scored frames: objects, top-1 and top-3
+// percent, top-1 hits per class (GitHub markdown); empty when none has any.
 [[nodiscard]] std::string recognition_markdown(const std::vector<PipelineRun>& runs);
 
-// The colours of the real frames' objects (CaseOutcome::colours), each frame
-// counted once (its first case).
-[[nodiscard]] ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes);
+// The colours of the annotated objects (CaseOutcome::colours), each frame
+// counted once (its first case); of `split` only when given.
+[[nodiscard]] ColourSummary colours_of(const std::vector<CaseOutcome>& outcomes,
+                                       const std::string& split = {});
 
 // Rows = pipelines with annotated frames: objects found, main colour and
 // accepted colour percent, the commonest confusions (GitHub markdown); empty
 // when no pipeline has any.
 [[nodiscard]] std::string colour_markdown(const std::vector<PipelineRun>& runs);
 
-// Rows = pipelines with scored frames: frames, overlap P / R / F, objects
-// found at IoU >= 0.5 (GitHub markdown); empty when no pipeline has any.
+// Rows = pipelines x splits with scored frames: frames, overlap P / R / F,
+// objects found at IoU >= 0.5 (GitHub markdown); empty when none has any.
 [[nodiscard]] std::string segmentation_markdown(const std::vector<PipelineRun>& runs);
 
 // Rows = pipelines, columns = PA / PP / SR for each split, each with its
@@ -107,10 +111,11 @@ struct ReportInfo {
 };
 
 // {gopla_bench: 1, splits, seed, command, metrics (definitions), pipelines: [{name, file,
-//  rates: {split: {...}}, failures: {split: {reason: count}}, segmentation (real frames scored: {frames,
-//  precision, recall, f_measure, objects, found, found_percent}), recognition (their names: {objects, top1,
-//  top3, top1_percent, top3_percent, per_class, confusion: {true: {predicted: n}}}), colour_naming (their
-//  colours: {objects, found, main, accepted, main_percent, accepted_percent, confusion}), latency_ms: [...],
+//  rates: {split: {...}}, failures: {split: {reason: count}}, segmentation (per split with scored frames:
+//  {split: {frames, precision, recall, f_measure, objects, found, found_percent}}), recognition (their names,
+//  per split: {split: {objects, top1, top3, top1_percent, top3_percent, per_class, confusion: {true:
+//  {predicted: n}}}}), colour_naming (their colours, per split with annotations: {split: {objects, found,
+//  main, accepted, main_percent, accepted_percent, confusion}}), latency_ms: [...],
 //  cases: [{id, split, status, success, accurate, plausible, failure, plans: [...], colliding, pose,
 //  predicted, segmentation, recognition: [{id, class, predicted, top1, top3}], colours: [{id, colours,
 //  predicted, found, main, accepted}], stage_ms, total_ms}]}]}
