@@ -57,6 +57,20 @@ const ParamBindings<CheckParams>& check_params() {
                             "`unsatisfied`; infeasible answers `unsatisfiable`, that pose kept as the best "
                             "partial one"),
               [](O& o, const std::string& v) { o.validation.unsatisfied_is_infeasible = v == "infeasible"; })
+          .bind_with<double>(
+              ParamSpec::real("margin_gap")
+                  .def(0.02)
+                  .range(0.0, 0.2)
+                  .describe("preferring plans that hold: first a pose whose gaps are this much "
+                            "under the largest (m), then one where they just hold"),
+              [](O& o, double v) { o.validation.gap_margin = v; })
+          .bind_with<double>(ParamSpec::real("margin_angle")
+                                 .def(5.0)
+                                 .range(0.0, 45.0)
+                                 .describe("preferring plans that hold: first a pose whose directions are "
+                                           "this many degrees inside their sector, then one where they just "
+                                           "hold"),
+                             [](O& o, double v) { o.validation.angle_margin_deg = v; })
           .bind_with<bool>(
               ParamSpec::boolean("prefer_satisfying")
                   .def(true)

@@ -61,6 +61,15 @@ TEST(PlanJudge, TheMarginKeepsPosesAwayFromTheEdgeOfAPlan) {
   placement::choose_first_valid(ranked, *scene.detections.scene, *model, scene.detections, &right);
   ASSERT_TRUE(ranked.feasible) << ranked.reason << ": " << ranked.note;
   EXPECT_EQ(ranked.chosen->candidate, 1);
+  // Without margins the better-ranked one at the edge is taken.
+  placement::ValidationOptions no_margin;
+  no_margin.gap_margin = 0;
+  no_margin.angle_margin_deg = 0;
+  Placement plain;
+  plain.candidates = {{at(scene, edge - 0.005, 0.05), 1.0, {}}, {at(scene, 0.2, 0.05), 2.0, {}}};
+  placement::choose_first_valid(plain, *scene.detections.scene, *model, scene.detections, &right, no_margin);
+  ASSERT_TRUE(plain.feasible);
+  EXPECT_EQ(plain.chosen->candidate, 0);
   // Only the edge one is there: it is taken, since every plan still holds.
   Placement edge_only;
   edge_only.candidates = {{at(scene, -0.2, 0.05), 1.0, {}}, {at(scene, edge - 0.005, 0.05), 2.0, {}}};
