@@ -25,6 +25,17 @@ struct GroundTruth::Impl {
   std::map<int, std::string> object_classes;  // id -> class, the support left out
 };
 
+namespace {
+
+// The scene's objects as the labels segmentation and names are scored on.
+void take_labels(const Scene& scene, std::vector<int>& labels, std::map<int, std::string>& classes) {
+  labels = object_ids(scene);
+  classes = scene.frame.classes;
+  classes.erase(scene.support_instance);
+}
+
+}  // namespace
+
 GroundTruth::GroundTruth() : impl_(std::make_unique<Impl>()) {}
 GroundTruth::~GroundTruth() = default;
 GroundTruth::GroundTruth(GroundTruth&&) noexcept = default;
@@ -74,9 +85,7 @@ GroundTruth GroundTruth::from_scene(const Scene& scene, const JudgeOptions& opti
   if (table.empty()) throw InputError(scene.source + ": the support instance has no points");
   impl.support_hull = geometry::convex_hull(table);
   impl.cloud.emplace(cloud, scene.support_instance, impl.support_hull, options.plausibility);
-  impl.object_labels = object_ids(scene);
-  impl.object_classes = scene.frame.classes;
-  impl.object_classes.erase(scene.support_instance);
+  take_labels(scene, impl.object_labels, impl.object_classes);
   return truth;
 }
 
@@ -87,11 +96,8 @@ GroundTruth GroundTruth::for_case(const BenchCase& bench_case, const JudgeOption
     // segmentation and names are scored on them as on the real frames.
     if (std::filesystem::is_regular_file(bench_case.scene / "instances.png")) {
       const Scene scene = geometry::read_scene(bench_case.scene);
-      if (scene.cloud.has_instance()) {
-        truth.impl_->object_labels = object_ids(scene);
-        truth.impl_->object_classes = scene.frame.classes;
-        truth.impl_->object_classes.erase(scene.support_instance);
-      }
+      if (scene.cloud.has_instance())
+        take_labels(scene, truth.impl_->object_labels, truth.impl_->object_classes);
     }
     return truth;
   }

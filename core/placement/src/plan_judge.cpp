@@ -31,14 +31,21 @@ PlanJudge::PlanJudge(const Detections& detections, const Plans* plans, const Obj
   }
 }
 
+std::optional<geometry::Footprint> PlanJudge::object_footprint(const Pose2& pose, double z) const {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !std::isfinite(z))
+    return std::nullopt;
+  return geometry::footprint_of(support_T_object(pose, z) * outline_);
+}
+
 std::vector<geometry::PlanCheck> PlanJudge::failed(const Pose2& pose, double z) const {
   std::vector<geometry::PlanCheck> out;
   if (!active()) return out;
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !std::isfinite(z)) {
+  const std::optional<geometry::Footprint> footprint = object_footprint(pose, z);
+  if (!footprint) {
     for (const Plan& plan : plans_) out.push_back({plan, false, 0, 0, "direction"});
     return out;
   }
-  const geometry::Footprint object = geometry::footprint_of(support_T_object(pose, z) * outline_);
+  const geometry::Footprint& object = *footprint;
   for (const Plan& plan : plans_) {
     geometry::PlanCheck check = geometry::check_plan(anchors_.at(plan.anchor_id), object, plan, options_);
     if (!check.holds) out.push_back(std::move(check));
@@ -48,12 +55,11 @@ std::vector<geometry::PlanCheck> PlanJudge::failed(const Pose2& pose, double z) 
 
 bool PlanJudge::all_hold_with_margin(const Pose2& pose, double z, double gap, double angle_deg) const {
   if (!active()) return true;
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !std::isfinite(z))
-    return false;
-  const geometry::Footprint object = geometry::footprint_of(support_T_object(pose, z) * outline_);
+  const std::optional<geometry::Footprint> object = object_footprint(pose, z);
+  if (!object) return false;
   for (const Plan& plan : plans_) {
     const geometry::PlanCheck check =
-        geometry::check_plan(anchors_.at(plan.anchor_id), object, plan, options_);
+        geometry::check_plan(anchors_.at(plan.anchor_id), *object, plan, options_);
     if (!check.holds) return false;
     if (plan.relation == Relation::On) continue;
     if (check.gap > options_.max_gap - gap || check.angle_error_deg > options_.half_width_deg - angle_deg)

@@ -180,15 +180,20 @@ std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet&
   return out;
 }
 
-std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
-                                         const CostSet& costs) {
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(poses.size()));
+std::vector<Eigen::Index> cost_order(const Eigen::ArrayXd& total) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(total.size()));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
     const double ta = std::isfinite(total(a)) ? total(a) : std::numeric_limits<double>::infinity();
     const double tb = std::isfinite(total(b)) ? total(b) : std::numeric_limits<double>::infinity();
     return ta < tb;
   });
+  return order;
+}
+
+std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
+                                         const CostSet& costs) {
+  const std::vector<Eigen::Index> order = cost_order(total);
   std::vector<Candidate> out;
   out.reserve(order.size());
   for (const Eigen::Index i : order) out.push_back({poses.at(i), total(i), costs.breakdown(i)});
@@ -263,17 +268,21 @@ std::vector<std::string> unsatisfied_plans(const Placement& placement, const Pla
 }  // namespace
 
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
-                      int keep, bool exact_check) {
+                      int keep, bool exact_check, const PlanJudge* judge) {
   // Held, not a reference to *object_model_for(): a model loaded for this
   // call (no request.object_model) lives only as long as its pointer.
   const std::shared_ptr<const ObjectModel> model = object_model_for(in.request);
   // One judge for the choice and for naming what the chosen pose misses:
   // its anchors' footprints are a pass over the scene cloud.
-  std::optional<PlanJudge> judge;
+  std::optional<PlanJudge> own_judge;
+  const auto judge_needed = [&]() -> const PlanJudge& {
+    if (judge == nullptr) judge = &own_judge.emplace(in.detections, in.plans, *model);
+    return *judge;
+  };
   if (exact_check) {
     const Scene& scene = scene_of(in.detections, "the pose validation");
-    if (options.prefer_satisfying) judge.emplace(in.detections, in.plans, *model);
-    choose_first_valid(placement, scene, *model, in.detections, in.plans, options, judge ? &*judge : nullptr);
+    choose_first_valid(placement, scene, *model, in.detections, in.plans, options,
+                       options.prefer_satisfying ? &judge_needed() : nullptr);
   } else {
     choose_unchecked(placement, in, 0);
   }
@@ -285,8 +294,8 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
     placement.chosen->candidate = static_cast<int>(limit - 1);
   }
   if (placement.candidates.size() > limit) placement.candidates.resize(limit);
-  if (placement.chosen && !judge) judge.emplace(in.detections, in.plans, *model);
-  placement.unsatisfied = judge ? unsatisfied_plans(placement, *judge) : std::vector<std::string>{};
+  placement.unsatisfied =
+      placement.chosen ? unsatisfied_plans(placement, judge_needed()) : std::vector<std::string>{};
   if (!placement.unsatisfied.empty() && options.unsatisfied_is_infeasible && placement.feasible) {
     placement.feasible = false;
     placement.reason = "unsatisfiable";
@@ -322,7 +331,7 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
     if (found.size() == 0) return;
     Placement searched;
     searched.candidates = pool_and_rank(pool, found, costs);
-    finish_placement(searched, in, check.validation, check.keep, check.exact_check);
+    finish_placement(searched, in, check.validation, check.keep, check.exact_check, &judge);
     placement = std::move(searched);
   };
   validate_with(satisfying_poses(judge, in, yaw, costs));

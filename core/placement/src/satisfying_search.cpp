@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gopla/kernel/error.hpp"
+#include "gopla/placement/planner_support.hpp"
 #include "gopla/types/resting_height.hpp"
 
 namespace gopla::placement {
@@ -45,6 +46,15 @@ PoseBatch grid_over(const Eigen::AlignedBox2d& region, double yaw_hint,
   return grid;
 }
 
+// The rows of `poses` at `rows`, in that order.
+PoseBatch rows_of(const PoseBatch& poses, const std::vector<Eigen::Index>& rows) {
+  PoseBatch out;
+  out.poses.resize(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    out.poses.row(static_cast<Eigen::Index>(r)) = poses.poses.row(rows[r]);
+  return out;
+}
+
 // The `max_poses` of `poses` with the lowest total cost, best first (the
 // given order without cost terms).
 PoseBatch lowest_cost(const PoseBatch& poses, CostSet& costs, int max_poses) {
@@ -53,18 +63,10 @@ PoseBatch lowest_cost(const PoseBatch& poses, CostSet& costs, int max_poses) {
   if (!costs.empty() && poses.size() > 0) {
     Eigen::ArrayXd total;
     costs.evaluate(poses, total);
-    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-      const double ta = std::isfinite(total(a)) ? total(a) : HUGE_VAL;
-      const double tb = std::isfinite(total(b)) ? total(b) : HUGE_VAL;
-      return ta < tb;
-    });
+    order = cost_order(total);
   }
   order.resize(std::min<std::size_t>(order.size(), static_cast<std::size_t>(max_poses)));
-  PoseBatch out;
-  out.poses.resize(static_cast<Eigen::Index>(order.size()), 3);
-  for (std::size_t r = 0; r < order.size(); ++r)
-    out.poses.row(static_cast<Eigen::Index>(r)) = poses.poses.row(order[r]);
-  return out;
+  return rows_of(poses, order);
 }
 
 std::optional<Eigen::AlignedBox2d> support_extent(const Detections& detections) {
@@ -87,11 +89,7 @@ PoseBatch satisfying_poses(const PlanJudge& judge, const PlannerInputs& in, doub
   std::vector<Eigen::Index> holding;
   for (Eigen::Index r = 0; r < grid.size(); ++r)
     if (judge.all_hold(grid.at(r), z(r))) holding.push_back(r);
-  PoseBatch kept;
-  kept.poses.resize(static_cast<Eigen::Index>(holding.size()), 3);
-  for (std::size_t r = 0; r < holding.size(); ++r)
-    kept.poses.row(static_cast<Eigen::Index>(r)) = grid.poses.row(holding[r]);
-  return lowest_cost(kept, costs, options.max_poses);
+  return lowest_cost(rows_of(grid, holding), costs, options.max_poses);
 }
 
 PoseBatch support_grid_poses(const PlannerInputs& in, double yaw_hint, CostSet& costs,

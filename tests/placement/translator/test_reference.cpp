@@ -219,6 +219,16 @@ TEST_F(RecognisedReferences, NotFoundListsTheGuesses) {
   }
 }
 
+// `text` parsed as a reference and resolved among `scene`'s detections.
+Resolved resolve_in(const Lexicon& lexicon, const Detections& scene, const SimilarityOptions& options,
+                    const std::string& text) {
+  const Resolver resolver(lexicon, scene, options, "");
+  const ReferenceContext context{lexicon, [&](const std::string& c) { return resolver.count(c); }};
+  const auto r = parse_reference(tokenize(text), 0, context);
+  EXPECT_TRUE(r.has_value()) << text;
+  return resolver.resolve(r.value_or(Reference{}));
+}
+
 // Two segments named tin, both likely enough to be a tin: the likelier is
 // taken, though the other stands nearer the middle; a position still chooses.
 TEST(RecognisedReferences2, OfTwoNamedTheSameTheLikeliestUnlessAPositionSays) {
@@ -234,13 +244,7 @@ TEST(RecognisedReferences2, OfTwoNamedTheSameTheLikeliestUnlessAPositionSays) {
   };
   scene.items = {detection(2, 0.02, 0.6), detection(3, 0.4, 0.9)};
   const Lexicon lexicon(table, scene);
-  const Resolver resolver(lexicon, scene, SimilarityOptions{}, "");
-  const ReferenceContext context{lexicon, [&](const std::string& c) { return resolver.count(c); }};
-  auto resolve = [&](const std::string& text) {
-    const auto r = parse_reference(tokenize(text), 0, context);
-    EXPECT_TRUE(r.has_value()) << text;
-    return resolver.resolve(r.value_or(Reference{}));
-  };
+  auto resolve = [&](const std::string& text) { return resolve_in(lexicon, scene, {}, text); };
   const Resolved plain = resolve("the tin");
   ASSERT_EQ(plain.members.size(), 1u);
   EXPECT_EQ(plain.members.front()->id, 3);
@@ -250,11 +254,8 @@ TEST(RecognisedReferences2, OfTwoNamedTheSameTheLikeliestUnlessAPositionSays) {
   // Equally likely: the one nearest the middle, as with labels.
   scene.items[1].guesses = {{"tin", 0.6}, {"can", 0.4}};
   const Lexicon same_lexicon(table, scene);
-  const Resolver same(same_lexicon, scene, SimilarityOptions{}, "");
-  const ReferenceContext same_context{same_lexicon, [&](const std::string& c) { return same.count(c); }};
-  const auto r = parse_reference(tokenize("the tin"), 0, same_context);
-  ASSERT_TRUE(r.has_value());
-  const Resolved tie = same.resolve(*r);
+  const Resolved tie = resolve_in(same_lexicon, scene, {}, "the tin");
+  ASSERT_EQ(tie.members.size(), 1u);
   EXPECT_EQ(tie.members.front()->id, 2);
   EXPECT_NE(tie.notes.back().find("nearest the middle"), std::string::npos) << tie.notes.back();
 }
@@ -278,13 +279,7 @@ TEST(GuessedReferences, APositionChoosesAmongGuessesElseTheLikeliest) {
   const Lexicon lexicon(table, scene);
   SimilarityOptions options;
   options.least_guess = 0.01;
-  const Resolver resolver(lexicon, scene, options, "");
-  const ReferenceContext context{lexicon, [&](const std::string& c) { return resolver.count(c); }};
-  auto resolve = [&](const std::string& text) {
-    const auto r = parse_reference(tokenize(text), 0, context);
-    EXPECT_TRUE(r.has_value()) << text;
-    return resolver.resolve(r.value_or(Reference{}));
-  };
+  auto resolve = [&](const std::string& text) { return resolve_in(lexicon, scene, options, text); };
   const Resolved plain = resolve("the canister");
   ASSERT_EQ(plain.members.size(), 1u);
   EXPECT_EQ(plain.members.front()->id, 3);  // 0.04 against 0.03; the box's 0.001 is under half

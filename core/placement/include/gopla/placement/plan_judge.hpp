@@ -52,6 +52,9 @@ class PlanJudge {
   [[nodiscard]] std::optional<Eigen::AlignedBox2d> reachable_region() const;
 
  private:
+  // The object's footprint at `pose`, resting at `z`; nullopt for a non-finite pose.
+  [[nodiscard]] std::optional<geometry::Footprint> object_footprint(const Pose2& pose, double z) const;
+
   std::vector<Plan> plans_;
   std::map<int, geometry::Footprint> anchors_;
   // The object's footprint hull in its own frame, at its lowest and highest

@@ -55,6 +55,10 @@ struct DrawingParams {
 // without cost terms).
 [[nodiscard]] std::vector<Candidate> candidates_in_draw_order(const PoseBatch& poses, CostSet& costs);
 
+// The indices of `total` from the lowest cost to the highest, ties in their
+// order, non-finite totals last.
+[[nodiscard]] std::vector<Eigen::Index> cost_order(const Eigen::ArrayXd& total);
+
 // Candidates (x, y, yaw, total cost, breakdown) sorted by total cost, best first;
 // `costs` must have last evaluated exactly `poses`, with `total`.
 [[nodiscard]] std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::ArrayXd& total,
@@ -75,8 +79,10 @@ void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int 
 // Validates best first (choose_first_valid) and trims the list to `keep`,
 // keeping the chosen candidate in it. Without `exact_check` the first
 // candidate is chosen unchecked (choose_unchecked).
+// `judge`: the caller's PlanJudge of `in` (its plans, object and detections),
+// when it has one; else one is made here.
 void finish_placement(Placement& placement, const PlannerInputs& in, const ValidationOptions& options,
-                      int keep, bool exact_check = true);
+                      int keep, bool exact_check = true, const PlanJudge* judge = nullptr);
 
 // Whether a planner's next round (more hypotheses, pooled with these) can
 // still improve `placement`: nothing free was found, or -- with the exact
