@@ -7,8 +7,8 @@
 
 #include "gopla/evaluation/segmentation.hpp"
 #include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/geometry/scene_io.hpp"
-#include "gopla/geometry/shape_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
 #include "gopla/types/detections.hpp"
@@ -40,6 +40,7 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
         category_of[m.predicted] = name->second;
     }
     std::vector<nn::ObjectView> out;
+    const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(seen);
     for (const auto& [id, points] : geometry::instance_points(seen)) {
       if (points.cols() < 10) continue;
       nn::ObjectView v;
@@ -47,7 +48,9 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
       const auto named = category_of.find(id);
       v.category = named != category_of.end() ? named->second : nn::kNoObjectCategory;
       v.points = static_cast<long>(points.cols());
-      v.descriptor = geometry::shape_descriptor(points.cast<float>());
+      const auto coloured = colours.find(id);
+      v.descriptor = geometry::object_descriptor(points.cast<float>(),
+                                                 coloured != colours.end() ? &coloured->second : nullptr);
       out.push_back(std::move(v));
     }
     return out;

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/nn/affordance_model.hpp"
 #include "gopla/nn/pose_diffusion.hpp"
@@ -203,6 +204,55 @@ TEST_F(Training, RecogniserLearnsTheCategoriesOfTheScenesObjects) {
       EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
     }
   }
+}
+
+// The shape alone by default (the shipped checkpoint), which reads the shape
+// entries of a full descriptor; the shape and the appearance by
+// configuration, whose model reads them all. Other lengths are refused.
+TEST_F(Training, RecogniserOnTheShapeAloneReadsTheFullDescriptorsShapeEntries) {
+  EXPECT_EQ(RecogniserConfig::standard().inputs, geometry::kShapeDescriptorSize);
+  TrainOptions o = options(ModelKind::Recogniser, "shape-only.pt", 3);
+  o.config = nlohmann::json::object();
+  o.batch = 16;
+  (void)train(o);
+  const CategoryRecogniser model = CategoryRecogniser::load(o.out);
+  ASSERT_EQ(model.config().inputs, geometry::kShapeDescriptorSize);
+  std::vector<float> full(static_cast<std::size_t>(geometry::kObjectDescriptorSize), 0.2F);
+  const std::vector<float> shape(full.begin(), full.begin() + geometry::kShapeDescriptorSize);
+  const auto a = model.recognise(full), b = model.recognise(shape);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].category, b[k].category);
+    EXPECT_DOUBLE_EQ(a[k].score, b[k].score);
+  }
+  full.back() = 5.0F;  // an appearance entry: not read
+  EXPECT_DOUBLE_EQ(model.recognise(full).front().score, a.front().score);
+  o.config = {{"inputs", geometry::kObjectDescriptorSize}};
+  o.out = dir_ / "appearance.pt";
+  (void)train(o);
+  const CategoryRecogniser both = CategoryRecogniser::load(o.out);
+  ASSERT_EQ(both.config().inputs, geometry::kObjectDescriptorSize);
+  EXPECT_NE(both.recognise(full).front().score,
+            both.recognise(std::vector<float>(full.size(), 0.2F)).front().score);
+  EXPECT_THROW((void)both.recognise(shape), InputError);
+  o.config = {{"inputs", 40}};
+  o.out = dir_ / "forty.pt";
+  EXPECT_THROW((void)train(o), InputError);
+}
+
+// Class-balanced training: kept in the checkpoint, a loss that still falls.
+TEST_F(Training, ABalancedRecogniserKeepsItsConfiguration) {
+  TrainOptions o = options(ModelKind::Recogniser, "balanced.pt", 10);
+  o.config = {{"balanced", true}};
+  o.batch = 16;
+  o.lr = 3e-3;
+  const TrainResult r = train(o);
+  EXPECT_TRUE(std::isfinite(r.last_val_loss));
+  const auto rows = csv_rows(log_path(o.out));
+  EXPECT_LT(rows.back()[1], rows.front()[1]);
+  EXPECT_TRUE(CategoryRecogniser::load(o.out).config().balanced);
+  EXPECT_FALSE(RecogniserConfig::standard().balanced);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"balanced", 1}}), InputError);
 }
 
 TEST_F(Training, TheSameSeedGivesTheSameLosses) {

@@ -1,11 +1,12 @@
 #include "instance_views.hpp"
 
 #include <algorithm>
+#include <map>
 #include <thread>
 
 #include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/geometry/scene_io.hpp"
-#include "gopla/geometry/shape_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::nn {
@@ -13,6 +14,7 @@ namespace gopla::nn {
 std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points) {
   const Scene scene = geometry::read_scene(sample_dir);
   std::vector<InstanceView> out;
+  const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(scene);
   for (const auto& [id, points] : geometry::instance_points(scene)) {
     const auto name = scene.frame.classes.find(id);
     if (name == scene.frame.classes.end() || points.cols() < min_points) continue;
@@ -20,7 +22,9 @@ std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, i
     v.id = id;
     v.category = name->second;
     v.points = static_cast<long>(points.cols());
-    v.descriptor = geometry::shape_descriptor(points.cast<float>());
+    const auto coloured = colours.find(id);
+    v.descriptor = geometry::object_descriptor(points.cast<float>(),
+                                               coloured != colours.end() ? &coloured->second : nullptr);
     out.push_back(std::move(v));
   }
   return out;

@@ -6,34 +6,37 @@
 
 #include "checkpoint_io.hpp"
 #include "config_json.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/geometry/procedural.hpp"
-#include "gopla/geometry/shape_descriptor.hpp"
 #include "model_impls.hpp"
 #include "recogniser_net.hpp"
 
 namespace gopla::nn {
 
 nlohmann::json RecogniserConfig::to_json() const {
-  return {{"categories", categories},
-          {"inputs", inputs},
-          {"hidden", hidden},
-          {"layers", layers},
-          {"dropout", dropout},
-          {"min_points", min_points},
-          {"feature_mean", feature_mean},
+  return {{"categories", categories},  {"inputs", inputs},
+          {"hidden", hidden},          {"layers", layers},
+          {"dropout", dropout},        {"min_points", min_points},
+          {"balanced", balanced},      {"feature_mean", feature_mean},
           {"feature_std", feature_std}};
 }
 
 RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
-  reject_unknown(
-      j, {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "feature_mean", "feature_std"},
-      what);
+  reject_unknown(j,
+                 {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced",
+                  "feature_mean", "feature_std"},
+                 what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
   read_field(j, "hidden", c.hidden, what);
   read_field(j, "layers", c.layers, what);
   read_field(j, "min_points", c.min_points, what);
+  if (j.contains("balanced")) {
+    if (!j.at("balanced").is_boolean())
+      throw InputError(what + ".balanced: expected true or false, got " + j.at("balanced").dump());
+    c.balanced = j.at("balanced").get<bool>();
+  }
   if (j.contains("dropout")) {
     if (!j.at("dropout").is_number() || j.at("dropout").get<double>() < 0 ||
         j.at("dropout").get<double>() >= 1)
@@ -51,9 +54,11 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
                      e.what());
   }
   if (c.categories.size() < 2) throw InputError(what + ": at least two categories are needed");
-  if (c.inputs != geometry::kShapeDescriptorSize)
-    throw InputError(what + ": inputs " + std::to_string(c.inputs) + ", this build's shape descriptor has " +
-                     std::to_string(geometry::kShapeDescriptorSize) + " entries (retrain it)");
+  if (c.inputs != geometry::kShapeDescriptorSize && c.inputs != geometry::kObjectDescriptorSize)
+    throw InputError(what + ": inputs " + std::to_string(c.inputs) + ", this build's descriptors have " +
+                     std::to_string(geometry::kShapeDescriptorSize) + " (shape) or " +
+                     std::to_string(geometry::kObjectDescriptorSize) +
+                     " (shape and appearance) entries (retrain it)");
   const auto n = static_cast<std::size_t>(c.inputs);
   if ((!c.feature_mean.empty() && c.feature_mean.size() != n) ||
       (!c.feature_std.empty() && c.feature_std.size() != n))
@@ -64,7 +69,8 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
 RecogniserConfig RecogniserConfig::standard() {
   RecogniserConfig c;
   c.categories = geometry::procedural_categories();
-  c.inputs = geometry::kShapeDescriptorSize;
+  c.inputs =
+      geometry::kShapeDescriptorSize;  // the shipped checkpoint's; kObjectDescriptorSize adds the appearance
   return c;
 }
 
@@ -104,10 +110,13 @@ CategoryRecogniser::Impl::Impl(const RecogniserConfig& c, std::uint64_t seed) : 
   net = RecogniserNet(config);
 }
 
-std::vector<CategoryScore> CategoryRecogniser::Impl::recognise(const std::vector<float>& descriptor) {
-  if (static_cast<int>(descriptor.size()) != config.inputs)
-    throw InputError("recogniser: a descriptor of " + std::to_string(descriptor.size()) +
+std::vector<CategoryScore> CategoryRecogniser::Impl::recognise(const std::vector<float>& full) {
+  // A shape-only model reads the shape entries of a full object descriptor.
+  const auto n = static_cast<std::size_t>(config.inputs);
+  if (full.size() != n && full.size() != static_cast<std::size_t>(geometry::kObjectDescriptorSize))
+    throw InputError("recogniser: a descriptor of " + std::to_string(full.size()) +
                      " entries, the model reads " + std::to_string(config.inputs));
+  const std::vector<float> descriptor(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n));
   if (std::any_of(descriptor.begin(), descriptor.end(), [](float v) { return !std::isfinite(v); }))
     throw InputError("recogniser: a descriptor entry is not finite");
   torch::NoGradGuard no_grad;

@@ -37,8 +37,15 @@ class RecogniserTrainer final : public Trainer {
         ++skipped_;
         continue;
       }
+      // A shape-only model (inputs: the shape descriptor's length) learns the
+      // shape entries of the full descriptor.
+      const auto d = static_cast<std::size_t>(model_.config.inputs);
+      if (v.descriptor.size() < d)
+        throw InputError("recogniser training: a descriptor of " + std::to_string(v.descriptor.size()) +
+                         " entries, the model reads " + std::to_string(d));
       auto& set = validation ? val_ : train_;
-      set.descriptors.insert(set.descriptors.end(), v.descriptor.begin(), v.descriptor.end());
+      set.descriptors.insert(set.descriptors.end(), v.descriptor.begin(),
+                             v.descriptor.begin() + static_cast<std::ptrdiff_t>(d));
       set.labels.push_back(k->second);
     }
   }
@@ -55,6 +62,17 @@ class RecogniserTrainer final : public Trainer {
       c.feature_std.assign(sd.data_ptr<float>(), sd.data_ptr<float>() + d);
     }
     model_.net->set_standardisation(c.feature_mean, c.feature_std);
+    if (c.balanced && !train_.labels.empty()) {
+      // weight_k = N / (K n_k) over the classes present; absent ones weigh 0.
+      std::vector<float> count(c.categories.size(), 0.0F);
+      for (const int64_t label : train_.labels) count[static_cast<std::size_t>(label)] += 1;
+      const auto present =
+          static_cast<float>(std::count_if(count.begin(), count.end(), [](float n) { return n > 0; }));
+      std::vector<float> weight(count.size(), 0.0F);
+      for (std::size_t k = 0; k < count.size(); ++k)
+        if (count[k] > 0) weight[k] = static_cast<float>(train_.labels.size()) / (present * count[k]);
+      class_weight_ = float_tensor(weight.data(), {static_cast<int64_t>(weight.size())}).clone();
+    }
     for (Examples* set : {&train_, &val_}) {
       set->x = float_tensor(set->descriptors.data(), {set->size(), d});
       set->y = long_tensor(set->labels, {set->size()});
@@ -78,6 +96,9 @@ class RecogniserTrainer final : public Trainer {
       top3_ += hit.any(1).sum().item<int64_t>();
       counted_ += labels.size(0);
     }
+    if (class_weight_.defined())
+      return torch::nn::functional::cross_entropy(
+          logits, labels, torch::nn::functional::CrossEntropyFuncOptions().weight(class_weight_));
     return torch::nn::functional::cross_entropy(logits, labels);
   }
   torch::nn::Module& module() override { return *model_.net; }
@@ -107,6 +128,7 @@ class RecogniserTrainer final : public Trainer {
   CategoryRecogniser::Impl model_;
   std::map<std::string, int64_t> index_of_;
   Examples train_, val_;
+  torch::Tensor class_weight_;  // undefined: every example weighs the same
   int skipped_ = 0;
   int64_t top1_ = 0, top3_ = 0, counted_ = 0;
 };

@@ -8,11 +8,15 @@
 //   - id: label
 //     kind: labeller
 //     plugin: placement_labels
-//     params: { gap_limit: 0.25, subsets: 3, depth_noise: true }
+//     params: { gap_limit: 0.25, subsets: 3, depth_noise: true, printed_surfaces: false }
+//
+// printed_surfaces prints each object with its category's `printed` share
+// (data/categories.yaml) before the rendering; the layout written records it.
+#include "gopla/kernel/plugin.hpp"
 #include "gopla/datagen/labels.hpp"
 #include "gopla/datagen/stages.hpp"
+#include "gopla/datagen/surface_prints.hpp"
 #include "gopla/kernel/param_binding.hpp"
-#include "gopla/kernel/plugin.hpp"
 
 namespace gopla::plugins::placement_labels {
 
@@ -77,6 +81,10 @@ const ParamBindings<datagen::LabelOptions>& placement_labels_params() {
                         [](O& o, int v) {
                           if (o.render.depth_noise) o.render.depth_noise->axial_correlation_px = v;
                         })
+        .bind(&O::printed_surfaces,
+              ParamSpec::boolean("printed_surfaces")
+                  .def(d.printed_surfaces)
+                  .describe("print each object with its category's `printed` share (packaging graphics)"))
         .bind_with<int>(
             ParamSpec::integer("render_threads")
                 .def(1)
@@ -90,7 +98,11 @@ const ParamBindings<datagen::LabelOptions>& placement_labels_params() {
 class PlacementLabeller final : public datagen::Labeller {
  public:
   explicit PlacementLabeller(const StageConfig& config)
-      : id_(config.id), options_(placement_labels_params().read(config.params)) {}
+      : id_(config.id),
+        options_(placement_labels_params().read(config.params)),
+        categories_(options_.printed_surfaces
+                        ? geometry::CategoryTable::load(geometry::CategoryTable::default_file())
+                        : geometry::CategoryTable()) {}
 
   static PluginDescriptor describe() {
     return placement_labels_params().declare(
@@ -101,12 +113,14 @@ class PlacementLabeller final : public datagen::Labeller {
   datagen::GeneratedSample label(const datagen::GenerationJob& job, const datagen::GeneratedScene& scene,
                                  RunContext& /*ctx*/) override {
     datagen::GeneratedSample out;
+    out.full_layout = scene.layout;
+    if (options_.printed_surfaces)
+      datagen::print_surfaces(out.full_layout, categories_, job.stream(datagen::salt_of(id_ + "/print")));
     try {
-      out.sample = make_sample(scene.layout, job.stream(datagen::salt_of(id_)), options_);
+      out.sample = make_sample(out.full_layout, job.stream(datagen::salt_of(id_)), options_);
     } catch (const InputError& e) {
       throw InfeasibleError("no_sample", e.what());
     }
-    out.full_layout = scene.layout;
     out.history = scene.history;
     out.history.push_back({{"stage", id_},
                            {"plugin", "placement_labels"},
@@ -119,6 +133,7 @@ class PlacementLabeller final : public datagen::Labeller {
  private:
   std::string id_;
   datagen::LabelOptions options_;
+  geometry::CategoryTable categories_;
 };
 
 }  // namespace gopla::plugins::placement_labels

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "gopla/geometry/footprint.hpp"
-#include "gopla/geometry/shape_descriptor.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
 #ifdef GOPLA_WITH_RECOGNISER
 #include "gopla/nn/recogniser.hpp"
@@ -40,6 +40,7 @@ void SegmentRecogniser::name(Detections& detections) const {
   if (!detections.scene) return;
   const Scene& scene = *detections.scene;
   const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(scene);
+  const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(scene);
   // The descriptors, the costly part (PCL normals), on two threads: a frame
   // has 30-50 segments. Each thread writes only its own entries.
   std::vector<std::vector<float>> descriptors(detections.items.size());
@@ -47,7 +48,9 @@ void SegmentRecogniser::name(Detections& detections) const {
     for (std::size_t k = first; k < detections.items.size(); k += 2) {
       const auto found = members.find(detections.items[k].id);
       if (found == members.end() || found->second.cols() < 10) continue;
-      descriptors[k] = geometry::shape_descriptor(found->second.cast<float>());
+      const auto coloured = colours.find(detections.items[k].id);
+      descriptors[k] = geometry::object_descriptor(found->second.cast<float>(),
+                                                   coloured != colours.end() ? &coloured->second : nullptr);
     }
   };
   std::exception_ptr failure;

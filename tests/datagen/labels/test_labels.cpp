@@ -13,6 +13,8 @@
 
 #include "gopla/datagen/instructions.hpp"
 #include "gopla/datagen/labels.hpp"
+#include "gopla/datagen/surface_prints.hpp"
+#include "gopla/geometry/categories.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/layout.hpp"
 #include "gopla/kernel/error.hpp"
@@ -399,6 +401,30 @@ TEST(Determinism, SameSeedSameSample) {
   EXPECT_GE(chosen.size(), 3u);
   EXPECT_EQ(choose_object(l, 42), a.object_id);
   for (int id : chosen) EXPECT_FALSE(consistent_plans(l, id).empty());
+}
+
+TEST(Prints, EachObjectByItsCategorysShareAndItsOwnSeed) {
+  const auto table = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
+  geometry::Layout l;
+  for (int id = 2; id < 42; ++id)
+    l.objects.push_back(object(id, id % 2 == 0 ? "cereal box" : "fork", 0, 0, {0.1, 0.1, 0.1}));
+  l.objects.push_back(object(50, "no such category", 0, 0, {0.1, 0.1, 0.1}));
+  geometry::Layout a = l;
+  print_surfaces(a, table, 9);
+  for (const auto& o : a.objects) EXPECT_EQ(o.print.has_value(), o.category == "cereal box") << o.category;
+  // Another layout with one object fewer: the others keep their prints.
+  geometry::Layout b = l;
+  b.objects.erase(b.objects.begin());
+  print_surfaces(b, table, 9);
+  for (std::size_t k = 0; k < b.objects.size(); ++k) EXPECT_EQ(b.objects[k].print, a.objects[k + 1].print);
+  geometry::Layout c = l;
+  print_surfaces(c, table, 10);
+  EXPECT_NE(c.objects[0].print, a.objects[0].print);
+  // A print already given stays; the layout file keeps it.
+  c.objects[0].print = 77;
+  print_surfaces(c, table, 11);
+  EXPECT_EQ(c.objects[0].print, 77U);
+  EXPECT_NE(geometry::layout_to_yaml(c).find("print: 77 }"), std::string::npos);
 }
 
 TEST(Json, EverythingButTheArrays) {

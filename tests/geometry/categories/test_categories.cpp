@@ -64,6 +64,19 @@ TEST(Categories, TableLoadsAndMatchesItsSchema) {
   EXPECT_TRUE(why.empty()) << why;
 }
 
+TEST(Categories, PrintedShares) {
+  // Packaging is printed, tableware mostly plain, and left out means plain.
+  EXPECT_EQ(table().find("cereal box")->printed, 1.0);
+  EXPECT_GT(table().find("can")->printed, 0.5);
+  EXPECT_EQ(table().find("fork")->printed, 0.0);
+  const fs::path p =
+      write("printed.yaml",
+            "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.1, 0.1, "
+            "0.1], size_max: [0.1, 1, 1], printed: 0.25 }\n");
+  EXPECT_EQ(CategoryTable::load(p).find("mug")->printed, 0.25);
+  fs::remove(p);
+}
+
 TEST(Categories, EveryWordNetSenseExists) {
   for (const auto& name : table().names()) {
     const auto* c = table().find(name);
@@ -142,6 +155,10 @@ TEST(Categories, BadTablesAreRejectedWithTheirLine) {
       "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.2, 0.1, 0.1], size_max: "
       "[0.1, 1, 1] }\n",
       "size_min of 'mug' exceeds its size_max");
+  expect_error(
+      "gopla_categories: 1\ncategories:\n  mug: { wordnet: mug.n.04, size_min: [0.1, 0.1, 0.1], size_max: "
+      "[0.1, 1, 1], printed: 1.5 }\n",
+      "printed of 'mug' must be a share from 0 to 1");
   EXPECT_THROW((void)CategoryTable::load("/nonexistent/categories.yaml"), gopla::InputError);
   EXPECT_THROW((void)gopla::geometry::wordnet_similarity("mug.n.99", "cup.n.01"), gopla::InputError);
   EXPECT_THROW((void)gopla::geometry::wordnet_similarity("mug", "cup.n.01"), gopla::InputError);

@@ -72,9 +72,9 @@ CategoryTable CategoryTable::load(const fs::path& path) {
     for (const auto& field : n) {
       const std::string key = field.first.Scalar();
       if (key != "wordnet" && key != "size_min" && key != "size_max" && key != "anchor" &&
-          key != "supports" && key != "aliases") {
+          key != "supports" && key != "aliases" && key != "printed") {
         throw InputError(at(file, field.first) + "unknown field '" + key + "' in category '" + c.name +
-                         "' (expected wordnet, size_min, size_max, anchor, supports, aliases)");
+                         "' (expected wordnet, size_min, size_max, anchor, supports, aliases, printed)");
       }
     }
     if (!n["wordnet"] || !n["wordnet"].IsScalar()) {
@@ -88,6 +88,11 @@ CategoryTable CategoryTable::load(const fs::path& path) {
     }
     c.anchor = n["anchor"] ? n["anchor"].as<bool>() : true;
     c.supports = n["supports"] ? n["supports"].as<bool>() : false;
+    if (n["printed"]) {
+      c.printed = n["printed"].as<double>();
+      if (!(c.printed >= 0 && c.printed <= 1))
+        throw InputError(at(file, n["printed"]) + "printed of '" + c.name + "' must be a share from 0 to 1");
+    }
     if (n["aliases"]) {
       for (const auto& a : n["aliases"]) c.aliases.push_back(lower(a.Scalar()));
     }

@@ -27,7 +27,9 @@ struct Instance {
   std::uint16_t id = 0;
   std::string class_name;
   std::optional<Rgb> colour;
-  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // object -> world, for normals
+  std::optional<PrintPattern> print;
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();         // object -> world, for normals
+  Eigen::Affine3f world_to_object = Eigen::Affine3f::Identity();  // where a print is looked up
 };
 
 void record_error(void* user, RTCError code, const char* message) {
@@ -127,7 +129,8 @@ int Renderer::add_asset(const Mesh& mesh, BvhBuild build) {
 }
 
 int Renderer::add_instance(int asset, const Eigen::Isometry3d& T_world_object, std::uint16_t id,
-                           const std::string& class_name, const std::optional<Rgb>& colour) {
+                           const std::string& class_name, const std::optional<Rgb>& colour,
+                           const std::optional<SurfacePrint>& print) {
   if (asset < 0 || asset >= asset_count()) {
     throw InputError("Renderer::add_instance: no asset " + std::to_string(asset) + " (" +
                      std::to_string(asset_count()) + " added)");
@@ -138,6 +141,7 @@ int Renderer::add_instance(int asset, const Eigen::Isometry3d& T_world_object, s
   instance.id = id;
   instance.class_name = class_name;
   instance.colour = colour;
+  if (print) instance.print = PrintPattern::from(*print);
   state_->instances.push_back(std::move(instance));
   const int handle = static_cast<int>(state_->instances.size()) - 1;
   set_pose(handle, T_world_object);
@@ -151,6 +155,7 @@ void Renderer::set_pose(int instance, const Eigen::Isometry3d& T_world_object) {
   Instance& in = state_->instances[static_cast<std::size_t>(instance)];
   in.pose = T_world_object;
   in.rotation = T_world_object.rotation().cast<float>();
+  in.world_to_object = T_world_object.inverse().cast<float>();
   state_->dirty = true;
 }
 
@@ -306,6 +311,11 @@ void trace_tiles(const RenderJob& job, int first_tile_row, int tile_row_step) {
                    b2 * asset.vertex_colour[f[2]];
         } else {
           colour = asset.colour;
+        }
+        if (in.print) {
+          const Eigen::Vector3f hit = Eigen::Vector3f(job.origin[0], job.origin[1], job.origin[2]) +
+                                      rh.ray.tfar[k] * Eigen::Vector3f(dir[0][k], dir[1][k], dir[2][k]);
+          colour = in.print->colour_at(in.world_to_object * hit, colour);
         }
         // Embree reports the normal in the instanced object's frame.
         const Eigen::Vector3f n =

@@ -119,11 +119,11 @@ Layout read_layout(const std::filesystem::path& file) {
     }
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
-      static const std::set<std::string> kKeys{"id",     "class", "position", "yaw", "size",
-                                               "colour", "on",    "seed",     "mesh"};
+      static const std::set<std::string> kKeys{"id",     "class", "position", "yaw",  "size",
+                                               "colour", "on",    "seed",     "mesh", "print"};
       if (kKeys.count(key) == 0) {
         throw InputError(r.at(kv.first) + "unknown object field '" + key +
-                         "' (expected id, class, position, yaw, size, colour, on, seed, mesh)");
+                         "' (expected id, class, position, yaw, size, colour, on, seed, mesh, print)");
       }
     }
     LayoutObject o;
@@ -141,6 +141,7 @@ Layout read_layout(const std::filesystem::path& file) {
     if (node["colour"]) o.colour = r.colour(node["colour"]);
     if (node["on"]) o.on = r.scalar<int>(node["on"], "on");
     if (node["seed"]) o.seed = r.scalar<std::uint64_t>(node["seed"], "seed");
+    if (node["print"]) o.print = r.scalar<std::uint64_t>(node["print"], "print");
     if (node["mesh"]) {
       o.mesh = r.scalar<std::string>(node["mesh"], "mesh");
       if (o.mesh.is_relative()) o.mesh = file.parent_path() / o.mesh;
@@ -195,7 +196,8 @@ RenderedLayout render_layout(const Layout& layout, const LayoutRenderOptions& op
     T.translation() << o->position.x(), o->position.y(), z;
     top[o->id] = z + mesh.bounds().max().z();
     renderer.add_instance(renderer.add_asset(mesh, BvhBuild::Fast), T, static_cast<std::uint16_t>(o->id),
-                          o->category, o->colour);
+                          o->category, o->colour,
+                          o->print ? std::optional<SurfacePrint>(SurfacePrint{*o->print}) : std::nullopt);
     out.models[index] =
         make_object_model(std::move(mesh), o->category, layout_object_source(*o), 512, o->seed);
     if (o->colour) out.models[index].mesh.rgb = *o->colour;

@@ -61,6 +61,7 @@ std::string layout_to_yaml(const Layout& layout) {
     if (o.on != 0) out << ", on: " << o.on;
     if (o.seed != 0) out << ", seed: " << o.seed;
     if (!o.mesh.empty()) out << ", mesh: " << quoted(o.mesh.string());
+    if (o.print) out << ", print: " << *o.print;
     out << " }\n";
   }
   return out.str();

@@ -80,6 +80,10 @@ struct LabelOptions {
   Eigen::Index scene_points = 2048;  // farthest-point sampled
   Eigen::Index object_points = 512;  // surface samples of the object's mesh
   bool viewer_frame = true;          // relations in the camera's heading frame (else the table frame)
+  // Print each object with its category's `printed` share before the
+  // rendering (surface_prints.hpp): the labelling stage does it on the
+  // layout it then writes; make_sample renders the prints a layout has.
+  bool printed_surfaces = false;
   // How the scene is rendered: depth noise (its seed is derived from the
   // sample's seed, not taken from here) and render threads.
   geometry::LayoutRenderOptions render;

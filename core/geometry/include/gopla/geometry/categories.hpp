@@ -20,6 +20,9 @@ struct Category {
   Eigen::Vector3f size_max = Eigen::Vector3f::Zero();
   bool anchor = true;     // may anchor an instruction
   bool supports = false;  // objects may rest on top
+  // Share of real products whose surface is printed (packaging graphics, a
+  // label): the generator prints that share of its instances (surface_print.hpp).
+  double printed = 0;
   std::vector<std::string> aliases;
 };
 

@@ -32,6 +32,9 @@ struct LayoutObject {
   std::uint64_t seed = 0;  // procedural instance
   // A mesh file (OBJ/PLY/STL, z up) instead of the procedural mesh of `category`.
   std::filesystem::path mesh;
+  // A printed pattern over the colours (packaging graphics), by its seed
+  // (surface_print.hpp); none: plain.
+  std::optional<std::uint64_t> print;
 };
 
 struct LayoutCamera {
@@ -54,10 +57,10 @@ struct Layout {
 //   camera: { eye: [0, -0.75, 0.65], target: [0, 0.05, 0], width: 640, height: 480, fx: 525 }   # optional
 //   objects:
 //     - { id: 2, class: keyboard, position: [0.0, -0.05], yaw: 0.0, size: [0.40, 0.14, 0.03], colour: blue,
-//         seed: 0, on: 0, mesh: meshes/keyboard.obj }
+//         seed: 0, on: 0, mesh: meshes/keyboard.obj, print: 7 }
 // A relative `mesh` path is taken from the layout file's folder.
 // `colour` is a name (red, green, blue, yellow, orange, purple, pink, brown, black, white, grey) or [r, g,
-// b]. Throws InputError naming file, line and field.
+// b]; `print` prints a pattern of that seed over it. Throws InputError naming file, line and field.
 [[nodiscard]] Layout read_layout(const std::filesystem::path& file);
 
 // The named colours of layouts and detections.

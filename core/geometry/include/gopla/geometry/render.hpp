@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "gopla/geometry/surface_print.hpp"
 #include "gopla/types/camera.hpp"
 #include "gopla/types/mesh.hpp"
 #include "gopla/types/scene.hpp"
@@ -68,9 +69,11 @@ class Renderer {
 
   // Places an asset (T_world_object); returns the instance handle. `id` is the
   // value in the instance image and must not be 0 (0 = none); `class_name` goes
-  // to Frame::classes; `colour` overrides the mesh's colours.
+  // to Frame::classes; `colour` overrides the mesh's colours; `print` prints a
+  // pattern over them (surface_print.hpp).
   int add_instance(int asset, const Eigen::Isometry3d& T_world_object, std::uint16_t id,
-                   const std::string& class_name = {}, const std::optional<Rgb>& colour = std::nullopt);
+                   const std::string& class_name = {}, const std::optional<Rgb>& colour = std::nullopt,
+                   const std::optional<SurfacePrint>& print = std::nullopt);
   void set_pose(int instance, const Eigen::Isometry3d& T_world_object);
   // Removes every instance (the assets stay).
   void clear_instances();

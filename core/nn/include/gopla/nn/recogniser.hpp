@@ -30,6 +30,11 @@ struct RecogniserConfig {
   int layers = 2;                       // hidden layers
   double dropout = 0.1;                 // in training, after each hidden layer
   int min_points = 100;                 // training: objects with fewer visible points are left out
+  // Training: each class's examples weigh inversely to their count in the
+  // training split, so that the model learns no class prior (the share of
+  // fragments among a generated scene's segments is the generator's, not
+  // what a robot's frame holds).
+  bool balanced = false;
   // The training set's descriptor mean and standard deviation (empty until
   // `gopla train` measures them on the training split).
   std::vector<float> feature_mean, feature_std;
