@@ -62,7 +62,7 @@ nn::ModelKind model_of(const std::string& word) {
                    "': the accepted words are mapper, planner and recogniser");
 }
 
-// --config KEY=VALUE: numbers and [lists] as JSON, anything else as a string.
+// --config KEY=VALUE: numbers, true / false and [lists] as JSON, anything else as a string.
 nlohmann::json config_of(const std::vector<std::string>& items) {
   nlohmann::json config = nlohmann::json::object();
   for (const std::string& item : items) {
@@ -71,7 +71,8 @@ nlohmann::json config_of(const std::vector<std::string>& items) {
       throw InputError("--config '" + item + "': expected KEY=VALUE (e.g. width=32)");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     const nlohmann::json parsed = nlohmann::json::parse(value, nullptr, false);
-    const bool literal = !parsed.is_discarded() && (parsed.is_number() || parsed.is_array());
+    const bool literal =
+        !parsed.is_discarded() && (parsed.is_number() || parsed.is_boolean() || parsed.is_array());
     config[key] = literal ? parsed : nlohmann::json(value);
   }
   return config;

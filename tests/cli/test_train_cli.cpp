@@ -192,6 +192,16 @@ TEST_F(TrainEndToEnd, BothModelsWriteCheckpointLogAndPlot) {
   }
 }
 
+// --config takes true and false as booleans (the recogniser's `balanced`).
+TEST_F(TrainEndToEnd, ConfigTakesBooleans) {
+  const fs::path out = root_ / "balanced" / "r.pt";
+  const ShellOutcome o =
+      run_gopla("train recogniser --data " + quoted(data_) + " --out " + quoted(out) +
+                " --epochs 1 --limit 6 --val-split 0.34 --threads 1 --config balanced=true -q");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(gopla::nn::read_checkpoint_info(out).config.value("balanced", false), true);
+}
+
 TEST_F(TrainEndToEnd, PlotGoesWherePlotSays) {
   const fs::path out = root_ / "plot-flag" / "m.pt";
   const fs::path png = root_ / "plot-flag" / "curves.png";
