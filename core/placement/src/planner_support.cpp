@@ -306,6 +306,11 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
   }
 }
 
+namespace {
+// The whole support at 4 cm and 4 yaws: about 1500 poses on a 1.2 x 0.8 m table.
+const SatisfyingSearchOptions kWholeSupportGrid{0.04, 4, 4000};
+}  // namespace
+
 bool another_round_may_help(const Placement& placement, const CheckParams& check) {
   if (!placement.feasible && placement.reason == "no_free_space") return true;
   return check.exact_check && check.validation.prefer_satisfying && !placement.unsatisfied.empty();
@@ -327,19 +332,39 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
   const double yaw = placement.chosen                ? placement.chosen->pose.yaw
                      : !placement.candidates.empty() ? placement.candidates.front().pose.yaw
                                                      : 0.0;
+  // The found poses are checked first, then the pool: the pool's best were
+  // checked already (none free, or none where the plans hold), and ranked
+  // together with them they could fill the check's budget (max_checked)
+  // before a found pose is reached. Every found pose is checked.
   const auto validate_with = [&](const PoseBatch& found) {
     if (found.size() == 0) return;
+    Eigen::ArrayXd total;
+    costs.evaluate(found, total);
     Placement searched;
-    searched.candidates = pool_and_rank(pool, found, costs);
-    finish_placement(searched, in, check.validation, check.keep, check.exact_check, &judge);
+    searched.candidates = ranked_candidates(found, total, costs);
+    if (pool.size() > 0) {
+      Eigen::ArrayXd pool_total;
+      costs.evaluate(pool, pool_total);
+      const std::vector<Candidate> rest = ranked_candidates(pool, pool_total, costs);
+      searched.candidates.insert(searched.candidates.end(), rest.begin(), rest.end());
+    }
+    PoseBatch merged;  // later rounds rank the found poses with the rest
+    merged.poses.resize(pool.size() + found.size(), 3);
+    merged.poses << pool.poses, found.poses;
+    pool = std::move(merged);
+    ValidationOptions validation = check.validation;
+    validation.max_checked = std::max(validation.max_checked, static_cast<int>(found.size()));
+    finish_placement(searched, in, validation, check.keep, check.exact_check, &judge);
     placement = std::move(searched);
   };
   validate_with(satisfying_poses(judge, in, yaw, costs));
   // Nothing free near the plans either: the best free pose anywhere on the
   // support, returned with the plans it misses named (best_effort) or as
-  // the best partial pose (infeasible), rather than no pose at all.
+  // the best partial pose (infeasible), rather than no pose at all. The
+  // lowest-cost poses are where the plans pull, in the clutter: a coarser
+  // grid over the whole support, all of it checked, finds the free space.
   if (!placement.feasible && placement.reason == "no_free_space")
-    validate_with(support_grid_poses(in, yaw, costs));
+    validate_with(support_grid_poses(in, yaw, costs, kWholeSupportGrid));
 }
 
 void choose_unchecked(Placement& placement, const PlannerInputs& in, std::size_t index) {

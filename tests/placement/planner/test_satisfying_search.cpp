@@ -147,6 +147,29 @@ TEST(SatisfyingSearch, TheWholeSupportWhenNothingNearThePlansIsFree) {
   EXPECT_EQ(placement::support_grid_poses(no_extent, 0.0, no_costs).size(), 0);
 }
 
+TEST(SatisfyingSearch, ThePoolCannotCrowdOutTheGrid) {
+  // The rounds drew 1500 poses, all on the book: more than the check's
+  // budget (max_checked 1000), and as good by the costs as the grid's.
+  const TableScene& scene = single_book();
+  const Plans plans = make_plans(scene, {{2, Relation::Right}});
+  const PlannerInputs in{scene.request, scene.detections, &plans, nullptr};
+  CostSet no_costs({});
+  placement::CheckParams check;
+  const Pose2 on_book = at(scene, 0.0, 0.05);
+  PoseBatch pool;
+  pool.poses.resize(1500, 3);
+  for (Eigen::Index i = 0; i < pool.size(); ++i) pool.poses.row(i) << on_book.x, on_book.y, 0.001 * i;
+  Placement placement;
+  for (Eigen::Index i = 0; i < pool.size(); ++i) placement.candidates.push_back({pool.at(i), 1.0, {}});
+  placement::finish_placement(placement, in, check.validation, check.keep);
+  ASSERT_FALSE(placement.feasible);
+  ASSERT_EQ(placement.reason, "no_free_space");
+  placement::search_where_plans_hold(placement, pool, in, no_costs, check);
+  ASSERT_TRUE(placement.feasible) << placement.reason << ": " << placement.note;
+  EXPECT_TRUE(placement.unsatisfied.empty());
+  EXPECT_GT(pool.size(), 1500);  // the grid's poses joined the pool for later rounds
+}
+
 TEST(SatisfyingSearch, AfterTheRoundsAPoseThatMissesAPlanIsReplaced) {
   const TableScene& scene = single_book();
   const Plans plans = make_plans(scene, {{2, Relation::Right}});
