@@ -64,6 +64,13 @@ void BM_PlaceOfflineBetween(benchmark::State& state) {
 }
 BENCHMARK(BM_PlaceOfflineBetween)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// The exact check with the point distances alone, beside BM_PlaceOffline
+// (occupied_columns on): what the columns cost.
+void BM_PlaceOfflinePointsOnly(benchmark::State& state) {
+  run_place(state, "put the mug in front of the bowl", {{"plan.occupied_columns=false", 1}});
+}
+BENCHMARK(BM_PlaceOfflinePointsOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // The paper's V3 ablation: poses straight from the coarse map.
 void BM_PlaceAffordanceSampler(benchmark::State& state) {
   run_place(state, "put the mug in front of the bowl", {{"plan.plugin=affordance_sampler", 1}});

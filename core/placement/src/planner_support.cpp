@@ -31,7 +31,7 @@ const ParamBindings<CheckParams>& check_params() {
                     .describe("validate candidates best first with the exact check; false: the best-ranked "
                               "candidate is chosen unchecked (the paper's planner has no such check)"))
           .bind_with<bool>(ParamSpec::boolean("occupied_columns")
-                               .def(false)
+                               .def(true)
                                .describe("exact check: the space under every observed point is taken (what "
                                          "rests on the table is solid down to it); false: only within the "
                                          "tolerance of the points"),

@@ -77,12 +77,14 @@ TEST(OccupiedColumns, TheExactCheckRejectsAPhoneInsideTheBook) {
   const Eigen::Vector2d in_book = scene->support_xy(0.0, 0.05), beside = scene->support_xy(0.3, 0.05);
   Placement ranked;
   ranked.candidates = {{{in_book.x(), in_book.y(), 0.0}, 1.0, {}}, {{beside.x(), beside.y(), 0.0}, 2.0, {}}};
+  ValidationOptions points_only;
+  points_only.occupied_columns = false;
   Placement distances = ranked;
-  choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr);
+  choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr, points_only);
   ASSERT_TRUE(distances.feasible);
   EXPECT_EQ(distances.chosen->candidate, 0);  // what occupied_columns is for
-  ValidationOptions columns;
-  columns.occupied_columns = true;
+  const ValidationOptions columns;            // on by default
+  ASSERT_TRUE(columns.occupied_columns);
   Placement solid = ranked;
   choose_first_valid(solid, *scene->detections.scene, *model, scene->detections, nullptr, columns);
   ASSERT_TRUE(solid.feasible) << solid.reason << ": " << solid.note;

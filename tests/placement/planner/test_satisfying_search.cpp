@@ -223,11 +223,15 @@ TEST(OccludedSpace, TheBackOfWhatTheCameraSawIsSolid) {
   const auto model = placement::object_model_for(scene->request);
   Placement ranked;
   ranked.candidates = {{at(*scene, 0.0, 0.05), 1.0, {}}, {at(*scene, 0.3, 0.05), 2.0, {}}};
+  // The point distances alone (no columns under the book's observed top) take it.
+  placement::ValidationOptions points_only;
+  points_only.occupied_columns = false;
   Placement distances = ranked;
-  placement::choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr);
+  placement::choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr,
+                                points_only);
   ASSERT_TRUE(distances.feasible);
   EXPECT_EQ(distances.chosen->candidate, 0);
-  placement::ValidationOptions occluded;
+  placement::ValidationOptions occluded = points_only;
   occluded.occluded_depth = 0.08;
   Placement shadow = ranked;
   placement::choose_first_valid(shadow, *scene->detections.scene, *model, scene->detections, nullptr,
