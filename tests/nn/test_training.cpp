@@ -255,6 +255,26 @@ TEST_F(Training, ABalancedRecogniserKeepsItsConfiguration) {
   EXPECT_THROW((void)RecogniserConfig::from_json({{"balanced", 1}}), InputError);
 }
 
+// An ignored entry changes nothing the model says; one it does not have is refused.
+TEST_F(Training, ARecogniserDoesNotReadItsIgnoredInputs) {
+  TrainOptions o = options(ModelKind::Recogniser, "ignoring.pt", 3);
+  o.config = {{"ignored_inputs", {0, 6}}};
+  o.batch = 16;
+  (void)train(o);
+  const CategoryRecogniser model = CategoryRecogniser::load(o.out);
+  EXPECT_EQ(model.config().ignored_inputs, (std::vector<int>{0, 6}));
+  std::vector<float> d(static_cast<std::size_t>(model.config().inputs), 0.1F);
+  const auto before = model.recognise(d);
+  d[0] = 7.0F;
+  d[6] = -3.0F;
+  const auto after = model.recognise(d);
+  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_DOUBLE_EQ(before[k].score, after[k].score);
+  d[1] = 7.0F;  // a read entry
+  EXPECT_NE(model.recognise(d).front().score, before.front().score);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"ignored_inputs", {35}}}), InputError);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"ignored_inputs", "six"}}), InputError);
+}
+
 TEST_F(Training, TheSameSeedGivesTheSameLosses) {
   const TrainResult a = train(options(ModelKind::Planner, "a.pt", 2));
   const TrainResult b = train(options(ModelKind::Planner, "b.pt", 2));

@@ -14,10 +14,15 @@
 namespace gopla::nn {
 
 nlohmann::json RecogniserConfig::to_json() const {
-  return {{"categories", categories},  {"inputs", inputs},
-          {"hidden", hidden},          {"layers", layers},
-          {"dropout", dropout},        {"min_points", min_points},
-          {"balanced", balanced},      {"feature_mean", feature_mean},
+  return {{"categories", categories},
+          {"inputs", inputs},
+          {"hidden", hidden},
+          {"layers", layers},
+          {"dropout", dropout},
+          {"min_points", min_points},
+          {"balanced", balanced},
+          {"ignored_inputs", ignored_inputs},
+          {"feature_mean", feature_mean},
           {"feature_std", feature_std}};
 }
 
@@ -25,7 +30,7 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
   reject_unknown(j,
                  {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced",
-                  "feature_mean", "feature_std"},
+                  "ignored_inputs", "feature_mean", "feature_std"},
                  what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
@@ -47,10 +52,11 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
     if (j.contains("categories")) c.categories = j.at("categories").get<std::vector<std::string>>();
     if (j.contains("feature_mean")) c.feature_mean = j.at("feature_mean").get<std::vector<float>>();
     if (j.contains("feature_std")) c.feature_std = j.at("feature_std").get<std::vector<float>>();
+    if (j.contains("ignored_inputs")) c.ignored_inputs = j.at("ignored_inputs").get<std::vector<int>>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(what +
-                     ": categories must be a list of names and feature_mean / feature_std lists of "
-                     "numbers: " +
+                     ": categories must be a list of names, feature_mean / feature_std lists of "
+                     "numbers and ignored_inputs a list of entries: " +
                      e.what());
   }
   if (c.categories.size() < 2) throw InputError(what + ": at least two categories are needed");
@@ -59,6 +65,10 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
                      std::to_string(geometry::kShapeDescriptorSize) + " (shape) or " +
                      std::to_string(geometry::kObjectDescriptorSize) +
                      " (shape and appearance) entries (retrain it)");
+  for (const int k : c.ignored_inputs)
+    if (k < 0 || k >= c.inputs)
+      throw InputError(what + ".ignored_inputs: entry " + std::to_string(k) + " is not one of the " +
+                       std::to_string(c.inputs) + " inputs");
   const auto n = static_cast<std::size_t>(c.inputs);
   if ((!c.feature_mean.empty() && c.feature_mean.size() != n) ||
       (!c.feature_std.empty() && c.feature_std.size() != n))
@@ -85,6 +95,7 @@ RecogniserNetImpl::RecogniserNetImpl(const RecogniserConfig& config) {
   }
   body_->push_back(torch::nn::Linear(width, static_cast<int64_t>(config.categories.size())));
   register_module("body", body_);
+  ignored_ = config.ignored_inputs;
   set_standardisation(config.feature_mean, config.feature_std);
 }
 
@@ -97,6 +108,9 @@ void RecogniserNetImpl::set_standardisation(const std::vector<float>& mean, cons
   std::vector<float> inverse(std.size());
   // A constant entry (sd 0) carries no information: it is zeroed, not blown up.
   for (std::size_t i = 0; i < std.size(); ++i) inverse[i] = std[i] > 1e-8F ? 1.0F / std[i] : 0.0F;
+  // So is an ignored one.
+  for (const int k : ignored_)
+    if (k >= 0 && static_cast<std::size_t>(k) < inverse.size()) inverse[static_cast<std::size_t>(k)] = 0.0F;
   inverse_std_ = torch::tensor(inverse);
 }
 

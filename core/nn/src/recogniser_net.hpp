@@ -20,6 +20,7 @@ class RecogniserNetImpl : public torch::nn::Module {
  private:
   torch::nn::Sequential body_{nullptr};
   torch::Tensor mean_, inverse_std_;
+  std::vector<int> ignored_;  // RecogniserConfig::ignored_inputs
 };
 TORCH_MODULE(RecogniserNet);
 

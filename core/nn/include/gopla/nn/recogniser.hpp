@@ -35,6 +35,10 @@ struct RecogniserConfig {
   // fragments among a generated scene's segments is the generator's, not
   // what a robot's frame holds).
   bool balanced = false;
+  // Descriptor entries the model does not read (0-based; standardised to 0
+  // in training and inference alike): an ablation of what an entry is worth,
+  // or an entry whose generated and real values part ways.
+  std::vector<int> ignored_inputs;
   // The training set's descriptor mean and standard deviation (empty until
   // `gopla train` measures them on the training split).
   std::vector<float> feature_mean, feature_std;
