@@ -200,14 +200,27 @@ std::vector<Candidate> ranked_candidates(const PoseBatch& poses, const Eigen::Ar
   return out;
 }
 
-std::vector<Candidate> pool_and_rank(PoseBatch& pool, const PoseBatch& drawn, CostSet& costs) {
-  PoseBatch merged;
-  merged.poses.resize(pool.size() + drawn.size(), 3);
-  merged.poses << pool.poses, drawn.poses;
-  pool = std::move(merged);
+namespace {
+
+// `poses` evaluated by `costs` and ranked, best first.
+std::vector<Candidate> rank_by_cost(const PoseBatch& poses, CostSet& costs) {
   Eigen::ArrayXd total;
-  costs.evaluate(pool, total);
-  return ranked_candidates(pool, total, costs);
+  costs.evaluate(poses, total);
+  return ranked_candidates(poses, total, costs);
+}
+
+void append_poses(PoseBatch& pool, const PoseBatch& more) {
+  PoseBatch merged;
+  merged.poses.resize(pool.size() + more.size(), 3);
+  merged.poses << pool.poses, more.poses;
+  pool = std::move(merged);
+}
+
+}  // namespace
+
+std::vector<Candidate> pool_and_rank(PoseBatch& pool, const PoseBatch& drawn, CostSet& costs) {
+  append_poses(pool, drawn);
+  return rank_by_cost(pool, costs);
 }
 
 void refine_best(PoseBatch& poses, CostSet& costs, const PlannerInputs& in, int count, RefineOptions options,
@@ -338,20 +351,13 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
   // before a found pose is reached. Every found pose is checked.
   const auto validate_with = [&](const PoseBatch& found) {
     if (found.size() == 0) return;
-    Eigen::ArrayXd total;
-    costs.evaluate(found, total);
     Placement searched;
-    searched.candidates = ranked_candidates(found, total, costs);
+    searched.candidates = rank_by_cost(found, costs);
     if (pool.size() > 0) {
-      Eigen::ArrayXd pool_total;
-      costs.evaluate(pool, pool_total);
-      const std::vector<Candidate> rest = ranked_candidates(pool, pool_total, costs);
+      const std::vector<Candidate> rest = rank_by_cost(pool, costs);
       searched.candidates.insert(searched.candidates.end(), rest.begin(), rest.end());
     }
-    PoseBatch merged;  // later rounds rank the found poses with the rest
-    merged.poses.resize(pool.size() + found.size(), 3);
-    merged.poses << pool.poses, found.poses;
-    pool = std::move(merged);
+    append_poses(pool, found);  // later rounds rank the found poses with the rest
     ValidationOptions validation = check.validation;
     validation.max_checked = std::max(validation.max_checked, static_cast<int>(found.size()));
     finish_placement(searched, in, validation, check.keep, check.exact_check, &judge);

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "gopla/geometry/layout.hpp"
 #include "gopla/geometry/procedural.hpp"
 #include "gopla/geometry/render.hpp"
 #include "gopla/geometry/surface_print.hpp"
@@ -45,12 +46,7 @@ TEST(SurfacePrint, SameSeedSamePatternOverSeveralInksAndTheBase) {
 }
 
 TEST(SurfacePrint, TheRendererPrintsInTheObjectFrame) {
-  CameraIntrinsics cam;
-  cam.fx = cam.fy = 525.0;
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  cam.width = 640;
-  cam.height = 480;
+  const CameraIntrinsics cam = LayoutCamera{}.intrinsics;  // the Kinect-class default, 640x480, f 525
   const Mesh box = make_box_mesh(Eigen::Vector3f(0.3f, 0.3f, 0.3f));
   auto colours_of = [&](const std::optional<SurfacePrint>& print, double shift) {
     Renderer renderer;

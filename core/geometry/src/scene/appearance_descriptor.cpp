@@ -76,22 +76,4 @@ std::vector<float> appearance_descriptor(const RgbPoints& rgb) {
   return out;
 }
 
-std::map<int, RgbPoints> instance_colours(const Scene& scene) {
-  const PointCloud& cloud = scene.cloud;
-  if (!cloud.has_instance() || !cloud.has_rgb()) return {};
-  std::map<int, std::vector<Eigen::Index>> members;
-  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-    const int id = cloud.instance(i);
-    if (id != 0 && id != scene.support_instance) members[id].push_back(i);
-  }
-  std::map<int, RgbPoints> out;
-  for (const auto& [id, indices] : members) {
-    RgbPoints c(3, static_cast<Eigen::Index>(indices.size()));
-    for (std::size_t k = 0; k < indices.size(); ++k)
-      c.col(static_cast<Eigen::Index>(k)) = cloud.rgb.col(indices[k]);
-    out.emplace(id, std::move(c));
-  }
-  return out;
-}
-
 }  // namespace gopla::geometry

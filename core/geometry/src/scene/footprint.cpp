@@ -190,21 +190,45 @@ RelationMeasure relation_between(const Footprint& anchor, const Footprint& objec
   return m;
 }
 
-std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene, const std::set<int>& only) {
+namespace {
+
+// The cloud's point indices of every instance but "none" and the support (or
+// of those `only` names), by id.
+std::map<int, std::vector<Eigen::Index>> instance_members(const Scene& scene, const std::set<int>& only) {
   const PointCloud& cloud = scene.cloud;
-  if (!cloud.has_instance()) return {};
   std::map<int, std::vector<Eigen::Index>> members;
+  if (!cloud.has_instance()) return members;
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {
     const int id = cloud.instance(i);
     const bool wanted = only.empty() ? id != 0 && id != scene.support_instance : only.count(id) > 0;
     if (wanted) members[id].push_back(i);
   }
+  return members;
+}
+
+}  // namespace
+
+std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene, const std::set<int>& only) {
+  const PointCloud& cloud = scene.cloud;
   std::map<int, Eigen::Matrix3Xd> out;
-  for (const auto& [id, indices] : members) {
+  for (const auto& [id, indices] : instance_members(scene, only)) {
     Eigen::Matrix3Xf p(3, static_cast<Eigen::Index>(indices.size()));
     for (std::size_t k = 0; k < indices.size(); ++k)
       p.col(static_cast<Eigen::Index>(k)) = cloud.xyz.col(indices[k]);
     out.emplace(id, to_support_frame(scene.support, p));
+  }
+  return out;
+}
+
+std::map<int, RgbPoints> instance_colours(const Scene& scene) {
+  const PointCloud& cloud = scene.cloud;
+  std::map<int, RgbPoints> out;
+  if (!cloud.has_rgb()) return out;
+  for (const auto& [id, indices] : instance_members(scene, {})) {
+    RgbPoints c(3, static_cast<Eigen::Index>(indices.size()));
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      c.col(static_cast<Eigen::Index>(k)) = cloud.rgb.col(indices[k]);
+    out.emplace(id, std::move(c));
   }
   return out;
 }

@@ -17,26 +17,15 @@
 //   7    median saturation ((max - min) / max of R, G, B)
 #pragma once
 
-#include <cstdint>
-#include <map>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "gopla/types/scene.hpp"
+#include "gopla/geometry/footprint.hpp"  // RgbPoints, instance_colours
 
 namespace gopla::geometry {
 
 inline constexpr int kAppearanceDescriptorSize = 8;
 
-using RgbPoints = Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>;
-
 // Throws InputError for fewer than 10 pixels.
 [[nodiscard]] std::vector<float> appearance_descriptor(const RgbPoints& rgb);
-
-// The colours of every labelled instance's points except the support, by id,
-// in the order of instance_points (footprint.hpp); empty when the cloud has
-// no instance ids or no colours.
-[[nodiscard]] std::map<int, RgbPoints> instance_colours(const Scene& scene);
 
 }  // namespace gopla::geometry

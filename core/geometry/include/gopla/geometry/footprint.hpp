@@ -1,6 +1,7 @@
 // Footprints on the support plane and the relation of one to another.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <vector>
@@ -63,6 +64,12 @@ struct InstanceFootprint {
 // With `only`, exactly the instances it names (the support too, if named).
 [[nodiscard]] std::map<int, Eigen::Matrix3Xd> instance_points(const Scene& scene,
                                                               const std::set<int>& only = {});
+
+// The colours of every labelled instance's points except the support, by id,
+// in the order of instance_points (the appearance descriptor's input);
+// empty when the cloud has no instance ids or no colours.
+using RgbPoints = Eigen::Matrix<std::uint8_t, 3, Eigen::Dynamic>;
+[[nodiscard]] std::map<int, RgbPoints> instance_colours(const Scene& scene);
 
 // Footprints of every labelled instance of `scene` except the support (or of
 // those `only` names), by id. Points more than `below` metres under the plane
