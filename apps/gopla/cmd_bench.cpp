@@ -37,6 +37,7 @@ struct BenchArgs {
   int jobs = 0;
   std::string out, markdown, gallery, confusion, cache, data, cases_file;
   std::size_t gallery_size = 12;
+  bool descriptors = false;
   std::string command_line;
 };
 
@@ -119,6 +120,7 @@ int run_bench(const BenchArgs& args, const GlobalOptions& global) {
   std::vector<std::filesystem::path> pipelines(args.pipelines.begin(), args.pipelines.end());
   evaluation::RunBenchOptions run_options;
   run_options.jobs = jobs;
+  run_options.descriptors = args.descriptors;
   BenchProgressPrinter printer("bench");
   const std::vector<evaluation::PipelineRun> runs =
       evaluation::run_bench(cases, pipelines, run_options, [&](const evaluation::BenchProgress& p) {
@@ -204,6 +206,9 @@ Command add_bench_command(CLI::App& app, const GlobalOptions& options) {
   cmd->add_option("--markdown", args->markdown, "write the table (GitHub markdown) here");
   cmd->add_option("--confusion", args->confusion,
                   "draw the real frames' recognition confusion (true against given classes) into this PNG");
+  cmd->add_flag("--descriptors", args->descriptors,
+                "put each found object's descriptor (the recogniser's input) and guesses into the --out "
+                "report, to compare generated and real segments per category");
   cmd->add_option("--gallery", args->gallery, "write pictures of the worst failures into this folder");
   cmd->add_option("--gallery-size", args->gallery_size, "failures pictured per pipeline")->default_val(12);
   cmd->add_option("--cache", args->cache,

@@ -12,6 +12,7 @@
 
 #include "gopla/evaluation/ground_truth.hpp"
 #include "gopla/evaluation/splits.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "run_shell.hpp"
 
 namespace {
@@ -43,6 +44,8 @@ nlohmann::json verdicts(const nlohmann::json& report) {
     for (auto c : p.at("cases")) {
       c.erase("stage_ms");
       c.erase("total_ms");
+      if (c.contains("recognition"))  // only the first run asks for them
+        for (auto& r : c.at("recognition")) r.erase("descriptor");
       out.push_back(c);
     }
   return out;
@@ -58,7 +61,7 @@ class BenchCli : public testing::Test {
     if (have_real_data()) splits_ += " --split real";
     first_ = gopla("bench " + splits_ +
                    " --pipeline pipelines/gopla-offline.yaml --pipeline pipelines/baselines/box_sampler.yaml"
-                   " --cases 2 --seed 3 --jobs 2 --cache '" +
+                   " --cases 2 --seed 3 --jobs 2 --descriptors --cache '" +
                    (root_ / "cache").string() + "' --out '" + (root_ / "a.json").string() + "' --markdown '" +
                    (root_ / "t.md").string() + "' --gallery '" + (root_ / "gallery").string() +
                    "' --gallery-size 1");
@@ -113,6 +116,27 @@ TEST_F(BenchCli, PrintsTheTableAndWritesTheReport) {
   std::getline(table, line);
   EXPECT_NE(line.find("syn-easy PA"), std::string::npos);
   EXPECT_TRUE(fs::exists(root_ / "gallery" / "index.md"));
+}
+
+// --descriptors: every found object's recogniser input beside its segment,
+// for comparing generated and real segments per category.
+TEST_F(BenchCli, DescriptorsComeWithTheSegmentsTheyDescribe) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  int described = 0;
+  const nlohmann::json report = read_json(root_ / "a.json");
+  for (const auto& p : report.at("pipelines"))
+    for (const auto& c : p.at("cases")) {
+      if (!c.contains("recognition")) continue;
+      for (const auto& r : c.at("recognition")) {
+        ASSERT_EQ(r.contains("segment"), r.at("predicted") != "") << r.dump();
+        if (!r.contains("descriptor")) continue;
+        EXPECT_TRUE(r.contains("guesses")) << r.dump();
+        EXPECT_EQ(r.at("descriptor").size(),
+                  static_cast<std::size_t>(gopla::geometry::kObjectDescriptorSize));
+        ++described;
+      }
+    }
+  EXPECT_GT(described, 0);
 }
 
 TEST_F(BenchCli, TheSameSeedGivesTheSameReportWhateverTheJobs) {

@@ -300,3 +300,32 @@ TEST(Planner, BadConditionsAreInputErrors) {
 
 }  // namespace
 }  // namespace gopla::nn
+
+// Input dropout reads some entries as the mean (0 once standardised) in
+// training, a fresh draw every step, and every entry at inference.
+TEST(Recogniser, InputDropoutActsInTrainingOnly) {
+  gopla::nn::RecogniserConfig config = gopla::nn::RecogniserConfig::standard();
+  config.dropout = 0;
+  config.input_dropout = 0.5;
+  torch::manual_seed(3);
+  gopla::nn::RecogniserNet net(config);
+  const torch::Tensor x = torch::ones({8, config.inputs});
+  net->train();
+  const torch::Tensor a = net->forward(x), b = net->forward(x);
+  EXPECT_FALSE(torch::allclose(a, b));
+  net->eval();
+  const torch::Tensor c = net->forward(x), d = net->forward(x);
+  EXPECT_TRUE(torch::equal(c, d));
+  config.input_dropout = 0;
+  gopla::nn::RecogniserNet plain(config);
+  torch::NoGradGuard no_grad;
+  for (std::size_t k = 0; k < plain->parameters().size(); ++k)
+    plain->parameters()[k].copy_(net->parameters()[k]);
+  plain->eval();
+  EXPECT_TRUE(torch::allclose(plain->forward(x), c)) << "inference reads every entry, unscaled";
+
+  EXPECT_EQ(gopla::nn::RecogniserConfig::from_json({{"input_dropout", 0.2}}).input_dropout, 0.2);
+  EXPECT_EQ(gopla::nn::RecogniserConfig::from_json(config.to_json()).input_dropout, 0.0);
+  EXPECT_THROW((void)gopla::nn::RecogniserConfig::from_json({{"input_dropout", 1.0}}), gopla::InputError);
+  EXPECT_THROW((void)gopla::nn::RecogniserConfig::from_json({{"input_dropout", "some"}}), gopla::InputError);
+}

@@ -17,6 +17,8 @@ RecognitionScore score_recognition(const SegmentationScore& segmentation,
     const Detection* d = m.predicted != 0 && m.iou >= 0.5 ? detections.find(m.predicted) : nullptr;
     if (d != nullptr) {
       r.predicted = d->class_name;
+      r.segment = d->id;
+      r.guesses = d->guesses;
       r.top1 = d->class_name == r.truth;
       const std::size_t k = std::min<std::size_t>(3, d->guesses.size());
       r.top3 = r.top1 || std::any_of(d->guesses.begin(), d->guesses.begin() + static_cast<std::ptrdiff_t>(k),

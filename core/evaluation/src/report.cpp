@@ -284,9 +284,19 @@ nlohmann::json outcome_json(const CaseOutcome& o) {
   if (o.segmentation) j["segmentation"] = segmentation_json(*o.segmentation);
   if (o.recognition) {
     nlohmann::json objects = nlohmann::json::array();
-    for (const RecognisedObject& r : o.recognition->objects)
-      objects.push_back(
-          {{"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1}, {"top3", r.top3}});
+    for (const RecognisedObject& r : o.recognition->objects) {
+      nlohmann::json object = {
+          {"id", r.id}, {"class", r.truth}, {"predicted", r.predicted}, {"top1", r.top1}, {"top3", r.top3}};
+      if (r.segment != 0) {
+        object["segment"] = r.segment;
+        nlohmann::json guesses = nlohmann::json::array();
+        for (const CategoryScore& g : r.guesses)
+          guesses.push_back({{"class", g.category}, {"score", g.score}});
+        object["guesses"] = guesses;
+      }
+      if (!r.descriptor.empty()) object["descriptor"] = r.descriptor;
+      objects.push_back(std::move(object));
+    }
     j["recognition"] = objects;
   }
   if (o.colours) {

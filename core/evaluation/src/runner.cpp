@@ -7,6 +7,8 @@
 #include <mutex>
 #include <thread>
 
+#include "gopla/geometry/footprint.hpp"
+#include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/place/placer.hpp"
 
@@ -36,7 +38,23 @@ std::optional<SegmentationScore> score_detections(const PlaceResult& result, con
   return score_segmentation(labels, predicted);
 }
 
-CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const GroundTruth& truth) {
+// The recogniser's input for every found object's segment, computed from the
+// detections' scene as the detector's recogniser computes it.
+void describe_segments(const Detections& detections, RecognitionScore& recognition) {
+  if (detections.scene == nullptr) return;
+  const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(*detections.scene);
+  const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(*detections.scene);
+  for (RecognisedObject& r : recognition.objects) {
+    const auto found = members.find(r.segment);
+    if (r.segment == 0 || found == members.end() || found->second.cols() < 10) continue;
+    const auto coloured = colours.find(r.segment);
+    r.descriptor = geometry::object_descriptor(found->second.cast<float>(),
+                                               coloured != colours.end() ? &coloured->second : nullptr);
+  }
+}
+
+CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const GroundTruth& truth,
+                       bool descriptors) {
   CaseOutcome out;
   out.case_id = bench_case.id;
   out.split = bench_case.split;
@@ -49,6 +67,7 @@ CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const Ground
     out.segmentation = score_detections(result, truth);
     if (out.segmentation)
       out.recognition = score_recognition(*out.segmentation, truth.object_classes(), *result.detections);
+    if (out.recognition && descriptors) describe_segments(*result.detections, *out.recognition);
     if (out.segmentation && !bench_case.colours.empty())
       out.colours = score_colours(*out.segmentation, bench_case.colours, *result.detections);
     out.status = result.status_text();
@@ -115,7 +134,7 @@ std::vector<PipelineRun> run_bench(const std::vector<BenchCase>& cases,
       for (std::size_t i = next_case++; i < cases.size(); i = next_case++) {
         const std::shared_ptr<const GroundTruth> truth = truth_of(i);
         for (std::size_t p = 0; p < pipelines.size(); ++p) {
-          CaseOutcome outcome = place_case(*mine[p], cases[i], *truth);
+          CaseOutcome outcome = place_case(*mine[p], cases[i], *truth, options.descriptors);
           const std::lock_guard<std::mutex> lock(report_mutex);
           state.successes += outcome.success() ? 1 : 0;
           runs[p].outcomes[i] = std::move(outcome);

@@ -22,6 +22,7 @@ nlohmann::json RecogniserConfig::to_json() const {
           {"min_points", min_points},
           {"balanced", balanced},
           {"ignored_inputs", ignored_inputs},
+          {"input_dropout", input_dropout},
           {"feature_mean", feature_mean},
           {"feature_std", feature_std}};
 }
@@ -30,7 +31,7 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
   reject_unknown(j,
                  {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced",
-                  "ignored_inputs", "feature_mean", "feature_std"},
+                  "ignored_inputs", "input_dropout", "feature_mean", "feature_std"},
                  what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
@@ -47,6 +48,13 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
         j.at("dropout").get<double>() >= 1)
       throw InputError(what + ".dropout: expected a number in [0, 1), got " + j.at("dropout").dump());
     c.dropout = j.at("dropout").get<double>();
+  }
+  if (j.contains("input_dropout")) {
+    if (!j.at("input_dropout").is_number() || j.at("input_dropout").get<double>() < 0 ||
+        j.at("input_dropout").get<double>() >= 1)
+      throw InputError(what + ".input_dropout: expected a number in [0, 1), got " +
+                       j.at("input_dropout").dump());
+    c.input_dropout = j.at("input_dropout").get<double>();
   }
   try {
     if (j.contains("categories")) c.categories = j.at("categories").get<std::vector<std::string>>();
@@ -96,6 +104,7 @@ RecogniserNetImpl::RecogniserNetImpl(const RecogniserConfig& config) {
   body_->push_back(torch::nn::Linear(width, static_cast<int64_t>(config.categories.size())));
   register_module("body", body_);
   ignored_ = config.ignored_inputs;
+  input_dropout_ = config.input_dropout;
   set_standardisation(config.feature_mean, config.feature_std);
 }
 
@@ -115,7 +124,11 @@ void RecogniserNetImpl::set_standardisation(const std::vector<float>& mean, cons
 }
 
 torch::Tensor RecogniserNetImpl::forward(const torch::Tensor& descriptors) {
-  const torch::Tensor x = mean_.defined() ? (descriptors - mean_) * inverse_std_ : descriptors;
+  torch::Tensor x = mean_.defined() ? (descriptors - mean_) * inverse_std_ : descriptors;
+  // Not rescaled as torch's dropout is: a dropped entry reads as the mean, a
+  // kept one as itself, in training and inference alike.
+  if (is_training() && input_dropout_ > 0)
+    x = x * torch::bernoulli(torch::full_like(x, 1.0 - input_dropout_));
   return body_->forward(x);
 }
 

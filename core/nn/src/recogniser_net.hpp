@@ -21,6 +21,7 @@ class RecogniserNetImpl : public torch::nn::Module {
   torch::nn::Sequential body_{nullptr};
   torch::Tensor mean_, inverse_std_;
   std::vector<int> ignored_;  // RecogniserConfig::ignored_inputs
+  double input_dropout_ = 0;  // RecogniserConfig::input_dropout
 };
 TORCH_MODULE(RecogniserNet);
 

@@ -9,7 +9,10 @@
 // object rests on top of a box-shaped object already on the table
 // (`stack_bases`: a book on a book, a tin on a cereal box lying flat) with
 // that probability, its centre over the base's top, as objects are
-// piled on real desks; one level, as the layout allows.
+// piled on real desks; one level, as the layout allows. `sizes: log_uniform`
+// draws each side uniformly on a log scale between the category's bounds,
+// so that a box is as likely 5-10 cm as 20-40 cm: real products get rarer
+// as they get larger, and a uniform draw makes most boxes large.
 //
 //   - id: source
 //     kind: layout_source
@@ -40,6 +43,7 @@ struct RandomClutterOptions {
   std::vector<std::string> lying_categories;
   double stack = 0;
   std::vector<std::string> stack_bases;
+  std::string sizes;
 };
 
 const ParamBindings<RandomClutterOptions>& random_clutter_params() {
@@ -79,7 +83,12 @@ const ParamBindings<RandomClutterOptions>& random_clutter_params() {
                     .def(ValueList{std::string("book"), std::string("box"), std::string("cereal box"),
                                    std::string("dvd box"), std::string("cd case"), std::string("tissue box"),
                                    std::string("notebook")})
-                    .describe("box-shaped categories whose top may carry another object (`stack`)"));
+                    .describe("box-shaped categories whose top may carry another object (`stack`)"))
+          .bind(&O::sizes,
+                ParamSpec::enumeration("sizes", {"uniform", "log_uniform"})
+                    .def(std::string("uniform"))
+                    .describe("how each side is drawn between the category's size_min and "
+                              "size_max: uniformly, or uniformly on a log scale (small more often)"));
   return bindings;
 }
 
@@ -110,7 +119,10 @@ class RandomClutterSource final : public datagen::LayoutSource {
       o.category = categories_[rng.below(categories_.size())];
       const geometry::SizeRange range = datagen::mutation_size_range(table_, o.category);
       Eigen::Vector3d size;
-      for (int a = 0; a < 3; ++a) size[a] = rng.uniform(range.min[a], range.max[a]);
+      for (int a = 0; a < 3; ++a)
+        size[a] = log_sizes_ && range.min[a] > 0
+                      ? std::exp(rng.uniform(std::log(range.min[a]), std::log(range.max[a])))
+                      : rng.uniform(range.min[a], range.max[a]);
       if (lying_ > 0 && std::find(lying_categories_.begin(), lying_categories_.end(), o.category) !=
                             lying_categories_.end()) {
         // Drawn for every such object, so that `lying` does not shift the other draws.
@@ -164,7 +176,8 @@ class RandomClutterSource final : public datagen::LayoutSource {
         lying_(o.lying),
         lying_categories_(std::move(o.lying_categories)),
         stack_(o.stack),
-        stack_bases_(std::move(o.stack_bases)) {
+        stack_bases_(std::move(o.stack_bases)),
+        log_sizes_(o.sizes == "log_uniform") {
     if (o.objects.size() != 2 || o.objects[0] > o.objects[1] || o.objects[0] < 1)
       throw InputError("random_clutter: 'objects' must be [min, max] with 1 <= min <= max");
     count_ = {o.objects[0], o.objects[1]};
@@ -228,6 +241,7 @@ class RandomClutterSource final : public datagen::LayoutSource {
   std::vector<std::string> lying_categories_;
   double stack_;
   std::vector<std::string> stack_bases_;
+  bool log_sizes_ = false;
 };
 
 }  // namespace gopla::plugins::random_clutter

@@ -11,6 +11,7 @@
 
 #include "dataset_support.hpp"
 #include "gopla/datagen/labels.hpp"
+#include "gopla/datagen/mutation.hpp"
 #include "gopla/datagen/sample_io.hpp"
 #include "gopla/geometry/collision.hpp"
 #include "gopla/geometry/layout.hpp"
@@ -300,6 +301,45 @@ TEST(Generate, RandomClutterStacksOnBoxShapedBases) {
     }
   }
   EXPECT_GE(stacked, 2);
+}
+
+// `sizes: log_uniform`: each side is uniform on a log scale between the
+// category's bounds (its position log(s/min)/log(max/min) averages 1/2),
+// where the uniform draw sits higher on that scale (about 2/3 for a box).
+TEST(Generate, RandomClutterDrawsSizesOnALogScaleWhenAsked) {
+  const gopla::geometry::CategoryTable table =
+      gopla::geometry::CategoryTable::load(gopla::geometry::CategoryTable::default_file());
+  auto log_positions = [&](const std::string& sizes, const std::string& name) {
+    const fs::path out = scratch_dir(name);
+    dg::DatasetOptions options = small_run("recogniser.yaml", out, 4);
+    // Boxes only: their sides span factors of 6 to 10, where the two draws differ most.
+    options.overrides = {{"source.lying=0", 1}, {"source.categories=[box]", 1}, {"source.sizes=" + sizes, 1}};
+    dg::generate_dataset(datagen_registry(), options);
+    std::vector<double> positions;
+    for (const fs::path& dir : sample_dirs(out))
+      for (const auto& o : gopla::geometry::read_layout(dir / "layout.yaml").objects) {
+        if (!o.size) continue;
+        const gopla::geometry::SizeRange range = dg::mutation_size_range(table, o.category);
+        for (int a = 0; a < 3; ++a) {
+          const double p = std::log((*o.size)[a] / range.min[a]) / std::log(range.max[a] / range.min[a]);
+          EXPECT_GE(p, -1e-6) << o.category;
+          EXPECT_LE(p, 1 + 1e-6) << o.category;
+          positions.push_back(p);
+        }
+      }
+    return positions;
+  };
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (const double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  };
+  const std::vector<double> logged = log_positions("log_uniform", "d2-log-sizes");
+  const std::vector<double> uniform = log_positions("uniform", "d2-uniform-sizes");
+  ASSERT_GE(logged.size(), 60u);
+  ASSERT_GE(uniform.size(), 60u);
+  EXPECT_NEAR(mean(logged), 0.5, 0.08);
+  EXPECT_GT(mean(uniform), mean(logged) + 0.1);
 }
 
 TEST(Generate, BadDemonstrationIndexNamesTheFile) {

@@ -19,6 +19,11 @@ struct RecognisedObject {
   std::string truth;      // the labelled class
   std::string predicted;  // the detection's class ("object" when unnamed); "" when not found
   bool top1 = false, top3 = false;
+  int segment = 0;                     // the matched detection's id; 0 when not found
+  std::vector<CategoryScore> guesses;  // its recogniser's guesses, best first
+  // The recogniser's input for that segment (geometry/object_descriptor.hpp),
+  // filled only when the bench is asked for it (RunBenchOptions::descriptors).
+  std::vector<float> descriptor;
 };
 
 struct RecognitionScore {

@@ -117,8 +117,8 @@ struct ReportInfo {
 //  {predicted: n}}}}), colour_naming (their colours, per split with annotations: {split: {objects, found,
 //  main, accepted, main_percent, accepted_percent, confusion}}), latency_ms: [...],
 //  cases: [{id, split, status, success, accurate, plausible, failure, plans: [...], colliding, pose,
-//  predicted, segmentation, recognition: [{id, class, predicted, top1, top3}], colours: [{id, colours,
-//  predicted, found, main, accepted}], stage_ms, total_ms}]}]}
+//  predicted, segmentation, recognition: [{id, class, predicted, top1, top3, segment, guesses, descriptor}],
+//  colours: [{id, colours, predicted, found, main, accepted}], stage_ms, total_ms}]}]}
 // Timings aside, the same cases and deterministic pipelines give the same report.
 [[nodiscard]] nlohmann::json report_json(const std::vector<PipelineRun>& runs, const ReportInfo& info);
 

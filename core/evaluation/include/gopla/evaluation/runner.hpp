@@ -58,6 +58,9 @@ struct PipelineRun {
 struct RunBenchOptions {
   int jobs = 1;
   JudgeOptions judge;
+  // Each recognised object's descriptor in its outcome (RecognisedObject): the
+  // recogniser's input, for measuring how generated and real segments differ.
+  bool descriptors = false;
 };
 
 struct BenchProgress {

@@ -39,6 +39,12 @@ struct RecogniserConfig {
   // in training and inference alike): an ablation of what an entry is worth,
   // or an entry whose generated and real values part ways.
   std::vector<int> ignored_inputs;
+  // Training only: each standardised entry of an example is set to the
+  // training mean (0) with this probability, drawn afresh every step, so that
+  // no decision rests on a few entries: a real segment whose lowest point or
+  // footprint fill lies outside the generated range is still named by the
+  // rest. Inference reads every entry, unscaled.
+  double input_dropout = 0;
   // The training set's descriptor mean and standard deviation (empty until
   // `gopla train` measures them on the training split).
   std::vector<float> feature_mean, feature_std;
