@@ -81,8 +81,9 @@ struct EuclideanClustersOptions {
   double cluster_tolerance = 0, voxel = 0;
   std::int64_t min_points = 0, max_points = 0;
   double below = 0;
-  std::filesystem::path hints;  // empty: no hints
-  std::string recogniser;       // empty: no recogniser
+  std::filesystem::path hints;        // empty: no hints
+  std::string recogniser;             // empty: no recogniser
+  std::vector<std::string> ensemble;  // more recogniser checkpoints, averaged
   double min_score = 0;
   int top_k = 0;
   double hint_radius = 0, hint_pixels = 0;
@@ -144,6 +145,11 @@ const ParamBindings<EuclideanClustersOptions>& euclidean_clusters_params() {
                     .def(std::string())
                     .describe("checkpoint of `gopla train recogniser` naming each segment (top-k categories "
                               "with scores); empty: every segment is \"object\""))
+          .bind(&O::ensemble,
+                ParamSpec::list("ensemble", ParamType::String)
+                    .def(ValueList{})
+                    .describe("more checkpoints of the same categories (the recipe trained with other seeds) "
+                              "whose probabilities are averaged with `recogniser`'s"))
           .bind(&O::min_score,
                 ParamSpec::real("min_score")
                     .def(0.5)
@@ -229,10 +235,15 @@ class EuclideanClustersDetector final : public Detector {
     if (clusters_.max_points < clusters_.min_points)
       throw InputError("euclidean_clusters: max_points must be at least min_points");
     // The checkpoint is loaded with the pipeline: a missing or wrong one fails before any scene.
+    if (o.recogniser.empty() && !o.ensemble.empty())
+      throw InputError("euclidean_clusters: `ensemble` adds to `recogniser`, which is empty");
     if (!o.recogniser.empty()) {
       RecognitionOptions recognition;
       recognition.checkpoint =
           placement::resolve_checkpoint(o.recogniser, "euclidean_clusters: recogniser", "recogniser");
+      for (const std::string& member : o.ensemble)
+        recognition.ensemble.push_back(
+            placement::resolve_checkpoint(member, "euclidean_clusters: ensemble", "recogniser"));
       recognition.min_score = o.min_score;
       recognition.top_k = o.top_k;
       recogniser_ = std::make_unique<SegmentRecogniser>(recognition);

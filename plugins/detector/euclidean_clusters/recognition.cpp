@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <map>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -17,12 +18,34 @@ namespace gopla::plugins::euclidean_clusters {
 
 #ifdef GOPLA_WITH_RECOGNISER
 struct SegmentRecogniser::Model {
-  nn::CategoryRecogniser net;
+  std::vector<nn::CategoryRecogniser> nets;  // the first, then the ensemble's
+
+  // The members' probabilities averaged per category, best first.
+  [[nodiscard]] std::vector<CategoryScore> recognise(const std::vector<float>& descriptor) const {
+    std::vector<CategoryScore> sum = nets.front().recognise(descriptor);
+    if (nets.size() == 1) return sum;
+    std::map<std::string, double> total;
+    for (const CategoryScore& g : sum) total[g.category] = g.score;
+    for (std::size_t m = 1; m < nets.size(); ++m)
+      for (const CategoryScore& g : nets[m].recognise(descriptor)) total[g.category] += g.score;
+    for (CategoryScore& g : sum) g.score = total[g.category] / static_cast<double>(nets.size());
+    std::stable_sort(sum.begin(), sum.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+    return sum;
+  }
 };
 
 SegmentRecogniser::SegmentRecogniser(const RecognitionOptions& options)
-    : options_(options),
-      model_(std::make_unique<Model>(Model{nn::CategoryRecogniser::load(options.checkpoint)})) {}
+    : options_(options), model_(std::make_unique<Model>()) {
+  model_->nets.push_back(nn::CategoryRecogniser::load(options.checkpoint));
+  const std::vector<std::string>& categories = model_->nets.front().config().categories;
+  for (const std::filesystem::path& member : options.ensemble) {
+    model_->nets.push_back(nn::CategoryRecogniser::load(member));
+    if (model_->nets.back().config().categories != categories)
+      throw InputError("euclidean_clusters: the ensemble's " + member.string() +
+                       " names other categories than " + options.checkpoint.string() +
+                       " (members must be trained on the same categories)");
+  }
+}
 #else
 struct SegmentRecogniser::Model {};
 
@@ -72,7 +95,7 @@ void SegmentRecogniser::name(Detections& detections) const {
   for (std::size_t k = 0; k < detections.items.size(); ++k) {
     if (descriptors[k].empty()) continue;
     Detection& d = detections.items[k];
-    std::vector<CategoryScore> guesses = model_->net.recognise(descriptors[k]);
+    std::vector<CategoryScore> guesses = model_->recognise(descriptors[k]);
     // A recogniser trained on a detector's segments also scores "no whole
     // object" (a fragment, a merge): that is no guess, and when likeliest the
     // segment stays unnamed.

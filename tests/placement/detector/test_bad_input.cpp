@@ -182,5 +182,60 @@ TEST(EuclideanBadInput, BadRecogniserCheckpoints) {
   std::filesystem::remove_all(dir);
 }
 
+#ifdef GOPLA_SOURCE_DIR
+// An ensemble averages its members' probabilities: the shipped checkpoint
+// beside itself names every segment as it alone does. A member that is no
+// recogniser, or an ensemble without a first checkpoint, is refused by name.
+TEST(EuclideanRecogniser, AnEnsembleAveragesItsMembers) {
+  const std::filesystem::path models = std::filesystem::path(GOPLA_SOURCE_DIR) / "models";
+  const std::filesystem::path shipped = models / "recogniser.pt";
+  if (!std::filesystem::exists(shipped)) GTEST_SKIP() << "no " << shipped;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("gopla-recogniser-ensemble-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_synthetic_scene(dir, known_objects());
+  Detections alone, twice;
+  try {
+    alone = detect("euclidean_clusters", dir, "{method: lccp, recogniser: '" + shipped.string() + "'}");
+    twice = detect("euclidean_clusters", dir,
+                   "{method: lccp, recogniser: '" + shipped.string() + "', ensemble: ['" + shipped.string() +
+                       "', '" + shipped.string() + "']}");
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("libtorch") != std::string::npos) GTEST_SKIP() << e.what();
+    throw;
+  }
+  ASSERT_EQ(alone.items.size(), twice.items.size());
+  int named = 0;
+  for (std::size_t k = 0; k < alone.items.size(); ++k) {
+    EXPECT_EQ(alone.items[k].class_name, twice.items[k].class_name);
+    ASSERT_EQ(alone.items[k].guesses.size(), twice.items[k].guesses.size());
+    for (std::size_t g = 0; g < alone.items[k].guesses.size(); ++g) {
+      EXPECT_EQ(alone.items[k].guesses[g].category, twice.items[k].guesses[g].category);
+      EXPECT_NEAR(alone.items[k].guesses[g].score, twice.items[k].guesses[g].score, 1e-6);
+    }
+    named += alone.items[k].guesses.empty() ? 0 : 1;
+  }
+  EXPECT_GT(named, 0);
+  auto error_of = [&](const std::string& params) -> std::string {
+    try {
+      (void)detect("euclidean_clusters", dir, params);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted " << params;
+    return {};
+  };
+  const std::filesystem::path mapper = models / "mapper.pt";
+  if (std::filesystem::exists(mapper))
+    EXPECT_NE(error_of("{method: lccp, recogniser: '" + shipped.string() + "', ensemble: ['" +
+                       mapper.string() + "']}")
+                  .find("mapper.pt"),
+              std::string::npos);
+  EXPECT_NE(error_of("{method: lccp, ensemble: ['" + shipped.string() + "']}").find("`recogniser`"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+#endif
+
 }  // namespace
 }  // namespace gopla::test
