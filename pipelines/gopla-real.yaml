@@ -1,8 +1,10 @@
 # The offline stack on unlabelled RGB-D frames, as a robot gets them: no
 # network, no labels. The support plane is removed, the points above it cut
 # into convex segments (supervoxels + LCCP) and each segment named by the
-# category recogniser trained on generated scenes only (models/recogniser.pt,
-# models/README.md); a segment it is unsure of stays "object" with its
+# category recogniser trained on generated scenes only: four members of one
+# recipe trained with seeds 1-4 (models/recogniser*.pt, models/README.md),
+# their probabilities averaged, because one training seed alone moved the
+# real SR by up to 9 points; a segment it is unsure of stays "object" with its
 # guesses and colour, and the translator matches an instruction's words
 # against every guess: where no segment is named as the category asked for,
 # the segments whose guesses give it at least 1 % stand for it (least_guess,
@@ -20,7 +22,8 @@ extends: gopla-offline-lccp.yaml
 name: gopla-real
 stages:
   - id: detect
-    params: { recogniser: models/recogniser.pt, min_score: 0.5, top_k: 3, min_height: 0.006,
-              distance_threshold: 0.006 }
+    params: { recogniser: models/recogniser.pt,
+              ensemble: [models/recogniser-2.pt, models/recogniser-3.pt, models/recogniser-4.pt],
+              min_score: 0.5, top_k: 3, min_height: 0.006, distance_threshold: 0.006 }
   - id: translate
     params: { least_guess: 0.01 }
