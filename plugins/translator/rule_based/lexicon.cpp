@@ -77,6 +77,17 @@ const geometry::Category* Lexicon::category(const std::string& name) const {
   return table_.find(name);
 }
 
+double Lexicon::stands_for(const std::string& word, const std::string& category,
+                           const SimilarityOptions& options) const {
+  const geometry::Category* self = table_.find(word);
+  const geometry::Category* other = table_.find(category);
+  if (self != nullptr && self == other) return 1;
+  if (self == nullptr || other == nullptr) return canonical(word) == canonical(category) ? 1 : 0;
+  const double s =
+      geometry::functional_similarity(table_, self->name, other->name) * size_affinity(*self, *other);
+  return s >= options.synonym_threshold ? s : 0;
+}
+
 double size_affinity(const geometry::Category& a, const geometry::Category& b) {
   Eigen::Vector3f sa = (a.size_min + a.size_max) / 2, sb = (b.size_min + b.size_max) / 2;
   std::sort(sa.data(), sa.data() + 3);

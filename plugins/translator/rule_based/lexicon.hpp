@@ -32,6 +32,11 @@ struct SimilarityOptions {
   // A recogniser's guess that lets a detection named otherwise (or "object")
   // stand for the category asked for, when no detection is named so.
   double least_guess = 0.05;
+  // Where no detection is named so, a detection's guesses of similar
+  // categories count too, each weighed by how well it stands for the one
+  // asked for (Lexicon::stands_for): "the can" finds the segment guessed
+  // "canister 0.5", which is how the recogniser confuses the two.
+  bool similar_guesses = false;
 };
 
 class Lexicon {
@@ -54,6 +59,13 @@ class Lexicon {
   [[nodiscard]] std::optional<Substitute> substitute(const std::string& word,
                                                      const std::vector<std::string>& scene_categories,
                                                      const SimilarityOptions& options) const;
+
+  // How well `category` stands for the table category `word`: 1 when they
+  // are the same, the similarity substitute() compares (WordNet times size
+  // affinity) when it reaches synonym_threshold, else 0. 0 for a word outside
+  // the table (only the same name matches it).
+  [[nodiscard]] double stands_for(const std::string& word, const std::string& category,
+                                  const SimilarityOptions& options) const;
 
  private:
   const geometry::CategoryTable& table_;

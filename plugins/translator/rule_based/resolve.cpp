@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "gopla/kernel/error.hpp"
@@ -117,26 +118,43 @@ void Resolver::recognised_first(const std::string& category, std::vector<const D
   // None named so: the detections whose guesses rank the category highest,
   // if one gives it a real chance (least_guess), with those nearly as likely
   // (the same rule as above), so that "the left canister" can still choose.
+  // With similar_guesses, a guess of a similar category counts, weighed by
+  // its similarity: the expected match of the segment with the word.
+  auto chance = [&](const Detection& d) {
+    if (!similarity_.similar_guesses) return guess_score(d, category, lexicon_);
+    double sum = 0;
+    for (const CategoryScore& g : d.guesses)
+      sum += g.score * lexicon_.stands_for(category, lexicon_.canonical(g.category), similarity_);
+    return sum;
+  };
+  std::vector<double> chances;
+  chances.reserve(detections_.items.size());
   const Detection* likeliest = nullptr;
+  double top = 0;
   for (const auto& d : detections_.items) {
-    const double score = guess_score(d, category, lexicon_);
-    if (score >= similarity_.least_guess &&
-        (likeliest == nullptr || score > guess_score(*likeliest, category, lexicon_)))
+    chances.push_back(chance(d));
+    if (chances.back() >= similarity_.least_guess && (likeliest == nullptr || chances.back() > top)) {
       likeliest = &d;
+      top = chances.back();
+    }
   }
   if (likeliest == nullptr) return;
-  const double top = guess_score(*likeliest, category, lexicon_);
-  for (const auto& d : detections_.items)
-    if (guess_score(d, category, lexicon_) >= top / 2) members.push_back(&d);
-  std::stable_sort(members.begin(), members.end(), [&](const Detection* a, const Detection* b) {
-    return guess_score(*a, category, lexicon_) > guess_score(*b, category, lexicon_);
-  });
+  std::map<const Detection*, double> chance_of;
+  for (std::size_t k = 0; k < detections_.items.size(); ++k)
+    if (chances[k] >= top / 2) {
+      members.push_back(&detections_.items[k]);
+      chance_of[&detections_.items[k]] = chances[k];
+    }
+  std::stable_sort(members.begin(), members.end(),
+                   [&](const Detection* a, const Detection* b) { return chance_of[a] > chance_of[b]; });
   out.by_guess = true;
   std::string names;
   for (const auto* d : members) names += (names.empty() ? "" : ", ") + describe(*d);
-  out.notes.push_back("nothing was recognised as " + category + " outright; took " + names +
-                      ", whose guesses give " + category + " " + two_decimals(top) +
-                      (members.size() > 1 ? " at most" : ""));
+  out.notes.push_back(
+      "nothing was recognised as " + category + " outright; took " + names + ", whose guesses give " +
+      category +
+      (similarity_.similar_guesses ? " (or a similar category, weighed by its similarity) " : " ") +
+      two_decimals(top) + (members.size() > 1 ? " at most" : ""));
 }
 
 std::vector<const Detection*> Resolver::of_category(const std::string& category) const {

@@ -33,6 +33,7 @@ struct RuleBasedOptions {
   double synonym_threshold = 0;
   double unknown_word_threshold = 0;
   double least_guess = 0;
+  bool similar_guesses = false;
   std::vector<Relation> near_preference;  // default_relation_for_near first, then the others
   std::vector<std::string> work_objects;
   Ambiguity ambiguity = Ambiguity::NearestMiddle;
@@ -71,6 +72,12 @@ const ParamBindings<RuleBasedOptions>& rule_based_params() {
                 .describe("when no detection is named as the category asked for, a recogniser's guess of at "
                           "least this lets a detection stand for it (the likeliest, with those at least half "
                           "as likely); below it the anchor is not found"))
+        .bind(&O::similar_guesses,
+              ParamSpec::boolean("similar_guesses")
+                  .def(false)
+                  .describe("when no detection is named as the category asked for, a guess of a similar "
+                            "category counts too, weighed by its similarity (synonym_threshold's measure), "
+                            "before least_guess is applied"))
         .bind_with<std::string>(
             ParamSpec::enumeration("default_relation_for_near", {"right", "left", "front", "behind"})
                 .def("right")
@@ -110,6 +117,7 @@ RuleBasedTranslator::RuleBasedTranslator(RuleBasedOptions o)
       synonym_threshold_(o.synonym_threshold),
       unknown_word_threshold_(o.unknown_word_threshold),
       least_guess_(o.least_guess),
+      similar_guesses_(o.similar_guesses),
       near_preference_(std::move(o.near_preference)),
       work_objects_(std::move(o.work_objects)),
       ambiguity_(o.ambiguity) {}
@@ -164,7 +172,8 @@ Plans RuleBasedTranslator::translate(const TranslatorInputs& in, RunContext& ctx
       }
     }
   }
-  const Resolver resolver(lexicon, in.detections, {synonym_threshold_, unknown_word_threshold_, least_guess_},
+  const Resolver resolver(lexicon, in.detections,
+                          {synonym_threshold_, unknown_word_threshold_, least_guess_, similar_guesses_},
                           category, ambiguity_);
   BuildOptions options{near_preference_, work_objects_, object_planar_size(in.request, category, lexicon)};
   return build_plans(parsed, resolver, in.detections, options, instruction);

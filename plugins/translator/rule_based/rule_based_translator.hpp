@@ -30,6 +30,7 @@ class RuleBasedTranslator final : public Translator {
   double synonym_threshold_;
   double unknown_word_threshold_;
   double least_guess_;
+  bool similar_guesses_;
   std::vector<Relation> near_preference_;
   std::vector<std::string> work_objects_;
   Ambiguity ambiguity_;

@@ -300,5 +300,42 @@ TEST(GuessedReferences, APositionChoosesAmongGuessesElseTheLikeliest) {
   EXPECT_FALSE(guessed);
 }
 
+// similar_guesses: a guess of a similar category counts, weighed by how well
+// it stands for the one asked for; without it only the asked category's own
+// guess does.
+TEST(GuessedReferences, SimilarGuessesCountByTheirSimilarity) {
+  const auto table = geometry::CategoryTable::load(geometry::CategoryTable::default_file());
+  Detections scene;
+  scene.support_min = {-0.5, -0.4};
+  scene.support_max = {0.5, 0.4};
+  auto detection = [](int id, double x, std::vector<CategoryScore> guesses) {
+    Detection d = object(id, "object", "white", x, 0);
+    d.guesses = std::move(guesses);
+    return d;
+  };
+  scene.items = {detection(2, -0.3, {{"can", 0.6}, {"spoon", 0.01}}),
+                 detection(3, 0.3, {{"spoon", 0.9}, {"canister", 0.04}})};
+  const Lexicon lexicon(table, scene);
+  SimilarityOptions options;
+  options.least_guess = 0.01;
+  EXPECT_EQ(lexicon.stands_for("canister", "canister", options), 1.0);
+  EXPECT_EQ(lexicon.stands_for("canister", "spoon", options), 0.0);
+  const double similar = lexicon.stands_for("canister", "can", options);
+  ASSERT_GE(similar, options.synonym_threshold) << "the premise: a can stands for a canister";
+
+  const Resolved plain = resolve_in(lexicon, scene, options, "the canister");
+  ASSERT_EQ(plain.members.size(), 1u);
+  EXPECT_EQ(plain.members.front()->id, 3);  // its own 0.04; the can counts nothing
+
+  options.similar_guesses = true;
+  const Resolved weighed = resolve_in(lexicon, scene, options, "the canister");
+  ASSERT_EQ(weighed.members.size(), 1u);
+  EXPECT_EQ(weighed.members.front()->id, 2);  // 0.6 x similarity against 0.04
+  EXPECT_TRUE(weighed.by_guess);
+  bool noted = false;
+  for (const std::string& n : weighed.notes) noted = noted || n.find("similar category") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 }  // namespace
 }  // namespace gopla::plugins::rule_based
