@@ -4,7 +4,7 @@
 # category recogniser trained on generated scenes only: four members of one
 # recipe trained with seeds 1-4 (models/recogniser*.pt, models/README.md),
 # their probabilities averaged, because one training seed alone moved the
-# real SR by up to 9 points; a segment it is unsure of stays "object" with its
+# real SR by 9 to 15 points; a segment it is unsure of stays "object" with its
 # guesses and colour, and the translator matches an instruction's words
 # against every guess: where no segment is named as the category asked for,
 # the segments whose guesses give it at least 1 % stand for it (least_guess,
