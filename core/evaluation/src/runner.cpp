@@ -44,13 +44,8 @@ void describe_segments(const Detections& detections, RecognitionScore& recogniti
   if (detections.scene == nullptr) return;
   const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(*detections.scene);
   const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(*detections.scene);
-  for (RecognisedObject& r : recognition.objects) {
-    const auto found = members.find(r.segment);
-    if (r.segment == 0 || found == members.end() || found->second.cols() < 10) continue;
-    const auto coloured = colours.find(r.segment);
-    r.descriptor = geometry::object_descriptor(found->second.cast<float>(),
-                                               coloured != colours.end() ? &coloured->second : nullptr);
-  }
+  for (RecognisedObject& r : recognition.objects)
+    if (r.segment != 0) r.descriptor = geometry::instance_descriptor(members, colours, r.segment);
 }
 
 CaseOutcome place_case(Placer& placer, const BenchCase& bench_case, const GroundTruth& truth,

@@ -43,19 +43,16 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
       throw InputError(what + ".balanced: expected true or false, got " + j.at("balanced").dump());
     c.balanced = j.at("balanced").get<bool>();
   }
-  if (j.contains("dropout")) {
-    if (!j.at("dropout").is_number() || j.at("dropout").get<double>() < 0 ||
-        j.at("dropout").get<double>() >= 1)
-      throw InputError(what + ".dropout: expected a number in [0, 1), got " + j.at("dropout").dump());
-    c.dropout = j.at("dropout").get<double>();
-  }
-  if (j.contains("input_dropout")) {
-    if (!j.at("input_dropout").is_number() || j.at("input_dropout").get<double>() < 0 ||
-        j.at("input_dropout").get<double>() >= 1)
-      throw InputError(what + ".input_dropout: expected a number in [0, 1), got " +
-                       j.at("input_dropout").dump());
-    c.input_dropout = j.at("input_dropout").get<double>();
-  }
+  // A probability in [0, 1) when present.
+  auto read_rate = [&](const char* key, double& value) {
+    if (!j.contains(key)) return;
+    const nlohmann::json& v = j.at(key);
+    if (!v.is_number() || v.get<double>() < 0 || v.get<double>() >= 1)
+      throw InputError(what + "." + key + ": expected a number in [0, 1), got " + v.dump());
+    value = v.get<double>();
+  };
+  read_rate("dropout", c.dropout);
+  read_rate("input_dropout", c.input_dropout);
   try {
     if (j.contains("categories")) c.categories = j.at("categories").get<std::vector<std::string>>();
     if (j.contains("feature_mean")) c.feature_mean = j.at("feature_mean").get<std::vector<float>>();

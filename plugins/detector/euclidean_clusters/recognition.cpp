@@ -68,13 +68,8 @@ void SegmentRecogniser::name(Detections& detections) const {
   // has 30-50 segments. Each thread writes only its own entries.
   std::vector<std::vector<float>> descriptors(detections.items.size());
   auto describe = [&](std::size_t first) {
-    for (std::size_t k = first; k < detections.items.size(); k += 2) {
-      const auto found = members.find(detections.items[k].id);
-      if (found == members.end() || found->second.cols() < 10) continue;
-      const auto coloured = colours.find(detections.items[k].id);
-      descriptors[k] = geometry::object_descriptor(found->second.cast<float>(),
-                                                   coloured != colours.end() ? &coloured->second : nullptr);
-    }
+    for (std::size_t k = first; k < detections.items.size(); k += 2)
+      descriptors[k] = geometry::instance_descriptor(members, colours, detections.items[k].id);
   };
   std::exception_ptr failure;
   std::thread second([&] {

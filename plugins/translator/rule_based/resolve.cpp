@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <map>
 #include <sstream>
+#include <utility>
 
 #include "gopla/kernel/error.hpp"
 
@@ -127,26 +127,16 @@ void Resolver::recognised_first(const std::string& category, std::vector<const D
       sum += g.score * lexicon_.stands_for(category, lexicon_.canonical(g.category), similarity_);
     return sum;
   };
-  std::vector<double> chances;
-  chances.reserve(detections_.items.size());
-  const Detection* likeliest = nullptr;
-  double top = 0;
-  for (const auto& d : detections_.items) {
-    chances.push_back(chance(d));
-    if (chances.back() >= similarity_.least_guess && (likeliest == nullptr || chances.back() > top)) {
-      likeliest = &d;
-      top = chances.back();
-    }
-  }
-  if (likeliest == nullptr) return;
-  std::map<const Detection*, double> chance_of;
-  for (std::size_t k = 0; k < detections_.items.size(); ++k)
-    if (chances[k] >= top / 2) {
-      members.push_back(&detections_.items[k]);
-      chance_of[&detections_.items[k]] = chances[k];
-    }
-  std::stable_sort(members.begin(), members.end(),
-                   [&](const Detection* a, const Detection* b) { return chance_of[a] > chance_of[b]; });
+  // Every detection with its chance, the likeliest first (in scene order between equals).
+  std::vector<std::pair<double, const Detection*>> ranked;
+  ranked.reserve(detections_.items.size());
+  for (const auto& d : detections_.items) ranked.emplace_back(chance(d), &d);
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (ranked.empty() || ranked.front().first < similarity_.least_guess) return;
+  const double top = ranked.front().first;
+  for (const auto& [score, d] : ranked)
+    if (score >= top / 2) members.push_back(d);
   out.by_guess = true;
   std::string names;
   for (const auto* d : members) names += (names.empty() ? "" : ", ") + describe(*d);

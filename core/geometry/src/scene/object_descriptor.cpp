@@ -17,4 +17,14 @@ std::vector<float> object_descriptor(const Eigen::Matrix3Xf& support_points, con
   return out;
 }
 
+std::vector<float> instance_descriptor(const std::map<int, Eigen::Matrix3Xd>& points,
+                                       const std::map<int, RgbPoints>& colours, int id,
+                                       const ShapeDescriptorOptions& options) {
+  const auto found = points.find(id);
+  if (found == points.end() || found->second.cols() < 10) return {};
+  const auto coloured = colours.find(id);
+  return object_descriptor(found->second.cast<float>(),
+                           coloured != colours.end() ? &coloured->second : nullptr, options);
+}
+
 }  // namespace gopla::geometry

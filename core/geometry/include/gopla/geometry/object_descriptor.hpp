@@ -4,6 +4,7 @@
 // reads the first kShapeDescriptorSize entries.
 #pragma once
 
+#include <map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,5 +23,13 @@ inline constexpr int kObjectDescriptorSize = kShapeDescriptorSize + kAppearanceD
 [[nodiscard]] std::vector<float> object_descriptor(const Eigen::Matrix3Xf& support_points,
                                                    const RgbPoints* colours,
                                                    const ShapeDescriptorOptions& options = {});
+
+// The descriptor of instance `id`, from one scene's instance_points and
+// instance_colours (footprint.hpp; its colours when it has them): how the
+// recogniser's training, the detector and the benchmark describe a segment
+// alike. Empty when the instance is absent or has fewer than 10 points.
+[[nodiscard]] std::vector<float> instance_descriptor(const std::map<int, Eigen::Matrix3Xd>& points,
+                                                     const std::map<int, RgbPoints>& colours, int id,
+                                                     const ShapeDescriptorOptions& options = {});
 
 }  // namespace gopla::geometry
