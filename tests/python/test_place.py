@@ -39,6 +39,8 @@ def test_the_result_is_python_objects(placer, desk_frame):
                   [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
                   [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
     np.testing.assert_allclose(R, pose.T_CO[:3, :3], atol=1e-9)
+    # In front of the keyboard, on open desk the camera saw.
+    assert 0.75 <= pose.seen_support <= 1
     assert r.candidates and "costs" in r.candidates[0]
     assert set(r.timings) == {"detect", "translate", "map", "plan"}
     assert all(ms >= 0 for ms in r.timings.values())

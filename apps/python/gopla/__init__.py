@@ -48,6 +48,9 @@ class Pose:
         self.x, self.y, self.yaw, self.z = j["x"], j["y"], j["yaw"], j["z"]
         self.resting_offset = j["resting_offset"]
         self.candidate = j["candidate"]
+        # The share of the footprint over table the camera saw (None: the
+        # planner did not measure it, e.g. without its exact check).
+        self.seen_support = j.get("seen_support")
 
     def __repr__(self):
         p = ", ".join(f"{v:.4f}" for v in self.position)

@@ -71,6 +71,14 @@ const ParamBindings<CheckParams>& check_params() {
                                            "this many degrees inside their sector, then one where they just "
                                            "hold"),
                              [](O& o, double v) { o.validation.angle_margin_deg = v; })
+          .bind_with<double>(ParamSpec::real("seen_share")
+                                 .def(0.75)
+                                 .range(0.0, 1.0)
+                                 .describe("exact check: within each preference, first a pose whose "
+                                           "footprint lies over support the camera saw for at least this "
+                                           "share of its 1 cm cells (what it did not see may hide a low "
+                                           "object); 0: seen or not"),
+                             [](O& o, double v) { o.validation.seen_share = v; })
           .bind_with<bool>(
               ParamSpec::boolean("prefer_satisfying")
                   .def(true)
@@ -324,6 +332,16 @@ namespace {
 const SatisfyingSearchOptions kWholeSupportGrid{0.04, 4, 4000};
 }  // namespace
 
+int choice_rank(const Placement& placement, const PlanJudge& judge, const ValidationOptions& options) {
+  if (!placement.chosen) return std::numeric_limits<int>::max();
+  const ChosenPose& c = *placement.chosen;
+  const int tier = judge.all_hold_with_margin(c.pose, c.z, options.gap_margin, options.angle_margin_deg) ? 0
+                   : judge.all_hold(c.pose, c.z)                                                         ? 1
+                                                                                                         : 2;
+  const bool seen = options.seen_share <= 0 || c.seen_support < 0 || c.seen_support >= options.seen_share;
+  return 2 * tier + (seen ? 0 : 1);
+}
+
 bool another_round_may_help(const Placement& placement, const CheckParams& check) {
   if (!placement.feasible && placement.reason == "no_free_space") return true;
   return check.exact_check && check.validation.prefer_satisfying && !placement.unsatisfied.empty();
@@ -338,10 +356,10 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
   // A chosen pose at the edge of a plan is worth a search too: the check
   // prefers one with room to spare, and the grid may have it.
   const ValidationOptions& v = check.validation;
-  const bool at_the_edge =
-      placement.chosen && !judge.all_hold_with_margin(placement.chosen->pose, placement.chosen->z,
-                                                      v.gap_margin, v.angle_margin_deg);
-  if (!another_round_may_help(placement, check) && !at_the_edge) return;
+  // So is one where the camera did not see the table under it.
+  const auto rank = [&](const Placement& p) { return choice_rank(p, judge, v); };
+  const bool improvable = placement.chosen && rank(placement) > 0;
+  if (!another_round_may_help(placement, check) && !improvable) return;
   const double yaw = placement.chosen                ? placement.chosen->pose.yaw
                      : !placement.candidates.empty() ? placement.candidates.front().pose.yaw
                                                      : 0.0;
@@ -361,6 +379,7 @@ void search_where_plans_hold(Placement& placement, PoseBatch& pool, const Planne
     ValidationOptions validation = check.validation;
     validation.max_checked = std::max(validation.max_checked, static_cast<int>(found.size()));
     finish_placement(searched, in, validation, check.keep, check.exact_check, &judge);
+    if (placement.feasible && searched.feasible && rank(searched) > rank(placement)) return;
     placement = std::move(searched);
   };
   validate_with(satisfying_poses(judge, in, yaw, costs));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -31,6 +32,51 @@ constexpr Eigen::Index kOcclusionProbes = 2048;
 // scenes). What is nearer is the point distances' to judge.
 constexpr double kOcclusionClearance = 0.02, kOcclusionSkin = 0.02;
 
+constexpr double kSeenCell = 0.01;
+constexpr Eigen::Index kFootprintProbes = 512;
+
+namespace {
+
+// Where the camera saw the plane: the cells (kSeenCell, coarser on a plane
+// of more than about 4 million of them) that its observed points fall in.
+class SeenSupport {
+ public:
+  SeenSupport() = default;
+  explicit SeenSupport(const Eigen::Matrix3Xf& plane) {
+    if (plane.cols() == 0) return;
+    const Eigen::Vector2f lo = plane.topRows<2>().rowwise().minCoeff(),
+                          hi = plane.topRows<2>().rowwise().maxCoeff();
+    const Eigen::Vector2d extent = (hi - lo).cast<double>();
+    origin_ = lo.cast<double>();
+    cell_ = std::max(kSeenCell, std::sqrt(extent.x() * extent.y() / 4e6));
+    width_ = static_cast<long>(std::floor(extent.x() / cell_)) + 2;
+    height_ = static_cast<long>(std::floor(extent.y() / cell_)) + 2;
+    seen_.assign(static_cast<std::size_t>(width_ * height_), 0);
+    for (Eigen::Index i = 0; i < plane.cols(); ++i) {
+      const long key = cell(plane(0, i), plane(1, i));
+      if (key >= 0) seen_[static_cast<std::size_t>(key)] = 1;
+    }
+  }
+
+  [[nodiscard]] bool empty() const { return seen_.empty(); }
+  // A key per cell: its index inside the map, a negative key outside it.
+  [[nodiscard]] long cell(double x, double y) const {
+    const auto u = static_cast<long>(std::floor((x - origin_.x()) / cell_));
+    const auto v = static_cast<long>(std::floor((y - origin_.y()) / cell_));
+    if (u >= 0 && v >= 0 && u < width_ && v < height_) return v * width_ + u;
+    return -1 - (((v & 0xffff) << 16) | (u & 0xffff));
+  }
+  [[nodiscard]] bool seen(long key) const { return key >= 0 && seen_[static_cast<std::size_t>(key)] != 0; }
+
+ private:
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  double cell_ = kSeenCell;
+  long width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> seen_;
+};
+
+}  // namespace
+
 struct PoseValidator::Impl {
   ValidationOptions options;
   Eigen::Matrix3Xf obstacles;      // support frame; the search structure is built per check, cropped
@@ -43,6 +89,8 @@ struct PoseValidator::Impl {
   OccupiedColumns columns;
   OccludedSpace occluded;
   Eigen::Matrix3Xd occlusion_probes;  // object frame: the points tested against the occluded space
+  SeenSupport seen;
+  Eigen::Matrix2Xd footprint_probes;  // object frame (x, y): where the footprint is sampled
 };
 
 PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, const Detections& detections,
@@ -62,17 +110,25 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
   // the clearance that absorbs the plane's noise.
   const bool has_ids = scene.cloud.has_instance();
   const bool labelled = has_ids && scene.support_instance != 0;
+  std::vector<Eigen::Index> plane;  // the support's own points, on the plane
   for (Eigen::Index i = 0; i < p.cols(); ++i) {
     if (!p.col(i).allFinite()) continue;
     const int id = has_ids ? scene.cloud.instance(i) : 0;
+    const bool low = std::abs(p(2, i)) <= options.support_clearance;
+    const bool support_id = id == 0 || id == scene.support_instance;
+    if (low && (labelled ? id == scene.support_instance : support_id)) plane.push_back(i);
     if (labelled && id == scene.support_instance) continue;
-    if (p(2, i) <= options.support_clearance && (id == 0 || id == scene.support_instance)) continue;
+    if (p(2, i) <= options.support_clearance && support_id) continue;
     keep.push_back(i);
   }
-  m.obstacles.resize(3, static_cast<Eigen::Index>(keep.size()));
-  for (std::size_t k = 0; k < keep.size(); ++k) {
-    m.obstacles.col(static_cast<Eigen::Index>(k)) = p.col(keep[k]).cast<float>();
-  }
+  const auto gather = [&p](const std::vector<Eigen::Index>& which) {
+    Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(which.size()));
+    for (std::size_t k = 0; k < which.size(); ++k)
+      out.col(static_cast<Eigen::Index>(k)) = p.col(which[k]).cast<float>();
+    return out;
+  };
+  m.obstacles = gather(keep);
+  m.seen = SeenSupport(gather(plane));
   if (options.occupied_columns) m.columns = OccupiedColumns(m.obstacles, kColumnReach, kColumnCell);
   if (options.occluded_depth > 0)
     m.occluded = OccludedSpace(scene.frame, scene.support, options.occluded_depth,
@@ -93,6 +149,9 @@ PoseValidator::PoseValidator(const Scene& scene, const ObjectModel& object, cons
     m.occlusion_probes =
         m.object_points.leftCols(std::min<Eigen::Index>(m.object_points.cols(), kOcclusionProbes))
             .cast<double>();
+  m.footprint_probes = m.object_points.topRows<2>()
+                           .leftCols(std::min<Eigen::Index>(m.object_points.cols(), kFootprintProbes))
+                           .cast<double>();
   m.support_min = detections.support_min;
   m.support_max = detections.support_max;
   m.has_support_extent = (m.support_max - m.support_min).minCoeff() > 0;
@@ -165,6 +224,23 @@ std::vector<std::string> PoseValidator::check(const std::vector<Pose2>& poses,
   return out;
 }
 
+double PoseValidator::seen_share(const Pose2& pose) const {
+  const Impl& m = *impl_;
+  if (m.footprint_probes.cols() == 0 || m.seen.empty()) return 1.0;  // nothing to compare with
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  std::vector<long> cells;
+  cells.reserve(static_cast<std::size_t>(m.footprint_probes.cols()));
+  for (Eigen::Index i = 0; i < m.footprint_probes.cols(); ++i) {
+    const double u = m.footprint_probes(0, i), v = m.footprint_probes(1, i);
+    cells.push_back(m.seen.cell(pose.x + c * u - s * v, pose.y + s * u + c * v));
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  long seen = 0;
+  for (const long k : cells) seen += m.seen.seen(k) ? 1 : 0;
+  return static_cast<double>(seen) / static_cast<double>(cells.size());
+}
+
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
                         const Detections& detections, const Plans* plans, const ValidationOptions& options,
                         const PlanJudge* judge) {
@@ -193,6 +269,7 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   const std::vector<std::string> verdicts = validator.check(poses, z);
   const auto choose = [&](std::size_t i) {
     placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
+    placement.chosen->seen_support = validator.seen_share(poses[i]);
     placement.feasible = true;
     placement.reason.clear();
     placement.note.clear();
@@ -201,22 +278,30 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   if (options.prefer_satisfying && judge == nullptr) judge = &own_judge.emplace(detections, plans, object);
   const bool judged = options.prefer_satisfying && judge->active();
   // Best-ranked first: free with every plan holding with room to spare, else
-  // free with every plan just holding, else free.
-  std::optional<std::size_t> first_free, first_holding;
+  // free with every plan just holding, else free; in each tier first a pose
+  // over support the camera saw.
+  std::optional<std::size_t> best;
+  int best_rank = 0;
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!verdicts[i].empty()) {
       (verdicts[i] == "collision" ? collisions : off) += 1;
       continue;
     }
-    if (!judged) return choose(i);
-    if (judge->all_hold_with_margin(poses[i], z[i], options.gap_margin, options.angle_margin_deg))
-      return choose(i);
-    if (!first_free) first_free = i;
-    if (!first_holding && judge->all_hold(poses[i], z[i])) first_holding = i;
+    const int tier =
+        !judged                                                                                     ? 0
+        : judge->all_hold_with_margin(poses[i], z[i], options.gap_margin, options.angle_margin_deg) ? 0
+        : judge->all_hold(poses[i], z[i])                                                           ? 1
+                                                                                                    : 2;
+    const bool seen = options.seen_share <= 0 || validator.seen_share(poses[i]) >= options.seen_share;
+    const int rank = 2 * tier + (seen ? 0 : 1);
+    if (rank == 0) return choose(i);
+    if (!best || rank < best_rank) {
+      best = i;
+      best_rank = rank;
+    }
   }
-  if (first_holding) return choose(*first_holding);
-  if (first_free) return choose(*first_free);
+  if (best) return choose(*best);
   placement.reason = "no_free_space";
   placement.note = "none of the " + std::to_string(n) +
                    " best candidates is free: " + std::to_string(collisions) +

@@ -103,20 +103,22 @@ nlohmann::json quaternion_json(const Eigen::Matrix4d& T) {
 }
 
 nlohmann::json chosen_pose_json(const ChosenPose& c) {
-  return {{"frame", "camera"},
-          {"T_CO", matrix_json(c.T_camera_object)},
-          {"position", position_json(c.T_camera_object)},
-          {"quaternion", quaternion_json(c.T_camera_object)},
-          {"support_frame", "support"},
-          {"T_SO", matrix_json(c.T_support_object)},
-          {"position_support", position_json(c.T_support_object)},
-          {"quaternion_support", quaternion_json(c.T_support_object)},
-          {"resting_offset", c.resting_offset},
-          {"x", c.pose.x},
-          {"y", c.pose.y},
-          {"yaw", c.pose.yaw},
-          {"z", c.z},
-          {"candidate", c.candidate}};
+  nlohmann::json out = {{"frame", "camera"},
+                        {"T_CO", matrix_json(c.T_camera_object)},
+                        {"position", position_json(c.T_camera_object)},
+                        {"quaternion", quaternion_json(c.T_camera_object)},
+                        {"support_frame", "support"},
+                        {"T_SO", matrix_json(c.T_support_object)},
+                        {"position_support", position_json(c.T_support_object)},
+                        {"quaternion_support", quaternion_json(c.T_support_object)},
+                        {"resting_offset", c.resting_offset},
+                        {"x", c.pose.x},
+                        {"y", c.pose.y},
+                        {"yaw", c.pose.yaw},
+                        {"z", c.z},
+                        {"candidate", c.candidate}};
+  if (c.seen_support >= 0) out["seen_support"] = c.seen_support;
+  return out;
 }
 
 void gopla_payload_to_json(const Placement& placement, nlohmann::json& out) {

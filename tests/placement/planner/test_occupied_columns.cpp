@@ -79,12 +79,14 @@ TEST(OccupiedColumns, TheExactCheckRejectsAPhoneInsideTheBook) {
   ranked.candidates = {{{in_book.x(), in_book.y(), 0.0}, 1.0, {}}, {{beside.x(), beside.y(), 0.0}, 2.0, {}}};
   ValidationOptions points_only;
   points_only.occupied_columns = false;
+  points_only.seen_share = 0;  // the table under the book is unseen: that preference is test_seen_support's
   Placement distances = ranked;
   choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr, points_only);
   ASSERT_TRUE(distances.feasible);
   EXPECT_EQ(distances.chosen->candidate, 0);  // what occupied_columns is for
-  const ValidationOptions columns;            // on by default
+  ValidationOptions columns;                  // on by default
   ASSERT_TRUE(columns.occupied_columns);
+  columns.seen_share = 0;
   Placement solid = ranked;
   choose_first_valid(solid, *scene->detections.scene, *model, scene->detections, nullptr, columns);
   ASSERT_TRUE(solid.feasible) << solid.reason << ": " << solid.note;

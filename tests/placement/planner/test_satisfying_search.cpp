@@ -226,6 +226,7 @@ TEST(OccludedSpace, TheBackOfWhatTheCameraSawIsSolid) {
   // The point distances alone (no columns under the book's observed top) take it.
   placement::ValidationOptions points_only;
   points_only.occupied_columns = false;
+  points_only.seen_share = 0;  // the table under the book is unseen: that preference is another test's
   Placement distances = ranked;
   placement::choose_first_valid(distances, *scene->detections.scene, *model, scene->detections, nullptr,
                                 points_only);

@@ -90,12 +90,20 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
 // plan (Placement::unsatisfied, or the answer "unsatisfiable").
 [[nodiscard]] bool another_round_may_help(const Placement& placement, const CheckParams& check);
 
+// How good the chosen pose is by the exact check's preference (0 best): 2 x
+// its tier (every plan holding with the margins 0, just holding 1, not 2),
+// plus 1 when it lies over less seen support than `options.seen_share`.
+// The largest int without a chosen pose.
+[[nodiscard]] int choice_rank(const Placement& placement, const PlanJudge& judge,
+                              const ValidationOptions& options);
+
 // After a planner's rounds, while another round may still help (above) or
-// the chosen pose holds its plans only at their edge (without the check's
-// margins), and `satisfying_search` is on: the grid's poses where every plan holds
+// the chosen pose is not the best kind (choice_rank above 0: its plans hold
+// only at their edge, or the camera did not see the table under it), and
+// `satisfying_search` is on: the grid's poses where every plan holds
 // (satisfying_poses) join `pool`, the rounds' poses, and the pooled
-// candidates are validated again (finish_placement). Nothing changes when
-// the grid has no such pose.
+// candidates are validated again (finish_placement). The new choice is kept
+// unless it ranks worse; nothing changes when the grid has no such pose.
 void search_where_plans_hold(Placement& placement, PoseBatch& pool, const PlannerInputs& in, CostSet& costs,
                              const CheckParams& check);
 

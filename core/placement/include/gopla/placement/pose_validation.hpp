@@ -45,6 +45,11 @@ struct ValidationOptions {
   // to spare (PlanJudge::all_hold_with_margin), then one where they just hold.
   double gap_margin = 0.02;       // m
   double angle_margin_deg = 5.0;  // degrees
+  // Within each of those tiers, first a pose whose footprint lies over
+  // support that the camera saw, for at least this share of its 1 cm cells
+  // (PoseValidator::seen_share): what the camera could not see may hide a
+  // low object, a plate behind a candle. 0: seen or not.
+  double seen_share = 0.75;
 };
 
 class PoseValidator {
@@ -59,6 +64,12 @@ class PoseValidator {
   // "off_support". `z` is the resting height (resting_heights).
   [[nodiscard]] std::vector<std::string> check(const std::vector<Pose2>& poses,
                                                const std::vector<double>& z) const;
+
+  // The share of the object's footprint at `pose` (its 1 cm cells) in which
+  // the camera saw the support plane itself: 1 in the open, less where a
+  // nearer object hid the table (or the footprint leaves the image). 1
+  // when the camera saw no plane point at all: nothing to prefer.
+  [[nodiscard]] double seen_share(const Pose2& pose) const;
 
  private:
   struct Impl;

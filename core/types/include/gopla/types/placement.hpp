@@ -51,6 +51,9 @@ struct ChosenPose {
   Eigen::Matrix4d T_camera_object = Eigen::Matrix4d::Identity();   // file frame -> camera optical frame
   Eigen::Matrix4d T_support_object = Eigen::Matrix4d::Identity();  // file frame -> support frame
   double resting_offset = 0;  // height of the file frame's origin above the surface under the object
+  // The share of the footprint over support that the camera saw (the exact
+  // check's PoseValidator::seen_share); negative: not measured.
+  double seen_support = -1;
 };
 
 // T_support_model of a placement: the model frame at (x, y, yaw), its base at
