@@ -71,6 +71,13 @@ void BM_PlaceOfflinePointsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_PlaceOfflinePointsOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// Without the preference for table the camera saw, beside BM_PlaceOffline
+// (seen_share 0.75): what measuring the footprints' seen share costs.
+void BM_PlaceOfflineSeenOrNot(benchmark::State& state) {
+  run_place(state, "put the mug in front of the bowl", {{"plan.seen_share=0", 1}});
+}
+BENCHMARK(BM_PlaceOfflineSeenOrNot)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // The paper's V3 ablation: poses straight from the coarse map.
 void BM_PlaceAffordanceSampler(benchmark::State& state) {
   run_place(state, "put the mug in front of the bowl", {{"plan.plugin=affordance_sampler", 1}});
