@@ -335,11 +335,7 @@ const SatisfyingSearchOptions kWholeSupportGrid{0.04, 4, 4000};
 int choice_rank(const Placement& placement, const PlanJudge& judge, const ValidationOptions& options) {
   if (!placement.chosen) return std::numeric_limits<int>::max();
   const ChosenPose& c = *placement.chosen;
-  const int tier = judge.all_hold_with_margin(c.pose, c.z, options.gap_margin, options.angle_margin_deg) ? 0
-                   : judge.all_hold(c.pose, c.z)                                                         ? 1
-                                                                                                         : 2;
-  const bool seen = options.seen_share <= 0 || c.seen_support < 0 || c.seen_support >= options.seen_share;
-  return 2 * tier + (seen ? 0 : 1);
+  return preference_rank(c.pose, c.z, c.seen_support, &judge, options);
 }
 
 bool another_round_may_help(const Placement& placement, const CheckParams& check) {

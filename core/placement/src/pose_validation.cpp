@@ -241,6 +241,16 @@ double PoseValidator::seen_share(const Pose2& pose) const {
   return static_cast<double>(seen) / static_cast<double>(cells.size());
 }
 
+int preference_rank(const Pose2& pose, double z, double seen_share, const PlanJudge* judge,
+                    const ValidationOptions& options) {
+  const int tier = judge == nullptr || !judge->active()                                                 ? 0
+                   : judge->all_hold_with_margin(pose, z, options.gap_margin, options.angle_margin_deg) ? 0
+                   : judge->all_hold(pose, z)                                                           ? 1
+                                                                                                        : 2;
+  const bool seen = options.seen_share <= 0 || seen_share < 0 || seen_share >= options.seen_share;
+  return 2 * tier + (seen ? 0 : 1);
+}
+
 void choose_first_valid(Placement& placement, const Scene& scene, const ObjectModel& object,
                         const Detections& detections, const Plans* plans, const ValidationOptions& options,
                         const PlanJudge* judge) {
@@ -267,9 +277,9 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   const Eigen::VectorXd heights = resting_heights(batch, detections, plans);
   const std::vector<double> z(heights.data(), heights.data() + heights.size());
   const std::vector<std::string> verdicts = validator.check(poses, z);
-  const auto choose = [&](std::size_t i) {
+  const auto choose = [&](std::size_t i, double seen_share) {
     placement.chosen = make_chosen_pose(poses[i], z[i], static_cast<int>(i), T_cs, object.T_model_file);
-    placement.chosen->seen_support = validator.seen_share(poses[i]);
+    placement.chosen->seen_support = seen_share;
     placement.feasible = true;
     placement.reason.clear();
     placement.note.clear();
@@ -282,26 +292,23 @@ void choose_first_valid(Placement& placement, const Scene& scene, const ObjectMo
   // over support the camera saw.
   std::optional<std::size_t> best;
   int best_rank = 0;
+  double best_share = 0;
   int collisions = 0, off = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!verdicts[i].empty()) {
       (verdicts[i] == "collision" ? collisions : off) += 1;
       continue;
     }
-    const int tier =
-        !judged                                                                                     ? 0
-        : judge->all_hold_with_margin(poses[i], z[i], options.gap_margin, options.angle_margin_deg) ? 0
-        : judge->all_hold(poses[i], z[i])                                                           ? 1
-                                                                                                    : 2;
-    const bool seen = options.seen_share <= 0 || validator.seen_share(poses[i]) >= options.seen_share;
-    const int rank = 2 * tier + (seen ? 0 : 1);
-    if (rank == 0) return choose(i);
+    const double share = validator.seen_share(poses[i]);
+    const int rank = preference_rank(poses[i], z[i], share, judged ? judge : nullptr, options);
+    if (rank == 0) return choose(i, share);
     if (!best || rank < best_rank) {
       best = i;
       best_rank = rank;
+      best_share = share;
     }
   }
-  if (best) return choose(*best);
+  if (best) return choose(*best, best_share);
   placement.reason = "no_free_space";
   placement.note = "none of the " + std::to_string(n) +
                    " best candidates is free: " + std::to_string(collisions) +

@@ -90,10 +90,8 @@ void finish_placement(Placement& placement, const PlannerInputs& in, const Valid
 // plan (Placement::unsatisfied, or the answer "unsatisfiable").
 [[nodiscard]] bool another_round_may_help(const Placement& placement, const CheckParams& check);
 
-// How good the chosen pose is by the exact check's preference (0 best): 2 x
-// its tier (every plan holding with the margins 0, just holding 1, not 2),
-// plus 1 when it lies over less seen support than `options.seen_share`.
-// The largest int without a chosen pose.
+// The chosen pose's preference_rank (pose_validation.hpp: 0 best), with the
+// share of seen support it was chosen with; the largest int without one.
 [[nodiscard]] int choice_rank(const Placement& placement, const PlanJudge& judge,
                               const ValidationOptions& options);
 

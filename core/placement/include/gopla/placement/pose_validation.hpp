@@ -76,6 +76,13 @@ class PoseValidator {
   std::unique_ptr<Impl> impl_;
 };
 
+// How the exact check prefers a free pose (0 best): 2 x its tier (every
+// plan holding with the margins 0, just holding 1, not 2; 0 without a
+// `judge`) plus 1 when it lies over less seen support than
+// `options.seen_share` (`seen_share` negative: not measured, taken as seen).
+[[nodiscard]] int preference_rank(const Pose2& pose, double z, double seen_share, const PlanJudge* judge,
+                                  const ValidationOptions& options);
+
 // Validates the candidates of `placement` best first and makes the first that
 // passes the chosen pose (T_CO, T_SO, z) -- with prefer_satisfying, the first
 // that passes and satisfies every plan, when one does; when none passes,
