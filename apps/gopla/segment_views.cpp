@@ -11,6 +11,7 @@
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
 #include "gopla/kernel/pipeline.hpp"
+#include "gopla/nn/hidden_bottom.hpp"
 #include "gopla/types/detections.hpp"
 #include "gopla/types/request.hpp"
 
@@ -18,7 +19,7 @@ namespace gopla::app {
 
 nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::path& pipeline) {
   auto loaded = std::make_shared<Pipeline>(Pipeline::load_file(registry, pipeline, LoadOptions{}));
-  return [loaded, pipeline](const std::filesystem::path& sample_dir) {
+  return [loaded, pipeline](const std::filesystem::path& sample_dir, const nn::HiddenBottom& how) {
     Request request;
     request.scene = sample_dir;
     const RunResult run = loaded->run({{"request", Payload::make(request)}});
@@ -41,7 +42,8 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
     }
     std::vector<nn::ObjectView> out;
     const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(seen);
-    for (const auto& [id, points] : geometry::instance_points(seen)) {
+    const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(seen);
+    for (const auto& [id, points] : members) {
       if (points.cols() < 10) continue;
       nn::ObjectView v;
       v.id = id;
@@ -53,7 +55,7 @@ nn::ObjectViews segment_views(const Registry& registry, const std::filesystem::p
                                                  coloured != colours.end() ? &coloured->second : nullptr);
       out.push_back(std::move(v));
     }
-    return out;
+    return nn::with_hidden_bottoms(std::move(out), members, colours, how, sample_dir.filename().string());
   };
 }
 

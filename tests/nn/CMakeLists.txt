@@ -5,7 +5,8 @@ if(NOT TARGET gopla_nn)
 endif()
 set_property(DIRECTORY APPEND PROPERTY LABELS nn)
 
-add_executable(gopla-test-nn test_blocks.cpp test_models.cpp test_checkpoints.cpp test_training.cpp)
+add_executable(gopla-test-nn test_blocks.cpp test_models.cpp test_checkpoints.cpp test_training.cpp
+  test_hidden_bottom.cpp)
 # The internal headers (core/nn/src) are what these tests exercise.
 target_include_directories(gopla-test-nn PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/src)
 target_link_libraries(gopla-test-nn PRIVATE gopla::nn gopla::geometry ${TORCH_LIBRARIES} GTest::gtest_main)
@@ -22,7 +23,7 @@ add_test(NAME nn.data COMMAND ${CMAKE_COMMAND} -E env --unset=GOPLA_PLUGIN_PATH
 set_tests_properties(nn.data PROPERTIES FIXTURES_SETUP nn_data TIMEOUT 300)
 
 # A few ctest entries, not one per test: starting the program (libtorch) costs more than most tests.
-add_test(NAME nn.Blocks COMMAND gopla-test-nn --gtest_filter=Schedule.*:Neighbours.*:Categories.*:Features.*:Blocks.*)
+add_test(NAME nn.Blocks COMMAND gopla-test-nn --gtest_filter=Schedule.*:Neighbours.*:Categories.*:Features.*:Blocks.*:HiddenBottom.*)
 add_test(NAME nn.Models COMMAND gopla-test-nn --gtest_filter=Mapper.*:InstructionMapper.*:Planner.*)
 add_test(NAME nn.Checkpoints COMMAND gopla-test-nn --gtest_filter=Checkpoint.*)
 add_test(NAME nn.Training COMMAND gopla-test-nn --gtest_filter=Training.*)

@@ -255,6 +255,22 @@ TEST_F(Training, ABalancedRecogniserKeepsItsConfiguration) {
   EXPECT_THROW((void)RecogniserConfig::from_json({{"balanced", 1}}), InputError);
 }
 
+// Hidden-bottom copies (hidden_bottom.hpp) are more examples of the same
+// objects; the checkpoint says how many were asked for.
+TEST_F(Training, ARecogniserLearnsHiddenBottomCopiesToo) {
+  TrainOptions plain = options(ModelKind::Recogniser, "plain.pt", 1);
+  plain.config = nlohmann::json::object();
+  TrainOptions cut = options(ModelKind::Recogniser, "hidden-bottom.pt", 1);
+  cut.config = {{"hidden_bottom_views", 2}};
+  const TrainResult a = train(plain), b = train(cut);
+  EXPECT_GT(b.train_samples, a.train_samples + a.train_samples / 2) << "most objects keep enough points";
+  EXPECT_LE(b.train_samples, 3 * a.train_samples);
+  EXPECT_EQ(CategoryRecogniser::load(cut.out).config().hidden_bottom_views, 2);
+  EXPECT_EQ(RecogniserConfig::standard().hidden_bottom_views, 0);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", -1}}), InputError);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", 17}}), InputError);
+}
+
 // An ignored entry changes nothing the model says; one it does not have is refused.
 TEST_F(Training, ARecogniserDoesNotReadItsIgnoredInputs) {
   TrainOptions o = options(ModelKind::Recogniser, "ignoring.pt", 3);

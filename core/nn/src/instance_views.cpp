@@ -8,14 +8,17 @@
 #include "gopla/geometry/object_descriptor.hpp"
 #include "gopla/geometry/scene_io.hpp"
 #include "gopla/kernel/error.hpp"
+#include "gopla/nn/hidden_bottom.hpp"
 
 namespace gopla::nn {
 
-std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points) {
+std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points,
+                                      const HiddenBottom& how) {
   const Scene scene = geometry::read_scene(sample_dir);
   std::vector<InstanceView> out;
   const std::map<int, geometry::RgbPoints> colours = geometry::instance_colours(scene);
-  for (const auto& [id, points] : geometry::instance_points(scene)) {
+  const std::map<int, Eigen::Matrix3Xd> members = geometry::instance_points(scene);
+  for (const auto& [id, points] : members) {
     const auto name = scene.frame.classes.find(id);
     if (name == scene.frame.classes.end() || points.cols() < min_points) continue;
     InstanceView v;
@@ -27,12 +30,13 @@ std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, i
                                                coloured != colours.end() ? &coloured->second : nullptr);
     out.push_back(std::move(v));
   }
-  return out;
+  return with_hidden_bottoms(std::move(out), members, colours, how, sample_dir.filename().string());
 }
 
 std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data, int min_points,
                                                            int threads,
-                                                           const std::function<ObjectViews()>& views) {
+                                                           const std::function<ObjectViews()>& views,
+                                                           const HiddenBottom& how) {
   const std::size_t n = data.samples.size();
   std::vector<std::vector<InstanceView>> out(n);
   std::vector<std::string> errors(n);
@@ -49,7 +53,8 @@ std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& d
       }
       for (std::size_t i = static_cast<std::size_t>(w); i < n; i += static_cast<std::size_t>(workers)) {
         try {
-          out[i] = reader ? reader(data.samples[i].dir) : truth_views(data.samples[i].dir, min_points);
+          out[i] =
+              reader ? reader(data.samples[i].dir, how) : truth_views(data.samples[i].dir, min_points, how);
           std::erase_if(out[i], [&](const InstanceView& v) { return v.points < min_points; });
         } catch (const std::exception& e) {
           errors[i] = data.samples[i].dir.string() + ": " + e.what();

@@ -14,14 +14,16 @@ namespace gopla::nn {
 
 using InstanceView = ObjectView;
 
-// The objects of a sample's ground-truth masks with at least `min_points` visible points.
-[[nodiscard]] std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points);
+// The objects of a sample's ground-truth masks with at least `min_points`
+// visible points, and their hidden-bottom copies when `how` asks for them.
+[[nodiscard]] std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, int min_points,
+                                                    const HiddenBottom& how = {});
 
 // Per sample of `data`, its objects from `views` (one made per reader;
 // unset: truth_views), using `threads` readers. InputError naming the
 // sample's folder when its scene cannot be read.
 [[nodiscard]] std::vector<std::vector<InstanceView>> read_instance_views(
-    const TrainingData& data, int min_points, int threads = 1,
-    const std::function<ObjectViews()>& views = {});
+    const TrainingData& data, int min_points, int threads = 1, const std::function<ObjectViews()>& views = {},
+    const HiddenBottom& how = {});
 
 }  // namespace gopla::nn

@@ -23,6 +23,7 @@ nlohmann::json RecogniserConfig::to_json() const {
           {"balanced", balanced},
           {"ignored_inputs", ignored_inputs},
           {"input_dropout", input_dropout},
+          {"hidden_bottom_views", hidden_bottom_views},
           {"feature_mean", feature_mean},
           {"feature_std", feature_std}};
 }
@@ -31,13 +32,17 @@ RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
   reject_unknown(j,
                  {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced",
-                  "ignored_inputs", "input_dropout", "feature_mean", "feature_std"},
+                  "ignored_inputs", "input_dropout", "hidden_bottom_views", "feature_mean", "feature_std"},
                  what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
   read_field(j, "hidden", c.hidden, what);
   read_field(j, "layers", c.layers, what);
   read_field(j, "min_points", c.min_points, what);
+  read_field(j, "hidden_bottom_views", c.hidden_bottom_views, what);
+  if (c.hidden_bottom_views < 0 || c.hidden_bottom_views > 16)
+    throw InputError(what + ".hidden_bottom_views: expected 0 to 16 extra views, got " +
+                     std::to_string(c.hidden_bottom_views));
   if (j.contains("balanced")) {
     if (!j.at("balanced").is_boolean())
       throw InputError(what + ".balanced: expected true or false, got " + j.at("balanced").dump());

@@ -143,8 +143,12 @@ std::unique_ptr<Trainer> make_recogniser_trainer(const TrainerInputs& inputs) {
                                         kNoObjectCategory) == config.categories.end())
     config.categories.emplace_back(kNoObjectCategory);
   auto recogniser = std::make_unique<RecogniserTrainer>(config, options.seed);
+  HiddenBottom how;
+  how.views = config.hidden_bottom_views;
+  how.seed = options.seed;
+  how.min_points = config.min_points;
   const std::vector<std::vector<InstanceView>> views =
-      read_instance_views(inputs.data, recogniser->min_points(), inputs.readers, options.object_views);
+      read_instance_views(inputs.data, recogniser->min_points(), inputs.readers, options.object_views, how);
   for (std::size_t i = 0; i < inputs.data.samples.size(); ++i) recogniser->add(views[i], inputs.is_val[i]);
   recogniser->finish();
   if (recogniser->skipped() > 0) inputs.note(recogniser->skipped_note());

@@ -45,6 +45,10 @@ struct RecogniserConfig {
   // footprint fill lies outside the generated range is still named by the
   // rest. Inference reads every entry, unscaled.
   double input_dropout = 0;
+  // Training only: each object is also learned this many times with its
+  // lower part hidden (HiddenBottom in training.hpp, hidden_bottom.hpp), as
+  // a robot sees the objects behind or on top of others; 0: not at all.
+  int hidden_bottom_views = 0;
   // The training set's descriptor mean and standard deviation (empty until
   // `gopla train` measures them on the training split).
   std::vector<float> feature_mean, feature_std;

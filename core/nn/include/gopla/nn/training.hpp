@@ -35,8 +35,20 @@ struct ObjectView {
   long points = 0;
   std::vector<float> descriptor;
 };
-// The objects of one sample's scene folder; made once per reading thread.
-using ObjectViews = std::function<std::vector<ObjectView>(const std::filesystem::path& sample_dir)>;
+// Extra views of each object with its lower part hidden (hidden_bottom.hpp):
+// `views` copies of its points above a cut drawn uniformly between `lowest`
+// and `highest` of its height range.
+struct HiddenBottom {
+  int views = 0;           // extra views per object; 0: none
+  double lowest = 0.2;     // the cut, as a share of the height range, at least
+  double highest = 0.6;    // and at most
+  std::uint64_t seed = 0;  // with the sample's name and the object's id: the same cuts every run
+  int min_points = 100;    // a cut view with fewer points is left out
+};
+// The objects of one sample's scene folder (with their hidden-bottom copies
+// when asked); made once per reading thread.
+using ObjectViews =
+    std::function<std::vector<ObjectView>(const std::filesystem::path& sample_dir, const HiddenBottom& how)>;
 
 struct TrainOptions {
   ModelKind model = ModelKind::Mapper;
