@@ -267,8 +267,42 @@ TEST_F(Training, ARecogniserLearnsHiddenBottomCopiesToo) {
   EXPECT_LE(b.train_samples, 3 * a.train_samples);
   EXPECT_EQ(CategoryRecogniser::load(cut.out).config().hidden_bottom_views, 2);
   EXPECT_EQ(RecogniserConfig::standard().hidden_bottom_views, 0);
+  EXPECT_EQ(CategoryRecogniser::load(plain.out).config().hidden_bottom_views, 0)
+      << "0 is written and read back";
+  EXPECT_NO_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", 0}}));
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", 1.5}}), InputError);
   EXPECT_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", -1}}), InputError);
   EXPECT_THROW((void)RecogniserConfig::from_json({{"hidden_bottom_views", 17}}), InputError);
+}
+
+// A recogniser of segments learns the ground-truth masks beside them when
+// asked (mask_views): the examples of both, and the checkpoint says so.
+TEST_F(Training, ARecogniserOfSegmentsLearnsTheMasksTooWhenAsked) {
+  // A stand-in detector: one fragment per scene.
+  const auto one_fragment = [] {
+    return ObjectViews([](const fs::path&, const HiddenBottom&) {
+      ObjectView v;
+      v.id = 99;
+      v.category = kNoObjectCategory;
+      v.points = 500;
+      v.descriptor.assign(geometry::kObjectDescriptorSize, 0.1F);
+      return std::vector<ObjectView>{v};
+    });
+  };
+  TrainOptions masks = options(ModelKind::Recogniser, "masks.pt", 1);
+  masks.config = nlohmann::json::object();
+  TrainOptions segments = options(ModelKind::Recogniser, "segments.pt", 1);
+  segments.config = nlohmann::json::object();
+  segments.object_views = one_fragment;
+  TrainOptions both = options(ModelKind::Recogniser, "both.pt", 1);
+  both.config = {{"mask_views", true}};
+  both.object_views = one_fragment;
+  const TrainResult a = train(masks), b = train(segments), c = train(both);
+  EXPECT_GT(a.train_samples, b.train_samples);
+  EXPECT_EQ(c.train_samples, a.train_samples + b.train_samples);
+  EXPECT_TRUE(CategoryRecogniser::load(both.out).config().mask_views);
+  EXPECT_FALSE(RecogniserConfig::standard().mask_views);
+  EXPECT_THROW((void)RecogniserConfig::from_json({{"mask_views", 1}}), InputError);
 }
 
 // An ignored entry changes nothing the model says; one it does not have is refused.

@@ -1,6 +1,7 @@
 #include "instance_views.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <thread>
 
@@ -36,7 +37,7 @@ std::vector<InstanceView> truth_views(const std::filesystem::path& sample_dir, i
 std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& data, int min_points,
                                                            int threads,
                                                            const std::function<ObjectViews()>& views,
-                                                           const HiddenBottom& how) {
+                                                           const HiddenBottom& how, bool with_masks) {
   const std::size_t n = data.samples.size();
   std::vector<std::vector<InstanceView>> out(n);
   std::vector<std::string> errors(n);
@@ -55,6 +56,11 @@ std::vector<std::vector<InstanceView>> read_instance_views(const TrainingData& d
         try {
           out[i] =
               reader ? reader(data.samples[i].dir, how) : truth_views(data.samples[i].dir, min_points, how);
+          if (reader && with_masks) {
+            std::vector<InstanceView> masks = truth_views(data.samples[i].dir, min_points, how);
+            out[i].insert(out[i].end(), std::make_move_iterator(masks.begin()),
+                          std::make_move_iterator(masks.end()));
+          }
           std::erase_if(out[i], [&](const InstanceView& v) { return v.points < min_points; });
         } catch (const std::exception& e) {
           errors[i] = data.samples[i].dir.string() + ": " + e.what();

@@ -20,10 +20,11 @@ using InstanceView = ObjectView;
                                                     const HiddenBottom& how = {});
 
 // Per sample of `data`, its objects from `views` (one made per reader;
-// unset: truth_views), using `threads` readers. InputError naming the
+// unset: truth_views), followed by its truth_views when `with_masks` and
+// `views` is set, using `threads` readers. InputError naming the
 // sample's folder when its scene cannot be read.
 [[nodiscard]] std::vector<std::vector<InstanceView>> read_instance_views(
     const TrainingData& data, int min_points, int threads = 1, const std::function<ObjectViews()>& views = {},
-    const HiddenBottom& how = {});
+    const HiddenBottom& how = {}, bool with_masks = false);
 
 }  // namespace gopla::nn

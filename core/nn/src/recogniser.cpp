@@ -24,30 +24,38 @@ nlohmann::json RecogniserConfig::to_json() const {
           {"ignored_inputs", ignored_inputs},
           {"input_dropout", input_dropout},
           {"hidden_bottom_views", hidden_bottom_views},
+          {"mask_views", mask_views},
           {"feature_mean", feature_mean},
           {"feature_std", feature_std}};
 }
 
 RecogniserConfig RecogniserConfig::from_json(const nlohmann::json& j) {
   const std::string what = "recogniser config";
-  reject_unknown(j,
-                 {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced",
-                  "ignored_inputs", "input_dropout", "hidden_bottom_views", "feature_mean", "feature_std"},
-                 what);
+  reject_unknown(
+      j,
+      {"categories", "inputs", "hidden", "layers", "dropout", "min_points", "balanced", "ignored_inputs",
+       "input_dropout", "hidden_bottom_views", "mask_views", "feature_mean", "feature_std"},
+      what);
   RecogniserConfig c = standard();
   read_field(j, "inputs", c.inputs, what);
   read_field(j, "hidden", c.hidden, what);
   read_field(j, "layers", c.layers, what);
   read_field(j, "min_points", c.min_points, what);
-  read_field(j, "hidden_bottom_views", c.hidden_bottom_views, what);
-  if (c.hidden_bottom_views < 0 || c.hidden_bottom_views > 16)
-    throw InputError(what + ".hidden_bottom_views: expected 0 to 16 extra views, got " +
-                     std::to_string(c.hidden_bottom_views));
-  if (j.contains("balanced")) {
-    if (!j.at("balanced").is_boolean())
-      throw InputError(what + ".balanced: expected true or false, got " + j.at("balanced").dump());
-    c.balanced = j.at("balanced").get<bool>();
+  // 0 is allowed here (no copies), unlike read_field's positive numbers.
+  if (j.contains("hidden_bottom_views")) {
+    const nlohmann::json& v = j.at("hidden_bottom_views");
+    if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() > 16)
+      throw InputError(what + ".hidden_bottom_views: expected 0 to 16 extra views, got " + v.dump());
+    c.hidden_bottom_views = v.get<int>();
   }
+  auto read_switch = [&](const char* key, bool& value) {
+    if (!j.contains(key)) return;
+    if (!j.at(key).is_boolean())
+      throw InputError(what + "." + key + ": expected true or false, got " + j.at(key).dump());
+    value = j.at(key).get<bool>();
+  };
+  read_switch("balanced", c.balanced);
+  read_switch("mask_views", c.mask_views);
   // A probability in [0, 1) when present.
   auto read_rate = [&](const char* key, double& value) {
     if (!j.contains(key)) return;

@@ -147,8 +147,8 @@ std::unique_ptr<Trainer> make_recogniser_trainer(const TrainerInputs& inputs) {
   how.views = config.hidden_bottom_views;
   how.seed = options.seed;
   how.min_points = config.min_points;
-  const std::vector<std::vector<InstanceView>> views =
-      read_instance_views(inputs.data, recogniser->min_points(), inputs.readers, options.object_views, how);
+  const std::vector<std::vector<InstanceView>> views = read_instance_views(
+      inputs.data, recogniser->min_points(), inputs.readers, options.object_views, how, config.mask_views);
   for (std::size_t i = 0; i < inputs.data.samples.size(); ++i) recogniser->add(views[i], inputs.is_val[i]);
   recogniser->finish();
   if (recogniser->skipped() > 0) inputs.note(recogniser->skipped_note());

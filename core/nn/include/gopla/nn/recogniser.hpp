@@ -49,6 +49,12 @@ struct RecogniserConfig {
   // lower part hidden (HiddenBottom in training.hpp, hidden_bottom.hpp), as
   // a robot sees the objects behind or on top of others; 0: not at all.
   int hidden_bottom_views = 0;
+  // Training on a detector's segments (`--segments`) only: every object's
+  // ground-truth mask is learned too, beside the segments. A bowl's concave
+  // inside is cut into pieces by LCCP on generated scenes, so a recogniser of
+  // segments alone never sees a whole bowl, which the real frames' LCCP does
+  // keep whole; the masks show every category whole.
+  bool mask_views = false;
   // The training set's descriptor mean and standard deviation (empty until
   // `gopla train` measures them on the training split).
   std::vector<float> feature_mean, feature_std;
