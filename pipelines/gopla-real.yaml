@@ -9,7 +9,11 @@
 # against every guess: where no segment is named as the category asked for,
 # the segments whose guesses give it at least 1 % stand for it (least_guess,
 # chosen on generated scenes: syn-hard dev seed 1, SR 44 at 5 %, 48 at 1 %,
-# 48 at 0.1 %; docs/results.md).
+# 48 at 0.1 %; docs/results.md). A segment is named when its likeliest
+# category scores at least 0.3 (min_score; 0.5 before): on generated scenes
+# only (development seeds 1-2 and two recogniser development sets), top-1
+# rose by 1.2 to 1.9 points on all four and SR stayed level or rose; 0.1
+# and 0.2 named the same as 0.3 (docs/results.md).
 # The support band is 6 mm (10 mm elsewhere), so that a fork, a phone or
 # a pencil lying flat is an object: chosen on generated scenes (dev seed 1,
 # syn-easy / syn-hard: 10 mm SR 56 / 49, segmentation F 0.70 / 0.72;
@@ -24,6 +28,6 @@ stages:
   - id: detect
     params: { recogniser: models/recogniser.pt,
               ensemble: [models/recogniser-2.pt, models/recogniser-3.pt, models/recogniser-4.pt],
-              min_score: 0.5, top_k: 3, min_height: 0.006, distance_threshold: 0.006 }
+              min_score: 0.3, top_k: 3, min_height: 0.006, distance_threshold: 0.006 }
   - id: translate
     params: { least_guess: 0.01 }
