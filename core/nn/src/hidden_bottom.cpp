@@ -4,6 +4,7 @@
 #include <random>
 
 #include "gopla/geometry/object_descriptor.hpp"
+#include "gopla/geometry/quantile.hpp"
 
 namespace gopla::nn {
 
@@ -18,12 +19,6 @@ std::uint64_t name_hash(const std::string& s) {
     h *= 1099511628211ULL;
   }
   return h;
-}
-
-double quantile(std::vector<double> values, double q) {
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
 }
 
 }  // namespace
@@ -42,8 +37,8 @@ std::vector<ObjectView> with_hidden_bottoms(std::vector<ObjectView> views,
     const bool has_colour = coloured != colours.end() && coloured->second.cols() == p.cols();
     std::vector<double> z(static_cast<std::size_t>(p.cols()));
     for (Eigen::Index i = 0; i < p.cols(); ++i) z[static_cast<std::size_t>(i)] = p(2, i);
-    // The descriptor's own height range (2 % / 98 % quantiles), not the outliers'.
-    const double low = quantile(z, 0.02), high = quantile(z, 0.98);
+    // The height range as the descriptor measures it (2 % / 98 % quantiles), not the outliers'.
+    const double low = geometry::quantile(z, 0.02), high = geometry::quantile(std::move(z), 0.98);
     std::mt19937_64 rng(how.seed ^ name_hash(sample) ^
                         (static_cast<std::uint64_t>(views[v].id) * 0x9E3779B97F4A7C15ULL));
     std::uniform_real_distribution<double> share(how.lowest, how.highest);

@@ -13,6 +13,7 @@
 
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/oriented_box.hpp"
+#include "gopla/geometry/quantile.hpp"
 #include "gopla/kernel/error.hpp"
 
 namespace gopla::geometry {
@@ -20,12 +21,6 @@ namespace gopla::geometry {
 namespace {
 
 constexpr int kBins = 5;
-
-double quantile(std::vector<double> v, double q) {
-  const auto k = static_cast<std::ptrdiff_t>(std::lround(q * static_cast<double>(v.size() - 1)));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<std::size_t>(k)];
-}
 
 double range_of(const std::vector<double>& v) {
   return quantile(v, 0.98) - quantile(v, 0.02);

@@ -12,6 +12,7 @@
 #include "gopla/geometry/colour_names.hpp"
 #include "gopla/geometry/footprint.hpp"
 #include "gopla/geometry/oriented_box.hpp"
+#include "gopla/geometry/quantile.hpp"
 #include "gopla/geometry/support.hpp"
 #include "gopla/kernel/error.hpp"
 
@@ -21,15 +22,10 @@ using geometry::colour_name;
 using geometry::dominant_colour;
 using geometry::min_area_rect;
 using geometry::OrientedRect;
+using geometry::quantile;
 using geometry::white_level;
 
 namespace {
-
-double quantile(std::vector<double> values, double q) {
-  const auto k = static_cast<std::ptrdiff_t>(std::lround(q * static_cast<double>(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[static_cast<std::size_t>(k)];
-}
 
 // Robust extent of the support surface in its own frame: the points of the
 // support instance, else those within `band` of the plane that belong to no
